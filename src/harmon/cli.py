@@ -1,0 +1,59 @@
+"""The ``harmon`` command. Commands live in ``harmon.commands``; this file only wires them.
+
+Any ``HarmonError`` becomes one line on stderr and exit code 2.
+"""
+
+from __future__ import annotations
+
+import importlib
+import logging
+import sys
+
+import click
+import typer
+
+from harmon.errors import HarmonError
+
+app = typer.Typer(
+    name="harmon",
+    help="Language to whole-body humanoid motion for the Fourier GR1.",
+    no_args_is_help=True,
+    add_completion=False,
+    pretty_exceptions_enable=False,
+)
+
+# command name -> module in harmon.commands defining ``run``
+COMMANDS: dict[str, str] = {
+    "retarget": "retarget",
+}
+
+
+def _register() -> None:
+    for name, module in COMMANDS.items():
+        mod = importlib.import_module(f"harmon.commands.{module}")
+        app.command(name, help=mod.run.__doc__)(mod.run)
+
+
+_register()
+
+
+def main(argv: list[str] | None = None) -> int:
+    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    try:
+        app(args=argv, standalone_mode=False)
+    except HarmonError as exc:
+        print(f"harmon: error: {exc}", file=sys.stderr)
+        return 2
+    except click.exceptions.Exit as exc:
+        return int(exc.exit_code or 0)
+    except click.exceptions.Abort:
+        print("harmon: aborted", file=sys.stderr)
+        return 130
+    except click.ClickException as exc:
+        print(f"harmon: error: {exc.format_message()}", file=sys.stderr)
+        return 2
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

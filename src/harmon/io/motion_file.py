@@ -1,0 +1,65 @@
+"""``motion.npz``: the robot-motion contract other tools read.
+
+Keys: ``fps`` (float), ``joint_names`` (J,) str, ``joint_pos`` (T, J) [rad], ``root_pos`` (T, 3) [m],
+``root_quat`` (T, 4) wxyz, ``robot`` (registry name), ``text`` (str), ``source`` (str).
+"""
+
+from __future__ import annotations
+
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from harmon.errors import InputError
+from harmon.types import RobotMotion
+
+KEYS = ("fps", "joint_names", "joint_pos", "root_pos", "root_quat", "robot", "text", "source")
+FILE_NAME = "motion.npz"
+
+
+def save_robot_motion(motion: RobotMotion, path: Path | str) -> Path:
+    path = Path(path)
+    np.savez(
+        path,
+        fps=np.float64(motion.fps),
+        joint_names=np.array(motion.joint_names, dtype=str),
+        joint_pos=motion.joint_pos.astype(np.float64),
+        root_pos=motion.root_pos.astype(np.float64),
+        root_quat=motion.root_quat.astype(np.float64),
+        robot=np.array(motion.robot),
+        text=np.array(motion.text),
+        source=np.array(motion.source),
+    )
+    return path
+
+
+def resolve_motion_path(path: Path | str) -> Path:
+    """A motion file, or a folder holding ``motion.npz``."""
+    path = Path(path)
+    if path.is_dir():
+        path = path / FILE_NAME
+    if not path.is_file():
+        raise InputError(str(path), "no such motion file (expected motion.npz or a folder holding one)")
+    return path
+
+
+def load_robot_motion(path: Path | str) -> RobotMotion:
+    path = resolve_motion_path(path)
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            missing = [k for k in KEYS if k not in data.files]
+            if missing:
+                raise InputError(str(path), f"not a Harmon motion file, missing keys {missing}")
+            return RobotMotion(
+                robot=str(data["robot"]),
+                fps=float(data["fps"]),
+                joint_names=tuple(str(n) for n in data["joint_names"]),
+                joint_pos=data["joint_pos"],
+                root_pos=data["root_pos"],
+                root_quat=data["root_quat"],
+                text=str(data["text"]),
+                source=str(data["source"]),
+            )
+    except (zipfile.BadZipFile, ValueError, OSError, EOFError) as exc:
+        raise InputError(str(path), f"cannot read motion file ({exc})") from None

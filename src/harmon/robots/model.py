@@ -1,0 +1,167 @@
+"""A registered robot loaded into Pinocchio with a free-flyer root."""
+
+from __future__ import annotations
+
+from functools import cached_property, lru_cache
+from pathlib import Path
+
+import numpy as np
+import pinocchio as pin
+
+from harmon.errors import UnknownNameError
+from harmon.robots.registry import RobotSpec, get_spec
+from harmon.robots.urdf import MimicRule, mimic_rules, urdf_path
+from harmon.types import RobotMotion
+
+
+def wxyz_to_xyzw(quat: np.ndarray) -> np.ndarray:
+    return np.concatenate([quat[..., 1:], quat[..., :1]], axis=-1)
+
+
+def xyzw_to_wxyz(quat: np.ndarray) -> np.ndarray:
+    return np.concatenate([quat[..., 3:], quat[..., :3]], axis=-1)
+
+
+class RobotModel:
+    """Kinematics, limits and mimic rules of one robot.
+
+    ``joint_names`` lists every movable URDF joint (mimic joints included) in Pinocchio's
+    order; a joint vector ``joint_pos`` (J,) or (T, J) follows that order.
+    """
+
+    def __init__(self, spec: RobotSpec) -> None:
+        self.spec = spec
+        self.urdf_path: Path = urdf_path(spec.description)
+        self.model: pin.Model = pin.buildModelFromUrdf(str(self.urdf_path), pin.JointModelFreeFlyer())
+        self.data: pin.Data = self.model.createData()
+        names = [self.model.names[i] for i in range(2, self.model.njoints)]
+        self.joint_names: tuple[str, ...] = tuple(names)
+        self._q_index = {n: self.model.joints[self.model.getJointId(n)].idx_q for n in names}
+        idx = np.array([self._q_index[n] for n in names])
+        self.lower: np.ndarray = self.model.lowerPositionLimit[idx].copy()  # (J,) [rad]
+        self.upper: np.ndarray = self.model.upperPositionLimit[idx].copy()  # (J,) [rad]
+        vel = self.model.velocityLimit[idx - 1].copy()  # idx_v = idx_q - 1 for 1-DoF joints
+        vel[vel <= 0] = spec.default_finger_velocity
+        self.velocity: np.ndarray = vel  # (J,) [rad/s], URDF or documented default
+        self.mimic: list[MimicRule] = mimic_rules(self.urdf_path)
+        self.mimic_joints = frozenset(r.joint for r in self.mimic)
+        self._check_spec()
+
+    # ---- names ---------------------------------------------------------------------------
+    def _check_spec(self) -> None:
+        for group, joints in self.spec.groups.items():
+            for j in joints:
+                if j not in self._q_index:
+                    raise UnknownNameError(f"joint in group {group}", j, self.joint_names)
+        frames = [*self.spec.keypoints.values(), *self.spec.retarget_frames.values()]
+        for f in frames:
+            if not self.model.existFrame(f):
+                raise UnknownNameError("frame", f, [fr.name for fr in self.model.frames])
+
+    def index(self, joint: str) -> int:
+        """Column of ``joint`` in ``joint_names``."""
+        try:
+            return self.joint_names.index(joint)
+        except ValueError:
+            raise UnknownNameError("joint", joint, self.joint_names) from None
+
+    def indices(self, joints: tuple[str, ...] | list[str]) -> np.ndarray:
+        return np.array([self.index(j) for j in joints], dtype=int)
+
+    def group_indices(self, group: str) -> np.ndarray:
+        if group not in self.spec.groups:
+            raise UnknownNameError("joint group", group, self.spec.groups)
+        return self.indices(self.spec.groups[group])
+
+    @cached_property
+    def actuated_names(self) -> tuple[str, ...]:
+        """Movable joints that are not mimic joints."""
+        return tuple(n for n in self.joint_names if n not in self.mimic_joints)
+
+    def frame_id(self, frame: str) -> int:
+        if not self.model.existFrame(frame):
+            raise UnknownNameError("frame", frame, [f.name for f in self.model.frames])
+        return self.model.getFrameId(frame)
+
+    # ---- configurations ------------------------------------------------------------------
+    def apply_mimic(self, joint_pos: np.ndarray) -> np.ndarray:
+        """Copy of ``joint_pos`` (..., J) with every mimic joint following its URDF rule."""
+        out = np.array(joint_pos, dtype=np.float64, copy=True)
+        for rule in self.mimic:
+            out[..., self.index(rule.joint)] = rule.multiplier * out[..., self.index(rule.source)] + rule.offset
+        return out
+
+    def clip(self, joint_pos: np.ndarray) -> np.ndarray:
+        return np.clip(joint_pos, self.lower, self.upper)
+
+    def neutral_joint_pos(self) -> np.ndarray:
+        return np.zeros(len(self.joint_names))
+
+    def t_pose_joint_pos(self) -> np.ndarray:
+        q = self.neutral_joint_pos()
+        for joint, value in self.spec.t_pose.items():
+            q[self.index(joint)] = value
+        return q
+
+    def to_q(self, root_pos: np.ndarray, root_quat_wxyz: np.ndarray, joint_pos: np.ndarray) -> np.ndarray:
+        """Pinocchio configuration(s) (..., nq) from base pose and joint vector."""
+        root_pos = np.asarray(root_pos, dtype=np.float64)
+        lead = root_pos.shape[:-1]
+        q = np.zeros((*lead, self.model.nq))
+        q[..., :3] = root_pos
+        q[..., 3:7] = wxyz_to_xyzw(np.asarray(root_quat_wxyz, dtype=np.float64))
+        q[..., 7:] = joint_pos
+        return q
+
+    # ---- kinematics ------------------------------------------------------------------------
+    def frame_placements(self, q: np.ndarray, frames: list[str]) -> tuple[np.ndarray, np.ndarray]:
+        """World positions (T, F, 3) [m] and rotations (T, F, 3, 3) of ``frames`` for q (T, nq)."""
+        q = np.atleast_2d(q)
+        ids = [self.frame_id(f) for f in frames]
+        pos = np.empty((len(q), len(ids), 3))
+        rot = np.empty((len(q), len(ids), 3, 3))
+        for t, qt in enumerate(q):
+            pin.forwardKinematics(self.model, self.data, qt)
+            for k, fid in enumerate(ids):
+                placement = pin.updateFramePlacement(self.model, self.data, fid)
+                pos[t, k] = placement.translation
+                rot[t, k] = placement.rotation
+        return pos, rot
+
+    def motion_frames(self, motion: RobotMotion, frames: list[str]) -> tuple[np.ndarray, np.ndarray]:
+        """Forward kinematics of a robot motion: (T, F, 3) positions, (T, F, 3, 3) rotations."""
+        q = self.to_q(motion.root_pos, motion.root_quat, self.reorder(motion))
+        return self.frame_placements(q, frames)
+
+    def reorder(self, motion: RobotMotion) -> np.ndarray:
+        """Joint matrix (T, J) of ``motion`` in this model's joint order."""
+        if motion.joint_names == self.joint_names:
+            return motion.joint_pos
+        cols = [motion.joint_index(n) for n in self.joint_names]
+        return motion.joint_pos[:, cols]
+
+    def make_motion(
+        self,
+        fps: float,
+        joint_pos: np.ndarray,
+        root_pos: np.ndarray,
+        root_quat: np.ndarray,
+        text: str = "",
+        source: str = "",
+    ) -> RobotMotion:
+        return RobotMotion(
+            robot=self.spec.name,
+            fps=fps,
+            joint_names=self.joint_names,
+            joint_pos=self.apply_mimic(joint_pos),
+            root_pos=root_pos,
+            root_quat=root_quat,
+            text=text,
+            source=source,
+        )
+
+
+@lru_cache(maxsize=None)
+def load_robot(name: str = "gr1t1") -> RobotModel:
+    """The robot registered as ``name`` (cached: loading parses the URDF)."""
+    return RobotModel(get_spec(name))
