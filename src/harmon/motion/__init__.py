@@ -1,0 +1,1 @@
+"""Human motion: the skeleton's canonical frame, importers and generators."""

@@ -1,0 +1,27 @@
+"""The human-motion generator interface: text, duration, seed -> HumanMotion + what was understood."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any, Protocol
+
+from harmon.types import HumanMotion
+
+
+@dataclass(frozen=True)
+class GeneratedMotion:
+    """A generator's output: the motion and a JSON-serialisable record of what it understood."""
+
+    human: HumanMotion
+    plan: dict[str, Any] = field(default_factory=dict)  # written to plan.json
+    unparsed: tuple[str, ...] = ()  # phrases of the text the generator did not use
+
+
+class MotionGenerator(Protocol):
+    """Anything that turns a description into a human motion."""
+
+    name: str
+
+    def generate(self, text: str, duration: float | None = None, seed: int = 0) -> GeneratedMotion:
+        """``duration`` [s] or None for the generator's own choice; same seed, same motion."""
+        ...
