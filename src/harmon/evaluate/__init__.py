@@ -1,0 +1,1 @@
+"""Evaluation: signals and predicates over robot motions, the output contract, ``harmon eval``."""
