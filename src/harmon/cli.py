@@ -25,6 +25,7 @@ app = typer.Typer(
 # command name -> module in harmon.commands defining ``run``
 COMMANDS: dict[str, str] = {
     "retarget": "retarget",
+    "generate": "generate",
 }
 
 

@@ -1,0 +1,139 @@
+"""The one place Harmon's stages meet: text -> human motion -> robot -> edit -> render -> export.
+
+Commands call these functions; each writes its outputs through a temporary folder that replaces
+``out`` only when everything succeeded.
+"""
+
+from __future__ import annotations
+
+import json
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from harmon.io.atomic import atomic_output_dir
+from harmon.io.motion_file import save_robot_motion
+from harmon.io.report import Report
+from harmon.retarget import RetargetResult, retarget
+from harmon.robots import load_robot
+from harmon.types import HumanMotion, RobotMotion
+
+log = logging.getLogger(__name__)
+
+Progress = Callable[[str, int, int], None]  # (stage, done, total)
+
+
+@dataclass(frozen=True)
+class RunResult:
+    """What a pipeline run produced."""
+
+    out: Path
+    motion: RobotMotion
+    human: HumanMotion
+    report: dict[str, Any]
+    files: dict[str, Path] = field(default_factory=dict)
+
+
+def _stage_progress(progress: Progress | None, stage: str) -> Callable[[int, int], None] | None:
+    if progress is None:
+        return None
+    return lambda done, total: progress(stage, done, total)
+
+
+def _write_core(tmp: Path, motion: RobotMotion, human: HumanMotion) -> dict[str, Path]:
+    files = {"motion": save_robot_motion(motion, tmp / "motion.npz")}
+    files["human_motion"] = tmp / "human_motion.npy"
+    np.save(files["human_motion"], human.joints.astype(np.float32))
+    return files
+
+
+def _moved(files: dict[str, Path], out: Path) -> dict[str, Path]:
+    """Paths of files written in the temporary folder, once it became ``out``."""
+    return {k: Path(out) / p.name for k, p in files.items()}
+
+
+def _retarget_stage(human: HumanMotion, robot: str, report: Report, progress: Progress | None) -> RetargetResult:
+    with report.stage("retarget"):
+        result = retarget(human, load_robot(robot), progress=_stage_progress(progress, "retarget"))
+    report.set("frames", result.motion.num_frames)
+    report.set("fps", result.motion.fps)
+    report.set("retarget", result.report)
+    return result
+
+
+def _render_stage(tmp: Path, motion: RobotMotion, human: HumanMotion, report: Report, progress: Progress | None) -> None:
+    from harmon.render import render_motion
+
+    with report.stage("render"):
+        rendered = render_motion(motion, tmp, human=None)
+    report.set("render", getattr(rendered, "summary", lambda: {})())
+
+
+def retarget_file(
+    path: Path,
+    out: Path,
+    *,
+    robot: str = "gr1t1",
+    format: str = "auto",
+    sample: int = 0,
+    smpl_model: Path | None = None,
+    bvh_map: Path | None = None,
+    fps: float | None = None,
+    progress: Progress | None = None,
+) -> RunResult:
+    """Import a human motion file and retarget it onto ``robot``; writes motion.npz, report.json."""
+    from harmon.motion import load_motion
+
+    report = Report()
+    load_robot(robot)  # an unknown robot fails before any work
+    with report.stage("import"):
+        human = load_motion(path, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map, fps=fps)
+    result = _retarget_stage(human, robot, report, progress)
+    report.set("source", str(path))
+    report.set("robot", robot)
+    with atomic_output_dir(out) as tmp:
+        files = _write_core(tmp, result.motion, human)
+        report.write(tmp / "report.json")
+    return RunResult(out=Path(out), motion=result.motion, human=human, report=report.to_dict(), files=_moved(files, out))
+
+
+def generate(
+    text: str,
+    out: Path,
+    *,
+    generator: str = "composer",
+    robot: str = "gr1t1",
+    seed: int = 0,
+    duration: float | None = None,
+    render: bool = True,
+    generator_options: dict[str, Any] | None = None,
+    progress: Progress | None = None,
+) -> RunResult:
+    """Language to robot motion: generate, fit, retarget, (render); writes the output folder."""
+    from harmon.motion.generators import get_generator
+
+    report = Report()
+    load_robot(robot)
+    backend = get_generator(generator, **(generator_options or {}))
+    with report.stage("generate"):
+        generated = backend.generate(text, duration=duration, seed=seed)
+    human = replace(generated.human, text=text, source=generated.human.source or f"generator:{generator}")
+    result = _retarget_stage(human, robot, report, progress)
+    motion = result.motion
+    report.set("text", text)
+    report.set("generator", generator)
+    report.set("seed", seed)
+    report.set("robot", robot)
+    with atomic_output_dir(out) as tmp:
+        files = _write_core(tmp, motion, human)
+        plan = {"text": text, "generator": generator, "plan": generated.plan, "unparsed": list(generated.unparsed)}
+        (tmp / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
+        files["plan"] = tmp / "plan.json"
+        if render:
+            _render_stage(tmp, motion, human, report, progress)
+        report.write(tmp / "report.json")
+    return RunResult(out=Path(out), motion=motion, human=human, report=report.to_dict(), files=_moved(files, out))

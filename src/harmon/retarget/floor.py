@@ -1,0 +1,45 @@
+"""Putting the robot's soles on the floor after IK."""
+
+from __future__ import annotations
+
+import numpy as np
+
+from harmon.robots.model import RobotModel
+
+
+def sole_corners(robot: RobotModel, foot_pos: np.ndarray, foot_rot: np.ndarray) -> np.ndarray:
+    """(T, 4, 3) [m] world positions of the sole's corners for foot frames (T, 3), (T, 3, 3)."""
+    s = robot.spec
+    local = np.array(
+        [
+            [s.sole_center_x + dx * s.sole_half_length, dy * s.sole_half_width, -s.sole_offset]
+            for dx in (-1.0, 1.0)
+            for dy in (-1.0, 1.0)
+        ]
+    )  # (4, 3) in the foot frame
+    return foot_pos[:, None, :] + np.einsum("tij,kj->tki", foot_rot, local)
+
+
+def lowest_sole(robot: RobotModel, foot_pos: np.ndarray, foot_rot: np.ndarray) -> np.ndarray:
+    """(T,) [m] height of the lowest sole corner above the floor."""
+    return sole_corners(robot, foot_pos, foot_rot)[..., 2].min(axis=1)
+
+
+def floor_offsets(sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[str, np.ndarray], fps: float) -> np.ndarray:
+    """(T,) [m] height to subtract from the root so stance soles touch and none sinks.
+
+    Frames with a foot in contact bring its lowest corner to z = 0; frames in flight only remove
+    penetration. The offset is smoothed over 0.1 s, then any remaining penetration is removed exactly.
+    """
+    both = np.stack([sole_left, sole_right], axis=1)  # (T, 2)
+    contact = np.stack([stance["left"], stance["right"]], axis=1)
+    lowest = both.min(axis=1)
+    in_contact = np.where(contact, both, np.inf).min(axis=1)
+    offset = np.where(contact.any(axis=1), in_contact, np.minimum(lowest, 0.0))
+    width = max(1, int(round(0.1 * fps)))
+    if width > 1 and len(offset) > width:
+        kernel = np.ones(width) / width
+        padded = np.pad(offset, (width // 2, width - 1 - width // 2), mode="edge")
+        offset = np.convolve(padded, kernel, mode="valid")
+    remaining = lowest - offset
+    return offset + np.minimum(remaining, 0.0)

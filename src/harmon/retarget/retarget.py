@@ -1,0 +1,206 @@
+"""Retargeting: a human motion becomes a GR1 motion with the same meaning."""
+
+from __future__ import annotations
+
+import logging
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field, replace
+
+import numpy as np
+
+from harmon.retarget.floor import floor_offsets, lowest_sole
+from harmon.retarget.ik import IkSolution, Retargeter
+from harmon.retarget.shape_fit import ShapeFit, fit_segments
+from harmon.retarget.targets import POSITION_TASKS, IkTargets, build_targets
+from harmon.robots.model import RobotModel, load_robot, xyzw_to_wxyz
+from harmon.types import HumanMotion, RobotMotion
+
+log = logging.getLogger(__name__)
+
+# keypoint-error groups: group -> SMPL joints whose robot frames are compared with their targets
+ERROR_GROUPS: dict[str, tuple[str, ...]] = {
+    "pelvis": ("pelvis",),
+    "legs": ("l_knee", "r_knee", "l_ankle", "r_ankle"),
+    "left_arm": ("l_shoulder", "l_elbow", "l_wrist"),
+    "right_arm": ("r_shoulder", "r_elbow", "r_wrist"),
+}
+
+
+@dataclass(frozen=True)
+class RetargetResult:
+    motion: RobotMotion
+    targets: IkTargets  # in the motion's world frame, floor correction included
+    fit: ShapeFit
+    report: dict = field(default_factory=dict)
+    q0: np.ndarray | None = None  # (nq,) reduced configuration at frame 0, for re-solving
+    floor_offset: np.ndarray | None = None  # (T,) [m] lowered from root and targets to meet the floor
+
+    def raw_targets(self) -> IkTargets:
+        """The targets before the floor correction (what IK was asked to track)."""
+        if self.floor_offset is None:
+            return self.targets
+        up = np.outer(self.floor_offset, [0.0, 0.0, 1.0])
+        return replace(self.targets, positions={k: v + up for k, v in self.targets.positions.items()})
+
+
+def _rot_z(yaw: float) -> np.ndarray:
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def _align(targets: IkTargets) -> IkTargets:
+    """Rotate and shift all targets so the pelvis is over the origin, facing +x, at frame 0."""
+    forward = targets.rotations["pelvis"][0][:, 0]
+    rot = _rot_z(-np.arctan2(forward[1], forward[0]))
+    origin = targets.positions["pelvis"][0] * np.array([1.0, 1.0, 0.0])
+    positions = {k: (v - origin) @ rot.T for k, v in targets.positions.items()}
+    rotations = {k: np.einsum("ij,tjk->tik", rot, v) for k, v in targets.rotations.items()}
+    return replace(targets, positions=positions, rotations=rotations)
+
+
+def _expand(robot: RobotModel, solution: IkSolution) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Root position (T, 3), root quaternion wxyz (T, 4), full joint matrix (T, J)."""
+    q = solution.q
+    joint_pos = np.zeros((len(q), len(robot.joint_names)))
+    joint_pos[:, robot.indices(solution.joint_names)] = q[:, 7:]
+    joint_pos = robot.apply_mimic(robot.clip(joint_pos))
+    quat = xyzw_to_wxyz(q[:, 3:7])
+    quat /= np.linalg.norm(quat, axis=1, keepdims=True)
+    return q[:, :3].copy(), quat, joint_pos
+
+
+def _keypoint_errors(robot: RobotModel, motion: RobotMotion, targets: IkTargets) -> dict:
+    names = list(POSITION_TASKS)
+    pos, _ = robot.motion_frames(motion, [robot.spec.retarget_frames[n] for n in names])
+    err = {n: 100.0 * np.linalg.norm(pos[:, k] - targets.positions[n], axis=-1) for k, n in enumerate(names)}
+    groups = {}
+    for group, joints in ERROR_GROUPS.items():
+        e = np.concatenate([err[j] for j in joints])
+        groups[group] = {"mean_cm": float(e.mean()), "max_cm": float(e.max())}
+    every = np.concatenate(list(err.values()))
+    return {"mean_cm": float(every.mean()), "max_cm": float(every.max()), "groups": groups}
+
+
+def _solve_and_place(
+    robot: RobotModel,
+    retargeter: Retargeter,
+    targets: IkTargets,
+    q0: np.ndarray | None,
+    progress: Callable[[int, int], None] | None,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray, IkTargets, np.ndarray, np.ndarray, float]:
+    start = time.perf_counter()
+    solution = retargeter.solve(targets, q0=q0, progress=progress)
+    ik_seconds = time.perf_counter() - start
+    root_pos, root_quat, joint_pos = _expand(robot, solution)
+    feet = list(robot.spec.foot_frames)
+    fpos, frot = robot.frame_placements(robot.to_q(root_pos, root_quat, joint_pos), feet)
+    left = lowest_sole(robot, fpos[:, 0], frot[:, 0])
+    right = lowest_sole(robot, fpos[:, 1], frot[:, 1])
+    offset = floor_offsets(left, right, targets.stance, targets.fps)
+    root_pos[:, 2] -= offset
+    shifted = {k: v - np.outer(offset, [0.0, 0.0, 1.0]) for k, v in targets.positions.items()}
+    targets = replace(targets, positions=shifted)
+    root_pos, root_quat, targets = _snap_to_origin(root_pos, root_quat, targets)
+    return root_pos, root_quat, joint_pos, targets, solution.q[0], offset, ik_seconds
+
+
+def _snap_to_origin(
+    root_pos: np.ndarray, root_quat: np.ndarray, targets: IkTargets
+) -> tuple[np.ndarray, np.ndarray, IkTargets]:
+    """Rigidly move the motion (and its targets) so frame 0 has the pelvis at x = y = 0 facing +x."""
+    w, x, y, z = root_quat[0]
+    yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    rot = _rot_z(-yaw)
+    origin = root_pos[0] * np.array([1.0, 1.0, 0.0])
+    half = -yaw / 2.0
+    qz = np.array([np.cos(half), 0.0, 0.0, np.sin(half)])  # wxyz rotation about z
+    quat = _quat_mul(qz, root_quat)
+    pos = (root_pos - origin) @ rot.T
+    positions = {k: (v - origin) @ rot.T for k, v in targets.positions.items()}
+    rotations = {k: np.einsum("ij,tjk->tik", rot, v) for k, v in targets.rotations.items()}
+    return pos, quat, replace(targets, positions=positions, rotations=rotations)
+
+
+def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Hamilton product of wxyz quaternions, ``a`` (4,) times ``b`` (T, 4)."""
+    w1, x1, y1, z1 = a
+    w2, x2, y2, z2 = b.T
+    return np.stack(
+        [
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ],
+        axis=1,
+    )
+
+
+def retarget(
+    human: HumanMotion,
+    robot: str | RobotModel = "gr1t1",
+    *,
+    fit: ShapeFit | None = None,
+    progress: Callable[[int, int], None] | None = None,
+) -> RetargetResult:
+    """Fit the human to the robot (segment lengths unless ``fit`` is given), then IK every frame."""
+    model = load_robot(robot) if isinstance(robot, str) else robot
+    t0 = time.perf_counter()
+    fit = fit or fit_segments(human, model)
+    targets = _align(build_targets(fit.human, model))
+    t_fit = time.perf_counter() - t0
+    retargeter = _retargeter(model)
+    root_pos, root_quat, joint_pos, targets, q0, offset, t_ik = _solve_and_place(
+        model, retargeter, targets, None, progress
+    )
+    motion = model.make_motion(human.fps, joint_pos, root_pos, root_quat, text=human.text, source=human.source)
+    errors = _keypoint_errors(model, motion, targets)
+    report = {
+        "frames": motion.num_frames,
+        "fps": motion.fps,
+        "seconds": {"shape_fit": t_fit, "ik": t_ik},
+        "ik_frames_per_second": motion.num_frames / max(t_ik, 1e-9),
+        "shape_fit": fit.summary(),
+        "keypoint_error": errors,
+        "stance_share": {k: float(v.mean()) for k, v in targets.stance.items()},
+    }
+    return RetargetResult(motion=motion, targets=targets, fit=fit, report=report, q0=q0, floor_offset=offset)
+
+
+def resolve(result: RetargetResult, wrist_offsets: dict[str, np.ndarray]) -> RetargetResult:
+    """Re-solve IK with the wrist targets moved by ``wrist_offsets`` and all else unchanged.
+
+    ``wrist_offsets`` maps "left" / "right" (or "l_wrist" / "r_wrist") to (T, 3) [m] world-frame
+    displacements. Returns a new result; the input is not modified.
+    """
+    model = load_robot(result.motion.robot)
+    targets = result.raw_targets()  # the floor correction is recomputed for the new solution
+    for side, delta in wrist_offsets.items():
+        joint = {"left": "l_wrist", "right": "r_wrist"}.get(side, side)
+        targets = targets.offset(joint, np.asarray(delta, dtype=float))
+    retargeter = _retargeter(model)
+    root_pos, root_quat, joint_pos, targets, q0, offset, t_ik = _solve_and_place(
+        model, retargeter, targets, result.q0, None
+    )
+    old = result.motion
+    motion = model.make_motion(old.fps, joint_pos, root_pos, root_quat, text=old.text, source=old.source)
+    report = dict(result.report)
+    report["keypoint_error"] = _keypoint_errors(model, motion, targets)
+    report["seconds"] = {**report.get("seconds", {}), "ik": t_ik}
+    return RetargetResult(
+        motion=motion, targets=targets, fit=result.fit, report=report, q0=q0, floor_offset=offset
+    )
+
+
+_RETARGETERS: dict[str, Retargeter] = {}
+
+
+def _retargeter(model: RobotModel) -> Retargeter:
+    """One Retargeter per robot and process (building the reduced model takes a moment)."""
+    if model.spec.name not in _RETARGETERS:
+        _RETARGETERS[model.spec.name] = Retargeter(model)
+    return _RETARGETERS[model.spec.name]
+
+
+__all__ = ["RetargetResult", "resolve", "retarget"]

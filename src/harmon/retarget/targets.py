@@ -1,0 +1,124 @@
+"""Per-frame IK targets built from a robot-sized human motion."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from harmon.robots.model import RobotModel
+from harmon.skeleton import INDEX, LEFT_FOOT, RIGHT_FOOT
+from harmon.types import HumanMotion
+
+# IK tasks: SMPL joint -> (position cost [cost/m], orientation cost [cost/rad])
+POSITION_TASKS: dict[str, float] = {
+    "pelvis": 1.0,
+    "l_shoulder": 0.5, "r_shoulder": 0.5,
+    "l_elbow": 0.8, "r_elbow": 0.8,
+    "l_wrist": 1.0, "r_wrist": 1.0,
+    "l_knee": 0.5, "r_knee": 0.5,
+    "l_ankle": 2.0, "r_ankle": 2.0,
+}  # fmt: skip
+ORIENTATION_TASKS: dict[str, float] = {"pelvis": 1.0, "spine3": 0.5, "head": 0.2, "l_ankle": 0.3, "r_ankle": 0.3}
+
+STANCE_SPEED = 0.3  # [m/s] horizontal ankle speed below which a foot may be in contact
+STANCE_HEIGHT = 0.04  # [m] ankle height above its lowest level below which a foot may be in contact
+
+
+def _unit(v: np.ndarray) -> np.ndarray:
+    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-9)
+
+
+def frame_from_axes(left: np.ndarray, up: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) rotations with x forward, y ``left``, z ``up`` (orthonormalised, up kept)."""
+    z = _unit(up)
+    y = _unit(left - np.sum(left * z, axis=-1, keepdims=True) * z)
+    x = np.cross(y, z)
+    return np.stack([x, y, z], axis=-1)
+
+
+def yaw_frames(forward: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) level rotations whose x axis is ``forward`` projected on the floor."""
+    f = forward.copy()
+    f[..., 2] = 0.0
+    f = _unit(f)
+    z = np.broadcast_to(np.array([0.0, 0.0, 1.0]), f.shape)
+    return np.stack([f, np.cross(z, f), z], axis=-1)
+
+
+def stance_mask(ankle: np.ndarray, fps: float) -> np.ndarray:
+    """(T,) bool: the foot whose ankle path is ``ankle`` (T, 3) rests on the floor."""
+    vel = np.gradient(ankle[:, :2], axis=0) * fps if len(ankle) > 1 else np.zeros((1, 2))
+    speed = np.linalg.norm(vel, axis=-1)
+    low = ankle[:, 2] < np.percentile(ankle[:, 2], 5) + STANCE_HEIGHT
+    return (speed < STANCE_SPEED) & low
+
+
+@dataclass(frozen=True)
+class IkTargets:
+    """World-frame targets for every IK task, one per frame."""
+
+    fps: float  # [Hz]
+    positions: dict[str, np.ndarray]  # SMPL joint -> (T, 3) [m]
+    rotations: dict[str, np.ndarray]  # SMPL joint -> (T, 3, 3)
+    stance: dict[str, np.ndarray]  # "left" / "right" -> (T,) bool foot contact
+
+    @property
+    def num_frames(self) -> int:
+        return int(next(iter(self.positions.values())).shape[0])
+
+    def offset(self, joint: str, delta: np.ndarray) -> IkTargets:
+        """Copy with ``delta`` (T, 3) [m] added to the position target of ``joint``."""
+        positions = dict(self.positions)
+        positions[joint] = positions[joint] + delta
+        return replace(self, positions=positions)
+
+
+def build_targets(human: HumanMotion, robot: RobotModel) -> IkTargets:
+    """IK targets from a robot-sized human motion; soles planted during contact."""
+    j = human.joints
+    sole = robot.spec.sole_offset
+    left_hip_axis = j[:, INDEX["l_hip"]] - j[:, INDEX["r_hip"]]
+    spine_up = j[:, INDEX["spine3"]] - j[:, INDEX["pelvis"]]
+    shoulders = j[:, INDEX["l_shoulder"]] - j[:, INDEX["r_shoulder"]]
+    chest_up = j[:, INDEX["neck"]] - j[:, INDEX["spine3"]]
+    head_up = j[:, INDEX["head"]] - j[:, INDEX["neck"]]
+    rotations = {
+        "pelvis": frame_from_axes(left_hip_axis, spine_up),
+        "spine3": frame_from_axes(shoulders, chest_up),
+        "head": frame_from_axes(shoulders, head_up),
+    }
+    positions = {name: j[:, INDEX[name]].copy() for name in POSITION_TASKS}
+    stance = {}
+    # floor: stance ankles sit at the robot's ankle height above the sole
+    lows = []
+    for side, (ankle_i, foot_i) in (("left", LEFT_FOOT), ("right", RIGHT_FOOT)):
+        mask = stance_mask(j[:, ankle_i], human.fps)
+        stance[side] = mask
+        lows.append(j[mask, ankle_i, 2] if mask.any() else j[:, ankle_i, 2].min(keepdims=True))
+    shift = sole - float(np.median(np.concatenate(lows)))
+    for name in positions:
+        positions[name][:, 2] += shift
+    for side, (ankle_i, foot_i) in (("left", LEFT_FOOT), ("right", RIGHT_FOOT)):
+        name = f"{side[0]}_ankle"
+        ankle = positions[name]
+        ankle[:, 2] = np.maximum(ankle[:, 2], sole)
+        _plant(ankle, stance[side], sole)
+        rotations[name] = yaw_frames(j[:, foot_i] - j[:, ankle_i])
+    return IkTargets(fps=human.fps, positions=positions, rotations=rotations, stance=stance)
+
+
+def _plant(ankle: np.ndarray, mask: np.ndarray, sole: float) -> None:
+    """In place: each contact run keeps its mean horizontal position and the sole height."""
+    t = 0
+    n = len(mask)
+    while t < n:
+        if not mask[t]:
+            t += 1
+            continue
+        end = t
+        while end < n and mask[end]:
+            end += 1
+        ankle[t:end, :2] = ankle[t:end, :2].mean(axis=0)
+        ankle[t:end, 2] = sole
+        t = end
