@@ -83,13 +83,19 @@ def _bone_scales(joints: np.ndarray, robot_kp: dict[str, np.ndarray]) -> np.ndar
     return scale
 
 
-def _rebuild(joints: np.ndarray, scale: np.ndarray, root: np.ndarray) -> np.ndarray:
-    """Joints (T, 22, 3) rebuilt from ``root`` with each bone vector multiplied by ``scale``."""
+def _rebuild(joints: np.ndarray, scale: np.ndarray, root: np.ndarray, lengths: dict[int, float]) -> np.ndarray:
+    """Joints (T, 22, 3) rebuilt from ``root``: bones in ``lengths`` get exactly that length [m]
+    along their direction in each frame; the others are multiplied by ``scale``."""
     out = np.empty_like(joints)
     out[:, 0] = root
     for j in range(1, len(JOINT_NAMES)):
         p = PARENTS[j]
-        out[:, j] = out[:, p] + (joints[:, j] - joints[:, p]) * scale[j]
+        bone = joints[:, j] - joints[:, p]
+        if j in lengths:
+            norm = np.maximum(np.linalg.norm(bone, axis=-1, keepdims=True), 1e-9)
+            out[:, j] = out[:, p] + bone / norm * lengths[j]
+        else:
+            out[:, j] = out[:, p] + bone * scale[j]
     return out
 
 
@@ -132,7 +138,8 @@ def fit_segments(human: HumanMotion, robot: RobotModel) -> ShapeFit:
     tpose = human_t_pose(joints)
     leg_ratio = _leg_length(robot_kp) / max(_leg_length(tpose), 1e-6)
     root = joints[:, 0] * leg_ratio
-    fitted = _rebuild(joints, scale, root)
+    lengths = {INDEX[j]: float(np.linalg.norm(robot_kp[b] - robot_kp[a])) for j, (a, b) in _DIRECT.items()}
+    fitted = _rebuild(joints, scale, root, lengths)
     # residual of the motion's own T pose (pelvis-relative), before and after the fit
     fitted_t = human_t_pose(fitted)
     tpose_fit = {n: fitted_t[n] for n in robot_kp}
