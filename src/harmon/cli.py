@@ -26,6 +26,7 @@ app = typer.Typer(
 COMMANDS: dict[str, str] = {
     "retarget": "retarget",
     "generate": "generate",
+    "eval": "eval",
 }
 
 

@@ -33,15 +33,17 @@ def rot_z(angle: np.ndarray) -> np.ndarray:
 class MotionKinematics:
     """World placements of a robot's keypoint frames over a motion.
 
-    Rotations are corrected by the robot's neutral pose, so that at zero joint angles with an
-    identity root every keypoint frame's x axis is the robot's forward and z its up.
+    ``rotation`` is corrected by the robot's neutral pose, so that at zero joint angles with an
+    identity root every keypoint frame's x axis is the robot's forward and z its up;
+    ``frame_rotation`` is the URDF frame's own rotation.
     """
 
     motion: RobotMotion
     robot: RobotModel
     keypoints: tuple[str, ...]  # keypoint names, the order of ``pos`` and ``rot``
-    pos: np.ndarray  # (T, K, 3) [m] world positions
-    rot: np.ndarray  # (T, K, 3, 3) world rotations, neutral-corrected
+    pos: np.ndarray  # (T, K, 3) [m] world positions of the keypoint frames
+    rot: np.ndarray  # (T, K, 3, 3) world rotations of the keypoint frames
+    neutral: np.ndarray  # (K, 3, 3) the frames' world rotations at zero joints and identity root
 
     @classmethod
     def of(cls, motion: RobotMotion, robot: RobotModel | None = None) -> MotionKinematics:
@@ -49,8 +51,7 @@ class MotionKinematics:
         names = tuple(robot.spec.keypoints)
         frames = [robot.spec.keypoints[k] for k in names]
         pos, rot = robot.motion_frames(motion, frames)
-        rot = rot @ _neutral_rotations(robot, frames).transpose(0, 2, 1)[None]
-        return cls(motion=motion, robot=robot, keypoints=names, pos=pos, rot=rot)
+        return cls(motion, robot, names, pos, rot, _neutral_rotations(robot, frames))
 
     def index(self, keypoint: str) -> int:
         return self.keypoints.index(keypoint)
@@ -59,9 +60,14 @@ class MotionKinematics:
         """(T, 3) [m] world position of a keypoint."""
         return self.pos[:, self.index(keypoint)]
 
-    def rotation(self, keypoint: str) -> np.ndarray:
-        """(T, 3, 3) world rotation of a keypoint frame."""
+    def frame_rotation(self, keypoint: str) -> np.ndarray:
+        """(T, 3, 3) world rotation of a keypoint's URDF frame."""
         return self.rot[:, self.index(keypoint)]
+
+    def rotation(self, keypoint: str) -> np.ndarray:
+        """(T, 3, 3) world rotation of a keypoint relative to its neutral orientation (x forward, z up)."""
+        k = self.index(keypoint)
+        return self.rot[:, k] @ self.neutral[k].T
 
     @cached_property
     def pelvis_yaw(self) -> np.ndarray:

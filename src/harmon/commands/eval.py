@@ -1,0 +1,78 @@
+"""``harmon eval``: measure text alignment on a prompts file with checkable predicates."""
+
+from __future__ import annotations
+
+import sys
+from enum import Enum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+from rich.table import Table
+
+from harmon.commands.generate import Generator, generator_options
+from harmon.errors import InputError
+
+
+class Mode(str, Enum):
+    harmon = "harmon"
+    retarget_only = "retarget-only"
+    vlm_only = "vlm-only"
+    no_head_finger = "no-head-finger"
+
+
+def run(
+    prompts: Annotated[Path, typer.Argument(help="JSON-lines prompts file: {id, text, preds} per line.")],
+    out: Annotated[Path, typer.Option("--out", help="Output folder: one folder per prompt id and results.json.")],
+    generator: Annotated[Generator, typer.Option(help="Human-motion generator.")] = Generator.composer,
+    library: Annotated[Path | None, typer.Option(help="Motion library folder, for --generator library.")] = None,
+    motion_file: Annotated[Path | None, typer.Option(help="Motion file, for --generator file.")] = None,
+    robot: Annotated[str, typer.Option(help="Registered robot name.")] = "gr1t1",
+    seed: Annotated[int, typer.Option(help="Random seed used for every prompt.")] = 0,
+    duration: Annotated[float | None, typer.Option(help="Motion length in seconds (default: the generator's choice).")] = None,
+    render: Annotated[bool, typer.Option("--render/--no-render", help="Render each motion (off by default: faster).")] = False,
+    mode: Annotated[Mode, typer.Option(help="Editing variant: the full system or a baseline.")] = Mode.harmon,
+    llm: Annotated[str | None, typer.Option(help="LLM/VLM model for the editing stage.")] = None,
+    llm_base_url: Annotated[str | None, typer.Option(help="Base URL of an OpenAI-compatible API.")] = None,
+    jobs: Annotated[int, typer.Option(help="Prompts generated in parallel processes.")] = 1,
+) -> None:
+    """Generate every prompt, check its predicates and the output contract; print a table, write DIR/results.json."""
+    from harmon.evaluate.runner import EvalOptions, run_eval
+
+    if duration is not None and not (0.5 <= duration <= 60.0):
+        raise InputError("--duration", f"must be between 0.5 and 60 seconds, got {duration}")
+    if jobs < 1:
+        raise InputError("--jobs", f"must be at least 1, got {jobs}")
+    options = EvalOptions(
+        generator=generator.value, robot=robot, seed=seed, duration=duration, render=render,
+        generator_options=generator_options(generator.value, library, motion_file),
+        edit_options={"mode": mode.value if mode is not Mode.harmon else None, "llm": llm, "llm_base_url": llm_base_url},
+        jobs=jobs,
+    )  # fmt: skip
+    console = Console()
+    with Progress(
+        TextColumn("eval"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TextColumn("{task.description}"),
+        console=Console(stderr=True), transient=True, disable=not sys.stderr.isatty(),
+    ) as bars:  # fmt: skip
+        task = bars.add_task("", total=None)
+
+        def advance(result, done: int, total: int) -> None:
+            bars.update(task, completed=done, total=total, description=f"{result.id} {'pass' if result.passed else 'FAIL'}")
+
+        run_ = run_eval(prompts, out, options, on_result=advance)
+    table = Table(title=f"harmon eval {prompts.name}", show_lines=False)
+    for col in ("id", "text", "result", "failing (measured)", "s"):
+        table.add_column(col, overflow="fold")
+    for r in run_.results:
+        verdict = "[green]pass[/green]" if r.passed else "[red]FAIL[/red]"
+        table.add_row(r.id, r.text, verdict, r.failure(), f"{r.seconds:.1f}")
+    console.print(table)
+    s = run_.summary()
+    console.print(
+        f"[bold]{s['passed']}/{s['total']} passed[/bold] (predicates {s['predicates_passed']}, contract "
+        f"{s['contract_passed']}, errors {s['errors']}) in {s['seconds']:.1f} s; results: {out / 'results.json'}"
+    )
+    if run_.ignored_options:
+        console.print(f"note: the pipeline does not take {', '.join(run_.ignored_options)} yet; ignored")

@@ -1,0 +1,216 @@
+"""``harmon eval``: generate every prompt of a file, evaluate its predicates and the contract.
+
+Writes ``DIR/<id>/`` (the pipeline's output folder per prompt) and ``DIR/results.json``; the
+whole of ``DIR`` appears at the end or not at all. A prompt whose generation fails is recorded as
+failed with its error; the run goes on (it is a measurement), unless every prompt failed.
+"""
+
+from __future__ import annotations
+
+import inspect
+import json
+import logging
+import time
+from collections.abc import Callable
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass, field
+from multiprocessing import get_context
+from pathlib import Path
+from typing import Any
+
+from harmon.errors import HarmonError
+from harmon.evaluate.contract import ContractResult, check_contract
+from harmon.evaluate.kinematics import MotionKinematics
+from harmon.evaluate.predicates import PredicateResult
+from harmon.evaluate.prompts import EvalPrompt, load_prompts
+from harmon.evaluate.signals import Signals
+from harmon.io.atomic import atomic_output_dir
+from harmon.robots import load_robot
+from harmon.types import RobotMotion
+
+log = logging.getLogger(__name__)
+RESULTS_FILE = "results.json"
+
+
+class GenerationFailed(HarmonError):
+    """Not one prompt could be generated: the options, not the prompts, are at fault."""
+
+    def __init__(self, first_id: str, error: str) -> None:
+        self.first_id = first_id
+        self.error = error
+        super().__init__(f"every prompt failed to generate; {first_id}: {error}")
+
+
+@dataclass(frozen=True)
+class EvalOptions:
+    """How each prompt is generated (the options of ``harmon generate``) and run."""
+
+    generator: str = "composer"
+    robot: str = "gr1t1"
+    seed: int = 0
+    duration: float | None = None  # [s] None: the generator's choice
+    render: bool = False
+    generator_options: dict[str, Any] = field(default_factory=dict)  # e.g. {"library": Path}
+    edit_options: dict[str, Any] = field(default_factory=dict)  # mode, llm, llm_base_url
+    jobs: int = 1  # worker processes
+
+
+@dataclass(frozen=True)
+class PromptResult:
+    id: str
+    text: str
+    predicates: tuple[PredicateResult, ...]
+    contract: ContractResult | None  # None when generation failed
+    seconds: float  # [s] generation and evaluation
+    error: str | None = None  # why generation failed
+
+    @property
+    def predicates_passed(self) -> bool:
+        return self.error is None and all(r.passed for r in self.predicates)
+
+    @property
+    def contract_passed(self) -> bool:
+        return self.contract is not None and self.contract.passed
+
+    @property
+    def passed(self) -> bool:
+        return self.predicates_passed and self.contract_passed
+
+    def failure(self) -> str:
+        """One line: the error, the first failing predicate and its measured value, or the contract."""
+        if self.error is not None:
+            return f"error: {self.error}"
+        failing = [r.summary() for r in self.predicates if not r.passed]
+        if not self.contract_passed and self.contract is not None:
+            failing.append(f"contract: {self.contract.summary()}")
+        return "; ".join(failing)
+
+    def to_dict(self, raw_preds: tuple[dict[str, Any], ...] = ()) -> dict[str, Any]:
+        preds = [r.to_dict() for r in self.predicates]
+        for entry, raw in zip(preds, raw_preds):
+            entry["pred"] = raw
+        return {
+            "id": self.id, "text": self.text, "passed": self.passed,
+            "predicates_passed": self.predicates_passed, "contract_passed": self.contract_passed,
+            "seconds": round(self.seconds, 3), "error": self.error, "folder": self.id,
+            "predicates": preds, "contract": self.contract.to_dict() if self.contract else None,
+        }  # fmt: skip
+
+
+@dataclass(frozen=True)
+class EvalRun:
+    out: Path
+    prompts: tuple[EvalPrompt, ...]
+    results: tuple[PromptResult, ...]  # in file order
+    seconds: float  # [s] wall time
+    ignored_options: tuple[str, ...] = ()  # edit options the pipeline does not take yet
+
+    @property
+    def passed(self) -> int:
+        return sum(r.passed for r in self.results)
+
+    def summary(self) -> dict[str, Any]:
+        n = len(self.results)
+        return {
+            "passed": self.passed, "total": n, "pass_rate": self.passed / n if n else 0.0,
+            "predicates_passed": sum(r.predicates_passed for r in self.results),
+            "contract_passed": sum(r.contract_passed for r in self.results),
+            "errors": sum(r.error is not None for r in self.results), "seconds": round(self.seconds, 2),
+        }  # fmt: skip
+
+
+def evaluate_motion(prompt: EvalPrompt, motion: RobotMotion) -> tuple[tuple[PredicateResult, ...], ContractResult]:
+    """A prompt's predicate results and the contract check on one robot motion (one FK pass)."""
+    kin = MotionKinematics.of(motion, load_robot(motion.robot))
+    signals = Signals(motion, kinematics=kin)
+    return tuple(p.evaluate(signals) for p in prompt.preds), check_contract(motion, kin.robot, kin)
+
+
+def _accepted(fn: Callable[..., Any], options: dict[str, Any]) -> tuple[dict[str, Any], list[str]]:
+    """The options ``fn`` takes by keyword, and the names of those it does not."""
+    params = inspect.signature(fn).parameters
+    if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values()):
+        return dict(options), []
+    taken = {k: v for k, v in options.items() if k in params}
+    return taken, sorted(set(options) - set(taken))
+
+
+def run_prompt(prompt: EvalPrompt, folder: Path, options: EvalOptions) -> PromptResult:
+    """Generate one prompt into ``folder`` and evaluate it; a failure is recorded, not raised."""
+    from harmon.pipeline import generate
+
+    start = time.perf_counter()
+    edit, _ = _accepted(generate, {k: v for k, v in options.edit_options.items() if v is not None})
+    try:
+        result = generate(
+            prompt.text, folder, generator=options.generator, robot=options.robot, seed=options.seed,
+            duration=options.duration, render=options.render, generator_options=options.generator_options, **edit,
+        )  # fmt: skip
+        preds, contract = evaluate_motion(prompt, result.motion)
+    except Exception as exc:  # noqa: BLE001 - one prompt's failure is a measurement, not a crash
+        log.warning("prompt %s failed: %s", prompt.id, exc, exc_info=not isinstance(exc, HarmonError))
+        error = str(exc) if isinstance(exc, HarmonError) else f"{type(exc).__name__}: {exc}"
+        return PromptResult(prompt.id, prompt.text, (), None, time.perf_counter() - start, error)
+    return PromptResult(prompt.id, prompt.text, preds, contract, time.perf_counter() - start)
+
+
+def run_eval(
+    prompts_file: Path | str,
+    out: Path | str,
+    options: EvalOptions | None = None,
+    on_result: Callable[[PromptResult, int, int], None] | None = None,
+) -> EvalRun:
+    """Evaluate every prompt of ``prompts_file``; ``on_result(result, done, total)`` reports progress."""
+    from harmon.pipeline import generate
+
+    options = options or EvalOptions()
+    robot = load_robot(options.robot)  # an unknown robot fails before any work
+    prompts = tuple(load_prompts(prompts_file, tuple(robot.spec.keypoints)))
+    _, ignored = _accepted(generate, {k: v for k, v in options.edit_options.items() if v is not None})
+    if ignored:
+        log.warning("the pipeline does not take %s yet; they are ignored", ", ".join(ignored))
+    start = time.perf_counter()
+    by_id: dict[str, PromptResult] = {}
+    with atomic_output_dir(out) as tmp:
+        for result in _run_all(prompts, tmp, options):
+            by_id[result.id] = result
+            if on_result is not None:
+                on_result(result, len(by_id), len(prompts))
+        results = tuple(by_id[p.id] for p in prompts)
+        failed = [r for r in results if r.error is not None]
+        if len(failed) == len(results):
+            raise GenerationFailed(failed[0].id, failed[0].error or "")
+        run = EvalRun(Path(out), prompts, results, time.perf_counter() - start, tuple(ignored))
+        _write_results(tmp / RESULTS_FILE, run, options)
+    return run
+
+
+def _run_all(prompts: tuple[EvalPrompt, ...], tmp: Path, options: EvalOptions):
+    if options.jobs <= 1 or len(prompts) <= 1:
+        for prompt in prompts:
+            yield run_prompt(prompt, tmp / prompt.id, options)
+        return
+    jobs = min(options.jobs, len(prompts))
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn")) as pool:
+        futures = [pool.submit(run_prompt, p, tmp / p.id, options) for p in prompts]
+        for future in as_completed(futures):
+            yield future.result()
+
+
+def _write_results(path: Path, run: EvalRun, options: EvalOptions) -> None:
+    data = {
+        "summary": run.summary(),
+        "options": {
+            "generator": options.generator, "robot": options.robot, "seed": options.seed,
+            "duration": options.duration, "render": options.render,
+            "generator_options": {k: str(v) for k, v in options.generator_options.items()},
+            "edit_options": {k: v for k, v in options.edit_options.items() if v is not None},
+            "ignored_options": list(run.ignored_options), "jobs": options.jobs,
+        },
+        "prompts": [r.to_dict(p.raw_preds) for p, r in zip(run.prompts, run.results)],
+    }  # fmt: skip
+    path.write_text(json.dumps(data, indent=2, default=_json_default) + "\n")
+
+
+def _json_default(value: Any) -> Any:
+    return value.item() if hasattr(value, "item") else str(value)
