@@ -1,4 +1,5 @@
-"""The predicate language of ``shared/eval/README.md``, evaluated on ``Signals``.
+"""The predicate language of ``shared/eval/README.md``, evaluated on a ``SignalSource``
+(``Signals`` of a robot motion, or ``ArraySignals``).
 
 Each predicate is a frozen dataclass whose ``evaluate`` returns a ``PredicateResult``: whether
 it held and the measured value that decided it (longest run, episodes, reversals, a delta, ...).
@@ -13,7 +14,7 @@ from typing import Any, Protocol
 import numpy as np
 
 from harmon.evaluate import series
-from harmon.evaluate.signals import Signals, signal_unit
+from harmon.evaluate.signals import SignalSource, signal_unit
 
 EPISODE_GAP = 0.1  # [s] runs of a condition closer than this are one episode
 EPS = 1e-9  # slack on comparisons of measured values with thresholds
@@ -49,7 +50,7 @@ class PredicateResult:
 
 
 class Predicate(Protocol):
-    def evaluate(self, signals: Signals) -> PredicateResult: ...
+    def evaluate(self, signals: SignalSource) -> PredicateResult: ...
 
     def describe(self) -> str: ...
 
@@ -63,7 +64,7 @@ class Condition:
     rhs: str | float
     offset: float = 0.0
 
-    def mask(self, signals: Signals) -> np.ndarray:
+    def mask(self, signals: SignalSource) -> np.ndarray:
         """(T,) bool."""
         left = signals[self.lhs]
         right = (signals[self.rhs] if isinstance(self.rhs, str) else float(self.rhs)) + self.offset
@@ -92,7 +93,7 @@ class Holds:
     def describe(self) -> str:
         return f"holds {self.condition.describe()} for {self.seconds:g} s"
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         longest = series.longest_run(self.condition.mask(signals), signals.fps)
         return _result(self, longest >= self.seconds - EPS, round(longest, 4), "longest", "s")
 
@@ -106,7 +107,7 @@ class Episodes:
     def describe(self) -> str:
         return f"episodes of {self.condition.describe()} >= {self.min_count}"
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         spans = series.merge_runs(series.runs(self.condition.mask(signals)), signals.fps, EPISODE_GAP)
         return _result(self, len(spans) >= self.min_count, len(spans), "episodes")
 
@@ -123,7 +124,7 @@ class Oscillates:
         text = f"oscillates {self.signal} >= {self.min_reversals} reversals of >= {self.min_amplitude:g}"
         return text + (f" while {self.when.describe()}" if self.when else "")
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         values = signals[self.signal]
         if self.when is None:
             spans = [(0, len(values))]
@@ -144,7 +145,7 @@ class DeltaFinal:
         bounds = [f">= {self.min:g}" if self.min is not None else "", f"<= {self.max:g}" if self.max is not None else ""]
         return f"final change of {self.signal} " + " and ".join(b for b in bounds if b)
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         values = signals[self.signal]
         delta = values[-1] - values[0]
         ok = (self.min is None or delta >= self.min - EPS) and (self.max is None or delta <= self.max + EPS)
@@ -160,7 +161,7 @@ class DeltaMin:
     def describe(self) -> str:
         return f"lowest {self.signal} minus first <= {self.max:g}"
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         values = signals[self.signal]
         delta = values.min() - values[0]
         return _result(self, delta <= self.max + EPS, delta, "lowest change", signal_unit(self.signal))
@@ -175,7 +176,7 @@ class DeltaMax:
     def describe(self) -> str:
         return f"highest {self.signal} minus first >= {self.min:g}"
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         values = signals[self.signal]
         delta = values.max() - values[0]
         return _result(self, delta >= self.min - EPS, delta, "highest change", signal_unit(self.signal))
@@ -190,7 +191,7 @@ class Max:
     def describe(self) -> str:
         return f"highest {self.signal} >= {self.min:g}"
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         top = signals[self.signal].max()
         return _result(self, top >= self.min - EPS, top, "highest", signal_unit(self.signal))
 
@@ -204,7 +205,7 @@ class Min:
     def describe(self) -> str:
         return f"lowest {self.signal} <= {self.max:g}"
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         low = signals[self.signal].min()
         return _result(self, low <= self.max + EPS, low, "lowest", signal_unit(self.signal))
 
@@ -217,7 +218,7 @@ class Not:
     def describe(self) -> str:
         return f"not ({self.pred.describe()})"
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         inner = self.pred.evaluate(signals)
         return _result(self, not inner.passed, inner.measured, inner.label, inner.unit, (inner,))
 
@@ -230,7 +231,7 @@ class All:
     def describe(self) -> str:
         return "all of [" + "; ".join(p.describe() for p in self.preds) + "]"
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         inner = tuple(p.evaluate(signals) for p in self.preds)
         held = sum(r.passed for r in inner)
         return _result(self, held == len(inner), held, "held", f"of {len(inner)}", inner)
@@ -244,7 +245,7 @@ class Any_:
     def describe(self) -> str:
         return "any of [" + "; ".join(p.describe() for p in self.preds) + "]"
 
-    def evaluate(self, signals: Signals) -> PredicateResult:
+    def evaluate(self, signals: SignalSource) -> PredicateResult:
         inner = tuple(p.evaluate(signals) for p in self.preds)
         held = sum(r.passed for r in inner)
         return _result(self, held >= 1, held, "held", f"of {len(inner)}", inner)

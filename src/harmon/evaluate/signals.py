@@ -19,6 +19,8 @@ once per motion for every keypoint. Names:
 from __future__ import annotations
 
 from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Protocol
 
 import numpy as np
 
@@ -83,6 +85,27 @@ def signal_unit(name: str) -> str:
 def _split_finger(word: str) -> tuple[str, str] | None:
     side, _, finger = word.partition("_")
     return (side, finger) if side in SIDES and finger in FINGERS else None
+
+
+class SignalSource(Protocol):
+    """What predicates read: named (T,) series sampled at ``fps``."""
+
+    fps: float
+
+    def __getitem__(self, name: str) -> np.ndarray: ...
+
+
+@dataclass(frozen=True)
+class ArraySignals:
+    """Signals given as arrays, e.g. measured elsewhere or synthesised to check a predicate."""
+
+    values: dict[str, np.ndarray]  # name -> (T,)
+    fps: float  # [Hz]
+
+    def __getitem__(self, name: str) -> np.ndarray:
+        if name not in self.values:
+            raise UnknownNameError("signal", name, self.values)
+        return np.asarray(self.values[name], dtype=np.float64)
 
 
 class Signals:
