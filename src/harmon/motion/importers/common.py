@@ -1,0 +1,79 @@
+"""Checks and steps shared by the importers: loading arrays, validating them, finishing a motion."""
+
+from __future__ import annotations
+
+import logging
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+from harmon.errors import InputError, MotionFormatError
+from harmon.motion.canonical import canonicalize
+from harmon.skeleton import NUM_JOINTS
+from harmon.types import HumanMotion, SmplParams
+
+log = logging.getLogger(__name__)
+
+
+def existing_file(path: Path | str, what: str = "motion file") -> Path:
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(str(path), f"no such {what}")
+    return path
+
+
+def load_npy(path: Path, allow_pickle: bool = False):
+    """``np.load`` with every failure turned into a one-line :class:`MotionFormatError`."""
+    try:
+        return np.load(path, allow_pickle=allow_pickle)
+    except ValueError as exc:
+        if not allow_pickle and "pickle" in str(exc).lower():
+            raise MotionFormatError(str(path), "holds pickled objects, not a plain array") from None
+        raise MotionFormatError(str(path), f"cannot be read as a .npy array ({exc})") from None
+    except (OSError, EOFError, zipfile.BadZipFile) as exc:
+        raise MotionFormatError(str(path), f"cannot be read (truncated or not numpy: {exc})") from None
+
+
+def check_finite(array: np.ndarray, source: str, what: str = "motion") -> np.ndarray:
+    array = np.asarray(array, dtype=np.float64)
+    if not np.all(np.isfinite(array)):
+        bad = np.argwhere(~np.isfinite(array))
+        raise MotionFormatError(source, f"{what} holds {len(bad)} NaN or infinite values (first at index {tuple(bad[0])})")
+    return array
+
+
+def check_joints(array: np.ndarray, source: str) -> np.ndarray:
+    """(T, 22, 3) finite float64 joints, or a clear error."""
+    array = np.asarray(array)
+    if array.ndim != 3 or array.shape[1:] != (NUM_JOINTS, 3) or array.shape[0] < 1:
+        raise MotionFormatError(source, f"joint positions must have shape (T, {NUM_JOINTS}, 3), got {array.shape}")
+    if not np.issubdtype(array.dtype, np.number):
+        raise MotionFormatError(source, f"joint positions must be numbers, got dtype {array.dtype}")
+    return check_finite(array, source, "joint positions")
+
+
+def check_fps(fps: float | None, default: float, source: str) -> float:
+    value = default if fps is None else fps
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        raise InputError(source, f"fps must be a number, got {value!r}") from None
+    if not (np.isfinite(value) and value > 0):
+        raise InputError(source, f"fps must be positive, got {value}")
+    return value
+
+
+def finish(
+    joints_zup: np.ndarray,
+    fps: float,
+    source: str,
+    text: str = "",
+    smpl: SmplParams | None = None,
+) -> HumanMotion:
+    """Canonicalise z-up joints [m] and wrap them as a :class:`HumanMotion`."""
+    joints = canonicalize(check_finite(joints_zup, source, "joint positions"))
+    height = float(np.ptp(joints[0, :, 2]))
+    if not 0.3 < height < 3.0:
+        log.warning("%s: body is %.2f m tall at frame 0; check the units", source, height)
+    return HumanMotion(joints=joints, fps=fps, text=text, source=source, smpl=smpl)
