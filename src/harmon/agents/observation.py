@@ -1,0 +1,117 @@
+"""What the judge and adjust agents look at, as numbers: the robot's keypoints at the sampled frames.
+
+A language model sees rendered frames; the offline agents read the same frames' forward
+kinematics instead. Positions are in the body frame of each frame: origin the pelvis projected
+on the floor, x the pelvis heading, y the robot's left, z up (metres), as in the evaluation.
+
+Body places: ``head`` (head frame), ``chest`` (in front of the torso frame, between the shoulders
+and the waist), ``left_hip`` / ``right_hip`` (the thigh frames), besides the robot's keypoints.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from harmon.robots import RobotModel
+from harmon.types import RobotMotion
+
+SIDES: tuple[str, ...] = ("left", "right")
+ACTIVE_DISTANCE = 0.05  # [m] a wrist farther than this from its frame-0 position is moving
+CHEST_FORWARD = 0.10  # [m] chest point ahead of the torso frame
+CHEST_UP = 0.05  # [m] chest point above the torso frame
+
+
+def sample_frames(num_frames: int, count: int = 4) -> np.ndarray:
+    """(count,) equally spaced frame indices from the first to the last frame."""
+    count = max(1, min(int(count), num_frames))
+    return np.unique(np.round(np.linspace(0, num_frames - 1, count)).astype(int))
+
+
+def _yaw(rot: np.ndarray) -> np.ndarray:
+    return np.arctan2(rot[..., 1, 0], rot[..., 0, 0])
+
+
+def _to_body(points: np.ndarray, origin: np.ndarray, yaw: np.ndarray) -> np.ndarray:
+    """(T, K, 3) world points into each frame's body frame."""
+    c, s = np.cos(yaw), np.sin(yaw)
+    d = points - origin[:, None, :]
+    x = c[:, None] * d[..., 0] + s[:, None] * d[..., 1]
+    y = -s[:, None] * d[..., 0] + c[:, None] * d[..., 1]
+    return np.stack([x, y, d[..., 2]], axis=-1)
+
+
+@dataclass(frozen=True)
+class Observation:
+    """Keypoints of one robot motion at its sampled frames (and wrist activity over all frames)."""
+
+    sampled: np.ndarray  # (N,) frame indices
+    fps: float  # [Hz]
+    num_frames: int
+    points: dict[str, np.ndarray]  # name -> (N, 3) [m] body frame at the sampled frames
+    world: dict[str, np.ndarray]  # name -> (N, 3) [m] world frame at the sampled frames
+    heading: np.ndarray  # (N,) [rad] pelvis yaw at the sampled frames
+    deviation: dict[str, np.ndarray]  # side -> (T,) [m] hand distance from its frame-0 body position
+
+    @property
+    def count(self) -> int:
+        return int(len(self.sampled))
+
+    def hand(self, side: str) -> np.ndarray:
+        """(N, 3) [m] body-frame hand positions."""
+        return self.points[f"{side}_hand"]
+
+    def active_window(self, side: str) -> tuple[int, int] | None:
+        """First and last frame where the hand is away from its start, or None if it never leaves."""
+        moving = np.flatnonzero(self.deviation[side] > ACTIVE_DISTANCE)
+        if len(moving) == 0:
+            return None
+        return int(moving[0]), int(moving[-1])
+
+    def active_sampled(self, side: str) -> np.ndarray:
+        """(N,) bool: sampled frames inside the hand's active window (all, for a hand that never moves)."""
+        window = self.active_window(side)
+        if window is None:
+            return np.ones(self.count, dtype=bool)
+        return (self.sampled >= window[0]) & (self.sampled <= window[1])
+
+    def summary(self) -> dict:
+        """JSON-ready keypoints per sampled frame, in centimetres (for recordings and reports)."""
+        return {
+            "frames": self.sampled.tolist(),
+            "points_cm": {k: np.round(100 * v, 1).tolist() for k, v in self.points.items()},
+        }
+
+
+def observe(motion: RobotMotion, robot: RobotModel, count: int = 4) -> Observation:
+    """Forward kinematics of ``motion`` at ``count`` equally spaced frames."""
+    spec = robot.spec
+    names = list(spec.keypoints)
+    frames = [spec.keypoints[k] for k in names]
+    hips = {"left_hip": spec.retarget_frames["l_hip"], "right_hip": spec.retarget_frames["r_hip"]}
+    pos, rot = robot.motion_frames(motion, frames + list(hips.values()))
+    names += list(hips)
+    pelvis = names.index("pelvis")
+    yaw = _yaw(rot[:, pelvis])
+    origin = pos[:, pelvis].copy()
+    origin[:, 2] = 0.0
+    torso = rot[:, names.index("torso")]  # (T, 3, 3)
+    chest = pos[:, names.index("torso")] + CHEST_FORWARD * torso[:, :, 0] + CHEST_UP * torso[:, :, 2]
+    pos = np.concatenate([pos, chest[:, None]], axis=1)
+    names.append("chest")
+    body = _to_body(pos, origin, yaw)
+    sampled = sample_frames(motion.num_frames, count)
+    deviation = {
+        side: np.linalg.norm(body[:, names.index(f"{side}_hand")] - body[0, names.index(f"{side}_hand")], axis=1)
+        for side in SIDES
+    }
+    return Observation(
+        sampled=sampled,
+        fps=motion.fps,
+        num_frames=motion.num_frames,
+        points={n: body[sampled, i] for i, n in enumerate(names)},
+        world={n: pos[sampled, i] for i, n in enumerate(names)},
+        heading=yaw[sampled],
+        deviation=deviation,
+    )

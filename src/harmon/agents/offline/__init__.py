@@ -1,0 +1,45 @@
+"""Offline agents: the six roles answered by deterministic rules, so editing runs without a model.
+
+They read the typed facts in a request's ``context`` (the words, the motion length, the
+keypoints at the sampled frames) instead of its pictures, and answer with the same JSON a model
+would give, which then goes through the same validation.
+"""
+
+from __future__ import annotations
+
+import json
+from collections.abc import Callable
+from typing import Any
+
+from harmon.agents.backend import AgentRequest
+from harmon.agents.errors import LlmRequestError
+from harmon.agents.offline.classify import classify_answer
+from harmon.agents.offline.fingers import fingers_answer
+from harmon.agents.offline.head import head_answer
+from harmon.agents.offline.judge import adjust_answer, judge_answer
+from harmon.agents.offline.split import split_answer
+
+_RULES: dict[str, Callable[[dict[str, Any]], Any]] = {
+    "split": lambda c: split_answer(c["text"]),
+    "head": lambda c: head_answer(c["text"], c["num_frames"], c["fps"]),
+    "fingers": lambda c: fingers_answer(c["text"], c["num_frames"], c["num_sampled"]),
+    "classify": lambda c: classify_answer(c["text"]),
+    "judge": lambda c: judge_answer(c["text"], c["observation"]),
+    "adjust": lambda c: adjust_answer(c["text"], c["observation"], c.get("primitives", "fixed")),
+}
+
+
+class OfflineBackend:
+    """Rule-based answers for every role."""
+
+    label = "offline"
+
+    def complete(self, request: AgentRequest) -> str:
+        rule = _RULES.get(request.role)
+        if rule is None:
+            raise LlmRequestError("offline", f"no rules for role {request.role!r}")
+        try:
+            answer = rule(dict(request.context))
+        except KeyError as exc:
+            raise LlmRequestError("offline", f"{request.name}: the request lacks {exc}") from None
+        return "```json\n" + json.dumps(answer, indent=2) + "\n```"

@@ -1,0 +1,134 @@
+"""Offline head: keyframes from head words (nod, shake, look left/right/up/down/around, tilt).
+
+Angles follow the head role's convention (degrees): pitch + down / - up, yaw + left, roll + right.
+Each action fills the time window of its clause: a held pose (look, tilt) eases in, holds and eases
+back to neutral at the window's end (or holds to the end of a short motion); a repeated one (nod,
+shake) swings ``count`` times, centred in its window.
+"""
+
+from __future__ import annotations
+
+import re
+from dataclasses import dataclass
+
+from harmon.agents.offline.words import Clause, clauses, count_in, has, speed_in
+
+NOD_PITCH = 15.0  # [deg] down
+SHAKE_YAW = 45.0  # [deg]
+LOOK_YAW = 50.0  # [deg]
+LOOK_PITCH = 20.0  # [deg]
+TILT_ROLL = 15.0  # [deg]
+NOD_PERIOD = 0.8  # [s] one nod, down and back up
+SHAKE_PERIOD = 0.8  # [s] one shake, left and right
+EASE = 0.4  # [s] to reach or leave a held pose
+MIN_HOLD_TO_RETURN = 1.6  # [s] a held pose shorter than this stays to the window's end
+
+
+@dataclass(frozen=True)
+class Key:
+    time: float  # [s]
+    pitch: float  # [deg]
+    yaw: float  # [deg]
+    roll: float  # [deg]
+    why: str
+
+
+def _pose(text: str) -> tuple[float, float, float] | None:
+    """(pitch, yaw, roll) of a held pose the clause asks for, or None."""
+    pitch = yaw = roll = 0.0
+    tilt = has(text, r"\b(tilt\w*|cock\w*|incline\w*|lean\w*\s+(his|her|its|the)\s+head|roll\w*)\b")
+    left = has(text, r"\bleft\b")
+    right = has(text, r"\bright\b")
+    if tilt:
+        roll = -TILT_ROLL if left and not right else TILT_ROLL
+        return pitch, yaw, roll
+    if has(text, r"\b(up|upward|upwards|sky|ceiling|above)\b|\b(rais\w*|lift\w*)\s+(his|her|its|the|their)\s+head"):
+        pitch = -LOOK_PITCH
+    elif has(text, r"\b(down|downward|downwards|floor|ground|feet|hands?)\b|\b(lower\w*|drop\w*|bow\w*)\s+(his|her|its|the|their)\s+head"):
+        pitch = LOOK_PITCH
+    if left and not right:
+        yaw = LOOK_YAW
+    elif right and not left:
+        yaw = -LOOK_YAW
+    elif has(text, r"\b(behind|over (his|her|its|the) shoulder)\b"):
+        yaw = LOOK_YAW + 15.0
+    if pitch == yaw == 0.0:
+        if has(text, r"\b(look\w*|glanc\w*|gaz\w*|star\w*|turn\w*)\b") and not has(text, r"\b(ahead|forward|straight)\b"):
+            return None if has(text, r"\baround\b") else (8.0, 0.0, 0.0)  # looking at something near
+        return None
+    return pitch, yaw, roll
+
+
+def _held(c: Clause, t0: float, t1: float, pose: tuple[float, float, float]) -> list[Key]:
+    """Ease into the pose, hold it, and ease back to neutral by the window's end if there is time."""
+    pitch, yaw, roll = pose
+    ease = min(EASE * speed_in(c.text), 0.3 * (t1 - t0))
+    keys = [Key(t0, 0.0, 0.0, 0.0, "neutral before")] if t0 > 0 else []
+    keys.append(Key(t0 + ease, pitch, yaw, roll, f"{c.text}: reach the pose"))
+    if (t1 - t0) >= MIN_HOLD_TO_RETURN:
+        keys.append(Key(t1 - ease, pitch, yaw, roll, "hold"))
+        keys.append(Key(t1, 0.0, 0.0, 0.0, "back to neutral"))
+    return keys
+
+
+def _swings(c: Clause, t0: float, t1: float, kind: str) -> list[Key]:
+    default = 2
+    count = count_in(c.text, default)
+    period = (NOD_PERIOD if kind == "nod" else SHAKE_PERIOD) * speed_in(c.text)
+    span = t1 - t0
+    period = min(period, span / count) if count * period > span else period
+    start = t0 + 0.5 * (span - count * period)
+    keys = []
+    for i in range(count):
+        base = start + i * period
+        if kind == "nod":
+            keys += [Key(base, 0.0, 0.0, 0.0, "nod: start"),
+                     Key(base + 0.5 * period, NOD_PITCH, 0.0, 0.0, f"nod {i + 1} down"),
+                     Key(base + period, 0.0, 0.0, 0.0, "nod: up")]  # fmt: skip
+        else:
+            keys += [Key(base, 0.0, 0.0, 0.0, "shake: centre"),
+                     Key(base + 0.25 * period, 0.0, SHAKE_YAW, 0.0, f"shake {i + 1}: left"),
+                     Key(base + 0.75 * period, 0.0, -SHAKE_YAW, 0.0, f"shake {i + 1}: right"),
+                     Key(base + period, 0.0, 0.0, 0.0, "shake: centre")]  # fmt: skip
+    return keys
+
+
+def _look_around(c: Clause, t0: float, t1: float) -> list[Key]:
+    span = t1 - t0
+    return [
+        Key(t0, 0.0, 0.0, 0.0, "look around: start"),
+        Key(t0 + 0.25 * span, 0.0, LOOK_YAW, 0.0, "look around: left"),
+        Key(t0 + 0.65 * span, 0.0, -LOOK_YAW, 0.0, "look around: right"),
+        Key(t1, 0.0, 0.0, 0.0, "look around: back to the front"),
+    ]
+
+
+def head_answer(text: str, num_frames: int, fps: float) -> list[dict]:
+    """The head role's JSON for the head-motion description ``text``."""
+    duration = max((num_frames - 1) / fps, 1e-6)
+    keys: list[Key] = [Key(0.0, 0.0, 0.0, 0.0, "neutral start")]
+    for c in clauses(text):
+        t0, t1 = c.start * duration, c.end * duration
+        if t1 - t0 < 1.0 / fps:
+            continue
+        if re.search(r"\bnod", c.text):
+            keys += _swings(c, t0, t1, "nod")
+        elif re.search(r"\bshak\w*\b", c.text) and "hand" not in c.text:
+            keys += _swings(c, t0, t1, "shake")
+        elif re.search(r"\b(look|glanc|gaz|turn|scan|peer)\w*\s+around\b|\blooks? about\b", c.text):
+            keys += _look_around(c, t0, t1)
+        else:
+            pose = _pose(c.text)
+            if pose is not None:
+                keys += _held(c, t0, t1, pose)
+    out: dict[int, dict] = {}
+    for k in sorted(keys, key=lambda k: k.time):
+        frame = int(round(min(max(k.time, 0.0), duration) * fps))
+        out[frame] = {
+            "keyframe": frame,
+            "reasoning": k.why,
+            "head_pitch": round(k.pitch, 2),
+            "head_yaw": round(k.yaw, 2),
+            "head_roll": round(k.roll, 2),
+        }
+    return [out[f] for f in sorted(out)]

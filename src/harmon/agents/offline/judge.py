@@ -1,0 +1,135 @@
+"""Offline judge and adjust: geometric checks of the keypoints, primitives that shrink the error.
+
+The judge reads the spatial goals of the description (``goals.py``) and checks each at the
+sampled frames where its hand is moving. The adjust agent turns each failing frame's error
+vector into wrist commands: with fixed primitives it greedily adds the command that brings the
+hand closest to the goal (at most ``MAX_CHAIN`` per wrist and frame); with flexible primitives it
+gives each axis its exact distance.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from harmon.agents.commands import DISTANCES, MAX_DISTANCE, Command, Primitives, format_commands
+from harmon.agents.observation import Observation
+from harmon.agents.offline.goals import Goal, parse_goals, required_frames
+from harmon.agents.schemas import SIDES
+
+MAX_CHAIN = 3
+MIN_GAIN = 0.02  # [m] a command must bring the hand at least this much closer
+_COLOUR = {"left": "left (red)", "right": "right (green)"}
+_AXES = {
+    "move_up": np.array([0.0, 0.0, 1.0]),
+    "move_down": np.array([0.0, 0.0, -1.0]),
+    "move_left": np.array([0.0, 1.0, 0.0]),
+    "move_right": np.array([0.0, -1.0, 0.0]),
+    "move_forward": np.array([1.0, 0.0, 0.0]),
+    "move_backward": np.array([-1.0, 0.0, 0.0]),
+}
+_PLACES = {"move_toward_head": "head", "move_toward_chest": "chest", "move_toward_hip": "hip"}
+
+
+def failures(goals: list[Goal], obs: Observation) -> dict[str, dict[int, np.ndarray]]:
+    """side -> {sampled frame: (3,) body-frame error [m]} for every goal that does not hold."""
+    out: dict[str, dict[int, np.ndarray]] = {s: {} for s in SIDES}
+    for g in goals:
+        for i in required_frames(obs, g.side):
+            e = g.error(obs, int(i))
+            if np.linalg.norm(e) > 0:
+                out[g.side][int(i)] = out[g.side].get(int(i), np.zeros(3)) + e
+    return out
+
+
+def judge_answer(text: str, obs: Observation) -> dict:
+    goals = parse_goals(text)
+    seen = []
+    for side in SIDES:
+        hand = obs.hand(side)
+        top = int(np.argmax(hand[:, 2]))
+        seen.append(
+            f"the {_COLOUR[side]} hand is highest at frame {top} "
+            f"({100 * hand[top, 2]:.0f} cm up, {100 * hand[top, 0]:.0f} cm forward, {100 * hand[top, 1]:.0f} cm left)"
+        )
+    robot_motion = "; ".join(seen)
+    if not goals:
+        return {"robot_motion": robot_motion, "reasoning": "the description places no hand anywhere checkable",
+                "success": True, "suggestion": "No suggestion"}  # fmt: skip
+    fails = failures(goals, obs)
+    wanted = "; ".join(f"the {_COLOUR[g.side]} hand {g.describe()}" for g in goals)
+    if not any(fails.values()):
+        return {"robot_motion": robot_motion, "reasoning": f"the description asks for {wanted}, and the robot does it",
+                "success": True, "suggestion": "No suggestion"}  # fmt: skip
+    advice = []
+    for g in goals:
+        frames = sorted(i for i in fails[g.side] if np.linalg.norm(g.error(obs, i)) > 0)
+        if frames:
+            advice.append(
+                f"The robot's {_COLOUR[g.side]} arm should bring the hand {g.describe()} "
+                f"at frame{'s' if len(frames) > 1 else ''} {', '.join(map(str, frames))}."
+            )
+    return {
+        "robot_motion": robot_motion,
+        "reasoning": f"the description asks for {wanted}, which the robot misses",
+        "success": False,
+        "suggestion": " ".join(advice),
+    }
+
+
+def _move(name: str, distance: float, hand: np.ndarray, obs: Observation, i: int, side: str) -> np.ndarray:
+    if name in _AXES:
+        return distance * _AXES[name]
+    place = _PLACES[name]
+    target = obs.points[f"{side}_hip" if place == "hip" else place][i]
+    d = target - hand
+    dist = float(np.linalg.norm(d))
+    return d / max(dist, 1e-9) * min(distance, max(dist - 0.05, 0.0))
+
+
+def choose_commands(
+    error: np.ndarray, obs: Observation, i: int, side: str, primitives: Primitives
+) -> tuple[Command, ...]:
+    """Wrist commands that move the hand at sampled frame i by about ``error`` (body frame)."""
+    if primitives == "flexible":
+        out = []
+        for axis, (pos, neg) in enumerate((("move_forward", "move_backward"), ("move_left", "move_right"),
+                                           ("move_up", "move_down"))):  # fmt: skip
+            value = float(error[axis])
+            if abs(value) >= MIN_GAIN:
+                out.append(Command(pos if value > 0 else neg, min(abs(value), MAX_DISTANCE)))
+        return tuple(out) or (Command("no_change", 0.0),)
+    hand = obs.hand(side)[i].copy()
+    goal = hand + error
+    chosen: list[Command] = []
+    for _ in range(MAX_CHAIN):
+        best, best_left = None, float(np.linalg.norm(goal - hand))
+        for name, distance in DISTANCES.items():
+            if name == "no_change":
+                continue
+            moved = hand + _move(name, distance, hand, obs, i, side)
+            left = float(np.linalg.norm(goal - moved))
+            if left < best_left - MIN_GAIN:
+                best, best_left = (name, moved), left
+        if best is None:
+            break
+        chosen.append(Command(best[0], DISTANCES[best[0]]))
+        hand = best[1]
+    return tuple(chosen) or (Command("no_change", 0.0),)
+
+
+def adjust_answer(text: str, obs: Observation, primitives: Primitives) -> list[dict]:
+    fails = failures(parse_goals(text), obs)
+    out = []
+    for i in range(obs.count):
+        movement, why = {}, []
+        for side in SIDES:
+            error = fails[side].get(i)
+            if error is None:
+                movement[f"{side}_wrist"] = "no_change"
+                why.append(f"{_COLOUR[side]} wrist: fine here")
+                continue
+            commands = choose_commands(error, obs, i, side, primitives)
+            movement[f"{side}_wrist"] = format_commands(commands, primitives)
+            why.append(f"{_COLOUR[side]} wrist: {100 * np.linalg.norm(error):.0f} cm from the goal")
+        out.append({"frame": i, "reasoning": "; ".join(why), "movement": movement})
+    return out

@@ -1,0 +1,70 @@
+"""Offline split: head clauses, finger-gesture clauses and the rest, each as "a person ..."."""
+
+from __future__ import annotations
+
+import re
+
+from harmon.agents.offline.words import Clause, clauses, explicit_timing, timing_phrase
+from harmon.agents.schemas import NOTHING
+
+_SUBJECT = re.compile(
+    r"^(?:(?:a|the|this|that)\s+)?(?:person|man|woman|human|robot|humanoid|figure|guy|lady|boy|girl|"
+    r"individual|character|someone|somebody|he|she|it|they)\b\s*"
+)
+_HEAD_WORDS = r"(head|chin|face|gaze|eyes)"
+HEAD = re.compile(
+    r"\bnod(s|ding|ded)?\b|\bshak\w*\s+(?:(?:his|her|its|their|the)\s+)?head\b|"
+    r"\b(look|looks|looking|looked|glanc\w*|gaz\w*|star(?:e|es|ing|ed)|peek\w*|peer\w*)\b|"
+    rf"\b(tilt\w*|turn\w*|rotat\w*|twist\w*|bob\w*|lower\w*|rais\w*|lift\w*|tip\w*|cock\w*|"
+    rf"roll\w*|swivel\w*|incline\w*|bow\w*|drop\w*)\s+(?:(?:his|her|its|their|the)\s+)?{_HEAD_WORDS}\b|"
+    rf"\b{_HEAD_WORDS}\s+(turn|tilt|nod|shake|look)\w*\b"
+)
+GESTURE = re.compile(
+    r"\bthumbs?\s*(up|down)\b|\bv\s*sign\b|\bpeace\b|\bvictory\b|\bfists?\b|\bclench\w*\b|"
+    r"\bpoint\w*\b|\bopen\s+(hand|hands|palm|palms)\b|\bspread\w*\s+(the\s+|his\s+|her\s+)?fingers\b|"
+    r"\bok(ay)?\s*(sign|gesture)?\b|\bhand\s*shake\b|\bshak\w*\s+hands?\b|\bgrab\w*\b|\bgrasp\w*\b|"
+    r"\bgrip\w*\b|\bhold\w*\b|\bpick\w*\s+up\b|\bcatch\w*\b|\bclutch\w*\b|\bcount\w*\b|"
+    r"\bshow\w*\s+(\d|one|two|three|four|five)\s+fingers?\b|\bfingers?\b|\bpunch\w*\b|\bshaka\b|"
+    r"\bcall\s+me\b|\brock\s+(sign|on)\b|\bhigh\s+five\b"
+)
+
+
+def _sentence(clause: Clause, add_timing: bool) -> str:
+    text = _SUBJECT.sub("", clause.text).strip()
+    if add_timing and explicit_timing(text) is None:
+        when = timing_phrase(clause.start, clause.end)
+        text = f"{text} {when}".strip()
+    return f"a person {text}"
+
+
+def _join(sentences: list[tuple[Clause, str]]) -> str:
+    """One "a person ..." sentence; clauses of later segments follow a ", then"."""
+    if not sentences:
+        return NOTHING
+    text = sentences[0][1]
+    for (before, _), (clause, sentence) in zip(sentences, sentences[1:]):
+        glue = ", then " if clause.start > before.start else ", "
+        text += glue + sentence.removeprefix("a person ")
+    return text
+
+
+def is_head_clause(text: str) -> bool:
+    return HEAD.search(text) is not None
+
+
+def is_gesture_clause(text: str) -> bool:
+    return GESTURE.search(text) is not None
+
+
+def split_answer(text: str) -> dict[str, str]:
+    """The split role's JSON for ``text``."""
+    parts = clauses(text)
+    head, hand, body = [], [], []
+    for c in parts:
+        if is_head_clause(c.text) and not re.search(r"\b(hand|arm|fist|finger)s?\b", c.text):
+            head.append((c, _sentence(c, add_timing=True)))
+            continue
+        if is_gesture_clause(c.text):
+            hand.append((c, _sentence(c, add_timing=True)))
+        body.append((c, _sentence(c, add_timing=False)))
+    return {"head_motion": _join(head), "hand_motion": _join(hand), "body_motion": _join(body)}
