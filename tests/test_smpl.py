@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 from harmon.errors import InputError, MotionFormatError
-from harmon.motion.smpl import SmplModel
+from harmon.motion.smpl import REST_TO_CANONICAL, SmplModel
 from harmon.skeleton import INDEX
 from tests.human_body import write_smpl_model
 
@@ -31,6 +31,18 @@ def test_rest_joints_are_linear_in_shape(model_and_rest):
     # more coefficients than the model has are cut, fewer are padded with zeros
     assert np.allclose(model.rest_joints(np.concatenate([betas, [5.0] * 6])), direct)
     assert np.allclose(model.rest_joints(betas[:3]), j0 + a[:, :, :3] @ betas[:3])
+
+
+def test_rest_joints_in_harmon_axes_stand_up_facing_x(model_and_rest):
+    model, rest = model_and_rest
+    j0, a = model.rest_joints_linear(canonical=True)
+    body = j0 - j0[0]
+    assert body[INDEX["head"], 2] > 0.5  # z up
+    assert body[INDEX["l_hip"], 1] > 0.05 and body[INDEX["r_hip"], 1] < -0.05  # left on +y
+    assert body[INDEX["l_foot"], 0] - body[INDEX["l_ankle"], 0] > 0.1  # toes forward, +x
+    betas = np.linspace(-1, 1, 10)
+    assert np.allclose(j0 + a @ betas, model.rest_joints(betas) @ REST_TO_CANONICAL.T)
+    assert np.isclose(np.linalg.det(REST_TO_CANONICAL), 1.0)
 
 
 def test_bending_the_right_elbow_90_degrees_moves_the_wrist(model_and_rest):

@@ -17,12 +17,17 @@ from pathlib import Path
 import numpy as np
 
 from harmon.errors import InputError, MotionFormatError
+from harmon.motion.canonical import YUP_TO_ZUP, rotation_z
 from harmon.motion.rotations import axis_angle_to_matrix
 from harmon.skeleton import NUM_JOINTS
 
 log = logging.getLogger(__name__)
 
 REQUIRED_KEYS = ("v_template", "shapedirs", "J_regressor", "kintree_table")
+
+# (3, 3) rotation from the model's rest frame (Y up, facing +Z, left +X) to Harmon's canonical axes
+# (Z up, facing +X, left +Y): turn Y up to Z up, then a quarter turn about z.
+REST_TO_CANONICAL = rotation_z(np.pi / 2) @ YUP_TO_ZUP
 
 
 def _read_npz(path: Path) -> dict[str, np.ndarray]:
@@ -119,10 +124,17 @@ class SmplModel:
         out[:n] = betas[:n]
         return out
 
-    def rest_joints_linear(self) -> tuple[np.ndarray, np.ndarray]:
-        """``J0`` (J, 3) [m] and ``A`` (J, 3, B) [m] with ``rest_joints(b) = J0 + A @ b``."""
+    def rest_joints_linear(self, canonical: bool = False) -> tuple[np.ndarray, np.ndarray]:
+        """``J0`` (J, 3) [m] and ``A`` (J, 3, B) [m] with ``rest_joints(b) = J0 + A @ b``.
+
+        ``canonical``: both expressed in Harmon's axes (z up, facing +x, left +y) instead of the
+        model's rest frame (rotated only; J0 is not moved to the origin).
+        """
         j0 = self.j_regressor @ self.v_template
         a = np.einsum("jv,vcb->jcb", self.j_regressor, self.shapedirs)
+        if canonical:
+            j0 = j0 @ REST_TO_CANONICAL.T
+            a = np.einsum("cd,jdb->jcb", REST_TO_CANONICAL, a)
         return j0, a
 
     def rest_joints(self, betas: np.ndarray | None = None) -> np.ndarray:
