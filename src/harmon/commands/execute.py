@@ -1,0 +1,64 @@
+"""``harmon execute``: a robot motion to walking commands, safe joint targets, checks and exports."""
+
+from __future__ import annotations
+
+from enum import Enum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+from rich.console import Console
+
+
+class Backend(str, Enum):
+    dry_run = "dry-run"
+    grx = "grx"
+
+
+def run(
+    motion_dir: Annotated[Path, typer.Argument(help="Folder holding motion.npz (or the motion.npz file itself).")],
+    out: Annotated[Path, typer.Option("--out", help="Output folder; DIR/execute/ is written (replaced whole on success).")],
+    rate: Annotated[float, typer.Option(help="Control rate of commands and targets [Hz].")] = 50.0,
+    sim: Annotated[bool, typer.Option("--sim", help="Play the targets in a MuJoCo simulation and render it.")] = False,
+    no_video: Annotated[bool, typer.Option("--no-video", help="With --sim: skip the simulation video.")] = False,
+    robot_backend: Annotated[Backend, typer.Option(help="Where the stream goes: dry-run checks and logs, grx sends to a GR1.")] = Backend.dry_run,
+    grx_server: Annotated[str, typer.Option(help="IP address of the robot's grx server (grx backend).")] = "192.168.137.220",
+    grx_namespace: Annotated[str, typer.Option(help="Zenoh namespace of the robot (grx backend).")] = "gr",
+) -> None:
+    """Split a motion into walking commands and upper-body targets inside the safety envelope; write DIR/execute/."""
+    from harmon.commands.progress import stage_progress
+    from harmon.execute import execute_motion
+    from harmon.io.motion_file import load_robot_motion
+
+    motion = load_robot_motion(motion_dir)
+    options = {"server_ip": grx_server, "namespace": grx_namespace} if robot_backend is Backend.grx else {}
+    with stage_progress() as progress:
+        result = execute_motion(
+            motion, out, rate=rate, sim=sim, backend=robot_backend.value, video=not no_video,
+            backend_options=options, progress=progress,
+        )  # fmt: skip
+    _print(result)
+
+
+def _print(result) -> None:
+    console = Console()
+    rep = result.report
+    loco, safety = rep["locomotion"], rep["safety"]
+    walk = sum(1 for s in loco["segments"] if s["mode"] == "walk")
+    console.print(
+        f"[bold]{result.out_dir}[/bold]: {safety['time_scaling']['ticks']} ticks at {rep['rate_hz']:g} Hz"
+        f" ({safety['time_scaling']['execution_duration_s']:.2f} s, slow-down up to {safety['time_scaling']['max_slowdown']:.2f}x),"
+        f" {walk} walking segment(s); path error {loco['path_error_max_cm']:.1f} cm, heading {loco['heading_error_max_deg']:.1f} deg"
+    )
+    console.print(
+        f"  source limit violations {len(safety['input_violations'])}, clamped joints {len(safety['repairs'])},"
+        f" exported violations {len(safety['exported_violations'])};"
+        f" self-collision frames {rep['self_collisions']['frames_in_collision']}/{rep['self_collisions']['frames_checked']}"
+    )
+    if "simulation" in rep:
+        rms = rep["simulation"]["tracking_rms_deg"]
+        console.print("  simulation tracking RMS [deg]: " + ", ".join(f"{g} {v:.2f}" for g, v in rms.items()))
+    backend = rep["backend"]
+    console.print(f"  backend {backend['backend']}: {backend['stream']['ticks']} ticks, problems {backend.get('problems', 0)}")
+    for name, path in sorted(result.files.items()):
+        console.print(f"  {name}: {path.relative_to(result.out_dir)}")

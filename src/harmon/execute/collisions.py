@@ -1,0 +1,186 @@
+"""Self-collision check, frame by frame, with the robot's URDF collision geometry (Pinocchio + coal).
+
+Pairs that are never checked:
+
+- geometries on the same joint or on directly connected joints (adjacent links);
+- two geometries of the same hand (fingers touch each other and the palm by design);
+- pairs already in contact at the neutral pose (the URDF primitives overlap there, so contact
+  says nothing about the motion).
+
+A cheap bounding-sphere test picks the pairs worth handing to coal each frame. Collisions are
+reported by pair, with the body parts involved (``left_arm/torso``, ``left_hand/right_hand``, ...),
+the deepest penetration and the time ranges on the execution clock.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from itertools import combinations
+
+import numpy as np
+import pinocchio as pin
+
+from harmon.robots.model import RobotModel
+from harmon.types import RobotMotion
+
+MERGE_GAP_S = 0.1  # [s] collision runs closer than this merge into one time range
+
+
+@dataclass(frozen=True)
+class PairCollision:
+    first: str  # link name
+    second: str  # link name
+    parts: str  # "partA/partB", sorted
+    frames: int
+    max_depth: float  # [m] deepest penetration
+    ranges: tuple[tuple[float, float], ...]  # [s] (start, end) on the motion's clock
+
+    def as_dict(self) -> dict:
+        return {
+            "links": [self.first, self.second],
+            "parts": self.parts,
+            "frames": self.frames,
+            "max_depth_cm": round(100 * self.max_depth, 2),
+            "time_ranges_s": [[round(a, 3), round(b, 3)] for a, b in self.ranges],
+        }
+
+
+@dataclass(frozen=True)
+class CollisionReport:
+    frames_checked: int
+    frames_in_collision: int
+    frames_flagged: np.ndarray  # (T,) bool
+    pairs: tuple[PairCollision, ...]
+    pairs_checked: int
+    excluded: dict[str, int]
+
+    def summary(self) -> dict:
+        by_parts: dict[str, int] = {}
+        for p in self.pairs:
+            by_parts[p.parts] = by_parts.get(p.parts, 0) + p.frames
+        return {
+            "method": "pinocchio+coal, URDF collision geometry",
+            "frames_checked": self.frames_checked,
+            "frames_in_collision": self.frames_in_collision,
+            "pairs_checked": self.pairs_checked,
+            "pairs_excluded": self.excluded,
+            "frames_by_parts": by_parts,
+            "pairs": [p.as_dict() for p in self.pairs],
+        }
+
+
+def body_part(robot: RobotModel, link: str, joint: str) -> str:
+    """Coarse body part of a link: left_hand, right_arm, torso, head, left_leg, pelvis, ..."""
+    groups = robot.spec.groups
+    if link.startswith("L_"):
+        return "left_hand"
+    if link.startswith("R_"):
+        return "right_hand"
+    for group in ("left_arm", "right_arm", "head"):
+        if joint in groups[group]:
+            return group
+    if joint in groups["waist"]:
+        return "torso"
+    if joint in groups["legs"]:
+        return "left_leg" if joint.startswith("left") else "right_leg"
+    return "pelvis"
+
+
+class SelfCollisionChecker:
+    """The collision model of one robot with its filtered pair list."""
+
+    def __init__(self, robot: RobotModel) -> None:
+        self.robot = robot
+        pkg = str(robot.urdf_path.parent)
+        self.geom = pin.buildGeomFromUrdf(robot.model, str(robot.urdf_path), pin.COLLISION, package_dirs=[pkg])
+        objs = self.geom.geometryObjects
+        self.links = [robot.model.frames[g.parentFrame].name for g in objs]
+        self.parts = [body_part(robot, link, robot.model.names[g.parentJoint]) for link, g in zip(self.links, objs, strict=True)]
+        self.radius = np.empty(len(objs))
+        self.center = np.empty((len(objs), 3))
+        for i, g in enumerate(objs):
+            g.geometry.computeLocalAABB()
+            self.radius[i] = g.geometry.aabb_radius
+            self.center[i] = g.geometry.aabb_center
+        parents = robot.model.parents
+        excluded = {"adjacent": 0, "same_hand": 0, "touching_at_neutral": 0}
+        candidates = []
+        for a, b in combinations(range(len(objs)), 2):
+            ja, jb = objs[a].parentJoint, objs[b].parentJoint
+            if ja == jb or parents[ja] == jb or parents[jb] == ja:
+                excluded["adjacent"] += 1
+            elif self.parts[a] == self.parts[b] and self.parts[a].endswith("_hand"):
+                excluded["same_hand"] += 1
+            else:
+                candidates.append((a, b))
+        for a, b in candidates:
+            self.geom.addCollisionPair(pin.CollisionPair(a, b))
+        self.pair_index = np.array(candidates, dtype=int).reshape(-1, 2)  # (P, 2) geometry indices
+        self.data = pin.GeometryData(self.geom)
+        for req in self.data.collisionRequests:
+            req.enable_contact = True
+        neutral = robot.to_q(np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0, 0.0]), robot.neutral_joint_pos())
+        touching = set(np.flatnonzero(self._collide(neutral, range(len(candidates)))[0]))
+        excluded["touching_at_neutral"] = len(touching)
+        self.active = np.array([k for k in range(len(candidates)) if k not in touching], dtype=int)
+        self.excluded = excluded
+
+    def _collide(self, q: np.ndarray, pairs) -> tuple[np.ndarray, np.ndarray]:
+        """Which of ``pairs`` (indices into the pair list) collide at ``q``, and how deep [m]."""
+        pin.forwardKinematics(self.robot.model, self.robot.data, q)
+        pin.updateGeometryPlacements(self.robot.model, self.robot.data, self.geom, self.data)
+        pairs = np.fromiter(pairs, dtype=int)
+        hit, depth = np.zeros(len(self.geom.collisionPairs), bool), np.zeros(len(self.geom.collisionPairs))
+        if len(pairs) == 0:
+            return hit, depth
+        # bounding spheres first
+        centers = np.array([p.act(c) for p, c in zip(self.data.oMg, self.center, strict=True)])
+        ia, ib = self.pair_index[pairs, 0], self.pair_index[pairs, 1]
+        near = np.linalg.norm(centers[ia] - centers[ib], axis=1) <= self.radius[ia] + self.radius[ib]
+        for k in pairs[near]:
+            if pin.computeCollision(self.geom, self.data, int(k)):
+                hit[k] = True
+                res = self.data.collisionResults[int(k)]
+                depth[k] = max(abs(res.getContact(i).penetration_depth) for i in range(res.numContacts()))
+        return hit, depth
+
+    def check(self, motion: RobotMotion, *, stride: int = 1) -> CollisionReport:
+        """Collisions of every ``stride``-th frame of ``motion``."""
+        frames = np.arange(0, motion.num_frames, max(int(stride), 1))
+        q = self.robot.to_q(motion.root_pos, motion.root_quat, self.robot.reorder(motion))
+        hits = np.zeros((len(frames), len(self.geom.collisionPairs)), bool)
+        depths = np.zeros_like(hits, dtype=np.float64)
+        for row, t in enumerate(frames):
+            hits[row], depths[row] = self._collide(q[t], self.active)
+        pairs = []
+        for k in np.flatnonzero(hits.any(axis=0)):
+            a, b = self.pair_index[k]
+            times = frames[hits[:, k]] / motion.fps
+            parts = "/".join(sorted((self.parts[a], self.parts[b])))
+            pairs.append(PairCollision(self.links[a], self.links[b], parts, int(hits[:, k].sum()), float(depths[:, k].max()), _ranges(times, stride / motion.fps)))
+        pairs.sort(key=lambda p: (-p.frames, p.parts))
+        flagged = hits.any(axis=1)
+        return CollisionReport(len(frames), int(flagged.sum()), flagged, tuple(pairs), len(self.active), dict(self.excluded))
+
+
+def _ranges(times: np.ndarray, step: float) -> tuple[tuple[float, float], ...]:
+    out: list[list[float]] = []
+    for t in times:
+        if out and t - out[-1][1] <= step + MERGE_GAP_S:
+            out[-1][1] = float(t)
+        else:
+            out.append([float(t), float(t)])
+    return tuple((a, b) for a, b in out)
+
+
+@lru_cache(maxsize=4)
+def _checker(name: str) -> SelfCollisionChecker:
+    from harmon.robots.model import load_robot
+
+    return SelfCollisionChecker(load_robot(name))
+
+
+def check_self_collisions(motion: RobotMotion, *, stride: int = 1) -> CollisionReport:
+    """Self-collisions of ``motion`` on its robot's collision geometry (checker cached per robot)."""
+    return _checker(motion.robot).check(motion, stride=stride)
