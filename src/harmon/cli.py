@@ -9,7 +9,6 @@ import importlib
 import logging
 import sys
 
-import click
 import typer
 
 from harmon.errors import HarmonError
@@ -27,6 +26,7 @@ COMMANDS: dict[str, str] = {
     "retarget": "retarget",
     "generate": "generate",
     "eval": "eval",
+    "execute": "execute",
 }
 
 
@@ -46,14 +46,20 @@ def main(argv: list[str] | None = None) -> int:
     except HarmonError as exc:
         print(f"harmon: error: {exc}", file=sys.stderr)
         return 2
-    except click.exceptions.Exit as exc:
-        return int(exc.exit_code or 0)
-    except click.exceptions.Abort:
+    except typer.Abort:
         print("harmon: aborted", file=sys.stderr)
         return 130
-    except click.ClickException as exc:
-        print(f"harmon: error: {exc.format_message()}", file=sys.stderr)
-        return 2
+    except KeyboardInterrupt:
+        print("harmon: interrupted", file=sys.stderr)
+        return 130
+    except Exception as exc:
+        # usage errors of the command-line parser (click's, bundled or not, or typer's Exit)
+        if hasattr(exc, "exit_code") and not hasattr(exc, "format_message"):
+            return int(exc.exit_code or 0)
+        if hasattr(exc, "format_message"):
+            print(f"harmon: error: {exc.format_message()}", file=sys.stderr)
+            return 2
+        raise
     return 0
 
 
