@@ -71,6 +71,15 @@ def test_any_rotation_channel_order(tmp_path, order):
     assert np.allclose(positions[2], expected)
 
 
+def test_names_with_spaces_crlf_and_byte_order_mark(tmp_path):
+    path = chain_file(tmp_path, "zxy", [90, 0, 0])
+    text = path.read_text().replace("JOINT A", "JOINT Left Arm").replace("\n", "\r\n")
+    path.write_bytes(b"\xef\xbb\xbf" + text.encode())
+    clip = read_bvh(path)
+    assert clip.names == ("Root", "Left Arm", "B")
+    assert np.allclose(clip.world_positions()[0, 2], [0, 120, 0], atol=1e-9)
+
+
 def custom_skeleton_file(tmp_path: Path, name="custom.bvh", up="z", bad=None) -> Path:
     """The 22-joint test body in cm with names 'J_<smpl>', Z up (or Y up), standing still."""
     offsets = np.array([OFFSETS_YUP[n] for n in JOINT_NAMES]) * 100.0
@@ -134,6 +143,7 @@ def test_bad_files_give_one_line_errors(tmp_path, shared_data):
         "no motion": (text[: text.index("MOTION")], "no MOTION section"),
         "cut hierarchy": (text[:400] + "\nMOTION\nFrames: 1\nFrame Time: 0.03\n0 0 0\n", "HIERARCHY"),
         "not a number": (text.replace("93.182700", "9x.18", 1), "not a number"),
+        "twice": (text.replace("JOINT Spine", "JOINT Hips", 1), "'Hips' appears twice"),
         "nan": (text.replace("93.182700", "nan", 1), "frame 0 holds NaN"),
     }
     for name, (content, message) in cases.items():

@@ -91,17 +91,21 @@ def _parse_hierarchy(tokens: list[str], path: str):
         tok = tokens[i]
         upper = tok.upper()
         if upper in ("ROOT", "JOINT"):
-            if i + 2 >= len(tokens) or tokens[i + 2] != "{":
+            brace = tokens.index("{", i + 1) if "{" in tokens[i + 1 : i + 8] else -1
+            if brace < i + 2:
                 raise _fail(path, f"{tok} without a name and '{{' in HIERARCHY")
+            name = " ".join(tokens[i + 1 : brace])  # a name may hold spaces
             parent = next((s for s in reversed(stack) if s >= 0), -1)
             if upper == "JOINT" and parent < 0:
-                raise _fail(path, f"JOINT {tokens[i + 1]!r} outside a ROOT")
-            names.append(tokens[i + 1])
+                raise _fail(path, f"JOINT {name!r} outside a ROOT")
+            if name in names:
+                raise _fail(path, f"joint name {name!r} appears twice")
+            names.append(name)
             parents.append(parent if upper == "JOINT" else -1)
             offsets.append([0.0, 0.0, 0.0])
             channels.append(())
             stack.append(len(names) - 1)
-            i += 3
+            i = brace + 1
         elif upper == "END":
             if i + 2 >= len(tokens) or tokens[i + 2] != "{":
                 raise _fail(path, "End Site without '{' in HIERARCHY")
@@ -150,7 +154,7 @@ def read_bvh(path: Path | str) -> BvhClip:
     source = str(path)
     if not path.is_file():
         raise InputError(source, "no such BVH file")
-    text = path.read_text(encoding="utf-8", errors="replace")
+    text = path.read_text(encoding="utf-8-sig", errors="replace")
     match = re.search(r"^\s*MOTION\s*$", text, flags=re.MULTILINE)
     if match is None:
         raise _fail(source, "no MOTION section (truncated or not a BVH file)")
