@@ -59,7 +59,8 @@ class LibraryGenerator:
         ranking = self.rank(text)
         best, score = ranking[0]
         if score <= 0.0:
-            labels = "; ".join(sorted({c.label for c in self.clips})[:20])
+            known = sorted({c.label for c in self.clips})
+            labels = "; ".join(known[:20]) + (f"; ... ({len(known)} labels)" if len(known) > 20 else "")
             raise InputError(str(self.root), f"no clip's label shares a word with {text!r} (labels: {labels})")
         vocabulary = self.index.vocabulary
         unparsed = tuple(dict.fromkeys(word for word, term in words if term not in vocabulary))
