@@ -129,7 +129,9 @@ def mapping_from_dict(data: dict[str, Any], source: str) -> BvhMapping:
     return BvhMapping(source, joints, None if scale is None else float(scale), up)
 
 
-def resolve_mapping(bvh_map: str | Path | dict[str, Any] | BvhMapping | None, bvh_names, source: str) -> BvhMapping:
+def resolve_mapping(
+    bvh_map: str | Path | dict[str, Any] | BvhMapping | None, bvh_names: tuple[str, ...], source: str
+) -> BvhMapping:
     """The mapping to use: auto-detected preset, a preset name, a JSON file, or a dict."""
     if bvh_map is None:
         return detect_preset(bvh_names, source)
