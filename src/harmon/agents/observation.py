@@ -24,9 +24,11 @@ CHEST_UP = 0.05  # [m] chest point above the torso frame
 
 
 def sample_frames(num_frames: int, count: int = 4) -> np.ndarray:
-    """(count,) equally spaced frame indices from the first to the last frame."""
-    count = max(1, min(int(count), num_frames))
-    return np.unique(np.round(np.linspace(0, num_frames - 1, count)).astype(int))
+    """(count,) equally spaced frame indices, first and last included (the rendered frames)."""
+    count = max(int(count), 1)
+    if count == 1:
+        return np.zeros(1, dtype=int)
+    return np.array([int(round(k * (num_frames - 1) / (count - 1))) for k in range(count)])
 
 
 def _yaw(rot: np.ndarray) -> np.ndarray:

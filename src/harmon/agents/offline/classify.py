@@ -17,7 +17,8 @@ BODY_PLACES = (
 )
 DIRECTIONS = (
     r"\b(up|upward|upwards|down|downward|downwards|above|overhead|over (his|her|its|their|the) head|"
-    r"left|right|forward|forwards|in front|ahead|out to the side|to the sides?|sideways|outward)\b"
+    r"(?:to|toward|towards|on|at) (?:the|his|her|its|their) (?:left|right)|(?:left|right)wards?|forward|forwards|"
+    r"in front|ahead|out to the side|to the sides?|sideways|outward)\b"
 )
 RAISING = r"\b(rais\w*|lift\w*|hold\w* up|reach\w* up|put\w* up)\b"
 WHOLE_BODY = (

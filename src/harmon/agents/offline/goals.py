@@ -52,9 +52,10 @@ class Goal:
             return p[f"{self.side}_hip"][i]
         return p[self.place][i]
 
-    def error(self, obs: Observation, i: int) -> np.ndarray:
-        """(3,) [m] body-frame move of the hand that would satisfy the goal at sampled frame i."""
-        hand = obs.hand(self.side)[i]
+    def error(self, obs: Observation, i: int, hand: np.ndarray | None = None) -> np.ndarray:
+        """(3,) [m] body-frame move of the hand that would satisfy the goal at sampled frame i
+        (for the hand where it is, or at ``hand`` (3,) body frame)."""
+        hand = obs.hand(self.side)[i] if hand is None else hand
         out = np.zeros(3)
         sign = 1.0 if self.side == "left" else -1.0
         if self.kind == "above_head":

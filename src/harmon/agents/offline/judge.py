@@ -30,15 +30,19 @@ _AXES = {
 _PLACES = {"move_toward_head": "head", "move_toward_chest": "chest", "move_toward_hip": "hip"}
 
 
-def failures(goals: list[Goal], obs: Observation) -> dict[str, dict[int, np.ndarray]]:
-    """side -> {sampled frame: (3,) body-frame error [m]} for every goal that does not hold."""
-    out: dict[str, dict[int, np.ndarray]] = {s: {} for s in SIDES}
+def failures(goals: list[Goal], obs: Observation) -> dict[str, dict[int, list[Goal]]]:
+    """side -> {sampled frame: the goals of that hand that do not hold there}."""
+    out: dict[str, dict[int, list[Goal]]] = {s: {} for s in SIDES}
     for g in goals:
         for i in required_frames(obs, g.side):
-            e = g.error(obs, int(i))
-            if np.linalg.norm(e) > 0:
-                out[g.side][int(i)] = out[g.side].get(int(i), np.zeros(3)) + e
+            if not g.holds(obs, int(i)):
+                out[g.side].setdefault(int(i), []).append(g)
     return out
+
+
+def _residual(goals: list[Goal], obs: Observation, i: int, hand: np.ndarray) -> float:
+    """[m] how far a hand at ``hand`` (body frame) is from meeting every goal at sampled frame i."""
+    return float(np.linalg.norm(sum((g.error(obs, i, hand) for g in goals), np.zeros(3))))
 
 
 def judge_answer(text: str, obs: Observation) -> dict:
@@ -62,7 +66,7 @@ def judge_answer(text: str, obs: Observation) -> dict:
                 "success": True, "suggestion": "No suggestion"}  # fmt: skip
     advice = []
     for g in goals:
-        frames = sorted(i for i in fails[g.side] if np.linalg.norm(g.error(obs, i)) > 0)
+        frames = sorted(i for i, missed in fails[g.side].items() if g in missed)
         if frames:
             advice.append(
                 f"The robot's {_COLOUR[g.side]} arm should bring the hand {g.describe()} "
@@ -87,10 +91,12 @@ def _move(name: str, distance: float, hand: np.ndarray, obs: Observation, i: int
 
 
 def choose_commands(
-    error: np.ndarray, obs: Observation, i: int, side: str, primitives: Primitives
+    goals: list[Goal], obs: Observation, i: int, side: str, primitives: Primitives
 ) -> tuple[Command, ...]:
-    """Wrist commands that move the hand at sampled frame i by about ``error`` (body frame)."""
+    """Wrist commands that bring the hand at sampled frame i to where its ``goals`` hold."""
+    hand = obs.hand(side)[i].copy()
     if primitives == "flexible":
+        error = sum((g.error(obs, i) for g in goals), np.zeros(3))
         out = []
         for axis, (pos, neg) in enumerate((("move_forward", "move_backward"), ("move_left", "move_right"),
                                            ("move_up", "move_down"))):  # fmt: skip
@@ -98,17 +104,18 @@ def choose_commands(
             if abs(value) >= MIN_GAIN:
                 out.append(Command(pos if value > 0 else neg, min(abs(value), MAX_DISTANCE)))
         return tuple(out) or (Command("no_change", 0.0),)
-    hand = obs.hand(side)[i].copy()
-    goal = hand + error
     chosen: list[Command] = []
     for _ in range(MAX_CHAIN):
-        best, best_left = None, float(np.linalg.norm(goal - hand))
+        now = _residual(goals, obs, i, hand)
+        if now == 0.0:
+            break
+        best, best_left = None, now
         for name, distance in DISTANCES.items():
             if name == "no_change":
                 continue
             moved = hand + _move(name, distance, hand, obs, i, side)
-            left = float(np.linalg.norm(goal - moved))
-            if left < best_left - MIN_GAIN:
+            left = _residual(goals, obs, i, moved)
+            if left < best_left - MIN_GAIN or (left == 0.0 < best_left):
                 best, best_left = (name, moved), left
         if best is None:
             break
@@ -123,13 +130,14 @@ def adjust_answer(text: str, obs: Observation, primitives: Primitives) -> list[d
     for i in range(obs.count):
         movement, why = {}, []
         for side in SIDES:
-            error = fails[side].get(i)
-            if error is None:
+            missed = fails[side].get(i)
+            if not missed:
                 movement[f"{side}_wrist"] = "no_change"
                 why.append(f"{_COLOUR[side]} wrist: fine here")
                 continue
-            commands = choose_commands(error, obs, i, side, primitives)
+            commands = choose_commands(missed, obs, i, side, primitives)
             movement[f"{side}_wrist"] = format_commands(commands, primitives)
-            why.append(f"{_COLOUR[side]} wrist: {100 * np.linalg.norm(error):.0f} cm from the goal")
+            gap = _residual(missed, obs, i, obs.hand(side)[i])
+            why.append(f"{_COLOUR[side]} wrist: {100 * gap:.0f} cm short of {', '.join(g.describe() for g in missed)}")
         out.append({"frame": i, "reasoning": "; ".join(why), "movement": movement})
     return out

@@ -1,0 +1,93 @@
+"""Putting the pieces together: Q* = body (Q_b) + fingers (Q_f) + head (Q_h); the T-pose start.
+
+``compose`` writes the head and finger trajectories into a body motion's joint columns (mimic
+joints follow). ``t_pose_start`` builds the vlm-only baseline's starting point: legs and pelvis
+from the retargeted motion, waist, arms and head at the robot's T pose, and IK targets to match
+so that re-solving edits that pose.
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from harmon.edit.fingers import FingerTrajectory, finger_joints
+from harmon.edit.head import HeadTrajectory
+from harmon.retarget import RetargetResult
+from harmon.robots import RobotModel
+from harmon.types import RobotMotion
+
+UPPER_GROUPS: tuple[str, ...] = ("waist", "head", "left_arm", "right_arm")
+UPPER_POSITION_TARGETS: tuple[str, ...] = ("l_shoulder", "r_shoulder", "l_elbow", "r_elbow", "l_wrist", "r_wrist")
+UPPER_ORIENTATION_TARGETS: tuple[str, ...] = ("spine3", "head")
+
+
+def with_joints(motion: RobotMotion, robot: RobotModel, joint_pos: np.ndarray, source: str | None = None) -> RobotMotion:
+    """``motion`` with a new (T, J) joint matrix in the robot's order, mimic joints applied."""
+    return RobotMotion(
+        robot=motion.robot,
+        fps=motion.fps,
+        joint_names=robot.joint_names,
+        joint_pos=robot.apply_mimic(joint_pos),
+        root_pos=motion.root_pos,
+        root_quat=motion.root_quat,
+        text=motion.text,
+        source=source if source is not None else motion.source,
+        meta=dict(motion.meta),
+    )
+
+
+def compose(
+    body: RobotMotion,
+    robot: RobotModel,
+    head: HeadTrajectory | None,
+    fingers: FingerTrajectory | None,
+    zero_head_and_fingers: bool = False,
+) -> RobotMotion:
+    """The whole-body motion: ``body`` with the head and finger joints replaced.
+
+    ``head`` None keeps the body's own head joints; ``fingers`` None leaves the fingers as they
+    are; ``zero_head_and_fingers`` sets both to zero (the no-head-finger baseline).
+    """
+    q = robot.reorder(body).copy()
+    head_cols = robot.group_indices("head")
+    finger_cols = robot.indices(finger_joints(robot))
+    if zero_head_and_fingers:
+        q[:, head_cols] = 0.0
+        q[:, finger_cols] = 0.0
+    else:
+        if head is not None:
+            q[:, robot.indices(head.joint_names)] = head.values
+        if fingers is not None:
+            q[:, robot.indices(fingers.joint_names)] = fingers.values
+    return with_joints(body, robot, q)
+
+
+def _neutral_rotation(robot: RobotModel, frame: str) -> np.ndarray:
+    q = robot.to_q(np.zeros(3), np.array([1.0, 0.0, 0.0, 0.0]), robot.neutral_joint_pos())
+    return robot.frame_placements(q[None], [frame])[1][0, 0]
+
+
+def t_pose_start(result: RetargetResult, robot: RobotModel) -> RetargetResult:
+    """The retargeted result with waist, arms and head replaced by the static T pose."""
+    motion = result.motion
+    q = robot.reorder(motion).copy()
+    t_pose = robot.t_pose_joint_pos()
+    for group in UPPER_GROUPS:
+        cols = robot.group_indices(group)
+        q[:, cols] = t_pose[cols]
+    start = with_joints(motion, robot, q, source=f"{motion.source} (T-pose upper body)".strip())
+    frames = robot.spec.retarget_frames
+    names = [*UPPER_POSITION_TARGETS, *UPPER_ORIENTATION_TARGETS]
+    pos, rot = robot.motion_frames(start, [frames[n] for n in names])
+    positions = dict(result.targets.positions)
+    rotations = dict(result.targets.rotations)
+    for k, name in enumerate(names):
+        if name in UPPER_POSITION_TARGETS:
+            positions[name] = pos[:, k].copy()
+        else:  # IK targets are frame rotations with the frame's neutral rotation taken out
+            rotations[name] = rot[:, k] @ _neutral_rotation(robot, frames[name]).T
+    targets = replace(result.targets, positions=positions, rotations=rotations)
+    # q0 None: IK converges on the T pose at frame 0 instead of starting from the retargeted arms
+    return replace(result, motion=start, targets=targets, q0=None)

@@ -1,0 +1,98 @@
+"""The judge/adjust loop (paper Sec. 3.2, iterative motion adjustment).
+
+Round 0 judges the starting body. While the judge is not satisfied and fewer than
+``MAX_ROUNDS`` adjustments were made, the adjust agent gives wrist commands at the sampled
+frames; they become smooth offsets of the wrist IK targets (everything else unchanged), IK
+re-solves the body, the result is rendered and judged again. Offsets of later rounds add to
+those of earlier ones. Each round records the verdict, the commands and the wrist displacement
+achieved at each sampled frame [cm].
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import Any
+
+import numpy as np
+
+from harmon.agents.ask import Recorder
+from harmon.agents.backend import Image, ModelBackend
+from harmon.agents.commands import Primitives
+from harmon.agents.observation import SIDES, Observation, observe
+from harmon.agents.roles import adjust, judge
+from harmon.edit.primitives import sampled_offsets
+from harmon.edit.timeline import offset_curves
+from harmon.retarget import RetargetResult, resolve
+from harmon.robots import RobotModel
+from harmon.types import RobotMotion
+
+log = logging.getLogger(__name__)
+
+MAX_ROUNDS = 2  # adjustment rounds, as in the paper
+
+Render = Callable[[RobotMotion, str], tuple[list[Image], Image | None]]  # (motion, name) -> frames, grid
+Dress = Callable[[RobotMotion], RobotMotion]  # body -> body with head and fingers, as rendered
+
+
+@dataclass(frozen=True)
+class LoopResult:
+    result: RetargetResult  # the final body's IK result
+    rounds: list[dict[str, Any]] = field(default_factory=list)  # one record per judge call
+    success: bool = False  # the last verdict
+    adjusted: bool = False  # at least one adjustment was applied
+
+
+def _displacement_cm(before: Observation, after: Observation) -> dict[str, list[float]]:
+    return {
+        side: np.round(100 * np.linalg.norm(after.world[f"{side}_hand"] - before.world[f"{side}_hand"], axis=1), 1).tolist()
+        for side in SIDES
+    }
+
+
+def adjust_loop(
+    start: RetargetResult,
+    *,
+    text: str,
+    backend: ModelBackend,
+    robot: RobotModel,
+    dress: Dress,
+    render: Render,
+    frames: int = 4,
+    primitives: Primitives = "fixed",
+    recorder: Recorder | None = None,
+    max_rounds: int = MAX_ROUNDS,
+) -> LoopResult:
+    """Judge, adjust, re-solve, re-render, until the judge agrees or ``max_rounds`` adjustments."""
+    current = start
+    offsets = {side: np.zeros((start.motion.num_frames, 3)) for side in SIDES}
+    rounds: list[dict[str, Any]] = []
+    success = False
+    adjusted = False
+    for k in range(max_rounds + 1):
+        shown = dress(current.motion)
+        obs = observe(shown, robot, frames)
+        images, _ = render(shown, f"round{k}")
+        verdict = judge(backend, text, obs, images, k, recorder)
+        record: dict[str, Any] = {"round": k, "judge": verdict.model_dump(mode="json")}
+        rounds.append(record)
+        success = verdict.success
+        if success or k == max_rounds:
+            break
+        entries = adjust(backend, text, verdict.suggestion, obs, images, k + 1, primitives, recorder)
+        record["commands"] = [e.model_dump(mode="json") for e in entries]
+        at_frames = sampled_offsets(entries, obs, primitives)
+        curves = offset_curves(at_frames, obs)
+        record["commanded_cm"] = {s: np.round(100 * np.linalg.norm(v, axis=1), 1).tolist() for s, v in at_frames.items()}
+        if not any(np.any(np.abs(c) > 1e-9) for c in curves.values()):
+            record["note"] = "the commands move no wrist inside its motion; stopping"
+            break
+        for side, curve in curves.items():
+            offsets[side] = offsets[side] + curve
+        current = resolve(start, {s: o for s, o in offsets.items() if np.any(np.abs(o) > 1e-12)})
+        adjusted = True
+        after = observe(dress(current.motion), robot, frames)
+        record["displacement_cm"] = _displacement_cm(obs, after)
+        log.info("round %d: moved wrists by %s cm", k + 1, record["displacement_cm"])
+    return LoopResult(result=current, rounds=rounds, success=success, adjusted=adjusted)
