@@ -71,7 +71,7 @@ def build_timeline(
     required: np.ndarray,
     *,
     max_scale: float = 4.0,
-    window_s: float = 0.5,
+    window_s: float = 0.5,  # [s] width of the moving maximum that spreads a slow-down
 ) -> Timeline:
     """A timeline that slows the motion by at least ``required`` (capped at ``max_scale``).
 
@@ -92,7 +92,7 @@ def build_timeline(
     k = np.clip(req, 1.0, max_scale)
     if np.any(k > 1.0) and duration > 0:
         ds = duration / (m - 1)
-        width = max(int(round(window_s / ds)), 1)
+        width = max(int(round(0.5 * window_s / ds)), 1)  # half-width of the window in samples
         k = maximum_filter1d(k, size=2 * width + 1, mode="nearest")
         k = gaussian_filter1d(k, sigma=width / 2.0, mode="nearest")
         k = np.clip(k, 1.0, max_scale)
