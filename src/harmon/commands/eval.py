@@ -9,6 +9,7 @@ from typing import Annotated
 
 import typer
 from rich.console import Console
+from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
@@ -67,12 +68,12 @@ def run(
         table.add_column(col, overflow="fold")
     for r in run_.results:
         verdict = "[green]pass[/green]" if r.passed else "[red]FAIL[/red]"
-        table.add_row(r.id, r.text, verdict, r.failure(), f"{r.seconds:.1f}")
+        table.add_row(escape(r.id), escape(r.text), verdict, escape(r.failure()), f"{r.seconds:.1f}")
     console.print(table)
     s = run_.summary()
     console.print(
         f"[bold]{s['passed']}/{s['total']} passed[/bold] (predicates {s['predicates_passed']}, contract "
-        f"{s['contract_passed']}, errors {s['errors']}) in {s['seconds']:.1f} s; results: {out / 'results.json'}"
+        f"{s['contract_passed']}, errors {s['errors']}) in {s['seconds']:.1f} s; results: {escape(str(out / 'results.json'))}"
     )
     if run_.ignored_options:
         console.print(f"note: the pipeline does not take {', '.join(run_.ignored_options)} yet; ignored")
