@@ -1,0 +1,28 @@
+"""Rendering robot motions offscreen with MuJoCo: frames for the VLM, frame grids and videos.
+
+``render_motion`` writes a motion's render files into a folder; ``MotionRenderer`` keeps the MuJoCo
+model and GL context for repeated single-frame renders (``render_frame``).
+"""
+
+from harmon.render.camera import VIEWS, CameraPose, CameraTrack
+from harmon.render.grid import grid_layout, label_frame, make_grid, sample_frame_indices
+from harmon.render.human import load_human_joints
+from harmon.render.outputs import OUTPUT_NAMES, RenderResult, render_motion
+from harmon.render.scene import MotionRenderer
+from harmon.render.video import resample_motion
+
+__all__ = [
+    "OUTPUT_NAMES",
+    "VIEWS",
+    "CameraPose",
+    "CameraTrack",
+    "MotionRenderer",
+    "RenderResult",
+    "grid_layout",
+    "label_frame",
+    "load_human_joints",
+    "make_grid",
+    "render_motion",
+    "resample_motion",
+    "sample_frame_indices",
+]

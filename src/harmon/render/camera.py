@@ -1,0 +1,132 @@
+"""Where the render camera stands: facing the robot, following its pelvis, framing the whole motion.
+
+Conventions (MuJoCo free camera: azimuth and elevation in degrees, azimuth 0 looks along +x):
+
+- ``front``: the camera stands in front of the robot as it faces at frame 0 and looks back at it,
+  so the robot's left arm (red) is on the image's right and its right arm (green) on the left.
+  The azimuth is fixed from the frame-0 heading: a robot that turns is seen turning.
+- ``side``: the camera stands on the robot's left (frame-0 heading), looking at its left side;
+  the robot faces the image's left and its red left arm is nearest the camera.
+
+The look-at point follows the pelvis horizontally (Gaussian-smoothed over time) at a height
+that stays fixed for the whole motion; the distance is the smallest that keeps every visual geom
+of every frame (arms raised above the head included) and the floor under the feet in view.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from scipy.ndimage import gaussian_filter1d
+
+from harmon.errors import UnknownNameError
+
+VIEWS: tuple[str, ...] = ("front", "side")
+ELEVATION = -10.0  # [deg] slightly above the robot, looking down at it
+SMOOTHING = 0.5  # [s] standard deviation of the Gaussian that smooths the pelvis track
+MARGIN = 0.06  # fraction of the half image kept free around the robot
+MIN_DISTANCE = 1.5  # [m]
+
+
+@dataclass(frozen=True)
+class CameraPose:
+    """One MuJoCo free-camera placement."""
+
+    lookat: np.ndarray  # (3,) [m]
+    distance: float  # [m]
+    azimuth: float  # [deg]
+    elevation: float  # [deg]
+
+
+@dataclass(frozen=True)
+class CameraTrack:
+    """Camera placements over a motion; ``at(t)`` interpolates the look-at point in time."""
+
+    times: np.ndarray  # (T,) [s]
+    lookat: np.ndarray  # (T, 3) [m]
+    distance: float  # [m]
+    azimuth: float  # [deg]
+    elevation: float  # [deg]
+
+    def at(self, t: float) -> CameraPose:
+        lookat = np.array([np.interp(t, self.times, self.lookat[:, k]) for k in range(3)])
+        return CameraPose(lookat, self.distance, self.azimuth, self.elevation)
+
+
+def check_view(view: str) -> str:
+    if view not in VIEWS:
+        raise UnknownNameError("view", view, VIEWS)
+    return view
+
+
+def heading(quat_wxyz: np.ndarray) -> float:
+    """[rad] yaw of the body x axis of the rotation ``quat_wxyz`` (4,)."""
+    w, x, y, z = quat_wxyz
+    return float(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)))
+
+
+def view_azimuth(view: str, yaw0: float) -> float:
+    """[deg] azimuth of the camera's looking direction for ``view`` of a robot heading ``yaw0``."""
+    check_view(view)
+    looking = yaw0 + np.pi if view == "front" else yaw0 - np.pi / 2  # side: look along -left
+    return float(np.degrees(np.arctan2(np.sin(looking), np.cos(looking))))
+
+
+def camera_axes(azimuth: float, elevation: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Unit forward, right and up vectors (3,) of a camera with this azimuth and elevation."""
+    az, el = np.radians(azimuth), np.radians(elevation)
+    forward = np.array([np.cos(el) * np.cos(az), np.cos(el) * np.sin(az), np.sin(el)])
+    right = np.array([np.sin(az), -np.cos(az), 0.0])
+    up = np.cross(right, forward)
+    return forward, right, up
+
+
+def smooth_xy(xy: np.ndarray, fps: float, sigma: float = SMOOTHING) -> np.ndarray:
+    """(T, 2) [m] ``xy`` low-passed in time (zero phase, edges held)."""
+    if len(xy) < 2 or sigma <= 0:
+        return np.array(xy, dtype=np.float64)
+    return gaussian_filter1d(np.asarray(xy, dtype=np.float64), sigma * fps, axis=0, mode="nearest")
+
+
+def fit_distance(
+    points: np.ndarray, azimuth: float, elevation: float, fovy: float, aspect: float = 1.0
+) -> float:
+    """[m] smallest distance at which all ``points`` (N, 3), relative to the look-at point, are in view."""
+    forward, right, up = camera_axes(azimuth, elevation)
+    ky = np.tan(np.radians(fovy) / 2) * (1.0 - MARGIN)
+    kx = ky * aspect
+    depth_offset = points @ forward
+    need = np.maximum(np.abs(points @ right) / kx, np.abs(points @ up) / ky) - depth_offset
+    return float(max(MIN_DISTANCE, need.max(initial=0.0)))
+
+
+def camera_track(
+    times: np.ndarray,
+    pelvis_xy: np.ndarray,
+    points: np.ndarray,
+    point_frames: np.ndarray,
+    *,
+    yaw0: float,
+    view: str,
+    fovy: float,
+    fps: float,
+    aspect: float = 1.0,
+) -> CameraTrack:
+    """Camera track of a motion.
+
+    ``times`` (T,) [s] and ``pelvis_xy`` (T, 2) [m] per frame; ``points`` (S, P, 3) [m] world
+    points that must stay in view (geom box corners, human joints) at the frames ``point_frames`` (S,).
+    """
+    azimuth = view_azimuth(view, yaw0)
+    _, right, _ = camera_axes(azimuth, ELEVATION)
+    follow = smooth_xy(pelvis_xy, fps)
+    z_low = min(0.0, float(points[..., 2].min()))
+    z_high = float(points[..., 2].max())
+    lookat = np.column_stack([follow, np.full(len(follow), 0.5 * (z_low + z_high))])
+    rel = points - lookat[point_frames][:, None, :]
+    sideways = rel @ right
+    lookat = lookat + 0.5 * (sideways.min() + sideways.max()) * right  # centre the widest extent
+    rel = (points - lookat[point_frames][:, None, :]).reshape(-1, 3)
+    distance = fit_distance(rel, azimuth, ELEVATION, fovy, aspect)
+    return CameraTrack(np.asarray(times, float), lookat, distance, azimuth, ELEVATION)

@@ -1,0 +1,89 @@
+"""Motions resampled to a video frame rate, and H.264 MP4 files that play in a browser."""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from harmon.errors import InputError
+from harmon.types import RobotMotion
+
+MIN_FPS, MAX_FPS = 1.0, 240.0  # [Hz]
+CRF = 20  # x264 constant rate factor: visually clean, small files
+
+
+def check_fps(fps: float) -> float:
+    if not (np.isfinite(fps) and MIN_FPS <= fps <= MAX_FPS):
+        raise InputError("fps", f"video frame rate must be between {MIN_FPS:g} and {MAX_FPS:g}, got {fps}")
+    return float(fps)
+
+
+def video_times(duration: float, fps: float) -> np.ndarray:
+    """(N,) [s] frame times 0, 1/fps, ... up to ``duration``: N = floor(duration * fps) + 1."""
+    n = int(np.floor(duration * fps + 1e-6)) + 1
+    return np.arange(n) / fps
+
+
+def _slerp(q0: np.ndarray, q1: np.ndarray, a: np.ndarray) -> np.ndarray:
+    """Row-wise spherical interpolation of unit quaternions (N, 4) wxyz with weights (N,)."""
+    dot = np.sum(q0 * q1, axis=1)
+    q1 = np.where(dot[:, None] < 0, -q1, q1)
+    dot = np.abs(dot).clip(-1.0, 1.0)
+    theta = np.arccos(dot)
+    small = theta < 1e-6
+    sin = np.where(small, 1.0, np.sin(theta))
+    w0 = np.where(small, 1.0 - a, np.sin((1.0 - a) * theta) / sin)
+    w1 = np.where(small, a, np.sin(a * theta) / sin)
+    out = w0[:, None] * q0 + w1[:, None] * q1
+    return out / np.linalg.norm(out, axis=1, keepdims=True)
+
+
+def resample_motion(motion: RobotMotion, fps: float) -> RobotMotion:
+    """``motion`` at ``fps``: joints and root position linear, root orientation slerped in time."""
+    fps = check_fps(fps)
+    times = video_times(motion.duration, fps)
+    s = np.clip(times * motion.fps, 0.0, motion.num_frames - 1)
+    i = np.floor(s).astype(int)
+    j = np.minimum(i + 1, motion.num_frames - 1)
+    a = s - i
+
+    def lerp(x: np.ndarray) -> np.ndarray:
+        return (1.0 - a)[:, None] * x[i] + a[:, None] * x[j]
+
+    return replace(
+        motion,
+        fps=fps,
+        joint_pos=lerp(motion.joint_pos),
+        root_pos=lerp(motion.root_pos),
+        root_quat=_slerp(motion.root_quat[i], motion.root_quat[j], a),
+    )
+
+
+def write_video(path: Path, frames: Iterable[np.ndarray], fps: float, size: tuple[int, int]) -> int:
+    """Encode ``frames`` ((H, W, 3) uint8, ``size`` = (W, H)) as H.264 yuv420p MP4; returns the frame count."""
+    import imageio_ffmpeg
+
+    writer = imageio_ffmpeg.write_frames(
+        str(path),
+        size,
+        fps=fps,
+        codec="libx264",
+        pix_fmt_in="rgb24",
+        pix_fmt_out="yuv420p",
+        quality=None,
+        macro_block_size=2,
+        ffmpeg_log_level="error",
+        output_params=["-crf", str(CRF), "-preset", "veryfast", "-movflags", "+faststart"],
+    )
+    writer.send(None)  # start ffmpeg
+    count = 0
+    try:
+        for frame in frames:
+            writer.send(np.ascontiguousarray(frame))
+            count += 1
+    finally:
+        writer.close()
+    return count
