@@ -25,11 +25,11 @@ def lowest_sole(robot: RobotModel, foot_pos: np.ndarray, foot_rot: np.ndarray) -
     return sole_corners(robot, foot_pos, foot_rot)[..., 2].min(axis=1)
 
 
-def floor_offsets(sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[str, np.ndarray], fps: float) -> np.ndarray:
-    """(T,) [m] height to subtract from the root so stance soles touch and none sinks.
+def contact_offsets(sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[str, np.ndarray], fps: float) -> np.ndarray:
+    """(T,) [m] height to subtract from the root so the soles in contact touch the floor.
 
     Frames with a foot in contact bring its lowest corner to z = 0; frames in flight only remove
-    penetration. The offset is smoothed over 0.1 s, then any remaining penetration is removed exactly.
+    penetration. Smoothed over 0.1 s.
     """
     both = np.stack([sole_left, sole_right], axis=1)  # (T, 2)
     contact = np.stack([stance["left"], stance["right"]], axis=1)
@@ -41,5 +41,16 @@ def floor_offsets(sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[st
         kernel = np.ones(width) / width
         padded = np.pad(offset, (width // 2, width - 1 - width // 2), mode="edge")
         offset = np.convolve(padded, kernel, mode="valid")
-    remaining = lowest - offset
-    return offset + np.minimum(remaining, 0.0)
+    return offset
+
+
+def swing_penetration(sole: np.ndarray, offset: np.ndarray, stance: np.ndarray) -> np.ndarray:
+    """(T,) [m] how far a foot not in contact would sink below the floor after ``offset``."""
+    return np.where(stance, 0.0, np.maximum(offset - sole, 0.0))
+
+
+def floor_offsets(sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[str, np.ndarray], fps: float) -> np.ndarray:
+    """(T,) [m] contact offsets, then any remaining penetration removed exactly."""
+    offset = contact_offsets(sole_left, sole_right, stance, fps)
+    lowest = np.minimum(sole_left, sole_right)
+    return offset + np.minimum(lowest - offset, 0.0)

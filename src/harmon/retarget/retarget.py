@@ -9,7 +9,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from harmon.retarget.floor import floor_offsets, lowest_sole
+from harmon.retarget.floor import contact_offsets, floor_offsets, lowest_sole, swing_penetration
 from harmon.retarget.ik import IkSolution, Retargeter
 from harmon.retarget.shape_fit import ShapeFit, fit_segments
 from harmon.retarget.targets import POSITION_TASKS, IkTargets, build_targets
@@ -17,6 +17,9 @@ from harmon.robots.model import RobotModel, load_robot, xyzw_to_wxyz
 from harmon.types import HumanMotion, RobotMotion
 
 log = logging.getLogger(__name__)
+
+SWING_PASSES = 4  # extra IK passes lifting swinging feet that dig into the floor
+SWING_TOLERANCE = 0.005  # [m]
 
 # keypoint-error groups: group -> SMPL joints whose robot frames are compared with their targets
 ERROR_GROUPS: dict[str, tuple[str, ...]] = {
@@ -91,18 +94,51 @@ def _solve_and_place(
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray, IkTargets, np.ndarray, np.ndarray, float]:
     start = time.perf_counter()
     solution = retargeter.solve(targets, q0=q0, progress=progress)
+    for attempt in range(1 + SWING_PASSES):
+        root_pos, root_quat, joint_pos = _expand(robot, solution)
+        soles = _soles(robot, root_pos, root_quat, joint_pos)
+        contact = contact_offsets(soles["left"], soles["right"], targets.stance, targets.fps)
+        raised = _raise_swing_feet(targets, soles, contact)
+        if raised is None or attempt == SWING_PASSES:
+            break
+        # a swinging foot dug into the floor: lift its target and solve again from just before
+        targets, first, last = raised
+        solution = retargeter.solve(targets, q0=q0, reference=solution.q, start=max(first - 1, 0), until=last + 1)
     ik_seconds = time.perf_counter() - start
-    root_pos, root_quat, joint_pos = _expand(robot, solution)
-    feet = list(robot.spec.foot_frames)
-    fpos, frot = robot.frame_placements(robot.to_q(root_pos, root_quat, joint_pos), feet)
-    left = lowest_sole(robot, fpos[:, 0], frot[:, 0])
-    right = lowest_sole(robot, fpos[:, 1], frot[:, 1])
-    offset = floor_offsets(left, right, targets.stance, targets.fps)
+    offset = floor_offsets(soles["left"], soles["right"], targets.stance, targets.fps)
     root_pos[:, 2] -= offset
     shifted = {k: v - np.outer(offset, [0.0, 0.0, 1.0]) for k, v in targets.positions.items()}
     targets = replace(targets, positions=shifted)
     root_pos, root_quat, targets = _snap_to_origin(root_pos, root_quat, targets)
     return root_pos, root_quat, joint_pos, targets, solution.q[0], offset, ik_seconds
+
+
+def _soles(robot: RobotModel, root_pos: np.ndarray, root_quat: np.ndarray, joint_pos: np.ndarray) -> dict[str, np.ndarray]:
+    """Lowest sole corner height (T,) [m] of each foot."""
+    fpos, frot = robot.frame_placements(robot.to_q(root_pos, root_quat, joint_pos), list(robot.spec.foot_frames))
+    return {"left": lowest_sole(robot, fpos[:, 0], frot[:, 0]), "right": lowest_sole(robot, fpos[:, 1], frot[:, 1])}
+
+
+def _raise_swing_feet(
+    targets: IkTargets, soles: dict[str, np.ndarray], contact: np.ndarray
+) -> tuple[IkTargets, int, int] | None:
+    """Targets with swinging ankles lifted where they would sink more than 5 mm, and the first and
+    last frames changed; None if no foot sinks."""
+    positions = dict(targets.positions)
+    changed = np.zeros(targets.num_frames, dtype=bool)
+    for side, ankle in (("left", "l_ankle"), ("right", "r_ankle")):
+        sink = swing_penetration(soles[side], contact, targets.stance[side])
+        if sink.max() <= SWING_TOLERANCE:
+            continue
+        lift = np.convolve(np.pad(sink, 3, mode="edge"), np.ones(7) / 7, mode="valid")
+        lift = np.maximum(lift, sink) + 0.003
+        lift = np.where(lift > 0.003 + 1e-9, lift, 0.0)
+        positions[ankle] = positions[ankle] + np.outer(lift, [0.0, 0.0, 1.0])
+        changed |= lift > 0
+    if not changed.any():
+        return None
+    frames = np.flatnonzero(changed)
+    return replace(targets, positions=positions), int(frames[0]), int(frames[-1])
 
 
 def _snap_to_origin(

@@ -18,14 +18,20 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from harmon.retarget.arm_lift import lift_arms
 from harmon.retarget.robot_keypoints import t_pose_keypoints
 from harmon.robots.model import RobotModel
 from harmon.skeleton import INDEX, JOINT_NAMES, PARENTS
 from harmon.types import HumanMotion
 
+# Joints fixed to a rigid body of the robot: joint -> (anchor joint, body frame); they sit at the
+# robot's offset from the anchor, turned with the human's pelvis or chest.
+_RIGID = {
+    "l_hip": ("pelvis", "pelvis"), "r_hip": ("pelvis", "pelvis"),
+    "l_shoulder": ("spine3", "chest"), "r_shoulder": ("spine3", "chest"),
+}  # fmt: skip
 # Joints whose bone (parent -> joint) takes a robot length directly: joint -> (from, to) robot pair.
 _DIRECT = {
-    "l_hip": ("pelvis", "l_hip"), "r_hip": ("pelvis", "r_hip"),
     "l_knee": ("l_hip", "l_knee"), "r_knee": ("r_hip", "r_knee"),
     "l_ankle": ("l_knee", "l_ankle"), "r_ankle": ("r_knee", "r_ankle"),
     "l_elbow": ("l_shoulder", "l_elbow"), "r_elbow": ("r_shoulder", "r_elbow"),
@@ -78,20 +84,44 @@ def _bone_scales(joints: np.ndarray, robot_kp: dict[str, np.ndarray]) -> np.ndar
         factor = np.linalg.norm(robot_kp[end] - robot_kp[start]) / max(human, 1e-6)
         for j in chain:
             scale[INDEX[j]] = factor
+    for joint, (anchor, _) in _RIGID.items():
+        human = np.linalg.norm(joints[:, INDEX[joint]] - joints[:, INDEX[anchor]], axis=-1).mean()
+        scale[INDEX[joint]] = np.linalg.norm(robot_kp[joint] - robot_kp[anchor]) / max(human, 1e-6)
     for joint, leg in _FOLLOW.items():
         scale[INDEX[joint]] = scale[INDEX[leg]]
     return scale
 
 
-def _rebuild(joints: np.ndarray, scale: np.ndarray, root: np.ndarray, lengths: dict[int, float]) -> np.ndarray:
-    """Joints (T, 22, 3) rebuilt from ``root``: bones in ``lengths`` get exactly that length [m]
-    along their direction in each frame; the others are multiplied by ``scale``."""
+def body_frames(joints: np.ndarray) -> dict[str, np.ndarray]:
+    """(T, 3, 3) pelvis and chest rotations of a human motion (x forward, y left, z up)."""
+    from harmon.retarget.targets import frame_from_axes
+
+    i = INDEX
+    return {
+        "pelvis": frame_from_axes(joints[:, i["l_hip"]] - joints[:, i["r_hip"]], joints[:, i["spine3"]] - joints[:, i["pelvis"]]),
+        "chest": frame_from_axes(joints[:, i["l_shoulder"]] - joints[:, i["r_shoulder"]], joints[:, i["neck"]] - joints[:, i["spine3"]]),
+    }
+
+
+def _rebuild(
+    joints: np.ndarray,
+    scale: np.ndarray,
+    root: np.ndarray,
+    lengths: dict[int, float],
+    rigid: dict[int, tuple[int, np.ndarray, np.ndarray]],
+) -> np.ndarray:
+    """Joints (T, 22, 3) rebuilt from ``root``. Joints in ``rigid`` sit at anchor + R (T, 3, 3) @ offset;
+    bones in ``lengths`` get exactly that length [m] along their direction in each frame; the others
+    are multiplied by ``scale``."""
     out = np.empty_like(joints)
     out[:, 0] = root
     for j in range(1, len(JOINT_NAMES)):
         p = PARENTS[j]
         bone = joints[:, j] - joints[:, p]
-        if j in lengths:
+        if j in rigid:
+            anchor, rot, offset = rigid[j]
+            out[:, j] = out[:, anchor] + rot @ offset
+        elif j in lengths:
             norm = np.maximum(np.linalg.norm(bone, axis=-1, keepdims=True), 1e-9)
             out[:, j] = out[:, p] + bone / norm * lengths[j]
         else:
@@ -139,7 +169,11 @@ def fit_segments(human: HumanMotion, robot: RobotModel) -> ShapeFit:
     leg_ratio = _leg_length(robot_kp) / max(_leg_length(tpose), 1e-6)
     root = joints[:, 0] * leg_ratio
     lengths = {INDEX[j]: float(np.linalg.norm(robot_kp[b] - robot_kp[a])) for j, (a, b) in _DIRECT.items()}
-    fitted = _rebuild(joints, scale, root, lengths)
+    frames = body_frames(joints)
+    rigid = {
+        INDEX[j]: (INDEX[anchor], frames[body], robot_kp[j] - robot_kp[anchor]) for j, (anchor, body) in _RIGID.items()
+    }
+    fitted = lift_arms(joints, _rebuild(joints, scale, root, lengths, rigid), robot_kp)
     # residual of the motion's own T pose (pelvis-relative), before and after the fit
     fitted_t = human_t_pose(fitted)
     tpose_fit = {n: fitted_t[n] for n in robot_kp}

@@ -23,6 +23,7 @@ ORIENTATION_TASKS: dict[str, float] = {"pelvis": 1.0, "spine3": 0.5, "head": 0.2
 
 STANCE_SPEED = 0.3  # [m/s] horizontal ankle speed below which a foot may be in contact
 STANCE_HEIGHT = 0.04  # [m] ankle height above its lowest level below which a foot may be in contact
+LEVEL_HEIGHT = 0.03  # [m] a sole this close to the floor is kept level even while it moves
 
 
 def _unit(v: np.ndarray) -> np.ndarray:
@@ -66,6 +67,12 @@ class IkTargets:
     @property
     def num_frames(self) -> int:
         return int(next(iter(self.positions.values())).shape[0])
+
+    def level_sole(self, ankle: str) -> np.ndarray:
+        """(T,) bool: frames where the foot of ``ankle`` should stay level (contact or near the floor)."""
+        side = {"l_ankle": "left", "r_ankle": "right"}[ankle]
+        z = self.positions[ankle][:, 2]
+        return self.stance[side] | (z < z.min() + LEVEL_HEIGHT)
 
     def offset(self, joint: str, delta: np.ndarray) -> IkTargets:
         """Copy with ``delta`` (T, 3) [m] added to the position target of ``joint``."""
