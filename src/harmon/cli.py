@@ -27,6 +27,7 @@ COMMANDS: dict[str, str] = {
     "generate": "generate",
     "eval": "eval",
     "execute": "execute",
+    "render": "render",
 }
 
 

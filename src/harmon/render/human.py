@@ -1,7 +1,8 @@
 """The human motion drawn as a capsule figure beside the robot, to debug retargeting.
 
-The figure stands ``HUMAN_OFFSET`` to the robot's right (frame-0 heading): on the image's left in
-the front view. Its left limbs are light red and its right limbs light green, like the robot's arms.
+The figure stands ``HUMAN_OFFSET`` to the robot's left on the image: to the robot's right in the
+front view, in front of it in the side view. Its left limbs are light red and its right limbs light
+green, like the robot's arms.
 """
 
 from __future__ import annotations
@@ -14,9 +15,10 @@ from harmon.errors import InputError
 from harmon.skeleton import JOINT_NAMES, NUM_JOINTS, PARENTS
 from harmon.types import HumanMotion
 
-HUMAN_OFFSET = 1.0  # [m] sideways from the robot, towards its right
+HUMAN_OFFSET = 1.0  # [m] sideways from the robot on the image
 BONE_RADIUS = 0.035  # [m]
-HEAD_RADIUS = 0.10  # [m]
+HEAD_RADIUS = 0.085  # [m]
+HEAD_LIFT = 0.07  # [m] skull centre above the SMPL head joint
 LEFT_RGBA = (0.95, 0.55, 0.50, 1.0)
 RIGHT_RGBA = (0.55, 0.85, 0.55, 1.0)
 CENTRE_RGBA = (0.45, 0.60, 0.90, 1.0)
@@ -47,9 +49,11 @@ def load_human_joints(path: Path | str, fps: float) -> HumanMotion:
     return HumanMotion(joints=joints, fps=fps, source=str(path))
 
 
-def human_offset(yaw0: float, distance: float = HUMAN_OFFSET) -> np.ndarray:
-    """(3,) [m] world shift that puts the figure ``distance`` to the right of a robot heading ``yaw0``."""
-    return distance * np.array([np.sin(yaw0), -np.cos(yaw0), 0.0])
+def human_offset(azimuth: float, distance: float = HUMAN_OFFSET) -> np.ndarray:
+    """(3,) [m] world shift that puts the figure ``distance`` to the image's left of the robot, for a
+    camera looking along ``azimuth`` [deg]."""
+    az = np.radians(azimuth)
+    return -distance * np.array([np.sin(az), -np.cos(az), 0.0])
 
 
 def human_joints_at(human: HumanMotion, t: float) -> np.ndarray:
@@ -75,7 +79,6 @@ def draw_human(scene, joints: np.ndarray) -> None:
         scene.ngeom += 1
     if scene.ngeom < scene.maxgeom:
         size = np.array([HEAD_RADIUS, 0.0, 0.0])
-        mujoco.mjv_initGeom(
-            scene.geoms[scene.ngeom], mujoco.mjtGeom.mjGEOM_SPHERE, size, joints[HEAD], eye, np.array(CENTRE_RGBA)
-        )
+        centre = joints[HEAD] + [0.0, 0.0, HEAD_LIFT]
+        mujoco.mjv_initGeom(scene.geoms[scene.ngeom], mujoco.mjtGeom.mjGEOM_SPHERE, size, centre, eye, np.array(CENTRE_RGBA))
         scene.ngeom += 1

@@ -13,6 +13,8 @@ from __future__ import annotations
 
 import json
 import logging
+import shutil
+import tempfile
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
@@ -21,7 +23,8 @@ from pathlib import Path
 import numpy as np
 
 from harmon.errors import InputError
-from harmon.render.camera import CameraTrack, check_view, heading
+from harmon.io.atomic import atomic_output_dir
+from harmon.render.camera import CameraTrack, check_view
 from harmon.render.grid import label_frame, make_grid, sample_frame_indices, save_png
 from harmon.render.human import human_joints_at, human_offset
 from harmon.render.scene import MotionRenderer, check_size
@@ -74,7 +77,7 @@ def _video_frames(
 ) -> Iterator[np.ndarray]:
     video = resample_motion(motion, fps)
     qpos = renderer.qpos(video, np.arange(video.num_frames))
-    offset = human_offset(heading(motion.root_quat[0]))
+    offset = human_offset(track.azimuth)
     for k, q in enumerate(qpos):
         t = k / fps
         joints = human_joints_at(human, t) + offset if human is not None else None
@@ -161,3 +164,50 @@ def _write_info(result: RenderResult, motion: RobotMotion, size: int, view: str,
         for p, i in zip(result.frames, result.frame_indices, strict=True)
     ]
     (result.out_dir / INFO_FILE).write_text(json.dumps(info, indent=2) + "\n")
+
+
+def render_to_folder(motion: RobotMotion, out: Path | str, **options) -> RenderResult:
+    """:func:`render_motion` into ``out`` so that nothing is ever half-written.
+
+    A new ``out`` appears whole (:func:`atomic_output_dir`). An existing folder (e.g. the one holding
+    ``motion.npz``) keeps everything else: the render files are made in a temporary folder beside it
+    and only they are moved in, each replacing its previous version.
+    """
+    out = Path(out)
+    if not out.exists():
+        with atomic_output_dir(out) as tmp:
+            result = render_motion(motion, tmp, **options)
+        return _moved(result, out)
+    if not out.is_dir():
+        raise InputError(str(out), "exists and is not a folder")
+    staging = Path(tempfile.mkdtemp(prefix=f".{out.name}.render.", dir=out.parent))
+    try:
+        result = render_motion(motion, staging, **options)
+        for name in OUTPUT_NAMES:
+            new, old = staging / name, out / name
+            if not new.exists():
+                continue
+            if old.exists():
+                trash = staging / f".old-{name}"
+                old.rename(trash)
+            new.rename(old)
+    finally:
+        shutil.rmtree(staging, ignore_errors=True)
+    return _moved(result, out)
+
+
+def _moved(result: RenderResult, out: Path) -> RenderResult:
+    """``result`` with its paths pointing into ``out``."""
+    def move(p: Path) -> Path:
+        return out / p.relative_to(result.out_dir)
+
+    return RenderResult(
+        out_dir=out,
+        grid=move(result.grid),
+        frames=tuple(move(p) for p in result.frames),
+        frame_indices=result.frame_indices,
+        video=move(result.video) if result.video else None,
+        video_frames=result.video_frames,
+        fps=result.fps,
+        seconds=dict(result.seconds),
+    )

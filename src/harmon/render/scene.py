@@ -11,7 +11,7 @@ import logging
 import numpy as np
 
 from harmon.errors import InputError, MissingDependencyError
-from harmon.render.camera import CameraPose, CameraTrack, camera_track, check_view, heading
+from harmon.render.camera import CameraPose, CameraTrack, camera_track, check_view, heading, view_azimuth
 from harmon.render.human import draw_human, human_joints_at, human_offset
 from harmon.robots.model import RobotModel, load_robot
 from harmon.robots.mujoco_model import (
@@ -103,6 +103,7 @@ class MotionRenderer:
         n = motion.num_frames
         sample = np.unique(np.linspace(0, n - 1, min(n, FRAMING_SAMPLES)).round().astype(int))
         yaw0 = heading(motion.root_quat[0])
+        shift = human_offset(view_azimuth(view, yaw0))
         pts = []
         for t, q in zip(sample, self.qpos(motion, sample), strict=True):
             self._pose(q)
@@ -110,7 +111,7 @@ class MotionRenderer:
             world = np.einsum("gij,gkj->gki", self.data.geom_xmat[g].reshape(-1, 3, 3), self._box)
             frame_pts = (world + self.data.geom_xpos[g][:, None, :]).reshape(-1, 3)
             if human is not None:
-                body = human_joints_at(human, t / motion.fps) + human_offset(yaw0)
+                body = human_joints_at(human, t / motion.fps) + shift
                 frame_pts = np.concatenate([frame_pts, body + [0.0, 0.0, 0.12], body - [0.0, 0.0, 0.05]])
             pts.append(frame_pts)
         times = np.arange(n) / motion.fps
@@ -146,7 +147,7 @@ class MotionRenderer:
         t = frame / motion.fps
         joints = None
         if human is not None:
-            joints = human_joints_at(human, t) + human_offset(heading(motion.root_quat[0]))
+            joints = human_joints_at(human, t) + human_offset(track.azimuth)
         return self.render_qpos(self.qpos(motion, frame), track.at(t), joints)
 
     def close(self) -> None:

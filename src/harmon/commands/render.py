@@ -1,0 +1,70 @@
+"""``harmon render``: a robot motion to a video, a labelled frame grid and single frames."""
+
+from __future__ import annotations
+
+from enum import Enum
+from pathlib import Path
+from typing import Annotated
+
+import typer
+
+from harmon.errors import InputError
+
+HUMAN_FILE = "human_motion.npy"
+
+
+class View(str, Enum):
+    front = "front"
+    side = "side"
+
+
+def run(
+    input: Annotated[Path, typer.Argument(help="A motion.npz, or a folder holding one (e.g. a `harmon generate` output).")],
+    out: Annotated[Path, typer.Option("--out", help="Output folder; may be the input folder (only the render files are replaced).")],
+    frames: Annotated[int, typer.Option(help="Equally spaced frames in frames.png and frames/ (first and last included).")] = 4,
+    size: Annotated[int, typer.Option(help="Image side in pixels (square images).")] = 480,
+    view: Annotated[View, typer.Option(help="front: facing the robot (its red left arm on the image's right); side: from the robot's left.")] = View.front,
+    fps: Annotated[float, typer.Option(help="Video frame rate; the motion is resampled to it.")] = 30.0,
+    with_human: Annotated[bool, typer.Option("--with-human", help=f"Draw the human motion ({HUMAN_FILE} beside the input motion) to the robot's right.")] = False,
+    human: Annotated[Path | None, typer.Option(help=f"Human joints file to draw beside the robot: (T, 22, 3) metres, z up, at the motion's frame rate, like {HUMAN_FILE}.")] = None,
+    video: Annotated[bool, typer.Option("--video/--no-video", help="Write video.mp4.")] = True,
+) -> None:
+    """Render a robot motion: DIR/video.mp4, DIR/frames.png, DIR/frames/frame_XX.png, DIR/render.json."""
+    from rich.console import Console
+
+    from harmon.commands.progress import stage_progress
+    from harmon.io.motion_file import load_robot_motion, resolve_motion_path
+    from harmon.render.human import load_human_joints
+    from harmon.render.outputs import render_to_folder
+
+    from harmon.render.scene import MAX_SIZE, MIN_SIZE
+    from harmon.render.video import MAX_FPS, MIN_FPS
+
+    if frames < 1:
+        raise InputError("--frames", f"must be at least 1, got {frames}")
+    if not MIN_SIZE <= size <= MAX_SIZE:
+        raise InputError("--size", f"must be between {MIN_SIZE} and {MAX_SIZE} pixels, got {size}")
+    if not MIN_FPS <= fps <= MAX_FPS:
+        raise InputError("--fps", f"must be between {MIN_FPS:g} and {MAX_FPS:g}, got {fps:g}")
+    path = resolve_motion_path(input)
+    motion = load_robot_motion(path)
+    if with_human and human is None:
+        human = path.parent / HUMAN_FILE
+        if not human.is_file():
+            raise InputError(str(human), "--with-human needs the human joints beside the motion (or give --human PATH)")
+    people = load_human_joints(human, motion.fps) if human is not None else None
+    with stage_progress() as progress:
+        report = (lambda done, total: progress("render", done, total)) if progress else None
+        result = render_to_folder(
+            motion, out, frames=frames, size=size, view=view.value, fps=fps, human=people, video=video, progress=report
+        )
+    console = Console()
+    seconds = ", ".join(f"{k} {v:.2f}s" for k, v in result.seconds.items())
+    console.print(
+        f"[bold]{result.out_dir}[/bold]: {motion.num_frames} motion frames at {motion.fps:g} fps; "
+        f"frames {list(result.frame_indices)}; {seconds}"
+    )
+    if result.video:
+        console.print(f"  video: {result.video.name} ({result.video_frames} frames at {result.fps:g} fps)")
+    console.print(f"  grid: {result.grid.name}")
+    console.print(f"  frames: {', '.join(f'frames/{p.name}' for p in result.frames)}")
