@@ -7,16 +7,21 @@ import numpy as np
 from harmon.robots.model import RobotModel
 
 
-def sole_corners(robot: RobotModel, foot_pos: np.ndarray, foot_rot: np.ndarray) -> np.ndarray:
-    """(T, 4, 3) [m] world positions of the sole's corners for foot frames (T, 3), (T, 3, 3)."""
+def sole_corner_offsets(robot: RobotModel) -> np.ndarray:
+    """(4, 3) [m] the sole's corners in the foot frame."""
     s = robot.spec
-    local = np.array(
+    return np.array(
         [
             [s.sole_center_x + dx * s.sole_half_length, dy * s.sole_half_width, -s.sole_offset]
             for dx in (-1.0, 1.0)
             for dy in (-1.0, 1.0)
         ]
-    )  # (4, 3) in the foot frame
+    )
+
+
+def sole_corners(robot: RobotModel, foot_pos: np.ndarray, foot_rot: np.ndarray) -> np.ndarray:
+    """(T, 4, 3) [m] world positions of the sole's corners for foot frames (T, 3), (T, 3, 3)."""
+    local = sole_corner_offsets(robot)
     return foot_pos[:, None, :] + np.einsum("tij,kj->tki", foot_rot, local)
 
 

@@ -19,6 +19,7 @@ from pink.limits import ConfigurationLimit
 from pink.tasks import FrameTask, PostureTask
 
 from harmon.errors import HarmonError
+from harmon.retarget.floor_limit import FloorLimit
 from harmon.retarget.frame_velocity_limit import FrameVelocityLimit
 from harmon.retarget.targets import ORIENTATION_TASKS, POSITION_TASKS, IkTargets
 from harmon.robots.model import RobotModel
@@ -31,6 +32,7 @@ WARMUP_ITERATIONS = 60  # iterations at frame 0, starting from the standing pose
 MAX_ITERATIONS = 3  # iterations per later frame; the first alone usually suffices
 TOLERANCE = 0.02  # [m] a frame stops iterating once the end points below are this close
 CONVERGENCE_TASKS = ("pelvis", "l_wrist", "r_wrist", "l_ankle", "r_ankle")
+PROGRESS = 0.7  # stop iterating when an iteration removes less than 30 % of the remaining error
 REJOIN_TOLERANCE = 1e-4  # [rad] or [m]: a partial re-solve has rejoined the earlier solution
 
 
@@ -61,6 +63,7 @@ class Retargeter:
         self.joint_names = tuple(self.model.names[i] for i in range(2, self.model.njoints))
         self.frames = {n: robot.spec.retarget_frames[n] for n in set(POSITION_TASKS) | set(ORIENTATION_TASKS)}
         self.configuration_limit = ConfigurationLimit(self.model)
+        self.floor_limit = FloorLimit(self.model, robot)
         self._neutral_rot = self._neutral_rotations()
         self._frame_ids = {n: self.model.getFrameId(f) for n, f in self.frames.items()}
 
@@ -90,14 +93,14 @@ class Retargeter:
             raise IkFailure(frame, str(exc)) from exc
         configuration.integrate_inplace(v, dt)
 
-    def _converged(self, configuration: pink.Configuration, tasks: dict[str, FrameTask]) -> bool:
+    def _error(self, configuration: pink.Configuration, tasks: dict[str, FrameTask]) -> float:
+        """[m] largest position error among the end points that decide convergence."""
         data = configuration.data
+        worst = 0.0
         for name in CONVERGENCE_TASKS:
             here = data.oMf[self._frame_ids[name]].translation
-            if np.sum((here - tasks[name].transform_target_to_world.translation) ** 2) > TOLERANCE**2:
-                return False
-        return True
-
+            worst = max(worst, float(np.sum((here - tasks[name].transform_target_to_world.translation) ** 2)))
+        return worst**0.5
 
     def initial_q(self, targets: IkTargets) -> np.ndarray:
         q = pin.neutral(self.model)
@@ -113,57 +116,69 @@ class Retargeter:
         progress: Callable[[int, int], None] | None = None,
         *,
         reference: np.ndarray | None = None,
-        start: int = 0,
-        until: int = 0,
+        changed: np.ndarray | None = None,
     ) -> IkSolution:
         """Joint trajectory tracking ``targets``; ``q0`` (nq,) warm start for frame 0.
 
-        With ``reference`` (T, nq), an earlier solution, only frames from ``start`` on are solved
-        again, warm-started from ``reference[start - 1]``; from frame ``until`` on, solving stops as
-        soon as the new solution rejoins the reference, whose remaining frames are kept.
+        With ``reference`` (T, nq), an earlier solution, and ``changed`` (T,) bool, the frames whose
+        targets changed: only those are solved again, each run warm-started from the reference frame
+        before it and continued until the new solution rejoins the reference.
         """
         n = targets.num_frames
         dt = 1.0 / targets.fps
         tasks, posture = self._tasks()
-        if reference is not None and start > 0:
-            q = np.array(reference[start - 1], dtype=float)
-        else:
-            start = 0
-            q = self.initial_q(targets) if q0 is None else np.array(q0, dtype=float)
-        posture_target = pin.neutral(self.model)
-        posture.set_target(posture_target)
-        configuration = pink.Configuration(self.model, self.model.createData(), q)
+        posture.set_target(pin.neutral(self.model))
+        q_start = self.initial_q(targets) if q0 is None else np.array(q0, dtype=float)
+        configuration = pink.Configuration(self.model, self.model.createData(), q_start)
         all_tasks = [*tasks.values(), posture]
         out = np.empty((n, self.model.nq))
         frame_limit = FrameVelocityLimit(self.model, dt)
-        limits = [self.configuration_limit, frame_limit]
-        if start > 0:
-            out[:start] = reference[:start]
+        limits = [self.configuration_limit, frame_limit, self.floor_limit]
         # soles are kept level while the foot is on or just above the floor
         level = {name: targets.level_sole(name) for name in ("l_ankle", "r_ankle")}
-        for t in range(start, n):
+        partial = reference is not None and changed is not None
+        next_changed = _next_true(changed) if partial else None
+        solving = not partial
+        t = 0
+        while t < n:
+            if not solving:
+                nxt = int(next_changed[t])
+                out[t:nxt] = reference[t:nxt]
+                if nxt >= n:
+                    break
+                t, solving = nxt, True
+                configuration.update(reference[t - 1] if t > 0 else q_start)
             for name, mask in level.items():
-                if mask is not None:
-                    tasks[name].set_orientation_cost(ORIENTATION_TASKS[name] if mask[t] else 0.0)
+                tasks[name].set_orientation_cost(ORIENTATION_TASKS[name] if mask[t] else 0.0)
             for name, task in tasks.items():
                 rot = targets.rotations.get(name)
                 rot = (rot[t] @ self._neutral_rot[name]) if rot is not None else np.eye(3)
-                pos = targets.positions[name][t] if name in targets.positions else np.zeros(3)
-                task.set_target(pin.SE3(rot, pos))
-            if t == 0 and q0 is None and start == 0:
+                task.set_target(pin.SE3(rot, targets.positions[name][t] if name in targets.positions else np.zeros(3)))
+            if t == 0 and q0 is None:
                 # no previous frame: converge from the standing pose, velocity limits do not apply
                 for _ in range(WARMUP_ITERATIONS):
                     self._step(configuration, all_tasks, dt, [self.configuration_limit], t)
             else:
                 frame_limit.begin_frame(configuration.q)
+                error = np.inf
                 for _ in range(MAX_ITERATIONS):
                     self._step(configuration, all_tasks, dt, limits, t)
-                    if self._converged(configuration, tasks):
-                        break
+                    previous, error = error, self._error(configuration, tasks)
+                    if error < TOLERANCE or error > PROGRESS * previous:
+                        break  # close enough, or another iteration would not help much
             out[t] = configuration.q
             if progress is not None:
                 progress(t + 1, n)
-            if reference is not None and t >= until and np.max(np.abs(out[t] - reference[t])) < REJOIN_TOLERANCE:
-                out[t + 1 :] = reference[t + 1 :]
-                break
+            if partial and not changed[t] and np.max(np.abs(out[t] - reference[t])) < REJOIN_TOLERANCE:
+                solving = False
+            t += 1
         return IkSolution(q=out, joint_names=self.joint_names)
+
+
+def _next_true(mask: np.ndarray) -> np.ndarray:
+    """(T,) index of the first True at or after each frame (T where there is none)."""
+    n = len(mask)
+    nxt = np.full(n + 1, n)
+    for t in range(n - 1, -1, -1):
+        nxt[t] = t if mask[t] else nxt[t + 1]
+    return nxt[:n]

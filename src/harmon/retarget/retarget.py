@@ -102,8 +102,8 @@ def _solve_and_place(
         if raised is None or attempt == SWING_PASSES:
             break
         # a swinging foot dug into the floor: lift its target and solve again from just before
-        targets, first, last = raised
-        solution = retargeter.solve(targets, q0=q0, reference=solution.q, start=max(first - 1, 0), until=last + 1)
+        targets, changed = raised
+        solution = retargeter.solve(targets, q0=q0, reference=solution.q, changed=changed)
     ik_seconds = time.perf_counter() - start
     offset = floor_offsets(soles["left"], soles["right"], targets.stance, targets.fps)
     root_pos[:, 2] -= offset
@@ -121,9 +121,9 @@ def _soles(robot: RobotModel, root_pos: np.ndarray, root_quat: np.ndarray, joint
 
 def _raise_swing_feet(
     targets: IkTargets, soles: dict[str, np.ndarray], contact: np.ndarray
-) -> tuple[IkTargets, int, int] | None:
-    """Targets with swinging ankles lifted where they would sink more than 5 mm, and the first and
-    last frames changed; None if no foot sinks."""
+) -> tuple[IkTargets, np.ndarray] | None:
+    """Targets with swinging ankles lifted where they would sink more than 5 mm, and the (T,) mask of
+    frames changed; None if no foot sinks."""
     positions = dict(targets.positions)
     changed = np.zeros(targets.num_frames, dtype=bool)
     for side, ankle in (("left", "l_ankle"), ("right", "r_ankle")):
@@ -137,8 +137,7 @@ def _raise_swing_feet(
         changed |= lift > 0
     if not changed.any():
         return None
-    frames = np.flatnonzero(changed)
-    return replace(targets, positions=positions), int(frames[0]), int(frames[-1])
+    return replace(targets, positions=positions), changed
 
 
 def _snap_to_origin(
