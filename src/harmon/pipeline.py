@@ -56,9 +56,17 @@ def _moved(files: dict[str, Path], out: Path) -> dict[str, Path]:
     return {k: Path(out) / p.name for k, p in files.items()}
 
 
-def _retarget_stage(human: HumanMotion, robot: str, report: Report, progress: Progress | None) -> RetargetResult:
+def _retarget_stage(
+    human: HumanMotion, robot: str, report: Report, progress: Progress | None, smpl_model: Path | None = None
+) -> RetargetResult:
+    model = load_robot(robot)
     with report.stage("retarget"):
-        result = retarget(human, load_robot(robot), progress=_stage_progress(progress, "retarget"))
+        fit = None
+        if smpl_model is not None and human.smpl is not None:
+            from harmon.retarget.smpl_fit import fit_smpl_motion
+
+            fit = fit_smpl_motion(human, smpl_model, model)
+        result = retarget(human, model, fit=fit, progress=_stage_progress(progress, "retarget"))
     report.set("frames", result.motion.num_frames)
     report.set("fps", result.motion.fps)
     report.set("retarget", result.report)
@@ -92,7 +100,7 @@ def retarget_file(
     load_robot(robot)  # an unknown robot fails before any work
     with report.stage("import"):
         human = load_motion(path, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map, fps=fps)
-    result = _retarget_stage(human, robot, report, progress)
+    result = _retarget_stage(human, robot, report, progress, smpl_model=smpl_model)
     report.set("source", str(path))
     report.set("robot", robot)
     with atomic_output_dir(out) as tmp:
