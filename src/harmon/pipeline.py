@@ -73,12 +73,13 @@ def _retarget_stage(
     return result
 
 
-def _render_stage(tmp: Path, motion: RobotMotion, human: HumanMotion, report: Report, progress: Progress | None) -> None:
+def _render_stage(tmp: Path, motion: RobotMotion, report: Report, progress: Progress | None) -> dict[str, Path]:
     from harmon.render import render_motion
 
     with report.stage("render"):
-        rendered = render_motion(motion, tmp, human=None)
-    report.set("render", getattr(rendered, "summary", lambda: {})())
+        rendered = render_motion(motion, tmp, progress=_stage_progress(progress, "render"))
+    report.set("render", rendered.summary())
+    return {"video": tmp / "video.mp4", "frames": tmp / "frames.png"}
 
 
 def retarget_file(
@@ -142,6 +143,6 @@ def generate(
         (tmp / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
         files["plan"] = tmp / "plan.json"
         if render:
-            _render_stage(tmp, motion, human, report, progress)
+            files.update(_render_stage(tmp, motion, report, progress))
         report.write(tmp / "report.json")
     return RunResult(out=Path(out), motion=motion, human=human, report=report.to_dict(), files=_moved(files, out))
