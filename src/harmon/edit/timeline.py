@@ -5,16 +5,25 @@ A wrist's motion "starts" at the first frame where its hand is farther than
 hand that never leaves its start is taken to start at frame 0 and return at the last frame. The
 offset is zero outside that window and at its ends (unless the hand is still away at the last
 frame, where the last sampled offset holds), passes through the commanded displacement at every
-sampled frame inside it, and follows a monotone cubic (PCHIP) in between: smooth, and never
-beyond what was commanded.
+sampled frame inside it, and moves between these values along minimum-jerk segments (zero
+velocity and acceleration at each of them): smooth, and never beyond what was commanded. Where the first (last) commanded frame lies close to the window's
+start (end), the ramp begins earlier (ends later) so that it lasts at least ``MIN_RAMP`` and
+moves the wrist no faster than ``RAMP_SPEED`` on average.
 """
 
 from __future__ import annotations
 
 import numpy as np
-from scipy.interpolate import PchipInterpolator
 
 from harmon.agents.observation import ACTIVE_DISTANCE, SIDES, Observation
+
+MIN_RAMP = 0.4  # [s] shortest ramp of an offset from zero to its commanded value
+RAMP_SPEED = 0.6  # [m/s] fastest average ramp
+
+
+def _smoothstep(x: np.ndarray) -> np.ndarray:
+    x = np.clip(x, 0.0, 1.0)
+    return x * x * x * (10.0 - 15.0 * x + 6.0 * x * x)
 
 
 def offset_curve(side: str, sampled_offsets: np.ndarray, obs: Observation) -> np.ndarray:
@@ -37,14 +46,23 @@ def offset_curve(side: str, sampled_offsets: np.ndarray, obs: Observation) -> np
         values.append(values[-1] if still_away else np.zeros(3))
     if len(frames) < 3 and not still_away:
         return out  # no sampled frame inside the window: nothing to move
+    fps = obs.fps
+
+    def ramp(value: np.ndarray) -> float:  # [frames]
+        return max(MIN_RAMP, float(np.linalg.norm(value)) / RAMP_SPEED) * fps
+
+    frames[0] = max(0.0, min(frames[0], float(np.floor(frames[1] - ramp(values[1])))))
+    if not still_away:
+        frames[-1] = min(n - 1.0, max(frames[-1], float(np.ceil(frames[-2] + ramp(values[-2])))))
     keep = np.concatenate([np.diff(frames) > 0, [True]])  # a repeated frame keeps its last value
     frames = [f for f, k in zip(frames, keep) if k]
     values = [v for v, k in zip(values, keep) if k]
     if len(frames) < 2:
         return out
     t = np.arange(n, dtype=float)
-    inside = (t >= start) & (t <= end)
-    out[inside] = PchipInterpolator(np.array(frames), np.array(values), axis=0)(t[inside])
+    for (f0, v0), (f1, v1) in zip(zip(frames, values), zip(frames[1:], values[1:])):
+        seg = (t >= f0) & (t <= f1)
+        out[seg] = v0 + (v1 - v0) * _smoothstep((t[seg] - f0) / (f1 - f0))[:, None]
     if still_away:
         out[t > end] = values[-1]
     return out

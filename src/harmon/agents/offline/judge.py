@@ -101,8 +101,10 @@ def choose_commands(
         for axis, (pos, neg) in enumerate((("move_forward", "move_backward"), ("move_left", "move_right"),
                                            ("move_up", "move_down"))):  # fmt: skip
             value = float(error[axis])
-            if abs(value) >= MIN_GAIN:
-                out.append(Command(pos if value > 0 else neg, min(abs(value), MAX_DISTANCE)))
+            name, left = (pos if value > 0 else neg), abs(value)
+            while left >= MIN_GAIN and len(out) < 2 * MAX_CHAIN:  # longer than one command allows: chain
+                out.append(Command(name, round(min(left, MAX_DISTANCE), 3)))
+                left -= MAX_DISTANCE
         return tuple(out) or (Command("no_change", 0.0),)
     chosen: list[Command] = []
     for _ in range(MAX_CHAIN):
