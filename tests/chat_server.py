@@ -56,6 +56,8 @@ class ChatServer:
         self.script = script
         self.requests: list[dict] = []
         self.counts: dict[str, int] = defaultdict(int)
+        self.in_flight = 0
+        self.max_in_flight = 0  # most requests being answered at the same time
         self._lock = threading.Lock()
         server = self
 
@@ -71,9 +73,13 @@ class ChatServer:
                     count = server.counts[role]
                     server.counts[role] += 1
                     server.requests.append({"role": role, "headers": {k.lower(): v for k, v in self.headers.items()}, "body": body})
+                    server.in_flight += 1
+                    server.max_in_flight = max(server.max_in_flight, server.in_flight)
                 reply = server.script(role, body, count)
                 if reply.delay:
                     time.sleep(reply.delay)
+                with server._lock:
+                    server.in_flight -= 1
                 if reply.raw is not None:
                     payload = reply.raw.encode()
                 elif reply.status == 200:

@@ -43,7 +43,7 @@ def _adjust(right_at: dict[int, str]) -> str:
     ])  # fmt: skip
 
 
-def script_for(judge_success: list[bool], adjust_cmds: dict[int, str], classify_ok: bool = True):
+def script_for(judge_success: list[bool], adjust_cmds: dict[int, str], classify_ok: bool = True, wait: float = 0.0):
     split = {"head_motion": "a person looks to the left", "hand_motion": "a person gives a thumbs up with the right hand",
              "body_motion": "a person raises the right hand to the side"}  # fmt: skip
     head = [{"keyframe": 0, "reasoning": "", "head_pitch": 0, "head_yaw": 0, "head_roll": 0},
@@ -54,11 +54,11 @@ def script_for(judge_success: list[bool], adjust_cmds: dict[int, str], classify_
         if role == "split":
             return Reply("```json\n" + json.dumps(split) + "\n```")
         if role == "head":
-            return Reply(json.dumps(head))
+            return Reply(json.dumps(head), delay=wait)
         if role == "fingers":
-            return Reply(json.dumps(fingers))
+            return Reply(json.dumps(fingers), delay=wait)
         if role == "classify":
-            return Reply(json.dumps({"reasoning": "limb motion with a direction", "judge": classify_ok}))
+            return Reply(json.dumps({"reasoning": "limb motion with a direction", "judge": classify_ok}), delay=wait)
         if role == "judge":
             ok = judge_success[min(n, len(judge_success) - 1)]
             return Reply(json.dumps({"robot_motion": "the green arm is out to the side", "reasoning": "scripted",
@@ -134,11 +134,12 @@ def test_loop_stops_after_two_adjustments_and_the_key_is_written_nowhere(robot, 
     assert np.allclose(replayed.motion.joint_pos, result.motion.joint_pos)
 
 
-def test_classify_no_skips_the_loop(robot, raised, tmp_path):
-    with ChatServer(script_for([False], {1: "move_up"}, classify_ok=False)) as server:
+def test_classify_no_skips_the_loop_and_independent_requests_overlap(robot, raised, tmp_path):
+    with ChatServer(script_for([False], {1: "move_up"}, classify_ok=False, wait=0.3)) as server:
         result = edit_motion(raised.motion, text=TEXT, out_dir=tmp_path, llm="test-vlm", base_url=server.base_url,
                              retarget=raised)  # fmt: skip
     assert "judge" not in server.roles() and "adjust" not in server.roles()
     arms = robot.indices([*robot.spec.groups["left_arm"], *robot.spec.groups["right_arm"]])
     assert np.allclose(result.motion.joint_pos[:, arms], raised.motion.joint_pos[:, arms])
     assert result.report["rounds"] == [] and "classify" in result.report["adjust_skipped"]
+    assert server.max_in_flight == 3  # head, fingers and classify were asked at the same time

@@ -17,8 +17,9 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import Any
 
@@ -100,12 +101,14 @@ def edit_motion(
     llm_timeout: float = 120.0,
     max_rounds: int = MAX_ROUNDS,
     robot: RobotModel | None = None,
+    progress: Callable[[int, int], None] | None = None,
 ) -> EditResult:
     """Add head and finger motion to ``motion`` and adjust its arms to match ``text``.
 
     ``retarget`` (the IK result that produced ``motion``) is needed to re-solve the arms; without
     it the arms are left as they are. ``renderer`` a ``harmon.render.scene.MotionRenderer`` to
     reuse; one is made (and closed) when a real model needs pictures and none is given.
+    ``progress(done, total)`` is called after each agent step (total: the most steps there can be).
     """
     started = time.perf_counter()
     spec = get_mode(mode)
@@ -128,21 +131,43 @@ def edit_motion(
 
         renderer = own_renderer = MotionRenderer(robot, size=size)
     try:
-        return _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retarget, renderer,
-                     frames, max_rounds, robot, label, started)  # fmt: skip
+        steps = _Steps(progress, 2 + 2 * max_rounds + 1)
+        result = _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retarget, renderer,
+                       frames, max_rounds, robot, label, started, steps)  # fmt: skip
+        steps.finish()
+        return result
     finally:
         if own_renderer is not None:
             own_renderer.close()
 
 
+class _Steps:
+    def __init__(self, progress: Callable[[int, int], None] | None, total: int) -> None:
+        self.progress, self.total, self.done = progress, total, 0
+
+    def step(self) -> None:
+        self.done = min(self.done + 1, self.total)
+        if self.progress is not None:
+            self.progress(self.done, self.total)
+
+    def finish(self) -> None:
+        if self.progress is not None and self.done < self.total:
+            self.done = self.total
+            self.progress(self.total, self.total)
+
+
 def _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retarget, renderer, frames, max_rounds,
-          robot, label, started) -> EditResult:  # fmt: skip
+          robot, label, started, steps) -> EditResult:  # fmt: skip
     render = _Frames(out_dir, renderer, frames)
     start = retarget
     if spec.t_pose_start:
         if retarget is None:
             raise InputError("vlm-only mode", "needs the retargeting result (its legs and IK targets)")
         start = t_pose_start(retarget, robot)
+    elif retarget is not None and retarget.motion is not motion:
+        if retarget.motion.num_frames != motion.num_frames:
+            raise InputError("retarget", f"has {retarget.motion.num_frames} frames, the motion {motion.num_frames}")
+        start = replace(retarget, motion=motion)  # edit the motion given; re-solve from its IK targets
     body0 = start.motion if start is not None else motion
     sampled = sample_frames(body0.num_frames, frames)
     seconds: dict[str, float] = {}
@@ -150,6 +175,7 @@ def _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retar
     stamp = time.perf_counter()
     parts = split(backend, text, recorder)
     seconds["split"] = time.perf_counter() - stamp
+    steps.step()
     want_head = spec.head_and_fingers and not _is_nothing(parts.head_motion)
     want_fingers = spec.head_and_fingers and not _is_nothing(parts.hand_motion)
     want_adjust = spec.adjust and not _is_nothing(parts.body_motion)
@@ -167,6 +193,7 @@ def _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retar
         intervals = finger_job.result() if finger_job else []
         verdict = classify_job.result() if classify_job else None
     seconds["head_fingers_classify"] = time.perf_counter() - stamp
+    steps.step()
 
     head_traj: HeadTrajectory | None = head_trajectory(keyframes, body0.num_frames, fps, robot) if keyframes else None
     finger_traj: FingerTrajectory | None = (
@@ -195,7 +222,7 @@ def _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retar
             stamp = time.perf_counter()
             loop = adjust_loop(start, text=parts.body_motion, backend=backend, robot=robot, dress=dress,
                                render=render, frames=frames, primitives=primitives, recorder=recorder,
-                               max_rounds=max_rounds)  # fmt: skip
+                               max_rounds=max_rounds, on_step=steps.step)  # fmt: skip
             seconds["adjust_loop"] = time.perf_counter() - stamp
             rounds, success, adjusted = loop.rounds, loop.success, loop.adjusted
             if adjusted:

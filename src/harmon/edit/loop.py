@@ -63,6 +63,7 @@ def adjust_loop(
     primitives: Primitives = "fixed",
     recorder: Recorder | None = None,
     max_rounds: int = MAX_ROUNDS,
+    on_step: Callable[[], None] | None = None,
 ) -> LoopResult:
     """Judge, adjust, re-solve, re-render, until the judge agrees or ``max_rounds`` adjustments."""
     current = start
@@ -75,12 +76,16 @@ def adjust_loop(
         obs = observe(shown, robot, frames)
         images, _ = render(shown, f"round{k}")
         verdict = judge(backend, text, obs, images, k, recorder)
+        if on_step:
+            on_step()
         record: dict[str, Any] = {"round": k, "judge": verdict.model_dump(mode="json")}
         rounds.append(record)
         success = verdict.success
         if success or k == max_rounds:
             break
         entries = adjust(backend, text, verdict.suggestion, obs, images, k + 1, primitives, recorder)
+        if on_step:
+            on_step()
         record["commands"] = [e.model_dump(mode="json") for e in entries]
         at_frames = sampled_offsets(entries, obs, primitives)
         curves = offset_curves(at_frames, obs)

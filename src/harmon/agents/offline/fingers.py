@@ -38,6 +38,7 @@ GESTURES: list[tuple[str, Pose]] = [
     (r"\bopen\b|\bspread\w*\b|\bhigh\s+five\b|\bstraight\b|\bwave\w*\b|\bflat\b",
      Pose("open hand", "outward", (0, 0, 0, 0, 0))),  # fmt: skip
 ]
+_HANDSHAKE = re.compile(r"\bhand\s*shake\b|\bshak\w*\s+hands?\b")
 _COUNTING = re.compile(r"\bcount\w*\b")
 _SHOW_N = re.compile(r"\bshow\w*\s+(\d|one|two|three|four|five)\s+fingers?\b|\bholds? up\s+(\d|one|two|three|four|five)\s+fingers?\b")
 _WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
@@ -83,6 +84,8 @@ def fingers_answer(text: str, num_frames: int, num_sampled: int) -> list[dict]:
     last_side = "right"
     for c in clauses(text):
         side = side_in(c.text) or last_side
+        if side == "both" and _HANDSHAKE.search(c.text) and not re.search(r"\bboth\b", c.text):
+            side = last_side  # "shakes hands with someone": one hand, the right unless another was named
         last_side = side if side != "both" else last_side
         sides = SIDES if side == "both" else (side,)
         chosen = [i for i in range(intervals) if _overlap(i / intervals, (i + 1) / intervals, c.start, c.end) >= 0.5]

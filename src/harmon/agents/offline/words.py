@@ -91,6 +91,7 @@ def clauses(text: str) -> list[Clause]:
     segs = segments(text)
     n = max(len(segs), 1)
     out = []
+    previous = ""
     for k, seg in enumerate(segs):
         pieces: list[str] = []
         for piece in _SIMULTANEOUS.split(seg):
@@ -99,12 +100,24 @@ def clauses(text: str) -> list[Clause]:
                 continue
             if pieces and _FRAGMENT.match(piece):  # "looks up and to the left": one clause
                 pieces[-1] = f"{pieces[-1]} and {piece}"
+            elif previous and _FRAGMENT.match(piece):  # "looks left, then right": the verb carries over
+                pieces.append(f"{_verb(previous)} {piece}")
             else:
                 pieces.append(piece)
+        previous = pieces[-1] if pieces else previous
         for piece in pieces:
             window = explicit_timing(piece) or (k / n, (k + 1) / n)
             out.append(Clause(piece, window[0], window[1]))
     return out
+
+
+def _verb(clause: str) -> str:
+    """The words of a clause before its direction: "looks" of "a person looks to the left"."""
+    words = clause.split()
+    for i, w in enumerate(words):
+        if w in ("to", "toward", "towards", "up", "down", "left", "right", "forward", "backward", "at", "over"):
+            return " ".join(words[:i])
+    return " ".join(words[:-1]) or clause
 
 
 def count_in(text: str, default: int) -> int:
