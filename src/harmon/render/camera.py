@@ -83,10 +83,16 @@ def camera_axes(azimuth: float, elevation: float) -> tuple[np.ndarray, np.ndarra
 
 
 def smooth_xy(xy: np.ndarray, fps: float, sigma: float = SMOOTHING) -> np.ndarray:
-    """(T, 2) [m] ``xy`` low-passed in time (zero phase, edges held)."""
-    if len(xy) < 2 or sigma <= 0:
-        return np.array(xy, dtype=np.float64)
-    return gaussian_filter1d(np.asarray(xy, dtype=np.float64), sigma * fps, axis=0, mode="nearest")
+    """(T, 2) [m] ``xy`` low-passed in time: zero phase, and a steady walk is kept to its ends
+    (the track is extended past each end by point reflection before filtering)."""
+    xy = np.asarray(xy, dtype=np.float64)
+    if len(xy) < 3 or sigma <= 0:
+        return xy.copy()
+    pad = min(len(xy) - 1, int(np.ceil(4 * sigma * fps)))
+    head = 2 * xy[0] - xy[pad:0:-1]
+    tail = 2 * xy[-1] - xy[-2 : -pad - 2 : -1]
+    padded = np.concatenate([head, xy, tail])
+    return gaussian_filter1d(padded, sigma * fps, axis=0, mode="nearest")[pad : pad + len(xy)]
 
 
 def fit_distance(
