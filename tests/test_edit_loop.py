@@ -143,3 +143,17 @@ def test_classify_no_skips_the_loop_and_independent_requests_overlap(robot, rais
     assert np.allclose(result.motion.joint_pos[:, arms], raised.motion.joint_pos[:, arms])
     assert result.report["rounds"] == [] and "classify" in result.report["adjust_skipped"]
     assert server.max_in_flight == 3  # head, fingers and classify were asked at the same time
+
+
+def test_flexible_primitives_carry_their_own_distance(robot, raised, tmp_path):
+    with ChatServer(script_for([False, True], {2: "move_forward:0.12"})) as server:
+        result = edit_motion(raised.motion, text=TEXT, out_dir=tmp_path, llm="test-vlm", base_url=server.base_url,
+                             retarget=raised, primitives="flexible")  # fmt: skip
+    system = next(r for r in server.requests if r["role"] == "adjust")["body"]["messages"][0]["content"]
+    assert "move_up:D" in system and "metres" in system
+    frame = sample_frames(raised.motion.num_frames, 4)[2]
+    key = robot.spec.keypoints["right_hand"]
+    before = robot.motion_frames(raised.motion, [key])[0][frame, 0]
+    after = robot.motion_frames(result.motion, [key])[0][frame, 0]
+    assert after[0] - before[0] == pytest.approx(0.12, abs=0.03)  # forward is +x: the robot faces +x
+    assert result.report["rounds"][0]["commands"][2]["movement"]["right_wrist"] == "move_forward:0.12"

@@ -19,6 +19,7 @@ from harmon.types import RobotMotion
 
 SIDES: tuple[str, ...] = ("left", "right")
 ACTIVE_DISTANCE = 0.05  # [m] a wrist farther than this from its frame-0 position is moving
+ENGAGED_SHARE = 0.5  # a hand at least this share of its largest excursion away is doing the gesture
 CHEST_FORWARD = 0.10  # [m] chest point ahead of the torso frame
 CHEST_UP = 0.05  # [m] chest point above the torso frame
 
@@ -71,12 +72,14 @@ class Observation:
             return None
         return int(moving[0]), int(moving[-1])
 
-    def active_sampled(self, side: str) -> np.ndarray:
-        """(N,) bool: sampled frames inside the hand's active window (all, for a hand that never moves)."""
-        window = self.active_window(side)
-        if window is None:
-            return np.ones(self.count, dtype=bool)
-        return (self.sampled >= window[0]) & (self.sampled <= window[1])
+    def engaged(self, side: str) -> np.ndarray:
+        """(T,) bool: the hand is at least half its largest excursion (and 5 cm) away from its start."""
+        deviation = self.deviation[side]
+        return deviation > max(ACTIVE_DISTANCE, ENGAGED_SHARE * float(deviation.max()))
+
+    def engaged_sampled(self, side: str) -> np.ndarray:
+        """(N,) bool: the sampled frames where the hand is doing its gesture."""
+        return self.engaged(side)[self.sampled]
 
     def summary(self) -> dict:
         """JSON-ready keypoints per sampled frame, in centimetres (for recordings and reports)."""

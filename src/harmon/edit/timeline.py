@@ -3,8 +3,9 @@
 A wrist's motion "starts" at the first frame where its hand is farther than
 ``ACTIVE_DISTANCE`` (5 cm) from where it was at frame 0 and "returns" at the last such frame; a
 hand that never leaves its start is taken to start at frame 0 and return at the last frame. The
-offset is zero outside that window and at its ends (unless the hand is still away at the last
-frame, where the last sampled offset holds), passes through the commanded displacement at every
+offset is zero outside that window and at its ends (unless the hand is still doing its gesture
+at the last frame, at least half its largest excursion away, where the last sampled offset
+holds), passes through the commanded displacement at every
 sampled frame inside it, and moves between these values along minimum-jerk segments (zero
 velocity and acceleration at each of them): smooth, and never beyond what was commanded. Where the first (last) commanded frame lies close to the window's
 start (end), the ramp begins earlier (ends later) so that it lasts at least ``MIN_RAMP`` and
@@ -15,7 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from harmon.agents.observation import ACTIVE_DISTANCE, SIDES, Observation
+from harmon.agents.observation import SIDES, Observation
 
 MIN_RAMP = 0.4  # [s] shortest ramp of an offset from zero to its commanded value
 RAMP_SPEED = 0.6  # [m/s] fastest average ramp
@@ -34,7 +35,7 @@ def offset_curve(side: str, sampled_offsets: np.ndarray, obs: Observation) -> np
         return out
     window = obs.active_window(side)
     start, end = window if window is not None else (0, n - 1)
-    still_away = window is not None and obs.deviation[side][-1] > ACTIVE_DISTANCE
+    still_away = window is not None and bool(obs.engaged(side)[-1])
     frames: list[float] = [float(start)]
     values: list[np.ndarray] = [np.zeros(3)]
     for frame, value in zip(obs.sampled, sampled_offsets):

@@ -135,9 +135,11 @@ def parse_goals(text: str) -> list[Goal]:
 
 
 def required_frames(obs: Observation, side: str) -> np.ndarray:
-    """Sampled frames where a goal of this hand must hold: while the hand is away from its start,
-    or the inner frames when it never leaves it."""
-    if obs.active_window(side) is not None:
-        return np.flatnonzero(obs.active_sampled(side))
+    """Sampled frames where a goal of this hand must hold: where the hand is doing its gesture
+    (at least half its largest excursion away from its start), or the inner frames when no
+    sampled frame catches it doing so (a hand that hardly moves)."""
+    engaged = np.flatnonzero(obs.engaged_sampled(side))
+    if obs.active_window(side) is not None and len(engaged):
+        return engaged
     n = obs.count
     return np.arange(1, n - 1) if n > 2 else np.arange(n)
