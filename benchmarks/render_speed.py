@@ -1,0 +1,106 @@
+"""Rendering speed: frames per second of the offscreen renderer, and a 6 s motion end to end.
+
+    python benchmarks/render_speed.py [--size 480] [--seconds 6] [--fps 30] [--repeats 3]
+
+A synthetic motion (walking forward while turning, waving the right arm, curling the left
+fingers) is rendered twice:
+
+1. frames only: ``MotionRenderer.render_frame`` over every video frame (the model is built once,
+   before timing); reports frames/s (best and median of ``--repeats`` passes);
+2. end to end: ``render_motion`` into a temporary folder (model build, 4 labelled frames,
+   frames.png, H.264 video.mp4 at ``--fps``); reports seconds, with the build shown apart.
+
+Targets at 480x480 on a CPU: >= 20 frames/s, and a 6 s motion at 30 fps in under 10 s.
+Prints which OpenGL backend and renderer drew the frames.
+"""
+
+from __future__ import annotations
+
+import argparse
+import os
+import statistics
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+os.environ.setdefault("MUJOCO_GL", "egl")
+
+
+def demo_motion(robot, seconds: float, fps: float):
+    t = np.arange(int(round(seconds * fps)) + 1) / fps
+    q = np.zeros((len(t), len(robot.joint_names)))
+    q[:, robot.index("left_shoulder_roll_joint")] = 0.3
+    q[:, robot.index("right_shoulder_roll_joint")] = -0.3
+    q[:, robot.index("right_shoulder_pitch_joint")] = -2.0 * np.sin(np.pi * t / seconds) ** 2
+    q[:, robot.index("right_elbow_pitch_joint")] = -0.8 + 0.5 * np.sin(2 * np.pi * t)
+    q[:, robot.index("left_hip_pitch_joint")] = 0.3 * np.sin(2 * np.pi * t)
+    q[:, robot.index("right_hip_pitch_joint")] = -0.3 * np.sin(2 * np.pi * t)
+    for joint in robot.spec.groups["left_hand"][2:]:
+        q[:, robot.index(joint)] = 1.2 * np.sin(np.pi * t / seconds) ** 2
+    yaw = 0.25 * t
+    quat = np.column_stack([np.cos(yaw / 2), 0 * t, 0 * t, np.sin(yaw / 2)])
+    root = np.column_stack([0.3 * t, 0 * t, np.full(len(t), 0.923)])
+    return robot.make_motion(fps, q, root, quat, text="benchmark", source="benchmarks/render_speed.py")
+
+
+def gl_renderer_name() -> str:
+    try:
+        from OpenGL import GL
+
+        return GL.glGetString(GL.GL_RENDERER).decode()
+    except Exception:  # noqa: BLE001 - informative only
+        return "unknown"
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--size", type=int, default=480)
+    parser.add_argument("--seconds", type=float, default=6.0)
+    parser.add_argument("--fps", type=float, default=30.0)
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--robot", default="gr1t1")
+    args = parser.parse_args()
+
+    from harmon.render import MotionRenderer, render_motion
+    from harmon.robots import load_robot
+
+    robot = load_robot(args.robot)
+    motion = demo_motion(robot, args.seconds, args.fps)
+    n = motion.num_frames
+
+    stamp = time.perf_counter()
+    renderer = MotionRenderer(robot, size=args.size)
+    build = time.perf_counter() - stamp
+    triangles = int(renderer.model.mesh_facenum.sum())
+    track = renderer.camera_track(motion)
+    renderer.render_frame(motion, 0, track=track)  # warm-up
+    print(f"MUJOCO_GL={os.environ.get('MUJOCO_GL')}  GL renderer: {gl_renderer_name()}  cores: {os.cpu_count()}")
+    print(f"model build {build:.2f} s, {triangles} visual triangles, {args.size}x{args.size} px, {n} frames")
+    rates = []
+    for _ in range(args.repeats):
+        stamp = time.perf_counter()
+        for k in range(n):
+            renderer.render_frame(motion, k, track=track)
+        rates.append(n / (time.perf_counter() - stamp))
+    renderer.close()
+    print(f"frames only: {max(rates):.1f} frames/s best, {statistics.median(rates):.1f} median (target >= 20)")
+
+    totals = []
+    for _ in range(args.repeats):
+        with tempfile.TemporaryDirectory() as tmp:
+            result = render_motion(motion, Path(tmp), size=args.size, fps=args.fps)
+        totals.append(result.seconds)
+    best = min(totals, key=lambda s: s["total"])
+    parts = ", ".join(f"{k} {v:.2f} s" for k, v in best.items())
+    print(
+        f"render_motion of a {args.seconds:g} s motion at {args.fps:g} fps ({result.video_frames} video frames): "
+        f"{best['total']:.2f} s best, {statistics.median(s['total'] for s in totals):.2f} s median "
+        f"(target < 10 s); best run: {parts}"
+    )
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
