@@ -87,6 +87,7 @@ def test_gestures_per_hand_and_interval():
         ("a person puts both hands on the hips", True),
         ("a person moves the left hand to the left", True),
         ("a person makes a fist with the right hand", False),  # no place named
+        ("a person gives a thumbs up with the left hand", False),  # "up" of a gesture is no direction
         ("a person walks forward and raises the right hand", False),  # not limbs only
         ("a person punches forward with the right fist", False),  # fast
         ("a person does nothing", False),

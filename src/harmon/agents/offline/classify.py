@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import re
 
-from harmon.agents.offline.words import normalise
+from harmon.agents.offline.words import normalise, without_idioms
 from harmon.agents.schemas import NOTHING
 
 BODY_PLACES = (
@@ -22,7 +22,8 @@ DIRECTIONS = (
 )
 RAISING = r"\b(rais\w*|lift\w*|hold\w* up|reach\w* up|put\w* up)\b"
 WHOLE_BODY = (
-    r"\b(walk\w*|run\w*|jog\w*|jump\w*|hop\w*|skip\w*|squat\w*|crouch\w*|kneel\w*|sit\w*|stand\w* up|"
+    r"\b(walk\w*|run\w*|jog\w*|jump\w*|hop\w*|skip\w*|squat\w*|crouch\w*|kneel\w*|sit\w*|sat_down|"
+    r"(stand|stands|standing|stood|get|gets|getting|got)_up|(lie|lies|lying|lay)_down|"
     r"kick\w*|step\w*|turn\w*|spin\w*|rotat\w*|bow\w*|bend\w*|lean\w*|lunge\w*|danc\w*|sway\w*|twist\w*|"
     r"stretch\w*|climb\w*|fall\w*|crawl\w*|lie|lies|lying|march\w*|pace\w*|leg|legs|knee|knees|foot|feet)\b"
 )
@@ -35,7 +36,7 @@ LIMBS = r"\b(hand|hands|arm|arms|fist|fists|palm|palms|finger|fingers|wrist|wris
 
 def classify_answer(text: str) -> dict:
     """The classify role's JSON for the body description ``text``."""
-    words = normalise(text)
+    words = without_idioms(normalise(text))
     if words == normalise(NOTHING) or not re.search(LIMBS, words):
         return {"reasoning": "no arm or hand motion to adjust", "judge": False}
     reasons = []

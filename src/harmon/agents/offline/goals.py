@@ -13,7 +13,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harmon.agents.observation import Observation
-from harmon.agents.offline.words import clauses, side_in
+from harmon.agents.offline.words import clauses, side_in, without_idioms
 
 ABOVE_HEAD_MARGIN = 0.05  # [m] hand above the head frame counts as "above the head"
 ABOVE_HEAD_TARGET = 0.12  # [m] where an adjustment aims
@@ -117,11 +117,12 @@ def parse_goals(text: str) -> list[Goal]:
     last = "right"
     for c in clauses(text):
         side = side_in(c.text)
+        words = without_idioms(c.text)
         if side is None:
             side = last
         elif side != "both":
             last = side
-        for kind, place in _kinds(c.text):
+        for kind, place in _kinds(words):
             for s in (("left", "right") if side == "both" else (side,)):
                 if kind == "direction":
                     kind_s = "outward" if place == s else "across"

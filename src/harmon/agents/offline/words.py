@@ -157,5 +157,21 @@ def speed_in(text: str) -> float:
     return 1.0
 
 
+_IDIOMS = [
+    (r"\bthumbs?\s*(up|down)\b", r"thumbs_\1"),
+    (r"\b(pick|picks|picking|picked|give|gives|giving|gave|stand|stands|standing|stood|get|gets|getting|got|"
+     r"sit|sits|sitting|sat|lie|lies|lying|lay|calm|calms|shut|shuts|end|ends|show|shows|wake|wakes)\s+(up|down)\b",
+     r"\1_\2"),
+    (r"\bhold(s|ing)?\s+up\s+(\d|one|two|three|four|five)\s+fingers?\b", r"shows \2 fingers"),
+]
+
+
+def without_idioms(text: str) -> str:
+    """``text`` with phrases whose "up"/"down" is no direction glued into one word ("thumbs_up")."""
+    for pattern, repl in _IDIOMS:
+        text = re.sub(pattern, repl, text)
+    return text
+
+
 def has(text: str, pattern: str) -> bool:
     return re.search(pattern, text) is not None
