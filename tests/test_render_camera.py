@@ -8,10 +8,12 @@ import pytest
 from harmon.errors import UnknownNameError
 from harmon.render.camera import (
     ELEVATION,
+    LABEL_CORNER,
     camera_axes,
     camera_track,
     fit_distance,
     heading,
+    project,
     smooth_xy,
     view_azimuth,
 )
@@ -58,21 +60,23 @@ def test_smoothing_keeps_a_steady_walk_and_removes_sway():
     assert smooth_xy(walk[:1], fps) == pytest.approx(walk[:1])
 
 
-def _project(points, azimuth, elevation, distance, fovy):
-    forward, right, up = camera_axes(azimuth, elevation)
-    depth = points @ forward + distance
-    half = np.tan(np.radians(fovy) / 2)
-    return (points @ right) / depth / half, (points @ up) / depth / half  # in [-1, 1] when in view
-
-
 @pytest.mark.parametrize("azimuth", [180.0, -90.0, 37.0])
 def test_fitted_distance_keeps_every_point_in_view_with_little_waste(azimuth):
     rng = np.random.default_rng(1)
     points = rng.uniform([-0.8, -0.8, -1.0], [0.8, 0.8, 1.1], size=(500, 3))
-    d = fit_distance(points, azimuth, ELEVATION, 45.0)
-    x, y = _project(points, azimuth, ELEVATION, d, 45.0)
+    d = fit_distance(points, azimuth, ELEVATION, 45.0, keep_clear=None)
+    x, y = project(points, azimuth, ELEVATION, d, 45.0)
     extent = max(np.abs(x).max(), np.abs(y).max())
     assert 0.85 < extent <= 1.0
+
+
+def test_nothing_is_drawn_where_the_frame_index_goes():
+    points = np.array([[0.0, 0.0, -1.0], [0.0, -0.6, 1.0], [0.0, 0.6, 1.0]])  # hands up, both sides
+    free = fit_distance(points, 180.0, 0.0, 45.0, keep_clear=None)
+    d = fit_distance(points, 180.0, 0.0, 45.0)
+    x, y = project(points, 180.0, 0.0, d, 45.0)
+    assert not np.any((x > LABEL_CORNER[0]) & (y > LABEL_CORNER[1]))
+    assert free < d < 1.5 * free
 
 
 def test_track_follows_the_pelvis_at_a_fixed_height_and_distance():

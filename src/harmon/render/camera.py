@@ -27,6 +27,7 @@ ELEVATION = -10.0  # [deg] slightly above the robot, looking down at it
 SMOOTHING = 0.5  # [s] standard deviation of the Gaussian that smooths the pelvis track
 MARGIN = 0.06  # fraction of the half image kept free around the robot
 MIN_DISTANCE = 1.5  # [m]
+LABEL_CORNER = (0.30, 0.66)  # image corner (x > 0.30, y > 0.66 in [-1, 1]) left free for the frame index
 
 
 @dataclass(frozen=True)
@@ -95,16 +96,50 @@ def smooth_xy(xy: np.ndarray, fps: float, sigma: float = SMOOTHING) -> np.ndarra
     return gaussian_filter1d(padded, sigma * fps, axis=0, mode="nearest")[pad : pad + len(xy)]
 
 
+def project(points: np.ndarray, azimuth: float, elevation: float, distance: float, fovy: float, aspect: float = 1.0):
+    """Image coordinates (x right, y up; each in [-1, 1] when in view) of ``points`` (N, 3) relative
+    to the look-at point, seen from ``distance``: two (N,) arrays."""
+    forward, right, up = camera_axes(azimuth, elevation)
+    depth = points @ forward + distance
+    half = np.tan(np.radians(fovy) / 2)
+    return (points @ right) / depth / (half * aspect), (points @ up) / depth / half
+
+
 def fit_distance(
-    points: np.ndarray, azimuth: float, elevation: float, fovy: float, aspect: float = 1.0
+    points: np.ndarray,
+    azimuth: float,
+    elevation: float,
+    fovy: float,
+    aspect: float = 1.0,
+    keep_clear: tuple[float, float] | None = LABEL_CORNER,
 ) -> float:
-    """[m] smallest distance at which all ``points`` (N, 3), relative to the look-at point, are in view."""
+    """[m] smallest distance at which all ``points`` (N, 3), relative to the look-at point, are in view.
+
+    ``keep_clear`` = (x0, y0): no point may fall in the image corner x > x0, y > y0 (image
+    coordinates in [-1, 1]), where the frame index is drawn.
+    """
     forward, right, up = camera_axes(azimuth, elevation)
     ky = np.tan(np.radians(fovy) / 2) * (1.0 - MARGIN)
     kx = ky * aspect
     depth_offset = points @ forward
     need = np.maximum(np.abs(points @ right) / kx, np.abs(points @ up) / ky) - depth_offset
-    return float(max(MIN_DISTANCE, need.max(initial=0.0)))
+    near = float(max(MIN_DISTANCE, need.max(initial=0.0)))
+    if keep_clear is None:
+        return near
+
+    def clear(d: float) -> bool:
+        x, y = project(points, azimuth, elevation, d, fovy, aspect)
+        return not np.any((x > keep_clear[0]) & (y > keep_clear[1]))
+
+    if clear(near):
+        return near
+    far = near
+    while not clear(far):  # projections shrink towards the centre as the camera backs away
+        far *= 1.25
+    for _ in range(20):
+        mid = 0.5 * (near + far)
+        near, far = (near, mid) if clear(mid) else (mid, far)
+    return far
 
 
 def camera_track(
