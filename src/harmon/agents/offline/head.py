@@ -44,7 +44,7 @@ def _pose(text: str) -> tuple[float, float, float] | None:
         return pitch, yaw, roll
     if has(text, r"\b(up|upward|upwards|sky|ceiling|above)\b|\b(rais\w*|lift\w*)\s+(his|her|its|the|their)\s+head"):
         pitch = -LOOK_PITCH
-    elif has(text, r"\b(down|downward|downwards|floor|ground|feet|hands?)\b|\b(lower\w*|drop\w*|bow\w*)\s+(his|her|its|the|their)\s+head"):
+    elif has(text, r"\b(down|downward|downwards|floor|ground|feet|foot|toes|knees?|legs?|hands?)\b|\b(lower\w*|drop\w*|bow\w*)\s+(his|her|its|the|their)\s+head"):
         pitch = LOOK_PITCH
     if left and not right:
         yaw = LOOK_YAW

@@ -9,7 +9,7 @@ from harmon.agents.schemas import NOTHING
 
 _SUBJECT = re.compile(
     r"^(?:(?:a|the|this|that)\s+)?(?:person|man|woman|human|robot|humanoid|figure|guy|lady|boy|girl|"
-    r"individual|character|someone|somebody|he|she|it|they)\b\s*"
+    r"individual|character|subject|actor|someone|somebody|he|she|it|they)\b\s*(?:(?:is|are)\s+)?"
 )
 _HEAD_WORDS = r"(head|chin|face|gaze|eyes)"
 HEAD = re.compile(
@@ -23,7 +23,8 @@ GESTURE = re.compile(
     r"\bthumbs?\s*(up|down)\b|\bv\s*sign\b|\bpeace\b|\bvictory\b|\bfists?\b|\bclench\w*\b|"
     r"\bpoint\w*\b|\bopen\s+(hand|hands|palm|palms)\b|\bspread\w*\s+(the\s+|his\s+|her\s+)?fingers\b|"
     r"\bok(ay)?\s*(sign|gesture)?\b|\bhand\s*shake\b|\bshak\w*\s+hands?\b|\bgrab\w*\b|\bgrasp\w*\b|"
-    r"\bgrip\w*\b|\bhold\w*\b|\bpick\w*\s+up\b|\bcatch\w*\b|\bclutch\w*\b|\bcount\w*\b|"
+    r"\bgrip\w*\b|\bhold\w*\s+(?:a|an|the|some|something|it|them|onto|objects?)\b|\bpick\w*\s+up\b|"
+    r"\bcatch\w*\b|\bclutch\w*\b|\bcount(?:s|ing|ed)?\b|"
     r"\bshow\w*\s+(\d|one|two|three|four|five)\s+fingers?\b|\bfingers?\b|\bpunch\w*\b|\bshaka\b|"
     r"\bcall\s+me\b|\brock\s+(sign|on)\b|\bhigh\s+five\b"
 )
@@ -48,6 +49,11 @@ def _join(sentences: list[tuple[Clause, str]]) -> str:
     return text
 
 
+def _starts_with_head_motion(text: str) -> bool:
+    rest = re.sub(r"^(?:\w+ly\s+)+", "", _SUBJECT.sub("", text).strip())
+    return HEAD.match(rest) is not None
+
+
 def is_head_clause(text: str) -> bool:
     return HEAD.search(text) is not None
 
@@ -63,7 +69,8 @@ def split_answer(text: str) -> dict[str, str]:
     for c in parts:
         if is_head_clause(c.text) and not re.search(r"\b(hand|arm|fist|finger)s?\b", c.text):
             head.append((c, _sentence(c, add_timing=True)))
-            continue
+            if _starts_with_head_motion(c.text):
+                continue  # "looks left": the head's alone; "lifts a foot to look at it": the body's too
         if is_gesture_clause(c.text):
             hand.append((c, _sentence(c, add_timing=True)))
         body.append((c, _sentence(c, add_timing=False)))
