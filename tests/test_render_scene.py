@@ -101,3 +101,23 @@ def test_motion_of_another_robot_is_refused(robot, renderer):
     other = type(motion)(**{**motion.__dict__, "robot": "gr1t2"})
     with pytest.raises(InputError, match="gr1t2"):
         renderer.render_frame(other, 0)
+
+
+def test_renders_offscreen_even_when_mujoco_was_imported_first_without_mujoco_gl(tmp_path):
+    import os
+    import subprocess
+    import sys
+
+    script = (
+        "import mujoco, numpy as np\n"  # MuJoCo picks the windowed backend here
+        "from harmon.robots import load_robot\n"
+        "from harmon.render import MotionRenderer\n"
+        "r = load_robot('gr1t1')\n"
+        "m = r.make_motion(30, np.zeros((1, len(r.joint_names))), [[0, 0, 0.923]], [[1.0, 0, 0, 0]])\n"
+        "with MotionRenderer(r, size=48) as mr:\n"
+        "    print(float(mr.render_frame(m, 0).std()))\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM", "DISPLAY")}
+    done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert float(done.stdout.strip().splitlines()[-1]) > 10

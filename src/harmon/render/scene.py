@@ -18,6 +18,7 @@ from harmon.robots.mujoco_model import (
     RENDER_TRIANGLES,
     VISUAL_GROUP,
     build_model,
+    ensure_offscreen_gl,
     joint_qpos_addresses,
     mujoco,
     root_qpos_address,
@@ -49,12 +50,14 @@ class MotionRenderer:
         self.model.vis.global_.offwidth = max(self.size, self.model.vis.global_.offwidth)
         self.model.vis.global_.offheight = max(self.size, self.model.vis.global_.offheight)
         self.data = mujoco.MjData(self.model)
+        backend = ensure_offscreen_gl()
         try:
             self.renderer = mujoco.Renderer(self.model, self.size, self.size)
         except Exception as exc:  # mujoco raises FatalError / RuntimeError without a usable GL
             raise MissingDependencyError(
                 "offscreen rendering",
-                f"an OpenGL backend (MUJOCO_GL=egl or osmesa with Mesa installed); got: {exc}",
+                f"a working OpenGL backend (MUJOCO_GL={backend}; egl or osmesa need Mesa's libEGL or "
+                f"libOSMesa, e.g. apt-get install libegl1 libosmesa6); got: {exc}",
             ) from exc
         self.camera = mujoco.MjvCamera()
         self.camera.type = mujoco.mjtCamera.mjCAMERA_FREE

@@ -40,6 +40,32 @@ MIN_TRIANGLES = 400  # no mesh is reduced below this
 SIMPLIFY_AGGRESSION = 3.0  # fast-simplification "agg": lower keeps thin parts (the head shell) better
 
 
+def ensure_offscreen_gl() -> str:
+    """Make ``mujoco.Renderer`` use the offscreen backend named by ``MUJOCO_GL`` (``egl`` by default).
+
+    MuJoCo picks its OpenGL backend when it is first imported; when that happened before Harmon
+    could set the default (``import mujoco`` with ``MUJOCO_GL`` unset), the windowed GLFW backend
+    was chosen and is swapped here for EGL or OSMesa. Returns the backend name.
+    """
+    wanted = os.environ.setdefault("MUJOCO_GL", "egl").lower().strip()
+    if wanted not in ("egl", "osmesa"):
+        return wanted  # the user's choice (e.g. glfw with a display), left alone
+    try:
+        from mujoco.rendering.classic import gl_context  # MuJoCo >= 3.4
+    except ImportError:  # pragma: no cover - older MuJoCo layout
+        from mujoco import gl_context
+    chosen = getattr(gl_context, "_MUJOCO_GL", wanted)
+    if chosen != wanted:
+        if wanted == "egl":
+            from mujoco.egl import GLContext
+        else:
+            from mujoco.osmesa import GLContext
+        gl_context.GLContext = GLContext
+        gl_context._MUJOCO_GL = wanted
+        log.debug("MuJoCo was imported with MUJOCO_GL=%r; rendering offscreen with %s", chosen, wanted)
+    return wanted
+
+
 def _urdf_for_mujoco(urdf: Path) -> str:
     """URDF text with absolute mesh paths and MuJoCo compiler settings that keep visual meshes."""
     root = ET.parse(urdf).getroot()
