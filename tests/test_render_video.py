@@ -54,3 +54,11 @@ def test_written_video_is_h264_with_every_frame(tmp_path):
     assert meta["codec"] == "h264" and meta["pix_fmt"].startswith("yuv420p") and meta["fps"] == 25.0
     assert len(decoded) == 10
     assert np.abs(decoded[5].astype(int) - frames[5]).mean() < 6
+
+
+def test_odd_sized_frames_are_padded_to_even_sides(tmp_path):
+    path = tmp_path / "odd.mp4"
+    assert write_video(path, iter([np.zeros((33, 33, 3), np.uint8)] * 3), 10.0, (33, 33)) == 3
+    reader = imageio.get_reader(path, format="ffmpeg")
+    assert next(iter(reader.iter_data())).shape == (34, 34, 3)
+    reader.close()

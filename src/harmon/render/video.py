@@ -63,12 +63,17 @@ def resample_motion(motion: RobotMotion, fps: float) -> RobotMotion:
 
 
 def write_video(path: Path, frames: Iterable[np.ndarray], fps: float, size: tuple[int, int]) -> int:
-    """Encode ``frames`` ((H, W, 3) uint8, ``size`` = (W, H)) as H.264 yuv420p MP4; returns the frame count."""
+    """Encode ``frames`` ((H, W, 3) uint8, ``size`` = (W, H)) as H.264 yuv420p MP4; returns the frame count.
+
+    yuv420p needs even sides: an odd width or height is padded by one repeated edge pixel.
+    """
     import imageio_ffmpeg
+
+    pad_w, pad_h = size[0] % 2, size[1] % 2
 
     writer = imageio_ffmpeg.write_frames(
         str(path),
-        size,
+        (size[0] + pad_w, size[1] + pad_h),
         fps=fps,
         codec="libx264",
         pix_fmt_in="rgb24",
@@ -82,6 +87,8 @@ def write_video(path: Path, frames: Iterable[np.ndarray], fps: float, size: tupl
     count = 0
     try:
         for frame in frames:
+            if pad_w or pad_h:
+                frame = np.pad(frame, ((0, pad_h), (0, pad_w), (0, 0)), mode="edge")
             writer.send(np.ascontiguousarray(frame))
             count += 1
     finally:
