@@ -184,7 +184,8 @@ def _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retar
     with ThreadPoolExecutor(max_workers=3) as pool:
         head_job = pool.submit(head, backend, parts.head_motion, body0.num_frames, fps, recorder) if want_head else None
         finger_job = (
-            pool.submit(fingers, backend, parts.hand_motion, body0.num_frames, len(sampled), grid, recorder)
+            pool.submit(fingers, backend, parts.hand_motion, body0.num_frames, len(sampled), grid, recorder,
+                        sampled.tolist())
             if want_fingers
             else None
         )

@@ -45,7 +45,7 @@ def adjust(
 ) -> list[AdjustEntry]:
     """One entry per sampled frame, in order; a frame the answer left out gets ``no_change``."""
     count = observation.count
-    user = (f"Human motion: {text}\nSuggestion: {suggestion}", *frame_parts(images))
+    user = (f"Human motion: {text}\nSuggestion: {suggestion}", *frame_parts(images, observation.sampled.tolist()))
     request = AgentRequest(
         role="adjust",
         name=f"adjust_round{round_index}",

@@ -19,6 +19,7 @@ def fingers(
     num_sampled: int,
     grid: Image | None,
     recorder: Recorder | None = None,
+    sampled: list[int] | None = None,
 ) -> list[FingerInterval]:
     """Exactly ``num_sampled - 1`` intervals, in order; a missing one repeats its nearest neighbour."""
     intervals = max(num_sampled - 1, 1)
@@ -29,7 +30,9 @@ def fingers(
         last=intervals,
         num_intervals=intervals,
     )
-    user: tuple[str | Image, ...] = (f"Human motion: {hand_text}\nMotion length: {num_frames} frames\nFrame:",)
+    shown = ", ".join(str(f) for f in sampled) if sampled is not None else ""
+    tiles = f" (motion frames {shown}, in reading order)" if shown else ""
+    user: tuple[str | Image, ...] = (f"Human motion: {hand_text}\nMotion length: {num_frames} frames\nFrames{tiles}:",)
     if grid is not None:
         user = (*user, grid)
     request = AgentRequest(

@@ -9,10 +9,12 @@ from harmon.agents.prompts import prompt
 from harmon.agents.schemas import JudgeAnswer
 
 
-def frame_parts(images: list[Image]) -> tuple[str | Image, ...]:
+def frame_parts(images: list[Image], motion_frames: list[int] | None = None) -> tuple[str | Image, ...]:
+    """"Frame i (motion frame f):" then the picture, for every sampled frame."""
     parts: list[str | Image] = []
     for i, image in enumerate(images):
-        parts += [f"Frame {i}:", image]
+        at = f" (motion frame {motion_frames[i]})" if motion_frames is not None and i < len(motion_frames) else ""
+        parts += [f"Frame {i}{at}:", image]
     return tuple(parts)
 
 
@@ -24,7 +26,7 @@ def judge(
     round_index: int,
     recorder: Recorder | None = None,
 ) -> JudgeAnswer:
-    user = (f"Human motion description: {text}", *frame_parts(images))
+    user = (f"Human motion description: {text}", *frame_parts(images, observation.sampled.tolist()))
     request = AgentRequest(
         role="judge",
         name=f"judge_round{round_index}",
