@@ -21,7 +21,7 @@ from harmon.robots.mujoco_model import (
     ensure_offscreen_gl,
     joint_qpos_addresses,
     mujoco,
-    root_qpos_address,
+    qpos_from_motion,
 )
 from harmon.types import HumanMotion, RobotMotion
 
@@ -65,7 +65,6 @@ class MotionRenderer:
         self.option.geomgroup[:] = 0
         self.option.geomgroup[0] = 1  # floor
         self.option.geomgroup[VISUAL_GROUP] = 1
-        self._root = root_qpos_address(self.model)
         self._addresses: dict[tuple[str, ...], np.ndarray] = {}
         visual = np.flatnonzero(self.model.geom_group == VISUAL_GROUP)
         self._framing_geoms = visual  # (G,) geoms whose boxes must stay in view
@@ -81,18 +80,10 @@ class MotionRenderer:
         """(n, nq) or (nq,) MuJoCo configurations of ``motion`` at ``frames``."""
         if motion.robot != self.robot.spec.name:
             raise InputError("motion", f"is for robot {motion.robot!r}, this renderer draws {self.robot.spec.name!r}")
-        idx = np.asarray(frames, dtype=int)
-        if np.any((idx < 0) | (idx >= motion.num_frames)):
-            raise InputError("frame", f"indices must lie in [0, {motion.num_frames - 1}], got {frames}")
         addr = self._addresses.get(motion.joint_names)
         if addr is None:
             addr = self._addresses[motion.joint_names] = joint_qpos_addresses(self.model, motion.joint_names)
-        flat = np.atleast_1d(idx)
-        q = np.tile(self.model.qpos0, (len(flat), 1))
-        q[:, self._root : self._root + 3] = motion.root_pos[flat]
-        q[:, self._root + 3 : self._root + 7] = motion.root_quat[flat]
-        q[:, addr] = motion.joint_pos[flat]
-        return q[0] if idx.ndim == 0 else q
+        return qpos_from_motion(self.model, motion, frames, addresses=addr)
 
     def _pose(self, qpos: np.ndarray) -> None:
         self.data.qpos[:] = qpos

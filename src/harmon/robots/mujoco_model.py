@@ -286,18 +286,27 @@ def root_qpos_address(mjmodel: mujoco.MjModel) -> int:
     return int(mjmodel.jnt_qposadr[jid])
 
 
-def qpos_from_motion(mjmodel: mujoco.MjModel, motion: RobotMotion, frame: int | np.ndarray) -> np.ndarray:
+def qpos_from_motion(
+    mjmodel: mujoco.MjModel,
+    motion: RobotMotion,
+    frame: int | np.ndarray,
+    *,
+    addresses: np.ndarray | None = None,
+) -> np.ndarray:
     """MuJoCo configuration(s) of ``motion`` at ``frame``: (nq,) for an int, (n, nq) for indices.
 
-    Joints of the model that the motion does not name keep their ``qpos0`` value.
+    ``addresses``: :func:`joint_qpos_addresses` of ``motion.joint_names``, to skip the name look-ups
+    when called often. Joints of the model that the motion does not name keep their ``qpos0``.
     """
     frames = np.asarray(frame, dtype=int)
     if np.any((frames < 0) | (frames >= motion.num_frames)):
         raise InputError("frame", f"indices must lie in [0, {motion.num_frames - 1}], got {frame}")
+    if addresses is None:
+        addresses = joint_qpos_addresses(mjmodel, motion.joint_names)
     flat = np.atleast_1d(frames)
     qpos = np.tile(mjmodel.qpos0, (len(flat), 1))
     root = root_qpos_address(mjmodel)
     qpos[:, root : root + 3] = motion.root_pos[flat]
     qpos[:, root + 3 : root + 7] = motion.root_quat[flat]
-    qpos[:, joint_qpos_addresses(mjmodel, motion.joint_names)] = motion.joint_pos[flat]
+    qpos[:, addresses] = motion.joint_pos[flat]
     return qpos[0] if frames.ndim == 0 else qpos
