@@ -25,7 +25,7 @@ def run(
     size: Annotated[int, typer.Option(help="Image side in pixels (square images).")] = 480,
     view: Annotated[View, typer.Option(help="front: facing the robot (its red left arm on the image's right); side: from the robot's left.")] = View.front,
     fps: Annotated[float, typer.Option(help="Video frame rate; the motion is resampled to it.")] = 30.0,
-    with_human: Annotated[bool, typer.Option("--with-human", help=f"Draw the human motion ({HUMAN_FILE} beside the input motion) as a stick figure 1 m to the robot's left on the image.")] = False,
+    with_human: Annotated[bool, typer.Option("--with-human", help=f"Draw the human motion ({HUMAN_FILE} beside the input motion) as a capsule figure 1 m beside the robot, on the image's left.")] = False,
     human: Annotated[Path | None, typer.Option(help=f"Human joints file to draw beside the robot: (T, 22, 3) metres, z up, at the motion's frame rate, like {HUMAN_FILE}.")] = None,
     video: Annotated[bool, typer.Option("--video/--no-video", help="Write video.mp4.")] = True,
 ) -> None:
