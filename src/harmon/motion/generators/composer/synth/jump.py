@@ -1,0 +1,122 @@
+"""Jumps: a crouch (anticipation), push-off with the arms swinging up, a ballistic flight, a landing
+that absorbs into the knees. In place, forward/backward/sideways, turning in the air, hops on one
+leg and jumping jacks."""
+
+from __future__ import annotations
+
+from dataclasses import replace
+
+import numpy as np
+
+from harmon.motion.generators.composer.plan import Action
+from harmon.motion.generators.composer.synth.armkit import gesture, named
+from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
+from harmon.motion.generators.composer.synth.feet import FootMove
+from harmon.motion.generators.composer.synth.gait import home
+from harmon.motion.generators.composer.synth.locomotion import HEADING
+from harmon.motion.generators.composer.synth.pose import LEFT, RIGHT, PoseBuffer
+from harmon.motion.generators.composer.synth.timing import keys, minjerk
+
+GRAVITY = 9.81  # [m/s^2]
+PREP = 0.35  # [s] crouch before the first jump
+CYCLE = 0.95  # [s] from one take-off crouch to the next
+SETTLE = 0.5  # [s] after the last landing
+CROUCH = 0.15  # [m]
+TAKEOFF_RISE = 0.04  # [m] pelvis above standing at take-off (legs straight, heels up)
+DEFAULT_DISTANCE = {"forward": 0.6, "backward": 0.35, "left": 0.35, "right": 0.35}
+
+
+def _count(a: Action) -> int:
+    return int(a.count) if a.count else (4 if a.style == "jack" else 1)
+
+
+def _natural(a: Action) -> float:
+    return (PREP + _count(a) * CYCLE + SETTLE) / float(np.clip(a.speed, 0.6, 1.6))
+
+
+def _resolve(a: Action, duration: float) -> Action:
+    n = a.count
+    if n is None:
+        n = max(1, int((duration * float(np.clip(a.speed, 0.6, 1.6)) - PREP - SETTLE) // CYCLE))
+        n = min(n, 12)
+    return replace(a, end=a.start + duration, count=n)
+
+
+def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
+    n = _count(a)
+    span = a.duration
+    cycle = min(CYCLE, (span - 0.3) / (n + 0.8)) if n else CYCLE
+    prep = min(PREP, 0.37 * cycle)
+    flight = 0.4 * cycle * float(np.clip(a.scale, 0.6, 1.3)) ** 0.5 * ctx.jitter(a, 0.04)
+    height = GRAVITY * flight**2 / 8.0
+    direction = a.direction if a.direction in HEADING else None
+    step = (a.distance or DEFAULT_DISTANCE.get(direction or "", 0.0)) if direction else 0.0
+    turn = np.deg2rad(a.angle or 0.0) / n
+    t = buf.t
+    dz_t, dz_v = [a.start], [0.0]
+    flights = []
+    arm_keys: dict[int, list] = {LEFT: [], RIGHT: []}
+    for j in range(n):
+        t_crouch = a.start + prep + j * cycle
+        t_off = t_crouch + 0.13 * cycle
+        t_land = t_off + flight
+        dz_t += [t_crouch, t_off]
+        dz_v += [-CROUCH * a.scale ** 0.5, TAKEOFF_RISE]
+        dz_t += [t_land, t_land + 0.16 * cycle]
+        dz_v += [TAKEOFF_RISE, -0.1]
+        flights.append((t_off, t_land))
+        for side in (LEFT, RIGHT):
+            up = named("up" if a.style == "jack" else "diagonal_up", side)
+            down = named("rest", side) if a.style == "jack" else named("back", side)
+            arm_keys[side] += [(t_crouch, down), (t_off + 0.3 * flight, up), (t_land + 0.1 * cycle, named("forward_down", side))]
+        _feet(buf, a, j, t_off, t_land, height, step, direction, turn)
+    dz_t.append(min(a.end, dz_t[-1] + 0.35))
+    dz_v.append(0.0)
+    dz = keys(t, dz_t, dz_v)
+    for t_off, t_land in flights:
+        sel = (t >= t_off) & (t < t_land)
+        u = (t[sel] - t_off) / (t_land - t_off)
+        dz[sel] = TAKEOFF_RISE + height * 4.0 * u * (1.0 - u)
+    buf.pelvis_dz += dz
+    bend = np.clip(-dz, 0.0, None) / CROUCH
+    buf.add_trunk(bend, pitch=16.0)
+    buf.add_pelvis(bend, pitch=10.0, dx=-0.03)
+    for side in (LEFT, RIGHT):
+        gesture(buf, side, a.start, a.end, arm_keys[side])
+
+
+def _feet(buf: PoseBuffer, a: Action, j: int, t_off: float, t_land: float, height: float, step: float, direction: str | None, turn: float) -> None:
+    """Move the root during one flight and plan both feet through the air to their landing spots."""
+    if step or turn:
+        i0 = buf.frame(t_off)
+        xy0, yaw0 = buf.root_xy[i0].copy(), float(buf.root_yaw[i0])
+        heading = yaw0 + HEADING.get(direction or "forward", 0.0)
+        w = minjerk((buf.t - t_off) / max(t_land - t_off, 1e-3))
+        buf.root_xy[i0:] = xy0 + (step * w[i0:, None]) * np.array([np.cos(heading), np.sin(heading)])
+        buf.root_yaw[i0:] = yaw0 + turn * w[i0:]
+    hop = a.style == "hop"
+    wide = a.style == "jack" and j % 2 == 0
+    for side in (LEFT, RIGHT):
+        plan = buf.feet[side]
+        start, yaw0 = plan.placement(t_off - 1e-3)
+        width = 0.24 if wide else buf.body.foot_home(side)[1] * (1 if side == LEFT else -1)
+        end, yaw1 = home(buf, side, t_land, width)
+        raised = side != (LEFT if a.side == "left" else RIGHT) if hop else False
+        apex = 0.5 * (start + end) + np.array([0.0, 0.0, height + 0.06 + (0.15 if raised else 0.0)])
+        move = FootMove(
+            t0=t_off,
+            t1=t_land,
+            start=start,
+            end=end,
+            yaw0=yaw0,
+            yaw1=yaw0 + float((yaw1 - yaw0 + np.pi) % (2 * np.pi) - np.pi),
+            heel_rise=np.deg2rad(40.0),
+            heel_time=0.1,
+            path=((0.5, tuple(apex), np.deg2rad(25.0)), (0.85, tuple(end + [0.0, 0.0, 0.03]), np.deg2rad(15.0))),
+        )
+        plan.add(move)
+
+
+BEHAVIOURS: dict[str, Behaviour] = {
+    "jump": Behaviour(_natural, _apply, _resolve, lambda a: a.count is None and a.style == "jack", 0.9),
+}

@@ -1,0 +1,76 @@
+"""The rest pose and the idle motion a standing person always has (breathing, weight sway)."""
+
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
+import numpy as np
+
+from harmon.motion.generators.composer.synth.timing import smooth_noise
+
+if TYPE_CHECKING:
+    from harmon.motion.generators.composer.synth.pose import PoseBuffer
+
+
+def _unit(v: tuple[float, float, float]) -> np.ndarray:
+    a = np.asarray(v, dtype=np.float64)
+    return a / np.linalg.norm(a)
+
+
+def mirror(v: np.ndarray, side: int) -> np.ndarray:
+    """A left-side direction or point expressed for ``side`` (1 = right mirrors y)."""
+    v = np.array(v, dtype=np.float64)
+    if side == 1:
+        v[..., 1] = -v[..., 1]
+    return v
+
+
+# Named arm directions for the LEFT arm in the chest frame: (upper arm, forearm).
+ARM_POSES: dict[str, tuple[np.ndarray, np.ndarray]] = {
+    "rest": (_unit((0.03, 0.13, -1.0)), _unit((0.16, 0.06, -1.0))),
+    "up": (_unit((0.08, 0.2, 1.0)), _unit((0.06, 0.12, 1.0))),
+    "forward": (_unit((1.0, 0.06, 0.04)), _unit((1.0, 0.02, 0.06))),
+    "side": (_unit((0.0, 1.0, 0.1)), _unit((0.0, 1.0, 0.14))),
+    "diagonal_up": (_unit((0.5, 0.6, 0.62)), _unit((0.45, 0.5, 0.74))),
+    "forward_down": (_unit((0.7, 0.1, -0.7)), _unit((0.75, 0.05, -0.65))),
+    "back": (_unit((-0.5, 0.15, -0.85)), _unit((-0.45, 0.1, -0.9))),
+    "run": (_unit((-0.05, 0.12, -1.0)), _unit((0.9, -0.05, 0.35))),
+}
+
+
+def rest_arm(side: int) -> tuple[np.ndarray, np.ndarray]:
+    u, f = ARM_POSES["rest"]
+    return mirror(u, side), mirror(f, side)
+
+
+def arm_pose(name: str, side: int) -> tuple[np.ndarray, np.ndarray]:
+    u, f = ARM_POSES[name]
+    return mirror(u, side), mirror(f, side)
+
+
+def add_idle(buf: PoseBuffer, rng: np.random.Generator, level: float = 1.0) -> None:
+    """Breathing, a slow weight sway and small drifts of head and arms (in place)."""
+    t = buf.t
+    breath_f = rng.uniform(0.22, 0.3)  # [Hz]
+    breath = np.sin(2 * np.pi * breath_f * t + rng.uniform(0, 2 * np.pi))
+    buf.spine[:, 1] += level * np.deg2rad(0.8) * breath
+    buf.collar += level * np.deg2rad(0.8) * (0.5 + 0.5 * breath)[None]
+    buf.pelvis_shift[:, 1] += level * smooth_noise(t, rng, 0.12, 0.012)
+    buf.pelvis_shift[:, 0] += level * smooth_noise(t, rng, 0.09, 0.006)
+    buf.pelvis_ang[:, 0] += level * smooth_noise(t, rng, 0.12, np.deg2rad(0.8))
+    buf.neck[:, 1] += level * smooth_noise(t, rng, 0.1, np.deg2rad(2.0))
+    buf.neck[:, 2] += level * smooth_noise(t, rng, 0.07, np.deg2rad(3.0))
+    for side in (0, 1):
+        sway = level * smooth_noise(t, rng, 0.15, np.deg2rad(1.5))
+        swing_arm(buf, side, sway)
+
+
+def swing_arm(buf: PoseBuffer, side: int, angle: np.ndarray) -> None:
+    """Rotate one arm about the chest's lateral axis by ``angle`` (T,) [rad], + forward."""
+    c, s = np.cos(angle), np.sin(angle)
+    for arr in (buf.arm_upper[side], buf.arm_lower[side]):
+        x, z = arr[:, 0].copy(), arr[:, 2].copy()
+        # rotation about +y by -angle moves the hanging arm (-z) toward +x
+        arr[:, 0] = c * x - s * z
+        arr[:, 2] = s * x + c * z
+
