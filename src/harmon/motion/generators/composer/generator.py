@@ -1,0 +1,78 @@
+"""The composer backend: description -> motion plan -> joint trajectories, offline and deterministic."""
+
+from __future__ import annotations
+
+import logging
+import math
+from typing import Any
+
+from harmon.errors import InputError
+from harmon.motion.generators.base import GeneratedMotion
+from harmon.motion.generators.composer.body import Body
+from harmon.motion.generators.composer.interpret import interpret
+from harmon.motion.generators.composer.parser import parse
+from harmon.motion.generators.composer.plan import MotionPlan
+from harmon.motion.generators.composer.schedule import schedule
+from harmon.motion.generators.composer.synth import synthesize
+from harmon.types import HumanMotion
+
+log = logging.getLogger(__name__)
+
+MAX_DURATION = 600.0  # [s]
+MAX_TEXT = 5000  # characters read from a description
+
+
+def plan_motion(text: str, duration: float | None = None) -> MotionPlan:
+    """The timed plan of a description (``duration`` [s] or its natural length)."""
+    return schedule(text, interpret(parse(text[:MAX_TEXT])), duration)
+
+
+class ComposerGenerator:
+    """Built-in motion composer: parses the description into a plan and synthesises it.
+
+    Options: ``fps`` [Hz] of the output (default 30), ``height`` [m] of the body (default 1.72).
+    """
+
+    name = "composer"
+    OPTIONS = ("fps", "height")
+
+    def __init__(self, fps: float = 30.0, height: float = 1.72, **options: Any) -> None:
+        if options:
+            raise InputError("composer", f"unknown option(s) {sorted(options)}; valid: {', '.join(self.OPTIONS)}")
+        if not (isinstance(fps, int | float) and math.isfinite(fps) and 5.0 <= fps <= 240.0):
+            raise InputError("composer fps", f"must be between 5 and 240 Hz, got {fps!r}")
+        if not (isinstance(height, int | float) and math.isfinite(height) and 1.0 <= height <= 2.3):
+            raise InputError("composer height", f"must be between 1.0 and 2.3 m, got {height!r}")
+        self.fps = float(fps)
+        self.body = Body(height=float(height))
+
+    def plan(self, text: str, duration: float | None = None) -> MotionPlan:
+        return plan_motion(_check_text(text), _check_duration(duration))
+
+    def generate(self, text: str, duration: float | None = None, seed: int = 0) -> GeneratedMotion:
+        plan = self.plan(text, duration)
+        if not isinstance(seed, int) or isinstance(seed, bool):
+            raise InputError("seed", f"must be an integer, got {seed!r}")
+        joints = synthesize(plan, self.fps, seed, self.body)
+        if plan.idle:
+            log.info("composer understood nothing in %r; idle motion", text[:80])
+        human = HumanMotion(joints=joints, fps=self.fps, text=text, source="composer")
+        return GeneratedMotion(human=human, plan=plan.to_dict(), unparsed=plan.unparsed)
+
+
+def _check_text(text: Any) -> str:
+    if not isinstance(text, str):
+        raise InputError("description", f"must be text, got {type(text).__name__}")
+    return text
+
+
+def _check_duration(duration: Any) -> float | None:
+    if duration is None:
+        return None
+    try:
+        value = float(duration)
+    except (TypeError, ValueError):
+        raise InputError("duration", f"must be a number of seconds, got {duration!r}") from None
+    if not math.isfinite(value) or value <= 0 or value > MAX_DURATION:
+        raise InputError("duration", f"must be between 0 and {MAX_DURATION:g} s, got {duration!r}")
+    return value

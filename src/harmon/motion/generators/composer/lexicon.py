@@ -1,0 +1,419 @@
+"""The composer's vocabulary: action phrases, modifiers, spelling fixes, number words.
+
+Action patterns are lemma sequences; consecutive words of a pattern may be up to ``GAP`` words
+apart ("shakes his head" matches "shake head"). A pattern's kind is a body action (see
+``FAMILY``), a head cue (``head:nod``) or a finger gesture (``hand:fist``).
+"""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+GAP = 3  # words allowed between consecutive pattern words
+
+# kind -> family: travel moves the whole body over the floor; legs/body act over planted feet;
+# arms move only the arms; head and hand cues are kept for the editing stage.
+FAMILY: dict[str, str] = {
+    **dict.fromkeys(("walk", "jog", "run", "turn", "pushed", "stumble", "jump", "dance"), "travel"),
+    **dict.fromkeys(("kick", "lift_leg", "lunge", "step_in_place", "stomp"), "legs"),
+    **dict.fromkeys(
+        ("squat", "sit", "kneel", "crouch", "rise", "bow", "bend", "lean", "twist", "sway", "stand", "idle", "balance", "dodge"),
+        "body",
+    ),
+    **dict.fromkeys(
+        (
+            "wave", "raise", "spread", "cheer", "lower", "point", "reach", "show_hand", "high_five", "clap", "salute",
+            "punch", "push", "pull", "catch", "throw", "swing", "cross_arms", "hands_on", "shrug", "stretch", "hug",
+            "handshake", "wipe", "stir", "play", "pick_up", "put_down", "drink", "phone", "arm_circles", "flap",
+            "swim", "row", "juggle", "carry", "swing_arms", "rub",
+        ),
+        "arms",
+    ),
+}  # fmt: skip
+HEAD_KINDS = ("nod", "shake", "look", "tilt")
+HAND_GESTURES = ("thumbs_up", "thumbs_down", "fist", "v_sign", "point", "ok", "open", "grab", "count", "handshake")
+
+# (pattern, kind, fixed parameters). Longer patterns win over shorter ones.
+PATTERNS: list[tuple[str, str, dict]] = [
+    # --- head ---
+    ("nod", "head:nod", {}),
+    ("shake head", "head:shake", {}),
+    ("shake no", "head:shake", {}),
+    ("turn head", "head:look", {}),
+    ("rotate head", "head:look", {}),
+    ("move head", "head:look", {}),
+    ("look|gaze|glance|stare|peek|peer|watch", "head:look", {}),
+    ("look around", "head:look", {"direction": "around"}),
+    ("look over shoulder", "head:look", {"direction": "back"}),
+    ("look behind", "head:look", {"direction": "back"}),
+    ("tilt|cock|incline|tip head", "head:tilt", {}),
+    ("tilt", "head:tilt", {}),
+    ("bow|lower|drop|hang head", "head:look", {"direction": "down"}),
+    ("raise|lift head", "head:look", {"direction": "up"}),
+    # --- fingers ---
+    ("thumbs_up", "hand:thumbs_up", {"show": True}),
+    ("thumbs_down", "hand:thumbs_down", {"show": True}),
+    ("fist", "hand:fist", {"show": True}),
+    ("v_sign", "hand:v_sign", {"show": True}),
+    ("ok_sign", "hand:ok", {"show": True}),
+    ("open|spread hand|palm|finger", "hand:open", {"show": True}),
+    ("show palm|hand", "hand:open", {"show": True}),
+    ("grab|grasp|grip|clutch|seize", "hand:grab", {}),
+    ("count finger", "hand:count", {"show": True}),
+    ("count", "hand:count", {"show": True}),
+    ("show finger", "hand:count", {"show": True}),
+    ("index finger", "hand:point", {}),
+    ("shake hand", "handshake", {"cue": "handshake"}),
+    ("handshake", "handshake", {"cue": "handshake"}),
+    # --- travel ---
+    ("walk|stroll|wander|stride|pace|amble|saunter|trudge|hike|proceed|advance|travel|promenade|strut|tread", "walk", {}),
+    ("go|move|come", "walk", {"weak": True}),
+    ("walk|go|move|step on|in spot|place", "step_in_place", {}),
+    ("step|pace|sidestep|shuffle|slide|shift", "walk", {"stepping": True}),
+    ("sidestep", "walk", {"stepping": True, "direction": "side"}),
+    ("take step", "walk", {"stepping": True}),
+    ("tiptoe|sneak|creep|prowl|tip_toe", "walk", {"style": "sneak"}),
+    ("limp|hobble|stagger|totter|waddle", "walk", {"speed": 0.7}),
+    ("march", "walk", {"style": "march"}),
+    ("climb|ascend|descend|stair|staircase|ladder|step_up", "walk", {"style": "climb"}),
+    ("back up", "walk", {"direction": "backward"}),
+    ("retreat|reverse|backpedal", "walk", {"direction": "backward"}),
+    ("return", "walk", {"direction": "backward", "weak": True}),
+    ("jog|trot|skip|jogging", "jog", {}),
+    ("run|sprint|dash|race|rush|hurry|flee|sprinting", "run", {}),
+    ("jog|run on|in spot|place", "step_in_place", {"style": "jog"}),
+    ("march on|in spot|place", "step_in_place", {"style": "march"}),
+    ("high knee", "step_in_place", {"style": "knee"}),
+    ("turn|rotate|pivot|revolve|veer", "turn", {}),
+    ("turn around", "turn", {"direction": "around"}),
+    ("turn back", "turn", {"direction": "around"}),
+    ("about_face", "turn", {"direction": "around"}),
+    ("face", "turn", {"weak": True}),
+    ("spin|twirl|pirouette|whirl", "turn", {"style": "spin", "angle_abs": 360.0}),
+    ("push|shove|bump|hit|knock|nudge|jostle|perturb|disturb|strike", "pushed", {"passive": True}),
+    ("receive push|shove", "pushed", {}),
+    ("stumble|trip|tumble|fall|slip|misstep|totter", "stumble", {}),
+    ("lose balance", "stumble", {}),
+    ("recover|regain|catch balance", "stand", {"weak": True}),
+    ("recover|steady|stabilize|stabilise", "stand", {"weak": True}),
+    ("dodge|evade|duck|avoid", "dodge", {}),
+    ("jump|leap|bounce|spring", "jump", {}),
+    ("hop", "jump", {"style": "hop"}),
+    ("jumping_jack", "jump", {"style": "jack"}),
+    ("dance|boogie|groove|salsa|tango|disco|cha|samba|rumba|foxtrot|twist_dance", "dance", {}),
+    ("waltz|walzer", "dance", {"style": "waltz"}),
+    ("ballet|ballerina", "dance", {"style": "ballet"}),
+    # --- legs ---
+    ("kick|punt", "kick", {}),
+    ("stomp|stamp", "stomp", {}),
+    ("raise|lift|bring|pull knee", "lift_leg", {"style": "knee"}),
+    ("knee up", "lift_leg", {"style": "knee"}),
+    ("raise|lift|extend|swing leg", "lift_leg", {"style": "leg"}),
+    ("raise|lift foot", "lift_leg", {"style": "one_leg"}),
+    ("stand|balance|stay|remain on one leg|foot", "lift_leg", {"style": "one_leg", "stance": True}),
+    ("stand|balance|stay|remain on left|right leg|foot", "lift_leg", {"style": "one_leg", "stance": True}),
+    ("one_legged", "lift_leg", {"style": "one_leg"}),
+    ("flamingo", "lift_leg", {"style": "one_leg"}),
+    ("lunge", "lunge", {}),
+    ("fence|fencing", "lunge", {"style": "fencing", "direction": "forward"}),
+    # --- whole body ---
+    ("bow|curtsy|curtsey", "bow", {}),
+    ("squat|squad", "squat", {}),
+    ("crouch|hunker|cower", "crouch", {}),
+    ("get down", "crouch", {}),
+    ("all_fours", "crouch", {"scale": 1.2}),
+    ("crawl", "crouch", {"scale": 1.2}),
+    ("kneel|genuflect", "kneel", {}),
+    ("sit|seat|chair", "sit", {}),
+    ("stand_up", "rise", {}),
+    ("rise|arise", "rise", {}),
+    ("bend|stoop|hunch", "bend", {}),
+    ("bend over|down", "bend", {}),
+    ("touch toe", "bend", {"scale": 1.25}),
+    ("lean|incline|tilt body|torso", "lean", {}),
+    ("lean", "lean", {}),
+    ("twist|rotate|turn torso|hip|waist|trunk|upper_body", "twist", {}),
+    ("twist", "twist", {}),
+    ("sway|rock|wobble|wiggle", "sway", {}),
+    ("shake hip|body", "sway", {}),
+    ("stand|stay|remain|wait|pause|stop|halt|idle|rest|freeze|linger|pose", "stand", {}),
+    ("hold still", "stand", {}),
+    ("stand still", "stand", {}),
+    ("do nothing", "stand", {}),
+    ("balance", "balance", {}),
+    # --- arms ---
+    ("wave|waving|beckon", "wave", {}),
+    ("say hello|goodbye|bye|hi", "wave", {}),
+    ("greet", "wave", {}),
+    ("bye|goodbye|farewell", "wave", {"weak": True}),
+    ("raise|lift|put|hold|stick|bring|extend arm|hand", "raise", {}),
+    ("arm|hand up", "raise", {"direction": "up"}),
+    ("raise|lift|put|hold|extend|stick|bring up", "raise", {"direction": "up", "weak": True}),
+    ("raise|lift", "raise", {"weak": True}),
+    ("spread|open|stretch|extend|outstretch arm", "spread", {}),
+    ("arm out|outstretched|spread", "spread", {}),
+    ("t_pose", "spread", {}),
+    ("cheer|celebrate|rejoice|triumph|victory|hooray|hurray", "cheer", {}),
+    ("lower|drop|put|bring|take arm|hand down", "lower", {}),
+    ("lower|drop arm|hand", "lower", {}),
+    ("point|pointing|indicate", "point", {"cue": "point"}),
+    ("reach|reach_out", "reach", {}),
+    ("clap|applaud|applause", "clap", {}),
+    ("salute", "salute", {}),
+    ("punch|jab|uppercut|hook_punch|strike|smash|boxing|spar|karate|kickbox|kickboxing", "punch", {"cue": "fist"}),
+    ("throw punch", "punch", {"cue": "fist"}),
+    ("hit|strike|bang", "punch", {"cue": "fist", "weak": True}),
+    ("fight|boxer|shadowbox", "punch", {"cue": "fist", "style": "boxing"}),
+    ("push|press|shove", "push", {}),
+    ("pull|drag|tug|yank|haul|heave", "pull", {}),
+    ("throw|toss|pitch|hurl|fling|cast|lob|chuck|shoot", "throw", {}),
+    ("catch", "catch", {}),
+    ("cross|fold arm", "cross_arms", {}),
+    ("arm cross", "cross_arms", {}),
+    ("touch|cover|put|place|rest|hold|scratch|pat|rub|tap|grab|clutch|press|hold|wipe|clasp|cup|stroke hand head|face|hip|waist|chest|belly|stomach|mouth|ear|eye|forehead|chin|neck|shoulder|knee|hair|nose|cheek|heart|breast|temple|thigh", "hands_on", {}),
+    ("touch|cover|scratch|pat|rub|tap|clutch|hold|stroke|clasp|cup|grab|massage|wipe head|face|hip|waist|chest|belly|stomach|mouth|ear|eye|forehead|chin|neck|shoulder|knee|hair|nose|cheek|heart|temple|thigh|sweat|brow", "hands_on", {}),
+    ("hand on|over|to head|face|hip|waist|chest|belly|stomach|mouth|ear|eye|forehead|chin|neck|shoulder|knee|hair|heart", "hands_on", {}),
+    ("akimbo", "hands_on", {"target": "hips"}),
+    ("shrug", "shrug", {}),
+    ("stretch|stretching|warm|exercise|workout|gymnastic|calisthenics|yoga", "stretch", {}),
+    ("hug|embrace|cuddle", "hug", {}),
+    ("high_five", "high_five", {}),
+    ("wipe|clean|scrub|polish|dust|mop|sweep|wash|rub table|window|wall|desk", "wipe", {}),
+    ("wipe|clean|scrub|polish|dust|mop", "wipe", {}),
+    ("stir|mix|whisk|knead|cook", "stir", {}),
+    ("play|strum|pluck guitar|violin|drum|piano|flute|trumpet|triangle|instrument|cello|bass|keyboard|harp|saxophone|trombone", "play", {}),
+    ("guitar|violin|drum|piano|flute|trumpet|triangle|instrument|cello|drummer|guitarist|violinist|pianist", "play", {}),
+    ("strum", "play", {"style": "guitar"}),
+    ("golf|putt", "swing", {"style": "golf"}),
+    ("tennis|racket|racquet|badminton", "swing", {"style": "tennis"}),
+    ("baseball|bat|cricket|hockey", "swing", {"style": "bat"}),
+    ("swing club|bat|racket|racquet|golf", "swing", {}),
+    ("pick|lift|pick_up|grab|collect|gather|take|fetch|retrieve|get something|object|box|ball|thing|item|up|cup|bottle|glass|bag|stone", "pick_up", {"cue": "grab"}),
+    ("pick_up", "pick_up", {"cue": "grab"}),
+    ("put|place|set|lay|drop down|something|object|it|box|ball|table", "put_down", {}),
+    ("put_down", "put_down", {}),
+    ("drink|sip|gulp|eat|bite|taste|smoke", "drink", {}),
+    ("phone|telephone", "phone", {}),
+    ("circle|rotate|windmill|circling|swirl arm|hand", "arm_circles", {}),
+    ("arm circle", "arm_circles", {}),
+    ("circling|circular motion|movement", "arm_circles", {}),
+    ("windmill", "arm_circles", {}),
+    ("flap|wing|chicken|bird|fly", "flap", {}),
+    ("swim|breaststroke|backstroke|freestyle", "swim", {}),
+    ("row|paddle|paddling|canoe|kayak", "row", {}),
+    ("juggle", "juggle", {}),
+    ("carry|bring|transport", "carry", {}),
+    ("swing arm", "swing_arms", {}),
+    ("rub|wash hand", "rub", {}),
+]  # fmt: skip
+
+# words that name an arm or a leg (for side modifiers) and other nouns that take a plural
+ARM_WORDS = frozenset({"hand", "arm", "fist", "elbow", "palm", "finger", "wrist", "thumb"})
+LEG_WORDS = frozenset({"leg", "foot", "knee", "toe", "heel", "ankle", "thigh"})
+BODY_PARTS = frozenset({
+    "head", "face", "hip", "waist", "chest", "belly", "stomach", "mouth", "ear", "eye", "forehead", "chin",
+    "neck", "shoulder", "knee", "hair", "nose", "cheek", "heart", "breast", "temple", "thigh", "brow", "sweat",
+})  # fmt: skip
+NOUNS = ARM_WORDS | LEG_WORDS | BODY_PARTS | frozenset({"step", "time", "circle", "meter", "degree", "second", "squat", "jump", "kick", "clap", "wave", "punch", "turn", "lap", "round", "stride", "pace", "hop", "bow", "lunge"})
+
+# body-part words -> the landmark a hand goes to
+TARGET_ALIASES = {
+    "hip": "hips", "waist": "waist", "side": "hips", "face": "face", "eye": "eyes", "eyes": "eyes",
+    "mouth": "mouth", "lips": "mouth", "chin": "chin", "ear": "ear", "ears": "ear", "neck": "neck",
+    "chest": "chest", "heart": "heart", "breast": "chest", "stomach": "belly", "belly": "belly",
+    "tummy": "belly", "head": "head", "hair": "head_top", "forehead": "forehead", "shoulder": "shoulder",
+    "knee": "knees", "knees": "knees", "thigh": "knees", "nose": "mouth", "cheek": "eyes", "temple": "head",
+}  # fmt: skip
+
+# count nouns: "three jumps" gives the count of the action of that name
+COUNT_NOUNS = frozenset({"time", "squat", "jump", "kick", "clap", "wave", "punch", "hop", "bow", "lunge", "nod", "round", "repetition", "rep", "stomp", "throw", "stroke", "swing", "spin", "rotation", "lap", "pirouette", "circle", "leap", "twist"})
+STEP_NOUNS = frozenset({"step", "pace", "stride"})
+DISTANCE_UNITS = {"meter": 1.0, "metre": 1.0, "m": 1.0, "cm": 0.01, "centimeter": 0.01, "centimetre": 0.01, "foot": 0.3048, "ft": 0.3048, "yard": 0.9144, "mile": 1609.0}
+SECONDS = frozenset({"second", "sec", "s"})
+
+DIRECTIONS: dict[str, str] = {
+    "forward": "forward", "ahead": "forward", "straight": "forward", "front": "forward", "onward": "forward", "forth": "forward",
+    "backward": "backward", "back": "backward", "reverse": "backward", "behind": "backward", "rearward": "backward", "backwards": "backward",
+    "left": "left", "leftward": "left", "leftwards": "left", "right": "right", "rightward": "right", "rightwards": "right",
+    "sideways": "side", "sideway": "side", "sidewards": "side", "sideward": "side", "aside": "side", "laterally": "side", "lateral": "side", "side": "side",
+    "up": "up", "upward": "up", "upwards": "up", "overhead": "up", "skyward": "up", "high": "up", "above": "up", "air": "up", "ceiling": "up", "sky": "up",
+    "down": "down", "downward": "down", "downwards": "down", "low": "down", "floor": "down", "ground": "down",
+    "around": "around", "round": "around",
+    "circle": "circle", "circular": "circle", "circles": "circle", "ring": "circle", "loop": "circle",
+    "curve": "curve", "arc": "curve", "semicircle": "curve", "bend": "curve", "corner": "curve",
+    "clockwise": "clockwise", "counterclockwise": "counterclockwise", "anticlockwise": "counterclockwise",
+    "diagonal": "diagonal", "diagonally": "diagonal",
+    "back_and_forth": "back_and_forth", "left_and_right": "left_and_right", "side_to_side": "left_and_right", "up_and_down": "up_and_down",
+    "zigzag": "forward",
+}  # fmt: skip
+SPEEDS = {
+    "slow": 0.7, "slowly": 0.7, "leisurely": 0.72, "carefully": 0.75, "cautiously": 0.75, "casually": 0.85, "calmly": 0.8,
+    "gently": 0.8, "lazily": 0.72, "sluggishly": 0.65, "steadily": 0.9, "relaxed": 0.85, "gradually": 0.8,
+    "quick": 1.35, "quickly": 1.35, "fast": 1.4, "rapidly": 1.45, "swiftly": 1.35, "briskly": 1.3, "hastily": 1.35,
+    "hurriedly": 1.35, "energetically": 1.25, "vigorously": 1.3, "abruptly": 1.3, "suddenly": 1.25, "speedily": 1.4,
+    "normal": 1.0, "medium": 1.0, "moderate": 1.0, "moderately": 1.0, "regular": 1.0, "average": 1.0,
+}  # fmt: skip
+SIZES = {
+    "small": 0.65, "little": 0.65, "slight": 0.65, "slightly": 0.65, "bit": 0.65, "tiny": 0.55, "short": 0.7,
+    "light": 0.75, "lightly": 0.75, "half": 0.7, "shallow": 0.65, "halfhearted": 0.7, "partway": 0.65, "mini": 0.6,
+    "big": 1.35, "large": 1.35, "huge": 1.5, "wide": 1.3, "long": 1.4, "deep": 1.3, "deeply": 1.3, "far": 1.4,
+    "great": 1.3, "giant": 1.5, "larger": 1.4, "bigger": 1.4, "wider": 1.3, "strongly": 1.2, "full": 1.2, "hard": 1.2,
+}  # fmt: skip
+INTENSIFIERS = frozenset({"very", "really", "extremely", "quite", "super", "too"})
+SIDES = {"left": "left", "right": "right", "both": "both", "two": "both", "each": "both", "either": "right", "alternately": "alternate", "alternating": "alternate", "alternate": "alternate"}
+
+# connectors between clauses
+SEQUENCE_WORDS = frozenset({"then", "afterwards", "afterward", "later", "finally", "lastly", "eventually", "subsequently", "next", "before", "until", "till", "thereafter", "followed"})
+SIMULTANEOUS_WORDS = frozenset({"while", "whilst", "meanwhile", "simultaneously", "during", "as", "whereas"})
+NEGATIONS = frozenset({"not", "without", "never", "no", "nor"})
+
+STOPWORDS = frozenset({
+    "a", "an", "the", "this", "that", "these", "those", "his", "her", "its", "their", "my", "your", "our", "him", "them",
+    "it", "he", "she", "they", "person", "man", "woman", "human", "someone", "somebody", "robot", "humanoid", "subject",
+    "figure", "guy", "individual", "people", "character", "actor", "boy", "girl", "lady", "gentleman", "child", "kid",
+    "player", "dancer", "athlete", "body", "is", "are", "was", "were", "be", "been", "being", "am", "does", "did", "do",
+    "doing", "has", "have", "had", "having", "get", "receive", "will", "would", "can", "could", "should", "may", "might", "must",
+    "shall", "to", "of", "in", "on", "at", "with", "by", "for", "from", "into", "onto", "over", "under", "and", "or",
+    "but", "so", "then", "some", "any", "which", "who", "whom", "what", "where", "there", "here", "himself", "herself",
+    "itself", "themselves", "oneself", "one", "also", "just", "very", "really", "again", "still", "like", "if",
+    "though", "although", "because", "slightly", "bit", "begin", "begins", "start", "starts", "starting", "started",
+    "try", "tries", "trying", "attempt", "seem", "seems", "appear", "appears", "make", "makes", "making", "made",
+    "perform", "performs", "performing", "performed", "give", "gives", "execute", "executes", "motion", "motions",
+    "movement", "movements", "gesture", "gestures", "action", "actions", "way", "manner", "fashion", "style",
+    "position", "posture", "pose", "kind", "sort", "type", "sequence", "series", "something", "thing", "object",
+    "while", "as", "when", "after", "about", "around", "towards", "toward", "through", "across", "along", "off", "out",
+    "within", "between", "against", "upon", "than", "too", "same", "other", "another", "each", "every", "all",
+    "both", "few", "several", "many", "more", "most", "much", "such", "own", "stop", "until", "first", "second",
+    "now", "once", "ready", "quite", "rather", "somewhat", "almost", "nearly", "approximately", "roughly", "about",
+    "continue", "continues", "keep", "keeps", "going", "use", "uses", "using", "simple", "basic", "normal", "original",
+    "himself", "air", "place", "spot", "way", "time", "moment", "while", "further", "forth", "front", "behind",
+})  # fmt: skip
+FILLER = frozenset({
+    "motion", "movement", "gesture", "action", "something", "object", "thing", "item", "stuff", "way", "manner", "pose",
+    "position", "posture", "series", "sequence", "kind", "sort", "type", "bit", "part", "area", "room", "floor",
+    "ground", "table", "desk", "chair", "wall", "window", "ball", "box", "start", "starting", "end", "direction",
+    "speed", "pace", "distance", "path", "line", "track", "route", "location", "spot", "place", "front", "side",
+    "back", "support", "help", "activity", "exercise", "routine", "shape", "pattern", "number", "couple", "while",
+    "again", "once", "moment", "instance", "time", "amount", "level", "height", "size", "length", "axis", "origin",
+    "point", "music", "song", "rhythm", "beat", "lot", "body", "upper", "lower", "whole", "entire", "full", "sudden",
+    "hand", "arm", "leg", "foot", "feet", "head", "obstacle", "step", "original", "initial", "previous", "same",
+})  # fmt: skip
+
+IRREGULAR: dict[str, str] = {
+    "ran": "run", "running": "run", "runs": "run", "threw": "throw", "thrown": "throw", "stood": "stand",
+    "took": "take", "taken": "take", "bent": "bend", "knelt": "kneel", "kneeled": "kneel", "sat": "sit",
+    "sitting": "sit", "made": "make", "gave": "give", "given": "give", "shook": "shake", "shaken": "shake",
+    "held": "hold", "swung": "swing", "spun": "spin", "spinning": "spin", "went": "go", "gone": "go", "goes": "go",
+    "came": "come", "did": "do", "does": "do", "done": "do", "got": "get", "gotten": "get", "getting": "get",
+    "fell": "fall", "fallen": "fall", "leapt": "leap", "leaped": "leap", "caught": "catch", "struck": "strike",
+    "hit": "hit", "hitting": "hit", "put": "put", "putting": "put", "feet": "foot", "stepped": "step",
+    "stepping": "step", "hopped": "hop", "hopping": "hop", "jogged": "jog", "jogging": "jog", "clapped": "clap",
+    "clapping": "clap", "dropped": "drop", "dropping": "drop", "stopped": "stop", "stopping": "stop",
+    "flapped": "flap", "flapping": "flap", "slipped": "slip", "tripped": "trip", "tripping": "trip",
+    "skipped": "skip", "skipping": "skip", "nodded": "nod", "nodding": "nod", "grabbed": "grab",
+    "grabbing": "grab", "hugged": "hug", "hugging": "hug", "patted": "pat", "patting": "pat", "squatted": "squat",
+    "squatting": "squat", "swimming": "swim", "swam": "swim", "sprinted": "sprint", "rubbing": "rub",
+    "rubbed": "rub", "stirred": "stir", "stirring": "stir", "dancing": "dance", "lying": "lie", "lay": "lie",
+    "waving": "wave", "raising": "raise", "raises": "raise", "raised": "raise", "wiping": "wipe", "taking": "take",
+    "making": "make", "doing": "do", "leaves": "leave", "left": "left", "people": "person", "men": "man",
+    "women": "woman", "knees": "knee", "steps": "step", "arms": "arm", "hands": "hand", "legs": "leg",
+    "began": "begin", "begun": "begin", "brought": "bring", "flew": "fly", "flown": "fly", "sunk": "sink",
+    "sank": "sink", "bit": "bit", "slid": "slide", "hid": "hide", "swept": "sweep", "rode": "ride", "led": "lead",
+    "shot": "shoot", "spread": "spread", "cut": "cut", "set": "set", "lost": "lose", "kept": "keep", "felt": "feel",
+    "crept": "creep", "wound": "wind", "rose": "rise", "risen": "rise", "arose": "arise", "ate": "eat",
+    "eaten": "eat", "drank": "drink", "drunk": "drunk", "thumbs": "thumb", "fists": "fist", "fingers": "finger",
+    "waltzes": "waltz", "lunges": "lunge", "lunging": "lunge", "boxing": "boxing", "fencing": "fencing",
+    "circling": "circling", "waves": "wave", "pushed": "push", "pushing": "push", "shoved": "shove",
+    "circles": "circle", "curves": "curve", "degrees": "degree", "seconds": "second", "meters": "meter",
+    "metres": "metre", "times": "time", "jumps": "jump", "squats": "squat", "kicks": "kick", "claps": "clap",
+    "punches": "punch", "crosses": "cross", "touches": "touch", "reaches": "reach", "stretches": "stretch",
+    "catches": "catch", "wipes": "wipe", "dances": "dance", "poses": "pose", "rises": "rise", "hops": "hop",
+    "bows": "bow", "nods": "nod", "looks": "look", "turns": "turn", "walks": "walk", "sways": "sway",
+}  # fmt: skip
+TYPOS: dict[str, str] = {
+    "wals": "walks", "walkes": "walks", "wakling": "walking", "walkign": "walking", "wlaks": "walks", "trun": "turn",
+    "foreward": "forward", "forwards": "forward", "fowards": "forward", "foward": "forward", "quater": "quarter",
+    "squad": "squat", "squads": "squats", "sqatted": "squatted", "sqaut": "squat", "cirle": "circle",
+    "cricle": "circle", "rigth": "right", "rihgt": "right", "sholder": "shoulder", "degress": "degrees",
+    "perfoms": "performs", "preforms": "performs", "joggs": "jogs", "wawing": "waving",
+    "bendig": "bending", "beeing": "being", "counte": "counter", "conterclockwise": "counterclockwise",
+    "contercounterclockwise": "counterclockwise", "counterclock": "counterclockwise", "anticlock": "counterclockwise",
+    "strid": "stride", "litlle": "little", "continiues": "continues", "subect": "subject", "somesone": "someone",
+    "persond": "person", "peron": "person", "thean": "then", "hight": "height", "spining": "spinning", "ist": "is",
+    "tu": "to", "denn": "then", "backwords": "backwards", "bakwards": "backwards", "bak": "back", "okay": "ok",
+    "hes": "he", "shes": "she", "theyre": "they", "thier": "their", "teh": "the", "adn": "and", "wiht": "with",
+    "lef": "left", "leftside": "left", "rightside": "right", "rightt": "right", "lefthand": "left hand",
+    "righthand": "right hand", "handed": "hand", "armed": "arm", "legged": "leg", "footed": "foot",
+}  # fmt: skip
+
+# multi-word phrases joined into one token before matching (order matters: longer first)
+PHRASES: list[tuple[str, str]] = [
+    ("counter clockwise", "counterclockwise"), ("anti clockwise", "counterclockwise"), ("counter clock wise", "counterclockwise"),
+    ("clock wise", "clockwise"),
+    ("back and forth", "back_and_forth"), ("forth and back", "back_and_forth"), ("to and fro", "back_and_forth"),
+    ("forward and backward", "back_and_forth"), ("forwards and backwards", "back_and_forth"),
+    ("backward and forward", "back_and_forth"), ("backwards and forwards", "back_and_forth"),
+    ("left and right", "left_and_right"), ("right and left", "left_and_right"), ("side to side", "side_to_side"),
+    ("up and down", "up_and_down"), ("down and up", "up_and_down"),
+    ("one after another", "alternately"), ("one after the other", "alternately"),
+    ("again and again", "repeatedly"), ("over and over", "repeatedly"), ("all fours", "all_fours"),
+    ("thumbs up", "thumbs_up"), ("thumb up", "thumbs_up"), ("thumbs down", "thumbs_down"), ("thumb down", "thumbs_down"),
+    ("peace sign", "v_sign"), ("victory sign", "v_sign"), ("v sign", "v_sign"), ("peace gesture", "v_sign"),
+    ("ok sign", "ok_sign"), ("ok gesture", "ok_sign"), ("okay sign", "ok_sign"), ("ok symbol", "ok_sign"),
+    ("high five", "high_five"), ("jumping jacks", "jumping_jack"), ("jumping jack", "jumping_jack"),
+    ("jumping jax", "jumping_jack"), ("star jump", "jumping_jack"), ("star jumps", "jumping_jack"),
+    ("t pose", "t_pose"), ("about face", "about_face"), ("tip toe", "tip_toe"), ("tip toes", "tip_toe"),
+    ("one legged", "one_legged"), ("one leg", "one leg"), ("on the spot", "on spot"), ("in place", "in place"),
+    ("pick up", "pick_up"), ("picks up", "pick_up"), ("picked up", "pick_up"), ("picking up", "pick_up"),
+    ("put down", "put_down"), ("puts down", "put_down"), ("putting down", "put_down"), ("sets down", "put_down"),
+    ("stand up", "stand_up"), ("stands up", "stand_up"), ("standing up", "stand_up"), ("stood up", "stand_up"),
+    ("gets up", "stand_up"), ("get up", "stand_up"), ("getting up", "stand_up"), ("got up", "stand_up"),
+    ("upper body", "upper_body"), ("reach out", "reach_out"), ("reaches out", "reach_out"),
+    ("after that", "then"), ("after this", "then"), ("after which", "then"), ("and then", "then"),
+    ("at the same time", "simultaneously"), ("in the meantime", "meanwhile"), ("at once", "simultaneously"),
+    ("followed by", "then"), ("as if", "like"), ("as though", "like"), ("such as", "like"), ("as well", "also"),
+    ("a couple of", "2"), ("a couple", "2"), ("a few", "3"), ("a pair of", "2"), ("multiple", "3"), ("several", "3"),
+    ("a lot of", "3"), ("some steps", "3 steps"), ("few steps", "3 steps"), ("a step", "1 step"), ("a stride", "1 stride"),
+    ("step up", "step_up"), ("hook punch", "hook_punch"), ("twist dance", "twist_dance"),
+    ("dance like", "dance"), ("cha cha cha", "cha"), ("cha cha", "cha"),
+]  # fmt: skip
+NUMBER_WORDS: dict[str, float] = {
+    "zero": 0, "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8, "nine": 9,
+    "ten": 10, "eleven": 11, "twelve": 12, "thirteen": 13, "fourteen": 14, "fifteen": 15, "sixteen": 16,
+    "seventeen": 17, "eighteen": 18, "nineteen": 19, "twenty": 20, "thirty": 30, "forty": 40, "fifty": 50,
+    "sixty": 60, "seventy": 70, "eighty": 80, "ninety": 90, "hundred": 100,
+}  # fmt: skip
+COUNT_WORDS = {"once": 1, "twice": 2, "thrice": 3, "repeatedly": 3, "several": 3, "triple": 3, "double": 2}
+
+
+def pattern_words() -> set[str]:
+    words: set[str] = set()
+    for pattern, _, _ in PATTERNS:
+        for element in pattern.split():
+            words.update(element.split("|"))
+    return words
+
+
+@lru_cache(maxsize=1)
+def vocabulary() -> frozenset[str]:
+    """Every lemma the parser gives meaning to."""
+    words = pattern_words()
+    words |= set(DIRECTIONS) | set(SPEEDS) | set(SIZES) | set(SIDES) | set(COUNT_WORDS) | set(NUMBER_WORDS)
+    words |= ARM_WORDS | LEG_WORDS | BODY_PARTS | NOUNS | COUNT_NOUNS | STEP_NOUNS | set(DISTANCE_UNITS)
+    words |= SECONDS | INTENSIFIERS | SEQUENCE_WORDS | SIMULTANEOUS_WORDS | NEGATIONS | FILLER | STOPWORDS
+    words |= {"quarter", "half", "full", "complete", "whole", "entire", "degree", "hello", "goodbye", "again", "repeat"}
+    words |= {"table", "window", "wall", "desk", "floor", "ground", "ball", "spot", "place", "in", "on"}
+    return frozenset(words)
+
+
+@lru_cache(maxsize=1)
+def surface_forms() -> dict[str, str]:
+    """Inflected forms of the content vocabulary -> lemma, for repairing misspellings."""
+    out: dict[str, str] = {}
+    for lemma in pattern_words() | set(DIRECTIONS) | set(SPEEDS) | set(SIZES) | BODY_PARTS | ARM_WORDS | LEG_WORDS:
+        if len(lemma) < 4 or "_" in lemma:
+            continue
+        stem = lemma[:-1] if lemma.endswith("e") else lemma
+        for form in (lemma, lemma + "s", lemma + "es", stem + "ing", stem + "ed"):
+            out.setdefault(form, lemma)
+    return out

@@ -1,0 +1,263 @@
+"""Timing: which entries run together (blocks), how long each block takes, and fitting the whole
+timeline to a requested duration (extending repeatable actions, slowing, idle padding, or trimming)."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field, replace
+
+from harmon.motion.generators.composer import lexicon as lx
+from harmon.motion.generators.composer.interpret import Entry, Interpreted
+from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue, MotionPlan
+from harmon.motion.generators.composer.synth import BEHAVIOURS
+from harmon.motion.generators.composer.synth import head as head_timing
+
+LEAD_IN = 0.35  # [s] standing before the first action (room for anticipation)
+TAIL = 0.5  # [s] settling after the last one
+GAP = 0.1  # [s] between consecutive blocks
+HAND_HOLD = 2.2  # [s] natural length of a finger gesture on its own
+IDLE_LENGTH = 4.0  # [s] of a motion with nothing understood
+MAX_STRETCH = 4.0  # a repeatable block may grow to this many times its natural length
+MAX_SLOW = 1.3  # other blocks may be slowed by this factor
+MIN_SQUEEZE = 0.6  # or sped up to this factor
+HELD_POSES = frozenset({"raise", "spread", "point", "reach", "stretch", "cheer", "hands_on", "cross_arms", "show_hand"})
+DOWN_POSES = frozenset({"squat", "sit", "kneel", "crouch"})
+
+
+@dataclass
+class Block:
+    """Entries that start together."""
+
+    body: list[Action] = field(default_factory=list)
+    head: list[HeadCue] = field(default_factory=list)
+    hands: list[HandCue] = field(default_factory=list)
+    length: float = 0.0  # [s]
+
+    def add(self, entry: Entry) -> None:
+        if isinstance(entry, Action):
+            self.body.append(entry)
+        elif isinstance(entry, HeadCue):
+            self.head.append(entry)
+        else:
+            self.hands.append(entry)
+
+    def merge(self, other: Block) -> None:
+        self.body += other.body
+        self.head += other.head
+        self.hands += other.hands
+
+    @property
+    def families(self) -> set[str]:
+        return {lx.FAMILY.get(a.kind, "body") for a in self.body}
+
+    def natural(self) -> float:
+        lengths = [max(BEHAVIOURS[a.kind].natural(a), BEHAVIOURS[a.kind].min_duration) for a in self.body if a.kind in BEHAVIOURS]
+        lengths += [head_timing.natural(c) for c in self.head]
+        if not self.body:
+            lengths += [HAND_HOLD for _ in self.hands]
+        return max(lengths, default=1.0)
+
+    def flexible(self) -> bool:
+        if not self.body:
+            return True
+        return all(BEHAVIOURS[a.kind].flexible(a) for a in self.body if a.kind in BEHAVIOURS)
+
+
+def blocks_of(clauses: list[Interpreted]) -> list[Block]:
+    """Group interpreted clauses into blocks on one sequential timeline."""
+    blocks: list[Block] = []
+    for clause in clauses:
+        if not clause.entries:
+            if clause.repeat and blocks and blocks[-1].body:
+                again = Block()
+                again.merge(blocks[-1])
+                blocks.append(again)
+            continue
+        sub = _within(clause)
+        first, rest = sub[0], sub[1:]
+        if blocks and clause.relation == "sim":
+            blocks[-1].merge(first)
+        elif blocks and clause.relation in ("and", "comma") and _joinable(blocks[-1], first):
+            blocks[-1].merge(first)
+        elif blocks and clause.relation == "after":
+            blocks[-1:-1] = sub
+            continue
+        else:
+            blocks.append(first)
+        blocks += rest
+    return _tidy(blocks)
+
+
+def _within(clause: Interpreted) -> list[Block]:
+    out = [Block()]
+    for entry, item in clause.entries:
+        cur = out[-1]
+        if not isinstance(entry, Action) or not cur.body:
+            cur.add(entry)
+            continue
+        fam = lx.FAMILY.get(entry.kind, "body")
+        if entry.kind == "show_hand" or _compatible(cur.families, fam) or entry.kind in ("stand", "idle"):
+            cur.add(entry)
+        else:
+            nxt = Block()
+            nxt.add(entry)
+            out.append(nxt)
+    return out
+
+
+def _compatible(families: set[str], fam: str) -> bool:
+    return (families <= {"travel"} and fam == "arms") or (families <= {"arms"} and fam == "travel")
+
+
+def _joinable(prev: Block, new: Block) -> bool:
+    if not new.body or not prev.body:
+        return True
+    if all(a.kind in ("stand", "idle") for a in prev.body):
+        return True
+    fam_prev, fam_new = prev.families, new.families
+    return (fam_prev <= {"travel"} and fam_new <= {"arms"}) or (fam_prev <= {"arms"} and fam_new <= {"travel"})
+
+
+def _tidy(blocks: list[Block]) -> list[Block]:
+    """Drop redundant entries: "stand" beside real actions, "lower" after a held raise, "stand up" after a squat."""
+    out: list[Block] = []
+    for block in blocks:
+        if len(block.body) > 1:
+            block.body = [a for a in block.body if a.kind not in ("stand", "idle")] or block.body[:1]
+            busy = {s for a in block.body if a.kind != "show_hand" and lx.FAMILY.get(a.kind) == "arms" for s in _sides(a)}
+            block.body = [a for a in block.body if a.kind != "show_hand" or not set(_sides(a)) & busy]
+        prev = out[-1] if out else None
+        if prev is not None and prev.body:
+            kinds_prev = {a.kind for a in prev.body}
+            if all(a.kind == "lower" for a in block.body) and block.body and kinds_prev & HELD_POSES:
+                block.body = []
+            if all(a.kind == "rise" for a in block.body) and block.body and kinds_prev & DOWN_POSES:
+                block.body = []
+        if block.body or block.head or block.hands:
+            out.append(block)
+    return out
+
+
+def _sides(a: Action) -> tuple[str, ...]:
+    return ("left", "right") if a.side in (None, "both") else (a.side,)
+
+
+def schedule(text: str, clauses: list[Interpreted], duration: float | None) -> MotionPlan:
+    """The timed plan: natural length, or fitted to ``duration`` [s]."""
+    unparsed = tuple(p for c in clauses for p in c.unparsed)
+    blocks = blocks_of(clauses)
+    if not blocks:
+        length = duration if duration is not None else IDLE_LENGTH
+        note = "nothing in the description was understood; the motion is a natural idle stance"
+        return MotionPlan(
+            text=text,
+            duration=length,
+            actions=(Action(kind="idle", start=0.0, end=length, phrase=""),),
+            unparsed=unparsed,
+            idle=True,
+            notes=(note,),
+        )
+    for b in blocks:
+        b.length = b.natural()
+    lead, tail, fit = LEAD_IN, TAIL, "natural"
+    if duration is not None:
+        lead, tail, fit = _fit(blocks, duration)
+    actions, heads, hands = _place(blocks, lead)
+    end = lead + sum(b.length for b in blocks) + GAP * (len(blocks) - 1) + tail
+    total = duration if duration is not None else end
+    if fit == "trimmed":
+        actions = [replace(a, end=min(a.end, total)) for a in actions if a.start < total - 0.2]
+        heads = [replace(c, end=min(c.end, total)) for c in heads if c.start < total - 0.2]
+        hands = [replace(c, end=min(c.end, total)) for c in hands if c.start < total - 0.2]
+    notes = ()
+    if not any(a.kind not in ("show_hand",) for a in actions) and (heads or hands):
+        notes = ("the body stands while the head and hands act",)
+    return MotionPlan(
+        text=text,
+        duration=round(float(total), 4),
+        actions=tuple(actions),
+        head=tuple(heads),
+        hands=tuple(hands),
+        unparsed=unparsed,
+        fit=fit,
+        notes=notes,
+    )
+
+
+def _fit(blocks: list[Block], duration: float) -> tuple[float, float, str]:
+    """Adjust block lengths in place for a total of ``duration``; returns (lead, tail, how)."""
+    gaps = GAP * (len(blocks) - 1)
+    natural = [b.length for b in blocks]
+    room = duration - LEAD_IN - TAIL - gaps
+    have = sum(natural)
+    if room >= have:
+        extra = room - have
+        flex = [k for k, b in enumerate(blocks) if b.flexible()]
+        fit = "natural"
+        if flex and extra > 0.05:
+            cap = sum(natural[k] * (MAX_STRETCH - 1.0) for k in flex)
+            use = min(extra, cap)
+            for k in flex:
+                blocks[k].length += use * natural[k] / sum(natural[j] for j in flex)
+            extra -= use
+            fit = "stretched"
+        if extra > 0.05:
+            rigid = [k for k in range(len(blocks)) if k not in flex]
+            slow = min(extra, sum(natural[k] * (MAX_SLOW - 1.0) for k in rigid)) if rigid else 0.0
+            for k in rigid:
+                blocks[k].length += slow * natural[k] / sum(natural[j] for j in rigid)
+            extra -= slow
+            if extra > 0.05:
+                fit = "padded"
+        lead = LEAD_IN + min(0.5, 0.3 * max(extra, 0.0))
+        return lead, duration - lead - gaps - sum(b.length for b in blocks), fit
+    lead, tail = max(0.1, min(LEAD_IN, 0.08 * duration)), max(0.15, min(TAIL, 0.1 * duration))
+    room = duration - lead - tail - gaps
+    floor = [max(BEHAVIOURS[a.kind].min_duration for a in b.body if a.kind in BEHAVIOURS) if b.body else 0.6 for b in blocks]
+    squeeze = [max(f, MIN_SQUEEZE * n) for f, n in zip(floor, natural, strict=True)]
+    if sum(squeeze) <= room:
+        k = (room - sum(squeeze)) / max(sum(natural) - sum(squeeze), 1e-9)
+        for b, s, n in zip(blocks, squeeze, natural, strict=True):
+            b.length = s + k * (n - s)
+        return lead, duration - lead - gaps - sum(b.length for b in blocks), "compressed"
+    for b, s in zip(blocks, squeeze, strict=True):
+        b.length = s
+    return lead, tail, "trimmed"
+
+
+def _place(blocks: list[Block], lead: float) -> tuple[list[Action], list[HeadCue], list[HandCue]]:
+    actions: list[Action] = []
+    heads: list[HeadCue] = []
+    hands: list[HandCue] = []
+    t = lead
+    for b in blocks:
+        windows: dict[str, tuple[float, float]] = {}
+        for track, a in enumerate(b.body):
+            beh = BEHAVIOURS.get(a.kind)
+            nat = max(beh.natural(a), beh.min_duration) if beh else b.length
+            if beh is None or beh.flexible(a) or nat >= b.length - 0.05 or len(b.body) == 1:
+                start, span = t, b.length
+            else:
+                start, span = t + min(0.3, 0.5 * (b.length - nat)), nat
+            placed = replace(a, start=round(start, 4), end=round(start + span, 4), track=track)
+            placed = beh.resolve(placed, span) if beh else placed
+            actions.append(replace(placed, start=round(placed.start, 4), end=round(placed.end, 4)))
+            windows.setdefault(a.phrase, (start, start + span))
+        for c in b.head:
+            nat = head_timing.natural(c)
+            if not b.body:
+                start, end = t, t + b.length
+            elif c.kind in ("look", "tilt"):
+                start, end = t + 0.2, t + max(nat, b.length - 0.2)
+            else:
+                start, end = t + 0.2, t + 0.2 + min(nat, b.length)
+            heads.append(head_timing.resolve(c, round(start, 4), round(end, 4)))
+        seen = set()
+        for c in b.hands:
+            key = (c.gesture, c.side)
+            if key in seen:
+                continue
+            seen.add(key)
+            start, end = windows.get(c.phrase, (t, t + b.length))
+            hands.append(replace(c, start=round(start + 0.25, 4), end=round(max(start + 0.5, end - 0.25), 4)))
+        t += b.length + GAP
+    return actions, heads, hands
