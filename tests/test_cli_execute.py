@@ -54,6 +54,7 @@ def test_execute_motion_keeps_the_rest_of_the_folder(motion_dir, tmp_path):
     [
         (["--rate", "0"], "rate"),
         (["--robot-backend", "ros"], "ros"),
+        (["--robot-backend", "grx", "--grx-server", "127.0.0.1"], "walking"),  # refused before connecting
     ],
 )
 def test_bad_options_exit_2_without_output(motion_dir, tmp_path, capsys, args, needle):

@@ -26,7 +26,6 @@ def test_waving_arm_tracks_within_5_degrees_rms_and_feet_touch_the_floor():
     assert np.ptp(elbow) > np.deg2rad(40)  # the simulated elbow really waved
 
 
-@pytest.mark.slow
 def test_simulation_video_of_a_walk(tmp_path):
     plan = plan_execution(straight_walk(0.6, seconds=2.0), ROBOT)
     result = simulate_plan(plan, ROBOT, out_dir=tmp_path, config=SimConfig(video_size=128, video_fps=15.0))

@@ -2,7 +2,7 @@
 
 Plan (one clock, walking commands, enveloped joint targets) -> self-collision check -> balance
 while standing -> optional MuJoCo simulation with a video -> exports -> stream to a robot backend
-(``dry-run`` by default) -> ``report.json``. The folder ``OUT/execute`` appears whole or not at all.
+(``dry-run`` by default, or ``grx``) -> ``report.json``. The folder ``OUT/execute`` appears whole or not at all.
 """
 
 from __future__ import annotations
@@ -100,14 +100,16 @@ def execute_motion(
     report.set("locomotion", _locomotion_summary(plan))
     report.set("safety", plan.safety_report())
     executed = plan.whole_body_motion(text=motion.text, source=motion.source)
-    with report.stage("collisions"):
-        collisions = check_self_collisions(executed)
-    report.set("self_collisions", collisions.summary())
-    with report.stage("balance"):
-        report.set("balance", balance_report(robot, executed, plan.locomotion.segments))
-    step(2)
     final = Path(out_dir) / EXECUTE_DIR
     with atomic_output_dir(final) as tmp:
+        adapter = make_adapter(backend, plan, log_dir=tmp, **(backend_options or {}))
+        adapter.check_plan(plan)
+        with report.stage("collisions"):
+            collisions = check_self_collisions(executed)
+        report.set("self_collisions", collisions.summary())
+        with report.stage("balance"):
+            report.set("balance", balance_report(robot, executed, plan.locomotion.segments))
+        step(2)
         simulation = None
         if sim:
             with report.stage("simulate"):
@@ -118,7 +120,6 @@ def execute_motion(
             files = export_plan(plan, robot, tmp)
         step(4)
         with report.stage("stream"):
-            adapter = make_adapter(backend, plan, log_dir=tmp, **(backend_options or {}))
             with adapter:
                 stats = stream_plan(adapter, plan, realtime=backend != "dry-run")
             report.set("backend", {**adapter.summary(), "stream": stats.as_dict()})

@@ -59,6 +59,9 @@ class RobotAdapter(ABC):
         if not self._connected:
             raise DeviceNotConnectedError(self.name)
 
+    def check_plan(self, plan) -> None:
+        """Refuse, before connecting, a plan this backend cannot carry out (raise an AdapterError)."""
+
     @abstractmethod
     def connect(self) -> None: ...
 

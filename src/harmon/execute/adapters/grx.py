@@ -1,0 +1,130 @@
+"""``grx`` backend: Fourier's GRx client (``fourier-grx-client``, Zenoh) driving a GR1's upper body.
+
+Install with the ``grx`` extra (``pip install 'harmon[grx]'``; it pulls the Zenoh release the client
+pins). The client talks to the ``fourier-grx`` server running on the robot (TCP port 7447, Zenoh
+namespace ``gr`` by default) and streams 32 joint position targets in degrees, in this order:
+legs (12), waist (3), head (3), left arm (7), right arm (7). The order and the head's
+pitch-roll-yaw sequence follow the client's documentation of ``RobotClient.move_joints``.
+
+What this adapter does:
+
+- ``connect``: opens the client (the client checks the server answers ``robot/info``), enables the
+  motors only when asked (``enable=True``);
+- the first upper-body target is approached with an interpolated move over ``approach_s`` seconds;
+  after that, each target is sent as it comes (the player paces the stream at the control rate);
+- only the waist, head and arms are sent (``ControlGroup.UPPER_EXTENDED``); the legs keep their
+  measured positions, the client fills them in. The Fourier hands are separate devices with their
+  own SDK and are not driven here;
+- walking: client 0.1.5 has no walking-command interface, so a plan with walk segments is refused
+  before connecting (:class:`UnsupportedCommandError`); zero commands are accepted;
+- ``stop``: aborts any move and holds the measured positions.
+"""
+
+from __future__ import annotations
+
+import logging
+
+import numpy as np
+
+from harmon.errors import MissingDependencyError
+from harmon.execute.adapters.base import AdapterError, RobotAdapter, UnsupportedCommandError
+
+log = logging.getLogger(__name__)
+
+# GRx joint order (32) as URDF joint names of the GR1T1
+GRX_JOINTS: tuple[str, ...] = (
+    "left_hip_roll_joint", "left_hip_yaw_joint", "left_hip_pitch_joint", "left_knee_pitch_joint",
+    "left_ankle_pitch_joint", "left_ankle_roll_joint",
+    "right_hip_roll_joint", "right_hip_yaw_joint", "right_hip_pitch_joint", "right_knee_pitch_joint",
+    "right_ankle_pitch_joint", "right_ankle_roll_joint",
+    "waist_yaw_joint", "waist_pitch_joint", "waist_roll_joint",
+    "head_pitch_joint", "head_roll_joint", "head_yaw_joint",
+    "left_shoulder_pitch_joint", "left_shoulder_roll_joint", "left_shoulder_yaw_joint", "left_elbow_pitch_joint",
+    "left_wrist_yaw_joint", "left_wrist_roll_joint", "left_wrist_pitch_joint",
+    "right_shoulder_pitch_joint", "right_shoulder_roll_joint", "right_shoulder_yaw_joint", "right_elbow_pitch_joint",
+    "right_wrist_yaw_joint", "right_wrist_roll_joint", "right_wrist_pitch_joint",
+)  # fmt: skip
+UPPER_START = 12  # ControlGroup.UPPER_EXTENDED = (12, 20): waist, head, arms
+STREAMED: tuple[str, ...] = GRX_JOINTS[UPPER_START:]
+ZERO = 1e-9  # walking commands below this are "stand"
+
+
+class GrxAdapter(RobotAdapter):
+    name = "grx"
+    supports_locomotion = False
+
+    def __init__(
+        self,
+        rate: float,
+        *,
+        server_ip: str = "localhost",
+        namespace: str = "gr",
+        enable: bool = False,
+        approach_s: float = 2.0,
+    ) -> None:
+        super().__init__(STREAMED, rate)
+        self.server_ip = server_ip
+        self.namespace = namespace
+        self.enable = enable
+        self.approach_s = float(approach_s)
+        self._client = None
+        self._sent = 0
+
+    def check_plan(self, plan) -> None:
+        if any(s.mode == "walk" for s in plan.locomotion.segments):
+            raise UnsupportedCommandError(
+                self.name,
+                "walking commands",
+                "fourier-grx-client has no walking interface; run the walk with the robot's own walking "
+                "controller from execute/locomotion.json, or use --robot-backend dry-run",
+            )
+
+    def connect(self) -> None:
+        try:
+            from fourier_grx_client import RobotClient
+        except ImportError as exc:
+            raise MissingDependencyError("the grx robot backend", "pip install 'harmon[grx]' (fourier-grx-client)") from exc
+        try:
+            self._client = RobotClient(namespace=self.namespace, server_ip=self.server_ip)
+        except Exception as exc:  # the client raises its own ConnectionError subclass
+            raise AdapterError(f"grx: no robot server at {self.server_ip} (namespace {self.namespace!r}): {exc}") from None
+        if self._client.joint_positions is None or np.ndim(self._client.joint_positions) == 0:
+            self._client.close()
+            raise AdapterError(f"grx: the server at {self.server_ip} publishes no joint states")
+        if self.enable:
+            self._client.enable()
+        self._connected = True
+
+    def send_upper_body(self, t: float, positions: np.ndarray) -> None:
+        from fourier_grx_client import ControlGroup
+
+        self._require_connected()
+        degrees = np.rad2deg(np.asarray(positions, dtype=np.float64))
+        duration = self.approach_s if self._sent == 0 else 0.0
+        self._client.move_joints(ControlGroup.UPPER_EXTENDED, degrees, duration=duration, degrees=True, blocking=True)
+        self._sent += 1
+
+    def send_locomotion(self, t: float, vx: float, vy: float, yaw_rate: float) -> None:
+        self._require_connected()
+        if max(abs(vx), abs(vy), abs(yaw_rate)) > ZERO:
+            raise UnsupportedCommandError(self.name, "walking commands", "fourier-grx-client has no walking interface")
+
+    def stop(self) -> None:
+        self._require_connected()
+        self._client.abort()
+
+    def disconnect(self) -> None:
+        if self._client is not None:
+            self._client.close()
+            self._client = None
+        self._connected = False
+
+    def summary(self) -> dict:
+        return {
+            "backend": self.name,
+            "server": f"tcp/{self.server_ip}:7447",
+            "namespace": self.namespace,
+            "targets_sent": self._sent,
+            "joints": list(self.joint_names),
+            "not_sent": "legs (walking controller), hands (separate SDK)",
+        }

@@ -1,0 +1,133 @@
+"""The grx backend against a local fake GRx server (a Zenoh peer on 127.0.0.1:7447)."""
+
+from __future__ import annotations
+
+import gc
+import json
+import socket
+import threading
+import time
+
+import numpy as np
+import pytest
+
+pytest.importorskip("fourier_grx_client", reason="the grx extra is not installed")
+import msgpack  # noqa: E402  (installed with the client)
+import zenoh  # noqa: E402
+
+from harmon.execute.adapters import AdapterError, UnsupportedCommandError, make_adapter, stream_plan  # noqa: E402
+from harmon.execute.adapters.grx import GRX_JOINTS  # noqa: E402
+from harmon.execute.plan import plan_execution  # noqa: E402
+from harmon.robots import load_robot  # noqa: E402
+from tests.robot_motions import straight_walk, wave  # noqa: E402
+
+ROBOT = load_robot("gr1t1")
+PORT = 7447  # the client always connects to this port
+LEG_POSE = [0.0, 0.0, -15.0, 30.0, -15.0, 0.0] * 2  # [deg] what the fake robot's legs report
+
+
+class FakeGrxServer:
+    """Answers ``robot/info`` and ``control/enable``, publishes joint states, records position commands."""
+
+    def __init__(self, namespace: str = "gr") -> None:
+        conf = zenoh.Config()
+        conf.insert_json5("mode", '"peer"')
+        conf.insert_json5("listen/endpoints", json.dumps([f"tcp/127.0.0.1:{PORT}"]))
+        conf.insert_json5("scouting/multicast/enabled", "false")
+        conf.insert_json5("scouting/gossip/enabled", "false")
+        self.session = zenoh.open(conf)
+        self.commands: list[list[float]] = []
+        self.enabled: list[str] = []
+        self.position = LEG_POSE + [0.0] * 20  # [deg], 32 joints
+        self._handles = [
+            self.session.declare_queryable(f"{namespace}/robot/info", self._info),
+            self.session.declare_queryable(f"{namespace}/control/enable", self._enable),
+            self.session.declare_subscriber(f"{namespace}/control/joints/position", self._command),
+        ]
+        self._state = self.session.declare_publisher(f"{namespace}/joint/position")
+        self._stop = threading.Event()
+        self._thread = threading.Thread(target=self._publish, daemon=True)
+        self._thread.start()
+
+    def _info(self, query) -> None:
+        query.reply(zenoh.Sample(query.key_expr, msgpack.packb({"robot": "fake GR1T1"})))
+
+    def _enable(self, query) -> None:
+        self.enabled.append(msgpack.unpackb(query.value.payload))
+        query.reply(zenoh.Sample(query.key_expr, msgpack.packb("OK")))
+
+    def _command(self, sample) -> None:
+        self.commands.append(list(msgpack.unpackb(sample.payload)))
+
+    def _publish(self) -> None:
+        while not self._stop.is_set():
+            self._state.put(msgpack.packb(list(self.position)))
+            time.sleep(0.005)
+
+    def close(self) -> None:
+        self._stop.set()
+        self._thread.join()
+        for handle in [*self._handles, self._state]:
+            handle.undeclare()
+        self.session.close()
+        # the listening socket goes only with the last reference to the session
+        self._handles, self._state, self.session = [], None, None
+        gc.collect()
+
+
+def _port_free(wait_s: float = 3.0) -> bool:
+    """Whether nothing listens on the port (a closing Zenoh session may take a moment to let go)."""
+    deadline = time.monotonic() + wait_s
+    while True:
+        with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as s:
+            if s.connect_ex(("127.0.0.1", PORT)) != 0:
+                return True
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.1)
+
+
+@pytest.fixture
+def server():
+    if not _port_free():
+        pytest.skip(f"port {PORT} is in use on this machine")
+    fake = FakeGrxServer()
+    time.sleep(0.2)
+    yield fake
+    fake.close()
+
+
+def test_upper_body_stream_reaches_the_robot_in_grx_order_and_degrees(server):
+    plan = plan_execution(wave(seconds=0.6, frequency=1.0), ROBOT)
+    robot = make_adapter("grx", plan, server_ip="127.0.0.1", enable=True, approach_s=0.1)
+    with robot:
+        stats = stream_plan(robot, plan, realtime=True)
+    time.sleep(0.2)
+    assert server.enabled == ["ON"]
+    sent = np.array(server.commands)  # (K, 32) [deg]
+    assert sent.shape[1] == 32 and len(sent) >= stats.ticks
+    assert np.allclose(sent[:, :12], LEG_POSE)  # legs held where the robot reports them
+    elbow = GRX_JOINTS.index("right_elbow_pitch_joint")
+    expected = np.rad2deg(plan.upper_body.select(("right_elbow_pitch_joint",)).targets[-1, 0])
+    streamed = sent[:, elbow]
+    assert np.any(np.abs(streamed - expected) < 1e-6)  # the last target arrived, in degrees
+    assert np.ptp(streamed) > 30.0  # the wave reached the elbow
+    assert stats.realtime and stats.ticks == plan.timeline.num_ticks
+    assert robot.summary()["targets_sent"] == stats.ticks
+
+
+def test_walking_plan_is_refused_before_connecting():
+    plan = plan_execution(straight_walk(0.5, seconds=2.0), ROBOT)
+    robot = make_adapter("grx", plan, server_ip="127.0.0.1")
+    with pytest.raises(UnsupportedCommandError, match="walking"):
+        robot.check_plan(plan)
+    assert not robot.is_connected
+
+
+def test_no_server_is_a_clear_adapter_error():
+    if not _port_free():
+        pytest.skip(f"port {PORT} is in use on this machine")
+    plan = plan_execution(wave(seconds=0.5), ROBOT)
+    robot = make_adapter("grx", plan, server_ip="127.0.0.1")
+    with pytest.raises(AdapterError, match="no robot server at 127.0.0.1"):
+        robot.connect()
