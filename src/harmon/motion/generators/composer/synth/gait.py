@@ -17,6 +17,7 @@ from harmon.motion.generators.composer.synth.rest import arm_pose, swing_arm
 from harmon.motion.generators.composer.synth.timing import cosine_series, envelope, slerp
 
 TOE_OUT = np.deg2rad(4.0)  # [rad] feet point slightly outward
+PLANT_AT = 0.42  # a foot lands where the root will be this far into its stance (the rear leg extends by toe-off)
 
 
 @dataclass(frozen=True)
@@ -43,7 +44,7 @@ class Gait:
 GAITS: dict[str, Gait] = {
     g.name: g
     for g in (
-        Gait("walk", 1.15, 0.55, 0.40, 0.09, 0.085, 28, 0.016, 0.022, 18, 5, 2, 0.0, 0.7),
+        Gait("walk", 1.1, 0.5, 0.40, 0.09, 0.085, 20, 0.016, 0.022, 18, 5, 2, 0.0, 0.7),
         Gait("jog", 2.1, 0.37, 0.60, 0.14, 0.06, 35, -0.025, 0.012, 32, 6, 6, 0.035, 0.6, 0.8),
         Gait("run", 3.0, 0.33, 0.64, 0.18, 0.055, 40, -0.035, 0.01, 40, 7, 9, 0.05, 0.8, 1.0),
         Gait("back", 0.65, 0.6, 0.40, 0.07, 0.09, 0, 0.01, 0.02, 9, 3, -1, 0.01, 0.6),
@@ -96,7 +97,7 @@ def take_steps(buf: PoseBuffer, window: StepWindow, lead: int, closing: bool) ->
     extra = 0
     for _ in range(600):
         moving = t_lift < window.t1 - 0.05
-        target, yaw = home(buf, foot, min(t_lift + t_swing + stance / 2.0, window.t1), gait.width)
+        target, yaw = home(buf, foot, min(t_lift + t_swing + PLANT_AT * stance, window.t1), gait.width)
         cur, cur_yaw = buf.feet[foot].placement(t_lift)
         needed = np.linalg.norm(target[:2] - cur[:2]) > 0.03 or abs(_wrap(yaw - cur_yaw)) > np.deg2rad(6)
         if not moving:
@@ -115,7 +116,7 @@ def take_steps(buf: PoseBuffer, window: StepWindow, lead: int, closing: bool) ->
                 yaw1=cur_yaw + _wrap(yaw - cur_yaw),
                 lift=gait.lift * (0.6 if not moving else 1.0),
                 heel_rise=rise,
-                heel_time=0.3 * stance if rise else 0.0,
+                heel_time=0.35 * stance if rise else 0.0,
             )
             if buf.feet[foot].add(move):
                 window.landings.append((move.t1, foot))
