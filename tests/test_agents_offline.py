@@ -116,7 +116,14 @@ def test_judge_measures_and_adjust_chooses_primitives_that_close_the_gap(robot, 
     side = judge(OFFLINE, "a person raises the right arm to the side", obs, [], 0)
     assert side.success is True
     plan = adjust(OFFLINE, "a person raises the right hand above the head", high.suggestion, obs, [], 1)
-    assert [e.movement.right_wrist for e in plan] == ["no_change", "move_up;move_up;move_up", "move_up;move_up;move_up", "no_change"]
+    assert [e.movement.right_wrist for e in plan][::3] == ["no_change", "no_change"]
+    for i in (1, 2):  # the chained primitives raise the hand toward above the head, within the arm's reach
+        chain = parse_commands(plan[i].movement.right_wrist)
+        assert chain[0].name == "move_up"
+        moved = obs.world["right_hand"][i] + chain_offset(chain, "right", obs, i)
+        assert moved[2] > obs.world["right_hand"][i][2] + 0.3
+        assert moved[2] > obs.world["head"][i][2] - 0.02
+        assert np.linalg.norm(moved - obs.world["right_shoulder"][i]) < 0.62
     assert all(e.movement.left_wrist == "no_change" for e in plan)
     flex = adjust(OFFLINE, "a person raises the right hand above the head", high.suggestion, obs, [], 1, "flexible")
     gap = obs.points["head"][1, 2] + 0.12 - obs.hand("right")[1, 2]

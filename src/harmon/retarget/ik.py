@@ -21,6 +21,7 @@ from pink.tasks import FrameTask, PostureTask
 from harmon.errors import HarmonError
 from harmon.retarget.floor_limit import FloorLimit
 from harmon.retarget.frame_velocity_limit import FrameVelocityLimit
+from harmon.retarget.frozen_limit import FrozenLimit
 from harmon.retarget.targets import ORIENTATION_TASKS, POSITION_TASKS, IkTargets
 from harmon.robots.model import RobotModel
 
@@ -66,6 +67,9 @@ class Retargeter:
         self.floor_limit = FloorLimit(self.model, robot)
         self._neutral_rot = self._neutral_rotations()
         self._frame_ids = {n: self.model.getFrameId(f) for n, f in self.frames.items()}
+        legs = [self.model.joints[self.model.getJointId(j)].idx_q for j in robot.spec.groups["legs"]]
+        self._held_q = np.array([*range(7), *legs])  # configuration indices of base and legs
+        self._held_v = np.array([*range(6), *(i - 1 for i in legs)])  # their tangent indices
 
     def _neutral_rotations(self) -> dict[str, np.ndarray]:
         data = self.model.createData()
@@ -117,12 +121,16 @@ class Retargeter:
         *,
         reference: np.ndarray | None = None,
         changed: np.ndarray | None = None,
+        hold: np.ndarray | None = None,
     ) -> IkSolution:
         """Joint trajectory tracking ``targets``; ``q0`` (nq,) warm start for frame 0.
 
         With ``reference`` (T, nq), an earlier solution, and ``changed`` (T,) bool, the frames whose
         targets changed: only those are solved again, each run warm-started from the reference frame
         before it and continued until the new solution rejoins the reference.
+
+        With ``hold`` (T, nq), the floating base and the legs follow ``hold`` exactly and only the
+        upper body is solved (the editing stage moves the arms, never the lower body).
         """
         n = targets.num_frames
         dt = 1.0 / targets.fps
@@ -134,6 +142,8 @@ class Retargeter:
         out = np.empty((n, self.model.nq))
         frame_limit = FrameVelocityLimit(self.model, dt)
         limits = [self.configuration_limit, frame_limit, self.floor_limit]
+        if hold is not None:
+            limits = [self.configuration_limit, frame_limit, FrozenLimit(self.model.nv, self._held_v)]
         # soles are kept level while the foot is on or just above the floor
         level = {name: targets.level_sole(name) for name in ("l_ankle", "r_ankle")}
         partial = reference is not None and changed is not None
@@ -154,7 +164,11 @@ class Retargeter:
                 rot = targets.rotations.get(name)
                 rot = (rot[t] @ self._neutral_rot[name]) if rot is not None else np.eye(3)
                 task.set_target(pin.SE3(rot, targets.positions[name][t] if name in targets.positions else np.zeros(3)))
-            if t == 0 and q0 is None:
+            if hold is not None:
+                q = configuration.q.copy()
+                q[self._held_q] = hold[t][self._held_q]
+                configuration.update(q)
+            if t == 0 and q0 is None and hold is None:
                 # no previous frame: converge from the standing pose, velocity limits do not apply
                 for _ in range(WARMUP_ITERATIONS):
                     self._step(configuration, all_tasks, dt, [self.configuration_limit], t)

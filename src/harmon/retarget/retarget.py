@@ -204,28 +204,43 @@ def retarget(
 
 
 def resolve(result: RetargetResult, wrist_offsets: dict[str, np.ndarray]) -> RetargetResult:
-    """Re-solve IK with the wrist targets moved by ``wrist_offsets`` and all else unchanged.
+    """Re-solve the upper body with the wrist targets moved by ``wrist_offsets``, all else unchanged.
 
     ``wrist_offsets`` maps "left" / "right" (or "l_wrist" / "r_wrist") to (T, 3) [m] world-frame
-    displacements. Returns a new result; the input is not modified.
+    displacements. The floating base and the legs keep their trajectories exactly (the lower body
+    belongs to the locomotion controller); waist, head and arms are solved again. Returns a new
+    result; the input is not modified.
     """
     model = load_robot(result.motion.robot)
-    targets = result.raw_targets()  # the floor correction is recomputed for the new solution
+    targets = result.targets
     for side, delta in wrist_offsets.items():
         joint = {"left": "l_wrist", "right": "r_wrist"}.get(side, side)
         targets = targets.offset(joint, np.asarray(delta, dtype=float))
     retargeter = _retargeter(model)
-    root_pos, root_quat, joint_pos, targets, q0, offset, t_ik = _solve_and_place(
-        model, retargeter, targets, result.q0, None
-    )
     old = result.motion
-    motion = model.make_motion(old.fps, joint_pos, root_pos, root_quat, text=old.text, source=old.source)
+    hold = _reduced_q(model, retargeter, old)
+    start = time.perf_counter()
+    solution = retargeter.solve(targets, q0=hold[0], hold=hold)
+    t_ik = time.perf_counter() - start
+    _, _, joint_pos = _expand(model, solution)
+    keep = np.setdiff1d(np.arange(len(model.joint_names)), model.indices(solution.joint_names))
+    joint_pos[:, keep] = model.reorder(old)[:, keep]  # fingers (locked in IK) as they were
+    motion = model.make_motion(old.fps, joint_pos, old.root_pos, old.root_quat, text=old.text, source=old.source)
     report = dict(result.report)
     report["keypoint_error"] = _keypoint_errors(model, motion, targets)
     report["seconds"] = {**report.get("seconds", {}), "ik": t_ik}
     return RetargetResult(
-        motion=motion, targets=targets, fit=result.fit, report=report, q0=q0, floor_offset=offset
+        motion=motion, targets=targets, fit=result.fit, report=report, q0=hold[0], floor_offset=result.floor_offset
     )
+
+
+def _reduced_q(model: RobotModel, retargeter: Retargeter, motion: RobotMotion) -> np.ndarray:
+    """(T, nq) configurations of the IK's reduced model for a robot motion."""
+    q = np.empty((motion.num_frames, 7 + len(retargeter.joint_names)))
+    q[:, :3] = motion.root_pos
+    q[:, 3:7] = np.concatenate([motion.root_quat[:, 1:], motion.root_quat[:, :1]], axis=1)  # xyzw
+    q[:, 7:] = model.reorder(motion)[:, model.indices(retargeter.joint_names)]
+    return q
 
 
 _RETARGETERS: dict[str, Retargeter] = {}

@@ -40,6 +40,9 @@ def failures(goals: list[Goal], obs: Observation) -> dict[str, dict[int, list[Go
     return out
 
 
+ARM_REACH = 0.58  # [m] shoulder keypoint to hand of the GR1's straight arm is 0.60 m
+
+
 def _residual(goals: list[Goal], obs: Observation, i: int, hand: np.ndarray) -> float:
     """[m] how far a hand at ``hand`` (body frame) is from meeting every goal at sampled frame i."""
     return float(np.linalg.norm(sum((g.error(obs, i, hand) for g in goals), np.zeros(3))))
@@ -107,8 +110,14 @@ def choose_commands(
                 left -= MAX_DISTANCE
         return tuple(out) or (Command("no_change", 0.0),)
     chosen: list[Command] = []
+    shoulder = obs.points[f"{side}_shoulder"][i]
+
+    def cost(point: np.ndarray) -> float:
+        # a target past the arm's reach cannot be met: count the overreach as error too
+        return _residual(goals, obs, i, point) + max(float(np.linalg.norm(point - shoulder)) - ARM_REACH, 0.0)
+
     for _ in range(MAX_CHAIN):
-        now = _residual(goals, obs, i, hand)
+        now = cost(hand)
         if now == 0.0:
             break
         best, best_left = None, now
@@ -116,7 +125,7 @@ def choose_commands(
             if name == "no_change":
                 continue
             moved = hand + _move(name, distance, hand, obs, i, side)
-            left = _residual(goals, obs, i, moved)
+            left = cost(moved)
             if left < best_left - MIN_GAIN or (left == 0.0 < best_left):
                 best, best_left = (name, moved), left
         if best is None:
