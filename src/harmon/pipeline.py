@@ -110,6 +110,61 @@ def retarget_file(
     return RunResult(out=Path(out), motion=result.motion, human=human, report=report.to_dict(), files=_moved(files, out))
 
 
+@dataclass(frozen=True)
+class EditOptions:
+    """The editing stage's options (``mode`` "none" skips it)."""
+
+    mode: str = "harmon"  # harmon | retarget-only | vlm-only | no-head-finger | none
+    llm: str = "offline"  # offline | replay:DIR/agents | a model name at an OpenAI-compatible endpoint
+    base_url: str | None = None
+    primitives: str = "fixed"  # fixed | flexible
+
+    def check(self) -> None:
+        from harmon.edit import MODES
+
+        if self.mode != "none" and self.mode not in MODES:
+            from harmon.errors import UnknownNameError
+
+            raise UnknownNameError("editing mode", self.mode, [*MODES, "none"])
+
+
+@dataclass(frozen=True)
+class ExecuteOptions:
+    """The execution stage's options, for ``harmon generate --execute``."""
+
+    rate: float = 50.0  # [Hz]
+    sim: bool = False
+    backend: str = "dry-run"
+
+
+def _edit_stage(
+    tmp: Path, result: RetargetResult, text: str, edit: EditOptions, report: Report, progress: Progress | None
+) -> RobotMotion:
+    if edit.mode == "none":
+        report.set("edit", {"mode": "none"})
+        return result.motion
+    from harmon.edit import edit_motion
+
+    with report.stage("edit"):
+        edited = edit_motion(
+            result.motion, text=text, out_dir=tmp, llm=edit.llm, base_url=edit.base_url, mode=edit.mode,
+            primitives=edit.primitives, retarget=result, progress=_stage_progress(progress, "edit"),
+        )  # fmt: skip
+    report.set("edit", edited.report)
+    return edited.motion
+
+
+def _execute_stage(tmp: Path, motion: RobotMotion, options: ExecuteOptions, report: Report, progress: Progress | None) -> None:
+    from harmon.execute import execute_motion
+
+    with report.stage("execute"):
+        executed = execute_motion(
+            motion, tmp, rate=options.rate, sim=options.sim, backend=options.backend,
+            progress=_stage_progress(progress, "execute"),
+        )  # fmt: skip
+    report.set("execute", executed.report)
+
+
 def generate(
     text: str,
     out: Path,
@@ -120,29 +175,36 @@ def generate(
     duration: float | None = None,
     render: bool = True,
     generator_options: dict[str, Any] | None = None,
+    edit: EditOptions | None = None,
+    execute: ExecuteOptions | None = None,
     progress: Progress | None = None,
 ) -> RunResult:
-    """Language to robot motion: generate, fit, retarget, (render); writes the output folder."""
+    """Language to robot motion: generate, fit, retarget, edit, (render), (execute); writes ``out``."""
     from harmon.motion.generators import get_generator
 
+    edit = edit or EditOptions()
+    edit.check()
     report = Report()
     load_robot(robot)
     backend = get_generator(generator, **(generator_options or {}))
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)
     human = replace(generated.human, text=text, source=generated.human.source or f"generator:{generator}")
-    result = _retarget_stage(human, robot, report, progress)
-    motion = result.motion
     report.set("text", text)
     report.set("generator", generator)
     report.set("seed", seed)
     report.set("robot", robot)
     with atomic_output_dir(out) as tmp:
+        result = _retarget_stage(human, robot, report, progress)
+        motion = _edit_stage(tmp, result, text, edit, report, progress)
         files = _write_core(tmp, motion, human)
         plan = {"text": text, "generator": generator, "plan": generated.plan, "unparsed": list(generated.unparsed)}
         (tmp / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
         files["plan"] = tmp / "plan.json"
         if render:
             files.update(_render_stage(tmp, motion, report, progress))
+        if execute is not None:
+            _execute_stage(tmp, motion, execute, report, progress)
+            files["execute"] = tmp / "execute"
         report.write(tmp / "report.json")
     return RunResult(out=Path(out), motion=motion, human=human, report=report.to_dict(), files=_moved(files, out))
