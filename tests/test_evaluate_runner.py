@@ -5,7 +5,6 @@ from __future__ import annotations
 import json
 
 import numpy as np
-import pytest
 
 from harmon.evaluate.prompts import load_prompts
 from harmon.evaluate.runner import EvalOptions, evaluate_motion, run_eval
@@ -54,9 +53,7 @@ def test_a_right_arm_raise_passes_the_right_prompt_and_fails_the_left(tmp_path):
 
 
 
-@pytest.mark.slow
 def test_run_eval_writes_a_folder_per_prompt_and_results(tmp_path):
-    pytest.importorskip("harmon.motion.generators.composer")
     path = prompts_file(tmp_path, RIGHT_UP, LEFT_UP)
     out = tmp_path / "eval"
     seen = []

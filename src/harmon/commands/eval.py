@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import sys
-from enum import Enum
 from pathlib import Path
 from typing import Annotated
 
@@ -17,13 +16,6 @@ from harmon.commands.generate import Generator, generator_options
 from harmon.errors import InputError
 
 
-class Mode(str, Enum):
-    harmon = "harmon"
-    retarget_only = "retarget-only"
-    vlm_only = "vlm-only"
-    no_head_finger = "no-head-finger"
-
-
 def run(
     prompts: Annotated[Path, typer.Argument(help="JSON-lines prompts file: {id, text, preds} per line.")],
     out: Annotated[Path, typer.Option("--out", help="Output folder: one folder per prompt id and results.json.")],
@@ -34,13 +26,15 @@ def run(
     seed: Annotated[int, typer.Option(help="Random seed used for every prompt.")] = 0,
     duration: Annotated[float | None, typer.Option(help="Motion length in seconds (default: the generator's choice).")] = None,
     render: Annotated[bool, typer.Option("--render/--no-render", help="Render each motion (off by default: faster).")] = False,
-    mode: Annotated[Mode, typer.Option(help="Editing variant: the full system or a baseline.")] = Mode.harmon,
-    llm: Annotated[str | None, typer.Option(help="LLM/VLM model for the editing stage.")] = None,
-    llm_base_url: Annotated[str | None, typer.Option(help="Base URL of an OpenAI-compatible API.")] = None,
+    mode: Annotated[str, typer.Option(help="Editing: harmon, or a baseline: retarget-only, vlm-only, no-head-finger, none.")] = "harmon",
+    llm: Annotated[str, typer.Option(help="Editing agents: offline (rules), replay:DIR/agents, or a model name at an OpenAI-compatible endpoint.")] = "offline",
+    llm_base_url: Annotated[str | None, typer.Option(help="Base URL of the OpenAI-compatible endpoint.")] = None,
+    primitives: Annotated[str, typer.Option(help="Wrist primitives: fixed or flexible.")] = "fixed",
     jobs: Annotated[int, typer.Option(help="Prompts generated in parallel processes.")] = 1,
 ) -> None:
     """Generate every prompt, check its predicates and the output contract; print a table, write DIR/results.json."""
     from harmon.evaluate.runner import EvalOptions, run_eval
+    from harmon.pipeline import EditOptions
 
     if duration is not None and not (0.5 <= duration <= 60.0):
         raise InputError("--duration", f"must be between 0.5 and 60 seconds, got {duration}")
@@ -49,7 +43,7 @@ def run(
     options = EvalOptions(
         generator=generator.value, robot=robot, seed=seed, duration=duration, render=render,
         generator_options=generator_options(generator.value, library, motion_file),
-        edit_options={"mode": mode.value if mode is not Mode.harmon else None, "llm": llm, "llm_base_url": llm_base_url},
+        edit=EditOptions(mode=mode, llm=llm, base_url=llm_base_url, primitives=primitives),
         jobs=jobs,
     )  # fmt: skip
     console = Console()
@@ -75,5 +69,3 @@ def run(
         f"[bold]{s['passed']}/{s['total']} passed[/bold] (predicates {s['predicates_passed']}, contract "
         f"{s['contract_passed']}, errors {s['errors']}) in {s['seconds']:.1f} s; results: {escape(str(out / 'results.json'))}"
     )
-    if run_.ignored_options:
-        console.print(f"note: the pipeline does not take {', '.join(run_.ignored_options)} yet; ignored")

@@ -7,13 +7,12 @@ failed with its error; the run goes on (it is a measurement), unless every promp
 
 from __future__ import annotations
 
-import inspect
 import json
 import logging
 import time
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
-from dataclasses import dataclass, field
+from dataclasses import asdict, dataclass, field
 from multiprocessing import get_context
 from pathlib import Path
 from typing import Any
@@ -25,6 +24,7 @@ from harmon.evaluate.predicates import PredicateResult
 from harmon.evaluate.prompts import EvalPrompt, load_prompts
 from harmon.evaluate.signals import Signals
 from harmon.io.atomic import atomic_output_dir
+from harmon.pipeline import EditOptions, generate
 from harmon.robots import load_robot
 from harmon.types import RobotMotion
 
@@ -51,7 +51,7 @@ class EvalOptions:
     duration: float | None = None  # [s] None: the generator's choice
     render: bool = False
     generator_options: dict[str, Any] = field(default_factory=dict)  # e.g. {"library": Path}
-    edit_options: dict[str, Any] = field(default_factory=dict)  # mode, llm, llm_base_url
+    edit: EditOptions = field(default_factory=EditOptions)  # mode, llm, base_url, primitives
     jobs: int = 1  # worker processes
 
 
@@ -103,7 +103,6 @@ class EvalRun:
     prompts: tuple[EvalPrompt, ...]
     results: tuple[PromptResult, ...]  # in file order
     seconds: float  # [s] wall time
-    ignored_options: tuple[str, ...] = ()  # edit options the pipeline does not take yet
 
     @property
     def passed(self) -> int:
@@ -126,25 +125,14 @@ def evaluate_motion(prompt: EvalPrompt, motion: RobotMotion) -> tuple[tuple[Pred
     return tuple(p.evaluate(signals) for p in prompt.preds), check_contract(motion, kin.robot, kin)
 
 
-def _accepted(fn: Callable[..., Any], options: dict[str, Any]) -> tuple[dict[str, Any], list[str]]:
-    """The options ``fn`` takes by keyword, and the names of those it does not."""
-    params = inspect.signature(fn).parameters
-    if any(p.kind is inspect.Parameter.VAR_KEYWORD for p in params.values()):
-        return dict(options), []
-    taken = {k: v for k, v in options.items() if k in params}
-    return taken, sorted(set(options) - set(taken))
-
-
 def run_prompt(prompt: EvalPrompt, folder: Path, options: EvalOptions) -> PromptResult:
     """Generate one prompt into ``folder`` and evaluate it; a failure is recorded, not raised."""
-    from harmon.pipeline import generate
-
     start = time.perf_counter()
-    edit, _ = _accepted(generate, {k: v for k, v in options.edit_options.items() if v is not None})
     try:
         result = generate(
             prompt.text, folder, generator=options.generator, robot=options.robot, seed=options.seed,
-            duration=options.duration, render=options.render, generator_options=options.generator_options, **edit,
+            duration=options.duration, render=options.render, generator_options=options.generator_options,
+            edit=options.edit,
         )  # fmt: skip
         preds, contract = evaluate_motion(prompt, result.motion)
     except Exception as exc:  # noqa: BLE001 - one prompt's failure is a measurement, not a crash
@@ -161,14 +149,10 @@ def run_eval(
     on_result: Callable[[PromptResult, int, int], None] | None = None,
 ) -> EvalRun:
     """Evaluate every prompt of ``prompts_file``; ``on_result(result, done, total)`` reports progress."""
-    from harmon.pipeline import generate
-
     options = options or EvalOptions()
-    robot = load_robot(options.robot)  # an unknown robot fails before any work
+    robot = load_robot(options.robot)  # bad options and bad prompts fail before any work
+    options.edit.check()
     prompts = tuple(load_prompts(prompts_file, tuple(robot.spec.keypoints)))
-    _, ignored = _accepted(generate, {k: v for k, v in options.edit_options.items() if v is not None})
-    if ignored:
-        log.warning("the pipeline does not take %s yet; they are ignored", ", ".join(ignored))
     start = time.perf_counter()
     by_id: dict[str, PromptResult] = {}
     with atomic_output_dir(out) as tmp:
@@ -180,7 +164,7 @@ def run_eval(
         failed = [r for r in results if r.error is not None]
         if len(failed) == len(results):
             raise GenerationFailed(failed[0].id, failed[0].error or "")
-        run = EvalRun(Path(out), prompts, results, time.perf_counter() - start, tuple(ignored))
+        run = EvalRun(Path(out), prompts, results, time.perf_counter() - start)
         _write_results(tmp / RESULTS_FILE, run, options)
     return run
 
@@ -204,8 +188,7 @@ def _write_results(path: Path, run: EvalRun, options: EvalOptions) -> None:
             "generator": options.generator, "robot": options.robot, "seed": options.seed,
             "duration": options.duration, "render": options.render,
             "generator_options": {k: str(v) for k, v in options.generator_options.items()},
-            "edit_options": {k: v for k, v in options.edit_options.items() if v is not None},
-            "ignored_options": list(run.ignored_options), "jobs": options.jobs,
+            "edit": asdict(options.edit), "jobs": options.jobs,
         },
         "prompts": [r.to_dict(p.raw_preds) for p, r in zip(run.prompts, run.results)],
     }  # fmt: skip
