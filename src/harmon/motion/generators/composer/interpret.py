@@ -104,9 +104,14 @@ def interpret(clauses: list[Clause]) -> list[Interpreted]:
         entries: list[tuple[Entry, Item]] = []
         items = [it for it in clause.items if not it.negated]
         strong = [it for it in items if not it.weak]
+        arm_items = [it for it in items if it.family == "arms"]
         for item in items:
             if item.weak and (strong or _weak_walk_rejected(item, clause)):
                 continue
+            if item.family == "hand" and arm_items:
+                item.fixed = {k: v for k, v in item.fixed.items() if k != "show"}
+                if not any(k == "side" for k, _ in item.mods):
+                    item.mods += [(k, v) for k, v in arm_items[0].mods if k in ("side", "plural")]
             for entry in _entries(item, Mods.of(item), last_side):
                 entries.append((entry, item))
                 side = getattr(entry, "side", None)
@@ -123,7 +128,8 @@ def _weak_walk_rejected(item: Item, clause: Clause) -> bool:
     if item.kind != "walk":
         return False
     m = Mods.of(item)
-    travel = any(d in TRAVEL_DIRS for d in m.dirs) or m.steps or m.distance or m.circle
+    dirs = m.dirs + [item.fixed.get("direction", "")]
+    travel = any(d in TRAVEL_DIRS for d in dirs) or m.steps or m.distance or m.circle
     arms = any(t.lemma in lx.ARM_WORDS for t in clause.tokens)
     return not travel or arms
 
@@ -220,6 +226,12 @@ def _travel(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Actio
     if "curve" in dirs:
         angle = sign * abs(m.angle if m.angle is not None else 90.0)
         return [Action(kind=kind, direction="curve", angle=angle, distance=m.distance, steps=m.steps, **common)]
+    if item.fixed.get("curve_from_turn"):
+        angle = sign * abs(m.angle if m.angle is not None else (180.0 if dirs & {"around", "backward"} else 90.0))
+        if dirs & {"forward", "straight"} or m.steps or m.distance:
+            walk = Action(kind=kind, direction="forward", distance=m.distance, steps=m.steps, **common)
+            return [walk, Action(kind="turn", angle=angle, direction="left" if angle > 0 else "right", speed=m.speed)]
+        return [Action(kind=kind, direction="curve", angle=angle, **common)]
     stepping = bool(item.fixed.get("stepping"))
     steps = m.steps
     direction = "forward"
@@ -281,7 +293,7 @@ def _jump(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
         direction = "left"
     style = item.fixed.get("style") or ("hop" if "one" in m.sides and m.limb == "leg" else None)
     angle = m.angle if m.angle is not None else (360.0 if "around" in m.dirs else None)
-    if angle is not None and "right" in m.dirs and direction != "right":
+    if angle is not None and set(m.dirs) & {"right", "clockwise"} and direction != "right":
         angle = -abs(angle)
     side = m.side(None) if style == "hop" else None
     return [Action(kind="jump", direction=direction, count=m.count, distance=m.distance, angle=angle, speed=m.speed, scale=m.scale, style=style, side=side)]

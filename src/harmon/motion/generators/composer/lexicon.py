@@ -66,7 +66,8 @@ PATTERNS: list[tuple[str, str, dict]] = [
     ("shake hand", "handshake", {"cue": "handshake"}),
     ("handshake", "handshake", {"cue": "handshake"}),
     # --- travel ---
-    ("walk|stroll|wander|stride|pace|amble|saunter|trudge|hike|proceed|advance|travel|promenade|strut|tread", "walk", {}),
+    ("walk|stroll|wander|stride|pace|amble|saunter|trudge|hike|proceed|advance|promenade|strut|tread", "walk", {}),
+    ("travel", "walk", {"weak": True}),
     ("go|move|come", "walk", {"weak": True}),
     ("walk|go|move|step on|in spot|place", "step_in_place", {}),
     ("step|pace|sidestep|shuffle|slide|shift", "walk", {"stepping": True}),
@@ -103,6 +104,19 @@ PATTERNS: list[tuple[str, str, dict]] = [
     ("dance|boogie|groove|salsa|tango|disco|cha|samba|rumba|foxtrot|twist_dance", "dance", {}),
     ("waltz|walzer", "dance", {"style": "waltz"}),
     ("ballet|ballerina", "dance", {"style": "ballet"}),
+    ("curve|arc", "walk", {"direction": "curve", "weak": True}),
+    ("back away|off|up", "walk", {"direction": "backward"}),
+    ("go|get|come|drop|fall|sink down knee", "kneel", {}),
+    ("somersault|cartwheel|handstand|roll", "crouch", {"scale": 1.2}),
+    ("hold|keep|lift|raise something|object|it|thing|them high|above|up|overhead", "raise", {"direction": "up", "cue": "grab"}),
+    ("hold|carry|grip something|object|it|thing|item|bar|box|ball|weight|bag", "carry", {"cue": "grab"}),
+    ("touch|tap|poke it|something|object|thing", "reach", {}),
+    ("draw|write|paint|sketch|scribble|trace circle", "arm_circles", {"scale": 0.8}),
+    ("draw|write|paint|sketch|scribble|trace", "wipe", {"target": "wall"}),
+    ("move|shake|swing|wiggle|flail arm|hand", "swing_arms", {}),
+    ("frustration|frustrated|angry|annoyed|despair|confused|puzzled|dunno", "shrug", {}),
+    ("shower|bathe|shampoo|comb|brush hair", "hands_on", {"target": "hair"}),
+    ("shower|bathe|shampoo", "hands_on", {"target": "hair"}),
     # --- legs ---
     ("kick|punt", "kick", {}),
     ("stomp|stamp", "stomp", {}),
@@ -170,9 +184,9 @@ PATTERNS: list[tuple[str, str, dict]] = [
     ("catch", "catch", {}),
     ("cross|fold arm", "cross_arms", {}),
     ("arm cross", "cross_arms", {}),
-    ("touch|cover|put|place|rest|hold|scratch|pat|rub|tap|grab|clutch|press|hold|wipe|clasp|cup|stroke hand head|face|hip|waist|chest|belly|stomach|mouth|ear|eye|forehead|chin|neck|shoulder|knee|hair|nose|cheek|heart|breast|temple|thigh", "hands_on", {}),
-    ("touch|cover|scratch|pat|rub|tap|clutch|hold|stroke|clasp|cup|grab|massage|wipe head|face|hip|waist|chest|belly|stomach|mouth|ear|eye|forehead|chin|neck|shoulder|knee|hair|nose|cheek|heart|temple|thigh|sweat|brow", "hands_on", {}),
-    ("hand on|over|to head|face|hip|waist|chest|belly|stomach|mouth|ear|eye|forehead|chin|neck|shoulder|knee|hair|heart", "hands_on", {}),
+    ("touch|cover|put|place|rest|hold|scratch|pat|rub|tap|grab|clutch|press|hold|wipe|clasp|cup|stroke hand @part", "hands_on", {}),
+    ("touch|cover|scratch|pat|rub|tap|clutch|hold|stroke|clasp|cup|grab|massage|wipe head|face|hip|waist|chest|belly|stomach|mouth|ear|eye|forehead|chin|neck|shoulder|knee|hair|nose|cheek|heart|temple|thigh", "hands_on", {}),
+    ("hand on|over|to @part", "hands_on", {}),
     ("akimbo", "hands_on", {"target": "hips"}),
     ("shrug", "shrug", {}),
     ("stretch|stretching|warm|exercise|workout|gymnastic|calisthenics|yoga", "stretch", {}),
@@ -205,6 +219,7 @@ PATTERNS: list[tuple[str, str, dict]] = [
     ("carry|bring|transport", "carry", {}),
     ("swing arm", "swing_arms", {}),
     ("rub|wash hand", "rub", {}),
+    ("rub|rubbing|scour", "wipe", {}),
 ]  # fmt: skip
 
 # words that name an arm or a leg (for side modifiers) and other nouns that take a plural
@@ -212,7 +227,7 @@ ARM_WORDS = frozenset({"hand", "arm", "fist", "elbow", "palm", "finger", "wrist"
 LEG_WORDS = frozenset({"leg", "foot", "knee", "toe", "heel", "ankle", "thigh"})
 BODY_PARTS = frozenset({
     "head", "face", "hip", "waist", "chest", "belly", "stomach", "mouth", "ear", "eye", "forehead", "chin",
-    "neck", "shoulder", "knee", "hair", "nose", "cheek", "heart", "breast", "temple", "thigh", "brow", "sweat",
+    "neck", "shoulder", "knee", "hair", "nose", "cheek", "heart", "breast", "temple", "thigh", "brow", "sweat", "throat",
 })  # fmt: skip
 NOUNS = ARM_WORDS | LEG_WORDS | BODY_PARTS | frozenset({"step", "time", "circle", "meter", "degree", "second", "squat", "jump", "kick", "clap", "wave", "punch", "turn", "lap", "round", "stride", "pace", "hop", "bow", "lunge"})
 
@@ -222,7 +237,7 @@ TARGET_ALIASES = {
     "mouth": "mouth", "lips": "mouth", "chin": "chin", "ear": "ear", "ears": "ear", "neck": "neck",
     "chest": "chest", "heart": "heart", "breast": "chest", "stomach": "belly", "belly": "belly",
     "tummy": "belly", "head": "head", "hair": "head_top", "forehead": "forehead", "shoulder": "shoulder",
-    "knee": "knees", "knees": "knees", "thigh": "knees", "nose": "mouth", "cheek": "eyes", "temple": "head",
+    "knee": "knees", "knees": "knees", "thigh": "knees", "nose": "mouth", "cheek": "eyes", "temple": "head", "throat": "neck",
 }  # fmt: skip
 
 # count nouns: "three jumps" gives the count of the action of that name
@@ -251,12 +266,12 @@ SPEEDS = {
     "gently": 0.8, "lazily": 0.72, "sluggishly": 0.65, "steadily": 0.9, "relaxed": 0.85, "gradually": 0.8,
     "quick": 1.35, "quickly": 1.35, "fast": 1.4, "rapidly": 1.45, "swiftly": 1.35, "briskly": 1.3, "hastily": 1.35,
     "hurriedly": 1.35, "energetically": 1.25, "vigorously": 1.3, "abruptly": 1.3, "suddenly": 1.25, "speedily": 1.4,
-    "normal": 1.0, "medium": 1.0, "moderate": 1.0, "moderately": 1.0, "regular": 1.0, "average": 1.0,
+    "sharp": 1.3, "sharply": 1.3, "normal": 1.0, "medium": 1.0, "moderate": 1.0, "moderately": 1.0, "regular": 1.0, "average": 1.0,
 }  # fmt: skip
 SIZES = {
     "small": 0.65, "little": 0.65, "slight": 0.65, "slightly": 0.65, "bit": 0.65, "tiny": 0.55, "short": 0.7,
     "light": 0.75, "lightly": 0.75, "half": 0.7, "shallow": 0.65, "halfhearted": 0.7, "partway": 0.65, "mini": 0.6,
-    "big": 1.35, "large": 1.35, "huge": 1.5, "wide": 1.3, "long": 1.4, "deep": 1.3, "deeply": 1.3, "far": 1.4,
+    "tight": 0.6, "narrow": 0.65, "big": 1.35, "large": 1.35, "huge": 1.5, "wide": 1.3, "long": 1.4, "deep": 1.3, "deeply": 1.3, "far": 1.4,
     "great": 1.3, "giant": 1.5, "larger": 1.4, "bigger": 1.4, "wider": 1.3, "strongly": 1.2, "full": 1.2, "hard": 1.2,
 }  # fmt: skip
 INTENSIFIERS = frozenset({"very", "really", "extremely", "quite", "super", "too"})
@@ -297,6 +312,9 @@ FILLER = frozenset({
     "again", "once", "moment", "instance", "time", "amount", "level", "height", "size", "length", "axis", "origin",
     "point", "music", "song", "rhythm", "beat", "lot", "body", "upper", "lower", "whole", "entire", "full", "sudden",
     "hand", "arm", "leg", "foot", "feet", "head", "obstacle", "step", "original", "initial", "previous", "same",
+    "take", "away", "play", "single", "successive", "complete", "radius", "together", "extended", "compensate",
+    "need", "pass", "hold", "touch", "draw", "target", "track", "air", "there", "short", "again", "hat", "wear",
+    "interact", "interaction", "complex", "mimic", "imitate", "pretend", "show", "display", "try", "attempt",
 })  # fmt: skip
 
 IRREGULAR: dict[str, str] = {
@@ -373,7 +391,7 @@ PHRASES: list[tuple[str, str]] = [
     ("at the same time", "simultaneously"), ("in the meantime", "meanwhile"), ("at once", "simultaneously"),
     ("followed by", "then"), ("as if", "like"), ("as though", "like"), ("such as", "like"), ("as well", "also"),
     ("a couple of", "2"), ("a couple", "2"), ("a few", "3"), ("a pair of", "2"), ("multiple", "3"), ("several", "3"),
-    ("a lot of", "3"), ("some steps", "3 steps"), ("few steps", "3 steps"), ("a step", "1 step"), ("a stride", "1 stride"),
+    ("a lot of", "3"), ("some more steps", "3 steps"), ("some steps", "3 steps"), ("some meters", "3 meters"), ("some metres", "3 meters"), ("few steps", "3 steps"), ("a step", "1 step"), ("a stride", "1 stride"),
     ("step up", "step_up"), ("hook punch", "hook_punch"), ("twist dance", "twist_dance"),
     ("dance like", "dance"), ("cha cha cha", "cha"), ("cha cha", "cha"),
 ]  # fmt: skip
@@ -387,10 +405,10 @@ COUNT_WORDS = {"once": 1, "twice": 2, "thrice": 3, "repeatedly": 3, "several": 3
 
 
 def pattern_words() -> set[str]:
-    words: set[str] = set()
+    words: set[str] = set(BODY_PARTS)
     for pattern, _, _ in PATTERNS:
         for element in pattern.split():
-            words.update(element.split("|"))
+            words.update(w for w in element.split("|") if not w.startswith("@"))
     return words
 
 

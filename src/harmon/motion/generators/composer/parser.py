@@ -69,7 +69,13 @@ class _Pattern:
 
 @lru_cache(maxsize=1)
 def _patterns() -> tuple[_Pattern, ...]:
-    pats = [_Pattern(tuple(frozenset(e.split("|")) for e in p.split()), kind, fixed) for p, kind, fixed in lx.PATTERNS]
+    def element(text: str) -> frozenset[str]:
+        words = set(text.split("|"))
+        if "@part" in words:
+            words = (words - {"@part"}) | set(lx.BODY_PARTS)
+        return frozenset(words)
+
+    pats = [_Pattern(tuple(element(e) for e in p.split()), kind, fixed) for p, kind, fixed in lx.PATTERNS]
     return tuple(sorted(pats, key=lambda p: -len(p.elements)))
 
 
@@ -202,8 +208,48 @@ def _match(clause: Clause) -> None:
                 )
             )
             start = idx[-1] + 1
-    clause.items = sorted(items, key=lambda it: it.pos)
+    items = sorted(items, key=lambda it: it.pos)
+    items = _step_nouns(items, toks, used)
+    clause.items = _merge_travel(items)
     clause.__dict__["_used"] = used
+
+
+TRAVEL_KINDS = ("walk", "jog", "run")
+
+
+def _step_nouns(items: list[Item], toks: list[Token], used: list[bool]) -> list[Item]:
+    """"walks 4 steps", "a turn in 4 steps": beside another travel phrase the noun "steps" counts steps."""
+    travel = [it for it in items if it.family == "travel"]
+    out = []
+    for it in items:
+        noun = it.fixed.get("stepping") and len(it.words) == 1 and it.pos > 0
+        if noun and len(travel) > 1 and it.matched[0] in lx.STEP_NOUNS:
+            used[it.pos] = False
+            travel.remove(it)
+            continue
+        out.append(it)
+    return out
+
+
+def _merge_travel(items: list[Item]) -> list[Item]:
+    """Travel phrases side by side in one clause describe one path: "walks a right turn", "walks straight back"."""
+    out: list[Item] = []
+    for it in items:
+        prev = out[-1] if out else None
+        if prev is not None and prev.kind in TRAVEL_KINDS and not prev.negated and not it.negated:
+            if it.kind == "turn" and not it.fixed.get("style"):
+                prev.fixed.setdefault("curve_from_turn", True)
+                prev.words += it.words
+                continue
+            if it.kind in TRAVEL_KINDS:
+                for key, value in it.fixed.items():
+                    prev.fixed.setdefault(key, value) if key != "direction" else prev.fixed.__setitem__(key, value)
+                if it.kind != "walk":
+                    prev.kind = it.kind
+                prev.words += it.words
+                continue
+        out.append(it)
+    return out
 
 
 def _find(pat: _Pattern, lemmas: list[str], used: list[bool], start: int) -> list[int] | None:
@@ -230,7 +276,7 @@ def _passive(toks: list[Token], i: int) -> bool:
     before = {t.text for t in toks[max(0, i - 3) : i]} | {t.lemma for t in toks[max(0, i - 3) : i]}
     if before & PASSIVE_MARKERS:
         return True
-    return i > 0 and toks[i - 1].text in ("a", "the") and toks[i].text in ("push", "shove", "bump", "hit")
+    return i > 1 and toks[i - 1].text in ("a", "the") and toks[i - 2].lemma in ("receive", "get", "take", "feel")
 
 
 # --- modifiers ----------------------------------------------------------------------------------------------
@@ -275,9 +321,11 @@ def _modifier_at(toks: list[Token], used: list[bool], i: int) -> tuple[int, list
     if lem in lx.COUNT_WORDS:
         return 1, [("count", lx.COUNT_WORDS[lem], None)]
     if lem == "quarter":
-        return (2 if nxt is not None and nxt.lemma in ("circle", "turn", "rotation") else 1), [("angle", 90.0, None)]
+        circle = [("circle", True, None)] if nxt is not None and nxt.lemma == "circle" else []
+        return (2 if nxt is not None and nxt.lemma in ("circle", "turn", "rotation") else 1), [("angle", 90.0, None)] + circle
     if lem in ("half", "semicircle") and nxt is not None and nxt.lemma in ("circle", "turn", "rotation", "way", "spin"):
-        return 2, [("angle", 180.0, None)]
+        circle = [("circle", True, None)] if nxt.lemma == "circle" else []
+        return 2, [("angle", 180.0, None)] + circle
     if lem in ("full", "complete", "whole", "entire") and nxt is not None and nxt.lemma in ("circle", "turn", "rotation", "spin", "revolution", "round"):
         return 2, [("angle", 360.0, None), ("circle", True, None)]
     if lem in ("left", "right"):
@@ -306,6 +354,8 @@ def _modifier_at(toks: list[Token], used: list[bool], i: int) -> tuple[int, list
         if j > i + 1 and j < len(toks) and toks[j].lemma in ("back", "front", "chest", "rear"):
             src = "backward" if toks[j].lemma in ("back", "rear") else "forward"
             return j - i + 1, [("source", src, None)]
+        if j + 1 < len(toks) and toks[j].lemma in ("left", "right") and toks[j + 1].lemma in ("shoulder", "side", "arm", "hip"):
+            return j - i + 2, [("source", toks[j].lemma, None)]
     if lem in ("in", "on") and nxt is not None and nxt.lemma in ("place", "spot"):
         return 2, [("in_place", True, None)]
     if lem == "in" and nxt is not None and nxt.lemma == "front":

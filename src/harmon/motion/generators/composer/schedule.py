@@ -19,6 +19,11 @@ IDLE_LENGTH = 4.0  # [s] of a motion with nothing understood
 MAX_STRETCH = 4.0  # a repeatable block may grow to this many times its natural length
 MAX_SLOW = 1.3  # other blocks may be slowed by this factor
 MIN_SQUEEZE = 0.6  # or sped up to this factor
+# arm actions a person can do while walking (joined with "and": "walks and waves")
+WALKABLE_ARMS = frozenset({
+    "wave", "raise", "spread", "cheer", "lower", "point", "show_hand", "high_five", "clap", "salute", "punch",
+    "cross_arms", "hands_on", "shrug", "phone", "drink", "carry", "swing_arms", "flap", "arm_circles", "hug", "play",
+})  # fmt: skip
 HELD_POSES = frozenset({"raise", "spread", "point", "reach", "stretch", "cheer", "hands_on", "cross_arms", "show_hand"})
 DOWN_POSES = frozenset({"squat", "sit", "kneel", "crouch"})
 
@@ -108,19 +113,46 @@ def _compatible(families: set[str], fam: str) -> bool:
     return (families <= {"travel"} and fam == "arms") or (families <= {"arms"} and fam == "travel")
 
 
+def _one_path(block: Block) -> list[Block]:
+    """A block can move the body along one path only: walking while turning becomes a curve; a second
+    travel action of another kind moves to a block of its own."""
+    travel = [a for a in block.body if lx.FAMILY.get(a.kind) == "travel"]
+    if len(travel) < 2:
+        return [block]
+    walks = [a for a in travel if a.kind in ("walk", "jog", "run")]
+    turns = [a for a in travel if a.kind == "turn"]
+    if walks and turns and walks[0].direction in (None, "forward"):
+        curved = replace(walks[0], direction="curve", angle=turns[0].angle)
+        block.body = [curved if a is walks[0] else a for a in block.body if a is not turns[0]]
+        return _one_path(block)
+    keep = travel[0]
+    same = [a for a in travel if a.kind == keep.kind]
+    keep = max(same, key=lambda a: sum(v is not None for v in (a.direction, a.angle, a.distance, a.steps, a.count)))
+    move = [a for a in travel if a is not keep]
+    block.body = [a for a in block.body if a not in move]
+    rest = Block(body=[a for a in move if a not in same])
+    return [block] + ([rest] if rest.body else [])
+
+
 def _joinable(prev: Block, new: Block) -> bool:
     if not new.body or not prev.body:
         return True
     if all(a.kind in ("stand", "idle") for a in prev.body):
         return True
     fam_prev, fam_new = prev.families, new.families
-    return (fam_prev <= {"travel"} and fam_new <= {"arms"}) or (fam_prev <= {"arms"} and fam_new <= {"travel"})
+    walkable = all(a.kind in WALKABLE_ARMS for a in prev.body + new.body if lx.FAMILY.get(a.kind) == "arms")
+    walking = all(a.kind in ("walk", "jog", "run") for a in prev.body + new.body if lx.FAMILY.get(a.kind) == "travel")
+    crossed = (fam_prev <= {"travel"} and fam_new <= {"arms"}) or (fam_prev <= {"arms"} and fam_new <= {"travel"})
+    return crossed and walkable and walking
 
 
 def _tidy(blocks: list[Block]) -> list[Block]:
     """Drop redundant entries: "stand" beside real actions, "lower" after a held raise, "stand up" after a squat."""
-    out: list[Block] = []
+    split: list[Block] = []
     for block in blocks:
+        split += _one_path(block)
+    out: list[Block] = []
+    for block in split:
         if len(block.body) > 1:
             block.body = [a for a in block.body if a.kind not in ("stand", "idle")] or block.body[:1]
             busy = {s for a in block.body if a.kind != "show_hand" and lx.FAMILY.get(a.kind) == "arms" for s in _sides(a)}
@@ -132,6 +164,9 @@ def _tidy(blocks: list[Block]) -> list[Block]:
                 block.body = []
             if all(a.kind == "rise" for a in block.body) and block.body and kinds_prev & DOWN_POSES:
                 block.body = []
+            turned = [a for a in prev.body if a.kind == "turn" and abs(a.angle or 0.0) >= 135.0]
+            if turned:  # "turns around and walks back": back is where the person came from, now ahead
+                block.body = [replace(a, direction="forward") if a.kind in ("walk", "jog", "run") and a.direction == "backward" else a for a in block.body]
         if block.body or block.head or block.hands:
             out.append(block)
     return out

@@ -33,6 +33,7 @@ def normalise(text: str) -> str:
     """Lower case, ASCII punctuation, joined multi-word phrases (see ``lexicon.PHRASES``)."""
     s = str(text).lower()
     s = s.replace("\u2019", "'").replace("\u2018", "'").replace("`", "'").replace("\u00b0", " degrees ")
+    s = re.sub(r"(\d),(\d)", r"\1.\2", s)
     s = re.sub(r"(\d)\s*(?:deg|degrees?)\b", r"\1 degrees", s)
     s = re.sub(r"(\d)\s*(m|cm|s|sec|ft)\b", r"\1 \2", s)
     s = re.sub(r"(\d)(st|nd|rd|th)\b", r"\1", s)

@@ -139,7 +139,7 @@ def _swing_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     t_addr, t_back, t_hit, t_follow = (a.start + f * span for f in (0.2, 0.45, 0.58, 0.72))
     times = [a.start, t_addr, t_back, t_hit, t_follow, a.end]
     if style == "golf":
-        grip = [(0.32, 0.0, -0.38), (0.32, 0.0, -0.38), (0.08, -0.42, 0.12), (0.32, 0.0, -0.38), (0.1, 0.42, 0.14)]
+        grip = [(0.32, 0.0, -0.38), (0.08, -0.42, 0.12), (0.32, 0.0, -0.38), (0.1, 0.42, 0.14)]
         for side in (0, 1):
             pole = mirror(np.array([0.0, 0.4, -1.0]), side)
             key_list = []
