@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from functools import lru_cache
 
-GAP = 3  # words allowed between consecutive pattern words
+GAP = 4  # words allowed between consecutive pattern words
 
 # kind -> family: travel moves the whole body over the floor; legs/body act over planted feet;
 # arms move only the arms; head and hand cues are kept for the editing stage.
@@ -177,15 +177,15 @@ PATTERNS: list[tuple[str, str, dict]] = [
     ("punch|jab|uppercut|hook_punch|strike|smash|boxing|spar|karate|kickbox|kickboxing", "punch", {"cue": "fist"}),
     ("throw punch", "punch", {"cue": "fist"}),
     ("hit|strike|bang", "punch", {"cue": "fist", "weak": True}),
-    ("fight|boxer|shadowbox", "punch", {"cue": "fist", "style": "boxing"}),
+    ("fight|shadowbox", "punch", {"cue": "fist", "style": "boxing"}),
     ("push|press|shove", "push", {}),
     ("pull|drag|tug|yank|haul|heave", "pull", {}),
     ("throw|toss|pitch|hurl|fling|cast|lob|chuck|shoot", "throw", {}),
     ("catch", "catch", {}),
     ("cross|fold arm", "cross_arms", {}),
     ("arm cross", "cross_arms", {}),
-    ("touch|cover|put|place|rest|hold|scratch|pat|rub|tap|grab|clutch|press|hold|wipe|clasp|cup|stroke hand @part", "hands_on", {}),
-    ("touch|cover|scratch|pat|rub|tap|clutch|hold|stroke|clasp|cup|grab|massage|wipe head|face|hip|waist|chest|belly|stomach|mouth|ear|eye|forehead|chin|neck|shoulder|knee|hair|nose|cheek|heart|temple|thigh", "hands_on", {}),
+    ("touch|cover|put|place|rest|hold|scratch|pat|rub|tap|grab|clutch|press|wipe|clasp|cup|stroke|hide|bury|lay hand @part", "hands_on", {}),
+    ("touch|cover|scratch|pat|rub|tap|clutch|hold|stroke|clasp|cup|grab|massage|wipe|hide|bury @part", "hands_on", {}),
     ("hand on|over|to @part", "hands_on", {}),
     ("akimbo", "hands_on", {"target": "hips"}),
     ("shrug", "shrug", {}),
@@ -286,7 +286,7 @@ STOPWORDS = frozenset({
     "a", "an", "the", "this", "that", "these", "those", "his", "her", "its", "their", "my", "your", "our", "him", "them",
     "it", "he", "she", "they", "person", "man", "woman", "human", "someone", "somebody", "robot", "humanoid", "subject",
     "figure", "guy", "individual", "people", "character", "actor", "boy", "girl", "lady", "gentleman", "child", "kid",
-    "player", "dancer", "athlete", "body", "is", "are", "was", "were", "be", "been", "being", "am", "does", "did", "do",
+    "player", "dancer", "athlete", "boxer", "soldier", "fighter", "runner", "walker", "jumper", "body", "is", "are", "was", "were", "be", "been", "being", "am", "does", "did", "do",
     "doing", "has", "have", "had", "having", "get", "receive", "will", "would", "can", "could", "should", "may", "might", "must",
     "shall", "to", "of", "in", "on", "at", "with", "by", "for", "from", "into", "onto", "over", "under", "and", "or",
     "but", "so", "then", "some", "any", "which", "who", "whom", "what", "where", "there", "here", "himself", "herself",

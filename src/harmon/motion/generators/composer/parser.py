@@ -193,6 +193,9 @@ def _match(clause: Clause) -> None:
                 if not pat.fixed.get("passive") and passive:
                     start = idx[0] + 1
                     continue
+            if kind == "hands_on" and any(lemmas[k] in ("above", "up", "high", "overhead", "toward", "towards") for k in range(idx[0], idx[-1])):
+                start = idx[0] + 1  # "puts a hand up above the head" raises it, touches nothing
+                continue
             for k in idx:
                 used[k] = True
             neg = any(toks[j].lemma in lx.NEGATIONS for j in range(max(0, idx[0] - 2), idx[0]))
@@ -308,7 +311,17 @@ def _modifiers(clause: Clause) -> None:
                 if tok is not None and tok.plural:
                     item.mods.append(("plural", True))
     _attach(clause.items, mods)
-    clause.unparsed = _leftovers(toks, used)
+    clause.unparsed = _leftovers(toks, used) if clause.items else _whole(toks)
+
+
+def _whole(toks: list[Token]) -> list[str]:
+    """A clause with nothing recognised is reported whole, without its leading subject words."""
+    words = [t for t in toks if not t.is_punct]
+    while words and (words[0].lemma in lx.STOPWORDS or words[0].lemma in lx.FILLER):
+        words.pop(0)
+    while words and words[-1].lemma in lx.STOPWORDS:
+        words.pop()
+    return [" ".join(t.text for t in words)] if words else []
 
 
 def _modifier_at(toks: list[Token], used: list[bool], i: int) -> tuple[int, list] | None:

@@ -164,11 +164,16 @@ def _tidy(blocks: list[Block]) -> list[Block]:
                 block.body = []
             if all(a.kind == "rise" for a in block.body) and block.body and kinds_prev & DOWN_POSES:
                 block.body = []
+            raised = [a for a in prev.body if a.kind == "raise" and a.direction in (None, "up")]
+            waving = [a for a in block.body if a.kind == "wave"]
+            if raised and waving and len(prev.body) == 1 and raised[0].side == waving[0].side:
+                prev.body = []  # "lifts the left hand and waves": the wave lifts the hand itself
             turned = [a for a in prev.body if a.kind == "turn" and abs(a.angle or 0.0) >= 135.0]
             if turned:  # "turns around and walks back": back is where the person came from, now ahead
                 block.body = [replace(a, direction="forward") if a.kind in ("walk", "jog", "run") and a.direction == "backward" else a for a in block.body]
         if block.body or block.head or block.hands:
             out.append(block)
+    out = [b for b in out if b.body or b.head or b.hands]
     return out
 
 
@@ -208,7 +213,7 @@ def schedule(text: str, clauses: list[Interpreted], duration: float | None) -> M
         notes = ("the body stands while the head and hands act",)
     return MotionPlan(
         text=text,
-        duration=round(float(total), 4),
+        duration=float(total) if duration is not None else round(float(total), 4),
         actions=tuple(actions),
         head=tuple(heads),
         hands=tuple(hands),
