@@ -354,6 +354,8 @@ def _arms(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
     default = "both" if kind in BOTH_BY_DEFAULT else "right"
     side = m.side(None, last_side) or (last_side if default == "right" and last_side else default)
     common: dict[str, Any] = {"speed": m.speed, "scale": m.scale, "hold": m.hold, "count": m.count}
+    if kind == "spread" and m.first_dir("up", "forward") and not m.first_dir("side"):
+        kind = "raise"  # "stretches the arms above the head", "extends the arms forward"
     if kind == "raise":
         direction = item.fixed.get("direction") or m.first_dir("up", "forward", "side", "left_and_right", "down") or "up"
         if direction == "left_and_right":

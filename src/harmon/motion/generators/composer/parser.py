@@ -86,6 +86,14 @@ def parse(text: str) -> list[Clause]:
     for clause in clauses:
         _match(clause)
         _modifiers(clause)
+        if not clause.items and out and out[-1].items and _directions_only(clause):
+            # "walks backward and then forward": the verb carries over to a clause of directions
+            last = out[-1].items[-1]
+            clause.items = [Item(kind=last.kind, pos=0, words=list(last.words), fixed=dict(last.fixed), matched=list(last.matched))]
+            clause.__dict__["_used"] = [False] * len(clause.tokens)
+            _modifiers(clause)
+            out.append(clause)
+            continue
         if not clause.items and out and clause.relation in ("and", "comma") and not clause.repeat and _has_content(clause):
             merged = Clause(out[-1].tokens + clause.tokens, out[-1].relation)
             _match(merged)
@@ -95,6 +103,11 @@ def parse(text: str) -> list[Clause]:
                 continue
         out.append(clause)
     return out
+
+
+def _directions_only(clause: Clause) -> bool:
+    words = [t.lemma for t in clause.tokens if not t.is_punct and t.lemma not in lx.STOPWORDS - {"around"}]
+    return bool(words) and all(w in lx.DIRECTIONS or w in lx.SPEEDS or w in ("again",) for w in words)
 
 
 def _has_content(clause: Clause) -> bool:
