@@ -1,0 +1,72 @@
+"""The modifiers attached to one recognised phrase, gathered into typed fields."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+from harmon.motion.generators.composer.clauses import Item
+
+
+@dataclass
+class Mods:
+    """The modifiers of one phrase, gathered."""
+
+    sides: list[str] = field(default_factory=list)
+    dirs: list[str] = field(default_factory=list)
+    count: int | None = None
+    steps: int | None = None
+    distance: float | None = None
+    angle: float | None = None
+    speed: float = 1.0
+    scale: float = 1.0
+    hold: float | None = None
+    target: str | None = None
+    style: str | None = None
+    source: str | None = None
+    in_place: bool = False
+    plural: bool = False
+    circle: bool = False
+    limb: str | None = None
+
+    @classmethod
+    def of(cls, item: Item) -> Mods:
+        m = cls()
+        for key, value in item.mods:
+            if key == "side":
+                m.sides.append(value)
+            elif key == "direction":
+                m.dirs.append(value)
+            elif key == "speed":
+                m.speed *= float(value)
+            elif key == "scale":
+                m.scale *= float(value)
+            elif key in ("count", "steps", "distance", "angle", "hold", "target", "style", "source", "limb"):
+                if getattr(m, key) is None:
+                    setattr(m, key, value)
+            elif key in ("in_place", "plural", "circle"):
+                setattr(m, key, True)
+        fixed = item.fixed
+        if "speed" in fixed:
+            m.speed *= float(fixed["speed"])
+        if "scale" in fixed:
+            m.scale *= float(fixed["scale"])
+        m.speed = float(min(max(m.speed, 0.4), 2.0))
+        m.scale = float(min(max(m.scale, 0.4), 1.8))
+        return m
+
+    def side(self, default: str | None, previous: str | None = None) -> str | None:
+        named = set(self.sides)
+        if "other" in named and previous in ("left", "right"):
+            named.discard("other")
+            named.add("left" if previous == "right" else "right")
+        if {"left", "right"} <= named or "both" in named or "alternate" in named:
+            return "both"
+        for s in ("left", "right"):
+            if s in named:
+                return s
+        if self.plural and default is not None:
+            return "both"
+        return default
+
+    def first_dir(self, *allowed: str) -> str | None:
+        return next((d for d in self.dirs if d in allowed), None)
