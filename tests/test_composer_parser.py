@@ -163,3 +163,12 @@ def test_parser_never_fails_and_plans_are_json(words, duration):
         assert plan.duration == pytest.approx(duration)
     for a in plan.actions:
         assert 0.0 <= a.start <= a.end <= plan.duration + 1e-6
+
+
+def test_a_clause_of_modifiers_reuses_the_previous_verb():
+    kicks = body("someone kicks with the left leg and then with the right leg")
+    assert [(a.kind, a.side) for a in kicks] == [("kick", "left"), ("kick", "right")]
+    walks = body("a person walks forward and backward")
+    assert [(a.kind, a.direction) for a in walks] == [("walk", "forward"), ("walk", "backward")]
+    both = one("a person waves with the left and the right hand")
+    assert (both.kind, both.side) == ("wave", "both")
