@@ -27,7 +27,7 @@ def test_looking_sideways_records_the_yaw_and_turns_the_head(text, direction, si
     assert cue["end"] - cue["start"] >= 1.5
     face = j[:, INDEX["head"]] - j[:, INDEX["neck"]]
     lateral = face[:, 1] - face[0, 1]
-    assert (sign * lateral).max() > 0.03  # [m] the head turns toward that side
+    assert np.abs(lateral).max() < 0.01  # [m] a head joint cannot show yaw: no false tilt
     assert abs(heading(j)[-1]) < 5.0  # the body keeps facing forward
 
 

@@ -53,7 +53,7 @@ def compose(buf: PoseBuffer) -> np.ndarray:
         pelvis=pelvis,
         pelvis_rot=pelvis_rot,
         spine=buf.spine,
-        neck=buf.neck,
+        neck=_no_yaw(buf.neck),
         collar=buf.collar,
         arm_upper=upper,
         arm_lower=lower,
@@ -63,6 +63,14 @@ def compose(buf: PoseBuffer) -> np.ndarray:
     )
     joints = forward_kinematics(body, pose)
     return _canonical(joints)
+
+
+def _no_yaw(neck: np.ndarray) -> np.ndarray:
+    """The head joint is a point: turning the head about the vertical would only move it sideways,
+    which reads as a tilt; head yaw stays in the plan's head cues for the editing stage."""
+    out = neck.copy()
+    out[:, 2] = 0.0
+    return out
 
 
 def _reach_drop(body, pelvis: np.ndarray, pelvis_rot: np.ndarray, ankle: np.ndarray, contact: np.ndarray) -> np.ndarray:
