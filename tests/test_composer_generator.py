@@ -7,6 +7,8 @@ import math
 
 import numpy as np
 import pytest
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
 
 from harmon.errors import InputError
 from harmon.motion.generators import get_generator
@@ -110,3 +112,24 @@ def test_kitml_captions_give_valid_motions_of_their_duration(shared_data):
         assert human.num_frames == int(round(seconds * 30)) + 1, text
         assert np.all(np.isfinite(human.joints))
         assert human.joints[:, list(FOOT_JOINTS), 2].min() > -0.02, text
+
+
+_PHRASES = [
+    "walks forward", "turns left", "waves", "jumps twice", "kicks with the right leg", "claps", "squats", "bows",
+    "runs in a circle", "picks up a box", "dances", "stands on one leg", "nods", "throws a ball", "and then",
+    "while", "slowly", "3 times", "to the left", "with both hands", "backwards", "spins around", "plays the violin",
+]
+
+
+@settings(max_examples=60, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(
+    parts=st.lists(st.sampled_from(_PHRASES) | st.text(max_size=8), min_size=1, max_size=8),
+    duration=st.none() | st.floats(min_value=0.05, max_value=20.0),
+    seed=st.integers(min_value=0, max_value=2**31),
+)
+def test_any_description_gives_a_valid_motion(parts, duration, seed):
+    human = ComposerGenerator().generate("a person " + " ".join(parts), duration=duration, seed=seed).human
+    assert np.all(np.isfinite(human.joints))
+    if duration is not None:
+        assert human.num_frames == int(round(duration * 30)) + 1
+    assert human.joints[:, list(FOOT_JOINTS), 2].min() > -0.02
