@@ -12,7 +12,7 @@ around 1 (normal tempo, normal size). Head cue angles follow the head agent's co
 from __future__ import annotations
 
 import numbers
-from dataclasses import asdict, dataclass, field, fields, replace
+from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
 from harmon.errors import InputError
@@ -124,14 +124,9 @@ class MotionPlan:
         except (KeyError, TypeError, ValueError) as exc:
             raise InputError("motion plan", f"malformed: {exc}") from None
 
-    def body_actions(self, track: int | None = None) -> tuple[Action, ...]:
-        return tuple(a for a in self.actions if track is None or a.track == track)
-
     def kinds(self) -> tuple[str, ...]:
+        """The action kinds on the timeline, in order."""
         return tuple(a.kind for a in self.actions)
-
-    def with_actions(self, actions: tuple[Action, ...]) -> MotionPlan:
-        return replace(self, actions=actions)
 
 
 def _clean(values: dict[str, Any]) -> dict[str, Any]:

@@ -135,7 +135,6 @@ def apply_rhythm(buf: PoseBuffer, windows: list[StepWindow], rng: np.random.Gene
         phase = cosine_series(t, times, [1.0 if foot == RIGHT else -1.0 for _, foot in landings])
     else:
         phase = np.zeros_like(t)
-    buf.gait_phase = phase
     amp = 1.0 + 0.08 * rng.standard_normal()
     for w in windows:
         g = w.gait
@@ -155,7 +154,6 @@ def apply_rhythm(buf: PoseBuffer, windows: list[StepWindow], rng: np.random.Gene
                 buf.arm_lower[side] = slerp(buf.arm_lower[side], f, wgt)
         swing_arm(buf, LEFT, swing)
         swing_arm(buf, RIGHT, -swing)
-        buf.gait_level = np.maximum(buf.gait_level, level)
 
 
 def _bob(t: np.ndarray, w: StepWindow, buf: PoseBuffer) -> np.ndarray:

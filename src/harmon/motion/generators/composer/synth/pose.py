@@ -41,8 +41,6 @@ class PoseBuffer:
     arm_lower: np.ndarray  # (2, T, 3) forearm directions, chest frame
     arm_hang: np.ndarray  # (2, T) weight of letting the arm hang with gravity
     feet: list[FootPlan] = field(default_factory=list)
-    gait_phase: np.ndarray | None = None  # (T,) in [-1, 1]: +1 when the right foot lands
-    gait_level: np.ndarray | None = None  # (T,) 0 standing ... 1 walking ... 2 running (arm swing strength)
 
     @classmethod
     def rest(cls, body: Body, n_frames: int, fps: float) -> PoseBuffer:
@@ -70,8 +68,6 @@ class PoseBuffer:
             arm_lower=lower,
             arm_hang=np.zeros((2, n)),
             feet=feet,
-            gait_phase=np.zeros(n),
-            gait_level=np.zeros(n),
         )
 
     @property
