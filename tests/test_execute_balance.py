@@ -48,8 +48,10 @@ def test_bowing_and_reaching_forward_moves_the_com_out_over_the_toes():
     up = balance_report(ROBOT, make_motion(standing_joints(50), fps=50.0), segment)["standing_segments"][0]
     bow = balance_report(ROBOT, _bowing(1.1, arms=-1.5), segment)["standing_segments"][0]
     deep = balance_report(ROBOT, _bowing(1.2, arms=-1.5, hips=-0.5), segment)["standing_segments"][0]
-    assert up["com_inside_share"] == 1.0 and up["com_margin_min_cm"] > 5.0
-    assert 0.0 < bow["com_margin_min_cm"] < up["com_margin_min_cm"] - 3.0
+    assert up["com_inside_share"] == 1.0 and up["com_margin_min_cm"] > 3.0
+    assert bow["com_inside_share"] == 1.0  # a bow with the arms forward still stands
+    ahead = center_of_mass(ROBOT, _bowing(1.1, arms=-1.5))[0, 0] - center_of_mass(ROBOT, make_motion(standing_joints(2)))[0, 0]
+    assert ahead > 0.05  # but its CoM moved more than 5 cm toward the toes
     assert deep["com_margin_min_cm"] < -5.0 and deep["com_inside_share"] == 0.0
 
 

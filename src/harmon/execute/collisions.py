@@ -1,5 +1,8 @@
 """Self-collision check, frame by frame, with the robot's URDF collision geometry (Pinocchio + coal).
 
+The URDF's primitives (cylinders, spheres) are used as they are; the hand meshes as their convex
+hulls (as MuJoCo collides meshes), which is slightly conservative and keeps GJK fast.
+
 Pairs that are never checked:
 
 - geometries on the same joint or on directly connected joints (adjacent links);
@@ -18,6 +21,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from itertools import combinations
 
+import coal
 import numpy as np
 import pinocchio as pin
 
@@ -95,6 +99,10 @@ class SelfCollisionChecker:
         pkg = str(robot.urdf_path.parent)
         self.geom = pin.buildGeomFromUrdf(robot.model, str(robot.urdf_path), pin.COLLISION, package_dirs=[pkg])
         objs = self.geom.geometryObjects
+        for g in objs:  # hand meshes -> their convex hulls: GJK instead of triangle-soup tests
+            if isinstance(g.geometry, coal.BVHModelBase):
+                g.geometry.buildConvexHull(True, "Qt")
+                g.geometry = g.geometry.convex
         self.links = [robot.model.frames[g.parentFrame].name for g in objs]
         self.parts = [body_part(robot, link, robot.model.names[g.parentJoint]) for link, g in zip(self.links, objs, strict=True)]
         self.radius = np.empty(len(objs))
@@ -121,28 +129,39 @@ class SelfCollisionChecker:
         for req in self.data.collisionRequests:
             req.enable_contact = True
         neutral = robot.to_q(np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0, 0.0]), robot.neutral_joint_pos())
-        touching = set(np.flatnonzero(self._collide(neutral, range(len(candidates)))[0]))
+        touching = set(np.flatnonzero(self.collide(neutral, range(len(candidates)))[0]))
         excluded["touching_at_neutral"] = len(touching)
         self.active = np.array([k for k in range(len(candidates)) if k not in touching], dtype=int)
         self.excluded = excluded
 
-    def _collide(self, q: np.ndarray, pairs) -> tuple[np.ndarray, np.ndarray]:
-        """Which of ``pairs`` (indices into the pair list) collide at ``q``, and how deep [m]."""
+    def _near(self, q: np.ndarray, pairs: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """Pairs whose bounding spheres overlap at ``q``, most overlapping first, and the overlaps [m]."""
         pin.forwardKinematics(self.robot.model, self.robot.data, q)
         pin.updateGeometryPlacements(self.robot.model, self.robot.data, self.geom, self.data)
+        centers = np.array([p.act(c) for p, c in zip(self.data.oMg, self.center, strict=True)])
+        ia, ib = self.pair_index[pairs, 0], self.pair_index[pairs, 1]
+        overlap = self.radius[ia] + self.radius[ib] - np.linalg.norm(centers[ia] - centers[ib], axis=1)
+        order = np.argsort(-overlap)
+        keep = order[overlap[order] >= 0]
+        return pairs[keep], overlap[keep]
+
+    def collides(self, q: np.ndarray, pairs: np.ndarray) -> bool:
+        """Whether any of ``pairs`` collides at ``q`` (stops at the first contact)."""
+        near, _ = self._near(q, np.asarray(pairs, dtype=int))
+        return any(pin.computeCollision(self.geom, self.data, int(k)) for k in near)
+
+    def collide(self, q: np.ndarray, pairs) -> tuple[np.ndarray, np.ndarray]:
+        """Which of ``pairs`` (indices into the pair list) collide at ``q``, and how deep [m]."""
         pairs = np.fromiter(pairs, dtype=int)
         hit, depth = np.zeros(len(self.geom.collisionPairs), bool), np.zeros(len(self.geom.collisionPairs))
         if len(pairs) == 0:
             return hit, depth
-        # bounding spheres first
-        centers = np.array([p.act(c) for p, c in zip(self.data.oMg, self.center, strict=True)])
-        ia, ib = self.pair_index[pairs, 0], self.pair_index[pairs, 1]
-        near = np.linalg.norm(centers[ia] - centers[ib], axis=1) <= self.radius[ia] + self.radius[ib]
-        for k in pairs[near]:
+        near, _ = self._near(q, pairs)  # bounding spheres first
+        for k in near:
             if pin.computeCollision(self.geom, self.data, int(k)):
                 hit[k] = True
                 res = self.data.collisionResults[int(k)]
-                depth[k] = max(abs(res.getContact(i).penetration_depth) for i in range(res.numContacts()))
+                depth[k] = max((abs(res.getContact(i).penetration_depth) for i in range(res.numContacts())), default=0.0)
         return hit, depth
 
     def check(self, motion: RobotMotion, *, stride: int = 1) -> CollisionReport:
@@ -152,7 +171,7 @@ class SelfCollisionChecker:
         hits = np.zeros((len(frames), len(self.geom.collisionPairs)), bool)
         depths = np.zeros_like(hits, dtype=np.float64)
         for row, t in enumerate(frames):
-            hits[row], depths[row] = self._collide(q[t], self.active)
+            hits[row], depths[row] = self.collide(q[t], self.active)
         pairs = []
         for k in np.flatnonzero(hits.any(axis=0)):
             a, b = self.pair_index[k]
@@ -175,12 +194,13 @@ def _ranges(times: np.ndarray, step: float) -> tuple[tuple[float, float], ...]:
 
 
 @lru_cache(maxsize=4)
-def _checker(name: str) -> SelfCollisionChecker:
+def collision_checker(name: str) -> SelfCollisionChecker:
+    """The checker of the robot registered as ``name`` (cached: building it parses the meshes)."""
     from harmon.robots.model import load_robot
 
     return SelfCollisionChecker(load_robot(name))
 
 
 def check_self_collisions(motion: RobotMotion, *, stride: int = 1) -> CollisionReport:
-    """Self-collisions of ``motion`` on its robot's collision geometry (checker cached per robot)."""
-    return _checker(motion.robot).check(motion, stride=stride)
+    """Self-collisions of ``motion`` on its robot's collision geometry."""
+    return collision_checker(motion.robot).check(motion, stride=stride)

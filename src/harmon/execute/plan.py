@@ -8,6 +8,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy.spatial.transform import Rotation, Slerp
 
+from harmon.execute.avoidance import AvoidanceConfig, avoid_self_collisions
 from harmon.execute.locomotion import LocomotionConfig, LocomotionPlan, plan_locomotion, required_slowdown
 from harmon.execute.safety import (
     EnvelopeConfig,
@@ -34,6 +35,7 @@ class PlanConfig:
     max_slowdown: float = 4.0  # [-] most the clock may slow for walking; joints have their own cap
     locomotion: LocomotionConfig = field(default_factory=LocomotionConfig)
     envelope: EnvelopeConfig = field(default_factory=EnvelopeConfig)
+    avoidance: AvoidanceConfig = field(default_factory=AvoidanceConfig)
 
 
 @dataclass(frozen=True)
@@ -49,6 +51,7 @@ class ExecutionPlan:
     repairs: tuple[dict, ...]  # joints the limiter had to change, with how much
     exported_violations: tuple[Violation, ...]  # limits the exported targets break: empty
     limits: JointLimits  # the limits every joint was held to
+    avoidance: dict = field(default_factory=dict)  # what the self-collision avoidance changed
 
     @property
     def rate(self) -> float:
@@ -73,6 +76,7 @@ class ExecutionPlan:
             "time_scaling": {**self.timeline.summary(), "stretched": self.timeline.stretched},
             "repairs": list(self.repairs),
             "exported_violations": [v.as_dict() for v in self.exported_violations],
+            "collision_avoidance": self.avoidance,
         }
 
 
@@ -108,15 +112,27 @@ def plan_execution(motion: RobotMotion, robot: RobotModel | None = None, config:
     timeline = build_timeline(motion.duration, config.rate, np.maximum(walk_need, joint_need), max_scale=config.max_slowdown)
 
     locomotion = plan_locomotion(motion, timeline, config.locomotion)
+    root_pos, root_quat = _root_at(motion, timeline.motion_time)
     wanted = resample_joints(motion, robot, act, timeline.motion_time)  # (N, A)
     safe = limit_trajectory(wanted, config.rate, act)
+    avoidance = {"enabled": False}
+    if config.avoidance.enabled:
+        # on the enveloped pose (the legs too may have been clamped), then enveloped again
+        from harmon.execute.collisions import collision_checker
+
+        full, avoidance = avoid_self_collisions(
+            robot, collision_checker(robot.spec.name), root_pos, root_quat, expand_mimic(robot, safe, act.names), config.rate, config.avoidance
+        )
+        if avoidance["ticks_adjusted"]:
+            avoided = full[:, robot.indices(act.names)]
+            wanted = np.where(avoided != safe, avoided, wanted)  # abduction is not a limiter repair
+            safe = limit_trajectory(avoided, config.rate, act)
     repairs = _repairs(act.names, wanted, safe)
     full = expand_mimic(robot, safe, act.names)
     joints = JointTargets(config.rate, robot.joint_names, full)
     exported = tuple(check_envelope(full, config.rate, limits))
     if exported:
         log.error("exported targets break %d limits: %s", len(exported), exported[:3])
-    root_pos, root_quat = _root_at(motion, timeline.motion_time)
     if input_violations:
         log.info("source motion breaks %d joint limits; repaired", len(input_violations))
     return ExecutionPlan(
@@ -131,6 +147,7 @@ def plan_execution(motion: RobotMotion, robot: RobotModel | None = None, config:
         repairs=repairs,
         exported_violations=exported,
         limits=limits,
+        avoidance=avoidance,
     )
 
 

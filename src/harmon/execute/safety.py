@@ -3,7 +3,11 @@
 Limits come from the URDF through :class:`~harmon.robots.model.RobotModel` (``lower``,
 ``upper``, ``velocity``; joints whose URDF velocity is 0, the fingers, get the spec's
 ``default_finger_velocity``). The URDF has no accelerations: every joint gets the spec's
-``default_acceleration`` unless :class:`EnvelopeConfig` names a per-group value.
+``default_acceleration`` (60 rad/s^2 on the GR1) unless :class:`EnvelopeConfig` names a value for
+its group or for the joint itself. The defaults, :data:`DEFAULT_ACCELERATION`, follow from half the
+URDF effort over the joint's largest own inertia (Pinocchio CRBA diagonal over the neutral and T
+poses), rounded down: the waist moves the whole upper body (66 N m over ~2 kg m^2), the
+shoulders the arm (38 N m over ~0.3 kg m^2), elbows and wrists much less, the head very little.
 
 Mimic joints are never commanded on their own: the envelope works on the actuated joints with
 limits tightened so that every mimic joint ``m * source + offset`` stays inside its own limits
@@ -28,14 +32,32 @@ from harmon.robots.model import RobotModel
 REL_TOL = 1e-6  # relative slack when checking finite differences against a limit
 
 
+# group or joint -> [rad/s^2]; joints named nowhere get the spec's default_acceleration
+DEFAULT_ACCELERATION: dict[str, float] = {
+    "waist": 15.0,
+    "head": 200.0,
+    "left_elbow_pitch_joint": 200.0,
+    "right_elbow_pitch_joint": 200.0,
+    "left_wrist_yaw_joint": 400.0,
+    "left_wrist_roll_joint": 400.0,
+    "left_wrist_pitch_joint": 400.0,
+    "right_wrist_yaw_joint": 400.0,
+    "right_wrist_roll_joint": 400.0,
+    "right_wrist_pitch_joint": 400.0,
+}
+
+
 @dataclass(frozen=True)
 class EnvelopeConfig:
-    acceleration: dict[str, float] = field(default_factory=dict)  # group -> [rad/s^2]; default spec value
+    acceleration: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_ACCELERATION))  # [rad/s^2]
     max_slowdown: float = 2.0  # [-] most a joint's speed may slow the whole clock; beyond, clamp
     # groups whose speed may slow the clock; the others (legs: owned by the walking controller,
     # hands: default limits, harmless to lag) are only clamped
     time_scaled_groups: tuple[str, ...] = ("waist", "head", "left_arm", "right_arm")
     speed_margin: float = 0.95  # [-] share of velocity/acceleration limits time-scaling aims at
+    # [s] Gaussian sigma on the joint samples before judging their acceleration for time-scaling, so
+    # that frame-to-frame jitter of a retargeted motion (clamped by the limiter) does not slow the clock
+    accel_smoothing_s: float = 0.05
 
 
 @dataclass(frozen=True)
@@ -56,8 +78,12 @@ class JointLimits:
 def robot_limits(robot: RobotModel, config: EnvelopeConfig = EnvelopeConfig()) -> JointLimits:
     """Limits of every movable joint of ``robot`` (mimic joints included), in its order."""
     acc = np.full(len(robot.joint_names), robot.spec.default_acceleration)
-    for group, value in config.acceleration.items():
-        acc[robot.group_indices(group)] = value
+    for name, value in config.acceleration.items():  # groups first, then single joints
+        if name in robot.spec.groups:
+            acc[robot.group_indices(name)] = value
+    for name, value in config.acceleration.items():
+        if name not in robot.spec.groups:
+            acc[robot.index(name)] = value
     return JointLimits(robot.joint_names, robot.lower.copy(), robot.upper.copy(), robot.velocity.copy(), acc)
 
 

@@ -33,7 +33,9 @@ TARGET_BODY = "harmon_root_target"
 
 # kp [N m/rad] per group; kd from a damping ratio on the joint's own inertia (+ armature)
 DEFAULT_KP = {"legs": 600.0, "waist": 600.0, "head": 60.0, "left_arm": 300.0, "right_arm": 300.0, "left_hand": 3.0, "right_hand": 3.0}
-DEFAULT_ARMATURE = {"legs": 0.1, "waist": 0.1, "head": 0.02, "left_arm": 0.05, "right_arm": 0.05, "left_hand": 0.002, "right_hand": 0.002}
+# rotor inertia reflected through the gearbox [kg m^2], per group, then per joint-name suffix
+DEFAULT_ARMATURE = {"legs": 0.1, "waist": 0.1, "head": 0.005, "left_arm": 0.02, "right_arm": 0.02, "left_hand": 0.0005, "right_hand": 0.0005}
+WRIST_ARMATURE = 0.005  # [kg m^2] the wrist joints' smaller motors
 REPORT_GROUPS = ("waist", "head", "left_arm", "right_arm", "left_hand", "right_hand", "legs")
 
 
@@ -43,6 +45,7 @@ class SimConfig:
     kp: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_KP))  # group -> [N m/rad]
     damping_ratio: float = 1.0  # [-] kd = 2 * ratio * sqrt(kp * (inertia + armature))
     armature: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_ARMATURE))  # group -> [kg m^2]
+    wrist_armature: float = WRIST_ARMATURE  # [kg m^2]
     weld_solref: tuple[float, float] = (0.01, 1.0)  # MuJoCo solref of the base weld
     video_fps: float = 30.0  # [Hz]
     video_size: int = 480  # [px]
@@ -91,7 +94,8 @@ def build_sim_model(robot: RobotModel, config: SimConfig):
     effort = dict(zip(robot.joint_names, _efforts(robot), strict=True))
     actuated = [n for n in robot.actuated_names if n in group_of]
     for name in robot.joint_names:
-        spec.joint(name).armature = config.armature[group_of.get(name, _mimic_group(robot, name, group_of))]
+        armature = config.armature[group_of.get(name, _mimic_group(robot, name, group_of))]
+        spec.joint(name).armature = min(armature, config.wrist_armature) if "_wrist_" in name else armature
     for name in actuated:
         act = spec.add_actuator(name=f"pd_{name}", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
         act.set_to_position(kp=config.kp[group_of[name]], dampratio=config.damping_ratio)

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from scipy.interpolate import PchipInterpolator
+from scipy.ndimage import gaussian_filter1d
 
 from harmon.execute.safety import EnvelopeConfig, JointLimits
 from harmon.robots.model import RobotModel
@@ -47,7 +48,7 @@ def upper_body_joints(robot: RobotModel) -> tuple[str, ...]:
     return tuple(n for n in robot.joint_names if n in wanted)
 
 
-def _interpolant(motion: RobotMotion, robot: RobotModel, limits: JointLimits) -> PchipInterpolator | None:
+def _interpolant(motion: RobotMotion, limits: JointLimits) -> PchipInterpolator | None:
     cols = [motion.joint_index(n) for n in limits.names]
     values = np.clip(motion.joint_pos[:, cols], limits.lower, limits.upper)  # (T, A) [rad]
     if motion.num_frames < 2:
@@ -57,7 +58,7 @@ def _interpolant(motion: RobotMotion, robot: RobotModel, limits: JointLimits) ->
 
 def resample_joints(motion: RobotMotion, robot: RobotModel, limits: JointLimits, motion_time: np.ndarray) -> np.ndarray:
     """(N, A) [rad] the joints of ``limits`` (actuated), clipped and sampled at ``motion_time``."""
-    interp = _interpolant(motion, robot, limits)
+    interp = _interpolant(motion, limits)
     if interp is None:
         cols = [motion.joint_index(n) for n in limits.names]
         first = np.clip(motion.joint_pos[0, cols], limits.lower, limits.upper)
@@ -76,13 +77,15 @@ def joint_slowdown(
     """
     scaled = {n for g in config.time_scaled_groups for n in robot.spec.groups[g]}
     limits = limits.subset(tuple(n for n in limits.names if n in scaled))
-    interp = _interpolant(motion, robot, limits)
+    interp = _interpolant(motion, limits)
     if interp is None or not limits.names:
         return np.ones(1)
     m = max(int(np.ceil(motion.duration * rate)) + 1, 2)
     s = np.linspace(0.0, motion.duration, m)
     vel = np.abs(interp.derivative(1)(s))  # (M, A) [rad/s]
-    acc = np.abs(interp.derivative(2)(s))  # (M, A) [rad/s^2]
+    step = s[1] - s[0]
+    smooth = gaussian_filter1d(interp(s), sigma=max(config.accel_smoothing_s / step, 1e-3), axis=0, mode="nearest")
+    acc = np.abs(np.gradient(np.gradient(smooth, step, axis=0), step, axis=0))  # (M, A) [rad/s^2]
     need_v = np.max(vel / (config.speed_margin * limits.velocity), axis=1)
     need_a = np.sqrt(np.max(acc / (config.speed_margin * limits.acceleration), axis=1))
     need = np.nan_to_num(np.maximum(need_v, need_a), nan=1.0)
