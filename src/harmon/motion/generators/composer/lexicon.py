@@ -197,6 +197,8 @@ PATTERNS: list[tuple[str, str, dict]] = [
     ("cheer|celebrate|rejoice|triumph|victory|hooray|hurray", "cheer", {}),
     ("lower|drop|put|bring|take arm|hand down", "lower", {}),
     ("lower|drop arm|hand", "lower", {}),
+    ("take|put|bring them|it down", "lower", {}),
+    ("take|put|bring them up", "raise", {"direction": "up"}),
     ("point|pointing|indicate", "point", {"cue": "point"}),
     ("reach|reach_out", "reach", {}),
     ("clap|applaud|applause", "clap", {}),

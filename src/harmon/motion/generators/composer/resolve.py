@@ -164,7 +164,9 @@ def _dance(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action
 
 def _arms(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
     default = "both" if kind in BOTH_BY_DEFAULT else "right"
-    side = m.side(None, last_side) or (last_side if default == "right" and last_side else default)
+    if "them" in item.matched:
+        m.plural = True  # "takes them up": the arms
+    side = m.side(None, last_side) or ("both" if m.plural else None) or (last_side if default == "right" and last_side else default)
     common: dict[str, Any] = {"speed": m.speed, "scale": m.scale, "hold": m.hold, "count": m.count}
     if kind == "spread" and m.first_dir("up", "forward") and not m.first_dir("side"):
         kind = "raise"  # "stretches the arms above the head", "extends the arms forward"

@@ -53,7 +53,7 @@ SIZES = {
     "small": 0.65, "little": 0.65, "slight": 0.65, "slightly": 0.65, "bit": 0.65, "tiny": 0.55, "short": 0.7,
     "light": 0.75, "lightly": 0.75, "half": 0.7, "shallow": 0.65, "halfhearted": 0.7, "partway": 0.65, "mini": 0.6,
     "tight": 0.6, "narrow": 0.65, "big": 1.35, "large": 1.35, "huge": 1.5, "wide": 1.3, "long": 1.4, "deep": 1.3, "deeply": 1.3, "far": 1.4,
-    "great": 1.3, "giant": 1.5, "larger": 1.4, "bigger": 1.4, "wider": 1.3, "strongly": 1.2, "full": 1.2, "hard": 1.2,
+    "great": 1.3, "giant": 1.5, "larger": 1.4, "bigger": 1.4, "wider": 1.3, "strongly": 1.2, "strong": 1.25, "powerful": 1.25, "full": 1.2, "hard": 1.2,
 }  # fmt: skip
 INTENSIFIERS = frozenset({"very", "really", "extremely", "quite", "super", "too"})
 SIDES = {"left": "left", "right": "right", "both": "both", "two": "both", "each": "both", "either": "right", "alternately": "alternate", "alternating": "alternate", "alternate": "alternate"}
@@ -95,7 +95,7 @@ FILLER = frozenset({
     "hand", "arm", "leg", "foot", "feet", "head", "obstacle", "step", "original", "initial", "previous", "same",
     "take", "away", "play", "single", "successive", "complete", "radius", "together", "extended", "compensate",
     "need", "pass", "hold", "touch", "draw", "target", "track", "air", "there", "short", "again", "hat", "wear",
-    "interact", "interaction", "complex", "mimic", "imitate", "pretend", "show", "display", "try", "attempt",
+    "interact", "interaction", "complex", "repeat", "repeats", "mimic", "imitate", "pretend", "show", "display", "try", "attempt",
 })  # fmt: skip
 
 IRREGULAR: dict[str, str] = {
