@@ -72,7 +72,9 @@ def _row(prompt: dict, out: Path, rate: float, video: bool) -> dict:
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("prompts", type=Path, nargs="?", default=ROOT.parent / "shared" / "eval" / "dev_prompts.jsonl")
-    parser.add_argument("--out", type=Path, default=None, help="keep every prompt's folder here (default: a temporary folder)")
+    parser.add_argument(
+        "--out", type=Path, default=None, help="keep every prompt's folder here (default: a temporary folder)"
+    )
     parser.add_argument("--video", action="store_true", help="render the simulation videos too")
     parser.add_argument("--rate", type=float, default=50.0)
     parser.add_argument("--json", type=Path, default=None, help="write the rows as JSON here")
@@ -104,11 +106,17 @@ def main() -> None:
     arm_ok = sum(r["arm_rms_deg"] <= 5.0 for r in rows)
     collided = [f"{r['id']} ({', '.join(r['collision_parts'])})" for r in rows if r["collision_frames"]]
     print()
-    print(f"path within 10 cm and heading within 10 deg: {path_ok}/{n}  (worst {max(r['path_cm'] for r in rows):.2f} cm, {max(r['heading_deg'] for r in rows):.2f} deg)")
+    print(
+        f"path within 10 cm and heading within 10 deg: {path_ok}/{n}  (worst {max(r['path_cm'] for r in rows):.2f} cm, {max(r['heading_deg'] for r in rows):.2f} deg)"
+    )
     print(f"zero exported limit violations:              {env_ok}/{n}")
-    print(f"arm tracking <= 5 deg RMS in simulation:     {arm_ok}/{n}  (worst {max(r['arm_rms_deg'] for r in rows):.2f} deg, median {np.median([r['arm_rms_deg'] for r in rows]):.2f})")
+    print(
+        f"arm tracking <= 5 deg RMS in simulation:     {arm_ok}/{n}  (worst {max(r['arm_rms_deg'] for r in rows):.2f} deg, median {np.median([r['arm_rms_deg'] for r in rows]):.2f})"
+    )
     print(f"prompts with self-collision frames:          {len(collided)}/{n}  {'; '.join(collided)}")
-    print(f"execute seconds per prompt: median {np.median([r['t_execute'] for r in rows]):.2f}, max {max(r['t_execute'] for r in rows):.2f}")
+    print(
+        f"execute seconds per prompt: median {np.median([r['t_execute'] for r in rows]):.2f}, max {max(r['t_execute'] for r in rows):.2f}"
+    )
     if args.json:
         args.json.write_text(json.dumps(rows, indent=1) + "\n")
 

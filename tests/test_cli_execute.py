@@ -28,7 +28,15 @@ def test_execute_writes_every_export_and_the_report(motion_dir, tmp_path, capsys
     captured = capsys.readouterr()
     assert code == 0, captured.err
     folder = out / "execute"
-    names = {"locomotion.json", "upper_body.npz", "upper_body.csv", "motion.pkl", "motion.csv", "report.json", "dry_run.jsonl"}
+    names = {
+        "locomotion.json",
+        "upper_body.npz",
+        "upper_body.csv",
+        "motion.pkl",
+        "motion.csv",
+        "report.json",
+        "dry_run.jsonl",
+    }
     assert names <= {p.name for p in folder.iterdir()}
     report = json.loads((folder / "report.json").read_text())
     assert report["rate_hz"] == 40.0 and report["safety"]["exported_violations"] == []
@@ -45,7 +53,10 @@ def test_execute_motion_keeps_the_rest_of_the_folder(motion_dir, tmp_path):
 
     result = execute_motion(load_robot_motion(tmp_path), tmp_path)
     assert (tmp_path / "motion.npz").is_file() and result.out_dir == tmp_path / "execute"
-    pos, yaw = path_error(integrate_commands(result.plan.locomotion.commands, 50.0, result.plan.locomotion.start), result.plan.locomotion.target)
+    pos, yaw = path_error(
+        integrate_commands(result.plan.locomotion.commands, 50.0, result.plan.locomotion.start),
+        result.plan.locomotion.target,
+    )
     assert pos < 0.1 and yaw < 10 and result.files["report"].is_file()
 
 

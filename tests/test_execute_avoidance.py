@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pinocchio as pin
-import pytest
 
 from harmon.execute.avoidance import AvoidanceConfig
 from harmon.execute.collisions import check_self_collisions, collision_checker
@@ -30,7 +29,9 @@ def _hands_through_each_other(inward: float):
 def _closest_hand_gap(plan) -> float:
     """[m] smallest distance between any left-hand and any right-hand collision shape over the plan."""
     checker = collision_checker("gr1t1")
-    pairs = [k for k in checker.active if {checker.parts[i] for i in checker.pair_index[k]} == {"left_hand", "right_hand"}]
+    pairs = [
+        k for k in checker.active if {checker.parts[i] for i in checker.pair_index[k]} == {"left_hand", "right_hand"}
+    ]
     q = ROBOT.to_q(plan.root_pos, plan.root_quat, plan.joints.targets)
     best = np.inf
     for qt in q:

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harmon.execute.balance import balance_report, center_of_mass, sole_corners, signed_margin, support_polygon
+from harmon.execute.balance import balance_report, center_of_mass, signed_margin, sole_corners, support_polygon
 from harmon.execute.locomotion import Segment
 from harmon.robots import load_robot
 from harmon.types import RobotMotion
@@ -50,7 +50,10 @@ def test_bowing_and_reaching_forward_moves_the_com_out_over_the_toes():
     deep = balance_report(ROBOT, _bowing(1.2, arms=-1.5, hips=-0.5), segment)["standing_segments"][0]
     assert up["com_inside_share"] == 1.0 and up["com_margin_min_cm"] > 3.0
     assert bow["com_inside_share"] == 1.0  # a bow with the arms forward still stands
-    ahead = center_of_mass(ROBOT, _bowing(1.1, arms=-1.5))[0, 0] - center_of_mass(ROBOT, make_motion(standing_joints(2)))[0, 0]
+    ahead = (
+        center_of_mass(ROBOT, _bowing(1.1, arms=-1.5))[0, 0]
+        - center_of_mass(ROBOT, make_motion(standing_joints(2)))[0, 0]
+    )
     assert ahead > 0.05  # but its CoM moved more than 5 cm toward the toes
     assert deep["com_margin_min_cm"] < -5.0 and deep["com_inside_share"] == 0.0
 

@@ -5,7 +5,13 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from harmon.execute.locomotion import LocomotionLimits, floor_path, integrate_commands, plan_locomotion, required_slowdown
+from harmon.execute.locomotion import (
+    LocomotionLimits,
+    floor_path,
+    integrate_commands,
+    plan_locomotion,
+    required_slowdown,
+)
 from harmon.execute.timeline import build_timeline, uniform_timeline
 from tests.robot_motions import circle_walk, side_step, straight_walk, turn_in_place, wave
 

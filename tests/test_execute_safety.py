@@ -36,14 +36,18 @@ def random_motions(draw):
         q = rng.uniform(lo - 1.0, hi + 1.0, size=(frames, len(lo)))
     elif kind == "smooth":
         t = np.arange(frames)[:, None] / fps
-        q = (lo + hi) / 2 + (hi - lo) * 0.8 * np.sin(2 * np.pi * rng.uniform(0.1, 4.0, len(lo)) * t + rng.uniform(0, 6, len(lo)))
+        q = (lo + hi) / 2 + (hi - lo) * 0.8 * np.sin(
+            2 * np.pi * rng.uniform(0.1, 4.0, len(lo)) * t + rng.uniform(0, 6, len(lo))
+        )
     elif kind == "jumps":
         q = np.repeat(rng.choice([-1.0, 1.0], size=(max(frames // 5, 1), len(lo))) * 5.0, 5, axis=0)[:frames]
         q = np.vstack([q, np.repeat(q[-1:], frames - len(q), axis=0)]) if len(q) < frames else q
     else:
         q = rng.normal(0.0, 50.0, size=(frames, len(lo)))
     q = q.copy()
-    q[:, ROBOT.indices([r.joint for r in ROBOT.mimic])] = rng.uniform(-3, 3, size=(frames, len(ROBOT.mimic)))  # broken mimic too
+    q[:, ROBOT.indices([r.joint for r in ROBOT.mimic])] = rng.uniform(
+        -3, 3, size=(frames, len(ROBOT.mimic))
+    )  # broken mimic too
     xy = np.cumsum(rng.normal(0, 0.05, size=(frames, 2)), axis=0)
     yaw = np.cumsum(rng.normal(0, 0.1, size=frames))
     return make_motion(q, xy, yaw, fps)

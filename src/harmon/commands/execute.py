@@ -17,12 +17,18 @@ class Backend(str, Enum):
 
 def run(
     motion_dir: Annotated[Path, typer.Argument(help="Folder holding motion.npz (or the motion.npz file itself).")],
-    out: Annotated[Path, typer.Option("--out", help="Output folder; DIR/execute/ is written (replaced whole on success).")],
+    out: Annotated[
+        Path, typer.Option("--out", help="Output folder; DIR/execute/ is written (replaced whole on success).")
+    ],
     rate: Annotated[float, typer.Option(help="Control rate of commands and targets [Hz].")] = 50.0,
     sim: Annotated[bool, typer.Option("--sim", help="Play the targets in a MuJoCo simulation and render it.")] = False,
     no_video: Annotated[bool, typer.Option("--no-video", help="With --sim: skip the simulation video.")] = False,
-    robot_backend: Annotated[Backend, typer.Option(help="Where the stream goes: dry-run checks and logs, grx sends to a GR1.")] = Backend.dry_run,
-    grx_server: Annotated[str, typer.Option(help="IP address of the robot's grx server (grx backend).")] = "192.168.137.220",
+    robot_backend: Annotated[
+        Backend, typer.Option(help="Where the stream goes: dry-run checks and logs, grx sends to a GR1.")
+    ] = Backend.dry_run,
+    grx_server: Annotated[
+        str, typer.Option(help="IP address of the robot's grx server (grx backend).")
+    ] = "192.168.137.220",
     grx_namespace: Annotated[str, typer.Option(help="Zenoh namespace of the robot (grx backend).")] = "gr",
 ) -> None:
     """Split a motion into walking commands and upper-body targets inside the safety envelope; write DIR/execute/."""
@@ -59,6 +65,8 @@ def _print(result) -> None:
         rms = rep["simulation"]["tracking_rms_deg"]
         console.print("  simulation tracking RMS [deg]: " + ", ".join(f"{g} {v:.2f}" for g, v in rms.items()))
     backend = rep["backend"]
-    console.print(f"  backend {backend['backend']}: {backend['stream']['ticks']} ticks, problems {backend.get('problems', 0)}")
+    console.print(
+        f"  backend {backend['backend']}: {backend['stream']['ticks']} ticks, problems {backend.get('problems', 0)}"
+    )
     for name, path in sorted(result.files.items()):
         console.print(f"  {name}: {path.relative_to(result.out_dir)}")

@@ -95,7 +95,12 @@ def avoid_self_collisions(
             offsets[t, SIDES.index(side)] = min(hi + np.deg2rad(config.clearance_deg), cap)
     out = joint_pos.copy()
     width = max(int(round(config.spread_s * rate)), 1)
-    summary = {"enabled": True, "ticks_adjusted": int(np.count_nonzero(offsets.max(axis=1) > 0)), "ticks_unresolved": unresolved, "max_offset_deg": {}}
+    summary = {
+        "enabled": True,
+        "ticks_adjusted": int(np.count_nonzero(offsets.max(axis=1) > 0)),
+        "ticks_unresolved": unresolved,
+        "max_offset_deg": {},
+    }
     for k, side in enumerate(SIDES):
         raw = offsets[:, k]
         smooth = raw

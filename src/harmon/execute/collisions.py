@@ -104,7 +104,9 @@ class SelfCollisionChecker:
                 g.geometry.buildConvexHull(True, "Qt")
                 g.geometry = g.geometry.convex
         self.links = [robot.model.frames[g.parentFrame].name for g in objs]
-        self.parts = [body_part(robot, link, robot.model.names[g.parentJoint]) for link, g in zip(self.links, objs, strict=True)]
+        self.parts = [
+            body_part(robot, link, robot.model.names[g.parentJoint]) for link, g in zip(self.links, objs, strict=True)
+        ]
         self.radius = np.empty(len(objs))
         self.center = np.empty((len(objs), 3))
         for i, g in enumerate(objs):
@@ -161,7 +163,9 @@ class SelfCollisionChecker:
             if pin.computeCollision(self.geom, self.data, int(k)):
                 hit[k] = True
                 res = self.data.collisionResults[int(k)]
-                depth[k] = max((abs(res.getContact(i).penetration_depth) for i in range(res.numContacts())), default=0.0)
+                depth[k] = max(
+                    (abs(res.getContact(i).penetration_depth) for i in range(res.numContacts())), default=0.0
+                )
         return hit, depth
 
     def check(self, motion: RobotMotion, *, stride: int = 1) -> CollisionReport:
@@ -177,10 +181,21 @@ class SelfCollisionChecker:
             a, b = self.pair_index[k]
             times = frames[hits[:, k]] / motion.fps
             parts = "/".join(sorted((self.parts[a], self.parts[b])))
-            pairs.append(PairCollision(self.links[a], self.links[b], parts, int(hits[:, k].sum()), float(depths[:, k].max()), _ranges(times, stride / motion.fps)))
+            pairs.append(
+                PairCollision(
+                    self.links[a],
+                    self.links[b],
+                    parts,
+                    int(hits[:, k].sum()),
+                    float(depths[:, k].max()),
+                    _ranges(times, stride / motion.fps),
+                )
+            )
         pairs.sort(key=lambda p: (-p.frames, p.parts))
         flagged = hits.any(axis=1)
-        return CollisionReport(len(frames), int(flagged.sum()), flagged, tuple(pairs), len(self.active), dict(self.excluded))
+        return CollisionReport(
+            len(frames), int(flagged.sum()), flagged, tuple(pairs), len(self.active), dict(self.excluded)
+        )
 
 
 def _ranges(times: np.ndarray, step: float) -> tuple[tuple[float, float], ...]:

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 from collections import defaultdict
 
-
 from harmon.execute.collisions import MERGE_GAP_S, body_part
 from harmon.robots.model import RobotModel
 
@@ -18,7 +17,9 @@ class ContactLog:
         import mujoco
 
         self._model = model
-        self._body_names = [mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, i) or "world" for i in range(model.nbody)]
+        self._body_names = [
+            mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, i) or "world" for i in range(model.nbody)
+        ]
         self._part = {}
         for name in self._body_names:
             if robot.model.existFrame(name):

@@ -143,7 +143,9 @@ def required_slowdown(motion: RobotMotion, config: LocomotionConfig = Locomotion
     body = world_to_body(vel[:, :2], ref[:, 2])
     lim = config.limits
     vx_lim = np.where(body[:, 0] >= 0, lim.vx_forward, lim.vx_backward)
-    speed = np.column_stack([np.abs(body[:, 0]) / vx_lim, np.abs(body[:, 1]) / lim.vy, np.abs(vel[:, 2]) / lim.yaw_rate])
+    speed = np.column_stack(
+        [np.abs(body[:, 0]) / vx_lim, np.abs(body[:, 1]) / lim.vy, np.abs(vel[:, 2]) / lim.yaw_rate]
+    )
     # slowing down by k divides velocities by k and accelerations by k^2
     acc = np.gradient(np.column_stack([body, vel[:, 2]]), 1.0 / motion.fps, axis=0)
     accel = np.abs(acc) / np.array([lim.ax, lim.ay, lim.yaw_accel])
@@ -162,7 +164,9 @@ def _clamp(u: np.ndarray, prev: np.ndarray, lim: LocomotionLimits, dt: float) ->
     return np.clip(np.clip(u, prev - step, prev + step), lo, hi)
 
 
-def plan_locomotion(motion: RobotMotion, timeline: Timeline, config: LocomotionConfig = LocomotionConfig()) -> LocomotionPlan:
+def plan_locomotion(
+    motion: RobotMotion, timeline: Timeline, config: LocomotionConfig = LocomotionConfig()
+) -> LocomotionPlan:
     """Walking commands that make the robot follow the motion's pelvis path on ``timeline``."""
     raw = floor_path(motion)
     target = _sample(raw, motion.fps, timeline.motion_time)  # (N, 3)

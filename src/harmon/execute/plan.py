@@ -98,7 +98,9 @@ def _resample(values: np.ndarray, n: int) -> np.ndarray:
     return np.interp(np.linspace(0, 1, n), np.linspace(0, 1, len(values)), values)
 
 
-def plan_execution(motion: RobotMotion, robot: RobotModel | None = None, config: PlanConfig = PlanConfig()) -> ExecutionPlan:
+def plan_execution(
+    motion: RobotMotion, robot: RobotModel | None = None, config: PlanConfig = PlanConfig()
+) -> ExecutionPlan:
     """Everything the robot will be sent for ``motion``, inside the safety envelope."""
     robot = robot or load_robot(motion.robot)
     limits = robot_limits(robot, config.envelope)
@@ -109,7 +111,9 @@ def plan_execution(motion: RobotMotion, robot: RobotModel | None = None, config:
     m = max(int(np.ceil(motion.duration * config.rate)) + 1, 2)
     walk_need = np.minimum(_resample(required_slowdown(motion, config.locomotion), m), config.max_slowdown)
     joint_need = _resample(joint_slowdown(motion, robot, act, config.rate, config.envelope), m)
-    timeline = build_timeline(motion.duration, config.rate, np.maximum(walk_need, joint_need), max_scale=config.max_slowdown)
+    timeline = build_timeline(
+        motion.duration, config.rate, np.maximum(walk_need, joint_need), max_scale=config.max_slowdown
+    )
 
     locomotion = plan_locomotion(motion, timeline, config.locomotion)
     root_pos, root_quat = _root_at(motion, timeline.motion_time)
@@ -121,7 +125,13 @@ def plan_execution(motion: RobotMotion, robot: RobotModel | None = None, config:
         from harmon.execute.collisions import collision_checker
 
         full, avoidance = avoid_self_collisions(
-            robot, collision_checker(robot.spec.name), root_pos, root_quat, expand_mimic(robot, safe, act.names), config.rate, config.avoidance
+            robot,
+            collision_checker(robot.spec.name),
+            root_pos,
+            root_quat,
+            expand_mimic(robot, safe, act.names),
+            config.rate,
+            config.avoidance,
         )
         if avoidance["ticks_adjusted"]:
             avoided = full[:, robot.indices(act.names)]

@@ -196,4 +196,6 @@ def _collect(found, kind, bad, values, limits, rate, offset) -> None:
             limit = limits.lower[j] if worst < limits.lower[j] else limits.upper[j]
         else:
             limit = (limits.velocity if kind == "velocity" else limits.acceleration)[j]
-        found.append(Violation(limits.names[j], kind, int(rows.size), float(worst), float(limit), (rows[0] + offset) / rate))
+        found.append(
+            Violation(limits.names[j], kind, int(rows.size), float(worst), float(limit), (rows[0] + offset) / rate)
+        )

@@ -32,9 +32,25 @@ log = logging.getLogger(__name__)
 TARGET_BODY = "harmon_root_target"
 
 # kp [N m/rad] per group; kd from a damping ratio on the joint's own inertia (+ armature)
-DEFAULT_KP = {"legs": 600.0, "waist": 600.0, "head": 60.0, "left_arm": 300.0, "right_arm": 300.0, "left_hand": 3.0, "right_hand": 3.0}
+DEFAULT_KP = {
+    "legs": 600.0,
+    "waist": 600.0,
+    "head": 60.0,
+    "left_arm": 300.0,
+    "right_arm": 300.0,
+    "left_hand": 3.0,
+    "right_hand": 3.0,
+}
 # rotor inertia reflected through the gearbox [kg m^2], per group, then per joint-name suffix
-DEFAULT_ARMATURE = {"legs": 0.1, "waist": 0.1, "head": 0.005, "left_arm": 0.02, "right_arm": 0.02, "left_hand": 0.0005, "right_hand": 0.0005}
+DEFAULT_ARMATURE = {
+    "legs": 0.1,
+    "waist": 0.1,
+    "head": 0.005,
+    "left_arm": 0.02,
+    "right_arm": 0.02,
+    "left_hand": 0.0005,
+    "right_hand": 0.0005,
+}
 WRIST_ARMATURE = 0.005  # [kg m^2] the wrist joints' smaller motors
 REPORT_GROUPS = ("waist", "head", "left_arm", "right_arm", "left_hand", "right_hand", "legs")
 
@@ -170,7 +186,9 @@ def simulate_plan(
             mujoco.mj_step(model, data)
     error = np.rad2deg(sim_qpos - targets)  # (N, J)
     rms, worst, per_joint = _tracking(robot, error)
-    simulated = RobotMotion(plan.robot, rate, robot.joint_names, sim_qpos, sim_root[:, :3], sim_root[:, 3:], source="simulation")
+    simulated = RobotMotion(
+        plan.robot, rate, robot.joint_names, sim_qpos, sim_root[:, :3], sim_root[:, 3:], source="simulation"
+    )
     base_err = float(np.max(np.linalg.norm(sim_root[:, :3] - plan.root_pos, axis=1)))
     video_path = None
     if video and out_dir is not None:
@@ -178,7 +196,9 @@ def simulate_plan(
 
         rendered = render_motion(simulated, out_dir, fps=config.video_fps, size=config.video_size)
         video_path = rendered.video
-    return SimResult(rms, worst, per_joint, contacts.summary(), 100 * base_err, simulated, video_path, time.perf_counter() - start)
+    return SimResult(
+        rms, worst, per_joint, contacts.summary(), 100 * base_err, simulated, video_path, time.perf_counter() - start
+    )
 
 
 def _nlerp(q0: np.ndarray, q1: np.ndarray, a: float) -> np.ndarray:

@@ -61,7 +61,11 @@ def _locomotion_summary(plan: ExecutionPlan) -> dict:
         "path_error_max_cm": round(100 * pos, 2),
         "heading_error_max_deg": round(yaw, 2),
         "final_error_cm": round(100 * float(np.hypot(*final[:2])), 2),
-        "max_command": {"vx": round(float(cmd[:, 0].max()), 4), "vy": round(float(cmd[:, 1].max()), 4), "yaw_rate": round(float(cmd[:, 2].max()), 4)},
+        "max_command": {
+            "vx": round(float(cmd[:, 0].max()), 4),
+            "vy": round(float(cmd[:, 1].max()), 4),
+            "yaw_rate": round(float(cmd[:, 2].max()), 4),
+        },
         "limits": loco.limits.as_dict(),
     }
 
@@ -87,7 +91,10 @@ def execute_motion(
     robot = load_robot(motion.robot)
     report = Report()
     report.set("robot", robot.spec.name)
-    report.set("source_motion", {"frames": motion.num_frames, "fps": motion.fps, "duration_s": round(motion.duration, 4), "text": motion.text})
+    report.set(
+        "source_motion",
+        {"frames": motion.num_frames, "fps": motion.fps, "duration_s": round(motion.duration, 4), "text": motion.text},
+    )
 
     def step(done: int) -> None:
         if progress:

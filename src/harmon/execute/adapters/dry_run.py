@@ -64,7 +64,9 @@ class DryRunAdapter(RobotAdapter):
             t1, q1 = self._history[-1]
             dt = t - t1
             if abs(dt - 1.0 / self.rate) > TIMING_TOL:
-                self._flag(f"t={t:.3f}s: target {dt * 1000:.3f} ms after the previous one, expected {1000 / self.rate:.3f} ms")
+                self._flag(
+                    f"t={t:.3f}s: target {dt * 1000:.3f} ms after the previous one, expected {1000 / self.rate:.3f} ms"
+                )
             if dt > 0:
                 vel = (q - q1) / dt
                 for j in np.flatnonzero(np.abs(vel) > lim.velocity * (1 + REL_TOL) + REL_TOL):
@@ -73,7 +75,9 @@ class DryRunAdapter(RobotAdapter):
                     t0, q0 = self._history[-2]
                     acc = (vel - (q1 - q0) / (t1 - t0)) / dt
                     for j in np.flatnonzero(np.abs(acc) > lim.acceleration * (1 + REL_TOL) + REL_TOL):
-                        self._flag(f"t={t:.3f}s: {lim.names[j]} accelerates at {acc[j]:.2f} rad/s^2, limit {lim.acceleration[j]:.2f}")
+                        self._flag(
+                            f"t={t:.3f}s: {lim.names[j]} accelerates at {acc[j]:.2f} rad/s^2, limit {lim.acceleration[j]:.2f}"
+                        )
         self._history = [*self._history[-1:], (t, q)]
         self.ticks += 1
         self._pending["t"] = round(t, 6)
@@ -84,7 +88,11 @@ class DryRunAdapter(RobotAdapter):
         self._require_connected()
         lim = self.locomotion
         eps = 1e-9
-        if not (-lim.vx_backward - eps <= vx <= lim.vx_forward + eps and abs(vy) <= lim.vy + eps and abs(yaw_rate) <= lim.yaw_rate + eps):
+        if not (
+            -lim.vx_backward - eps <= vx <= lim.vx_forward + eps
+            and abs(vy) <= lim.vy + eps
+            and abs(yaw_rate) <= lim.yaw_rate + eps
+        ):
             self._flag(f"t={t:.3f}s: walking command ({vx:.3f}, {vy:.3f}, {yaw_rate:.3f}) outside the limits")
         if self._last_cmd_t is not None and abs(t - self._last_cmd_t - 1.0 / self.rate) > TIMING_TOL:
             self._flag(f"t={t:.3f}s: walking command {1000 * (t - self._last_cmd_t):.3f} ms after the previous one")

@@ -83,11 +83,15 @@ class GrxAdapter(RobotAdapter):
         try:
             from fourier_grx_client import RobotClient
         except ImportError as exc:
-            raise MissingDependencyError("the grx robot backend", "pip install 'harmon[grx]' (fourier-grx-client)") from exc
+            raise MissingDependencyError(
+                "the grx robot backend", "pip install 'harmon[grx]' (fourier-grx-client)"
+            ) from exc
         try:
             self._client = RobotClient(namespace=self.namespace, server_ip=self.server_ip)
         except Exception as exc:  # the client raises its own ConnectionError subclass
-            raise AdapterError(f"grx: no robot server at {self.server_ip} (namespace {self.namespace!r}): {exc}") from None
+            raise AdapterError(
+                f"grx: no robot server at {self.server_ip} (namespace {self.namespace!r}): {exc}"
+            ) from None
         if self._client.joint_positions is None or np.ndim(self._client.joint_positions) == 0:
             self._client.close()
             raise AdapterError(f"grx: the server at {self.server_ip} publishes no joint states")

@@ -23,9 +23,9 @@ from pathlib import Path
 
 import numpy as np
 
+from harmon.errors import MotionFormatError
 from harmon.execute.locomotion import LocomotionPlan, Segment
 from harmon.execute.timeline import Timeline
-from harmon.errors import MotionFormatError
 
 FORMAT = "harmon.locomotion/1"
 FRAME = (

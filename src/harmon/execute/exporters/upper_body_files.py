@@ -28,7 +28,9 @@ def write_upper_body(targets: JointTargets, npz_path: Path, csv_path: Path) -> t
         targets=targets.targets.astype(np.float64),
     )
     header = ",".join(["time", *targets.joint_names])
-    np.savetxt(csv_path, np.column_stack([times, targets.targets]), delimiter=",", header=header, comments="", fmt="%.8f")
+    np.savetxt(
+        csv_path, np.column_stack([times, targets.targets]), delimiter=",", header=header, comments="", fmt="%.8f"
+    )
     return npz_path, csv_path
 
 
