@@ -192,7 +192,7 @@ def simulate_plan(
     base_err = float(np.max(np.linalg.norm(sim_root[:, :3] - plan.root_pos, axis=1)))
     video_path = None
     if video and out_dir is not None:
-        from harmon.render.outputs import render_motion
+        from harmon.render import render_motion
 
         rendered = render_motion(simulated, out_dir, fps=config.video_fps, size=config.video_size)
         video_path = rendered.video
