@@ -28,7 +28,7 @@ def run(
     ] = Backend.dry_run,
     grx_server: Annotated[
         str, typer.Option(help="IP address of the robot's grx server (grx backend).")
-    ] = "192.168.137.220",
+    ] = "localhost",
     grx_namespace: Annotated[str, typer.Option(help="Zenoh namespace of the robot (grx backend).")] = "gr",
 ) -> None:
     """Split a motion into walking commands and upper-body targets inside the safety envelope; write DIR/execute/."""
@@ -63,7 +63,7 @@ def _print(result) -> None:
     )
     if "simulation" in rep:
         rms = rep["simulation"]["tracking_rms_deg"]
-        console.print("  simulation tracking RMS [deg]: " + ", ".join(f"{g} {v:.2f}" for g, v in rms.items()))
+        console.print("  simulation tracking RMS (deg): " + ", ".join(f"{g} {v:.2f}" for g, v in rms.items()))
     backend = rep["backend"]
     console.print(
         f"  backend {backend['backend']}: {backend['stream']['ticks']} ticks, problems {backend.get('problems', 0)}"
