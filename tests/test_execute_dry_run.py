@@ -72,3 +72,11 @@ def test_stop_runs_when_the_stream_fails(tmp_path):
         robot.send_upper_body(0.0, np.zeros(len(robot.joint_names)))
         raise RuntimeError("operator abort")
     assert robot.stopped and not robot.is_connected
+
+
+def test_realtime_stream_keeps_the_control_period(tmp_path):
+    plan = plan_execution(wave(seconds=0.5), ROBOT)
+    with make_adapter("dry-run", plan, log_dir=tmp_path) as robot:
+        stats = stream_plan(robot, plan, realtime=True)
+    assert stats.realtime and stats.seconds >= plan.timeline.duration - 0.01
+    assert stats.late_ticks <= 2 and robot.summary()["problems"] == 0

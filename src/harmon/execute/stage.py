@@ -79,10 +79,15 @@ def execute_motion(
     backend: str = "dry-run",
     video: bool = True,
     backend_options: dict | None = None,
+    realtime: bool | None = None,
     config: PlanConfig | None = None,
     progress: Progress | None = None,
 ) -> ExecuteResult:
-    """Run the execution stage on ``motion``; writes ``out_dir/execute/`` (see the module docstring)."""
+    """Run the execution stage on ``motion``; writes ``out_dir/execute/`` (see the module docstring).
+
+    ``realtime``: pace the stream on the wall clock (default: only for hardware backends; the
+    dry-run backend then also measures how late each tick was sent).
+    """
     if backend not in BACKENDS:
         raise UnknownNameError("robot backend", backend, BACKENDS)
     if not (np.isfinite(rate) and 1.0 <= rate <= 1000.0):
@@ -128,7 +133,8 @@ def execute_motion(
         step(4)
         with report.stage("stream"):
             with adapter:
-                stats = stream_plan(adapter, plan, realtime=backend != "dry-run")
+                paced = backend != "dry-run" if realtime is None else realtime
+                stats = stream_plan(adapter, plan, realtime=paced)
             report.set("backend", {**adapter.summary(), "stream": stats.as_dict()})
         step(5)
         report.set(
