@@ -28,6 +28,8 @@ from harmon.robots.model import RobotModel
 log = logging.getLogger(__name__)
 
 POSTURE_COST = 1e-2  # [cost] / [rad]
+WRIST_POSTURE_COST = 0.3  # [cost] / [rad]: wrists have no target; near a straight elbow their yaw
+# shares an axis with the shoulder's and would otherwise spin freely
 SOLVER = "daqp"
 WARMUP_ITERATIONS = 60  # iterations at frame 0, starting from the standing pose
 MAX_ITERATIONS = 3  # iterations per later frame; the first alone usually suffices
@@ -87,6 +89,11 @@ class Retargeter:
                 lm_damping=1e-6,
             )
         posture = PostureTask(cost=POSTURE_COST)
+        cost = np.full(self.model.nv - 6, POSTURE_COST)
+        for side in ("left", "right"):
+            for axis in ("yaw", "roll", "pitch"):
+                cost[self.model.joints[self.model.getJointId(f"{side}_wrist_{axis}_joint")].idx_v - 6] = WRIST_POSTURE_COST
+        posture.cost = cost
         return tasks, posture
 
     @staticmethod
