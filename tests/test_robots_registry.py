@@ -57,3 +57,12 @@ def test_standing_robot_keypoints_are_where_a_gr1_has_them(robot):
     assert left_foot[2] - robot.spec.sole_offset == pytest.approx(0.0, abs=0.002)  # sole on the floor
     assert 1.5 < head[2] < 1.65  # head pitch joint height [m]
     assert left_hand[1] > 0.15 and right_hand[1] < -0.15  # +y is the robot's left
+
+
+def test_readme_robot_table_matches_the_registry():
+    from pathlib import Path
+
+    readme = Path(__file__).resolve().parents[1] / "README.md"
+    section = readme.read_text().split("## Robots", 1)[1].split("\n## ", 1)[0]
+    listed = {line.split("|")[1].strip().strip("`") for line in section.splitlines() if line.startswith("| `")}
+    assert listed == set(available())
