@@ -12,32 +12,34 @@ from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
-from harmon.commands.generate import Generator, generator_options
+from harmon.commands.options import (
+    DurationOpt, Generator, GeneratorOpt, LibraryOpt, LlmBaseUrlOpt, LlmOpt, ModeOpt, MotionFileOpt,
+    PrimitivesOpt, RobotOpt, SeedOpt, check_duration, generator_options,
+)  # fmt: skip
 from harmon.errors import InputError
 
 
 def run(
     prompts: Annotated[Path, typer.Argument(help="JSON-lines prompts file: {id, text, preds} per line.")],
     out: Annotated[Path, typer.Option("--out", help="Output folder: one folder per prompt id and results.json.")],
-    generator: Annotated[Generator, typer.Option(help="Human-motion generator.")] = Generator.composer,
-    library: Annotated[Path | None, typer.Option(help="Motion library folder, for --generator library.")] = None,
-    motion_file: Annotated[Path | None, typer.Option(help="Motion file, for --generator file.")] = None,
-    robot: Annotated[str, typer.Option(help="Registered robot name.")] = "gr1t1",
-    seed: Annotated[int, typer.Option(help="Random seed used for every prompt.")] = 0,
-    duration: Annotated[float | None, typer.Option(help="Motion length in seconds (default: the generator's choice).")] = None,
+    generator: GeneratorOpt = Generator.composer,
+    library: LibraryOpt = None,
+    motion_file: MotionFileOpt = None,
+    robot: RobotOpt = "gr1t1",
+    seed: SeedOpt = 0,
+    duration: DurationOpt = None,
     render: Annotated[bool, typer.Option("--render/--no-render", help="Render each motion (off by default: faster).")] = False,
-    mode: Annotated[str, typer.Option(help="Editing: harmon, or a baseline: retarget-only, vlm-only, no-head-finger, none.")] = "harmon",
-    llm: Annotated[str, typer.Option(help="Editing agents: offline (rules), replay:DIR/agents, or a model name at an OpenAI-compatible endpoint.")] = "offline",
-    llm_base_url: Annotated[str | None, typer.Option(help="Base URL of the OpenAI-compatible endpoint.")] = None,
-    primitives: Annotated[str, typer.Option(help="Wrist primitives: fixed or flexible.")] = "fixed",
+    mode: ModeOpt = "harmon",
+    llm: LlmOpt = "offline",
+    llm_base_url: LlmBaseUrlOpt = None,
+    primitives: PrimitivesOpt = "fixed",
     jobs: Annotated[int, typer.Option(help="Prompts generated in parallel processes.")] = 1,
 ) -> None:
     """Generate every prompt, check its predicates and the output contract; print a table, write DIR/results.json."""
     from harmon.evaluate.runner import EvalOptions, run_eval
     from harmon.pipeline import EditOptions
 
-    if duration is not None and not (0.5 <= duration <= 60.0):
-        raise InputError("--duration", f"must be between 0.5 and 60 seconds, got {duration}")
+    check_duration(duration)
     if jobs < 1:
         raise InputError("--jobs", f"must be at least 1, got {jobs}")
     options = EvalOptions(
