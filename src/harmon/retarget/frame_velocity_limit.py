@@ -12,6 +12,9 @@ import pinocchio as pin
 from pink.limits import Limit
 
 
+SPEED_MARGIN = 0.99  # share of the URDF velocity limit the IK may use
+
+
 class FrameVelocityLimit(Limit):
     """Bounds the body joints' change since the frame's start to ``dt * v_max``."""
 
@@ -19,7 +22,8 @@ class FrameVelocityLimit(Limit):
         self.nv = model.nv
         self.indices = np.arange(6, model.nv)  # tangent indices of the body joints (after the free flyer)
         self.projection = np.eye(model.nv)[self.indices]  # (nv - 6, nv)
-        self.budget = model.velocityLimit[self.indices] * dt  # (nv - 6,) [rad] per frame
+        # (nv - 6,) [rad] per frame, a hair under the limit so the QP's tolerance never exceeds it
+        self.budget = model.velocityLimit[self.indices] * dt * SPEED_MARGIN
         self.start = None  # (nq,) configuration at the frame's start
 
     def begin_frame(self, q: np.ndarray) -> None:
