@@ -29,6 +29,14 @@ def test_raising_both_arms_puts_both_hands_over_the_head():
     assert both.sum() / 30.0 > 1.0
 
 
+@pytest.mark.parametrize("text", ["a person lifts both hands above the head", "someone raises both hands over their head"])
+def test_hands_raised_above_the_head_are_the_hands_not_the_head(text):
+    j, plan = motion(text)
+    both = above(j, "l_wrist", "head", 0.1) & above(j, "r_wrist", "head", 0.1)
+    assert both.sum() / 30.0 > 1.0
+    assert not plan["head"], f"read as a head cue: {plan['head']}"
+
+
 def test_raising_one_hand_leaves_the_other_down():
     j, _ = motion("she puts her right hand up above her head")
     assert above(j, "r_wrist", "head", 0.2).sum() / 30.0 > 1.0

@@ -117,6 +117,9 @@ def _merge_travel(items: list[Item]) -> list[Item]:
     return out
 
 
+_BODY = lx.ARM_WORDS | lx.LEG_WORDS | lx.BODY_PARTS
+
+
 def _find(pat: _Pattern, lemmas: list[str], used: list[bool], start: int) -> list[int] | None:
     for i in range(start, len(lemmas)):
         if used[i] or lemmas[i] not in pat.elements[0]:
@@ -125,7 +128,14 @@ def _find(pat: _Pattern, lemmas: list[str], used: list[bool], start: int) -> lis
         ok = True
         for element in pat.elements[1:]:
             j0 = idx[-1] + 1
-            hit = next((j for j in range(j0, min(len(lemmas), j0 + lx.GAP + 1)) if not used[j] and lemmas[j] in element), None)
+            window = range(j0, min(len(lemmas), j0 + lx.GAP + 1))
+            if element & _BODY:
+                # a body part is the first one named after the previous word: "lifts both hands above
+                # the head" lifts the hands, not the head
+                hit = next((j for j in window if lemmas[j] in _BODY), None)
+                hit = hit if hit is not None and not used[hit] and lemmas[hit] in element else None
+            else:
+                hit = next((j for j in window if not used[j] and lemmas[j] in element), None)
             if hit is None:
                 ok = False
                 break
