@@ -58,6 +58,11 @@ def match(clause: Clause) -> None:
             if kind == "hands_on" and any(lemmas[k] in ("above", "up", "high", "overhead", "toward", "towards") for k in range(idx[0], idx[-1])):
                 start = idx[0] + 1  # "puts a hand up above the head" raises it, touches nothing
                 continue
+            if kind == "hands_on" and "over" in lemmas[idx[0] : idx[-1]] and any(
+                w in ("raise", "lift") for w in lemmas[max(0, idx[0] - 3) : idx[0]]
+            ):
+                start = idx[0] + 1  # "raises both hands over the head" raises them
+                continue
             for k in idx:
                 used[k] = True
             neg = any(toks[j].lemma in lx.NEGATIONS for j in range(max(0, idx[0] - 2), idx[0]))
