@@ -1,0 +1,75 @@
+"""``harmon generate`` from the command line: the output folder, determinism, a real model endpoint."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from harmon.cli import main
+from harmon.io.motion_file import load_robot_motion
+from tests.chat_server import ChatServer
+from tests.test_edit_loop import KEY, script_for
+
+
+def _run(args, capsys):
+    code = main(args)
+    captured = capsys.readouterr()
+    return code, captured.err
+
+
+def test_generate_writes_the_output_folder_and_same_seed_gives_same_motion(tmp_path, capsys):
+    text = "a person walks forward and then waves with the left hand"
+    outs = [tmp_path / name for name in ("a", "b")]
+    for out in outs:
+        code, err = _run(["generate", text, "--out", str(out), "--no-render", "--seed", "3"], capsys)
+        assert code == 0, err
+    names = {p.name for p in outs[0].iterdir()}
+    assert {"motion.npz", "human_motion.npy", "plan.json", "report.json", "agents"} <= names
+    a, b = (load_robot_motion(o) for o in outs)
+    assert a.text == text and a.robot == "gr1t1"
+    assert np.array_equal(a.joint_pos, b.joint_pos) and np.array_equal(a.root_pos, b.root_pos)
+    assert a.root_pos[-1, 0] > 0.8  # walked forward
+    human = np.load(outs[0] / "human_motion.npy")
+    assert human.shape == (a.num_frames, 22, 3)
+    plan = json.loads((outs[0] / "plan.json").read_text())
+    assert [x["kind"] for x in plan["plan"]["actions"]][:2] == ["walk", "wave"] and plan["unparsed"] == []
+    report = json.loads((outs[0] / "report.json").read_text())
+    assert {"generate", "retarget", "edit"} <= set(report["stages_s"])
+
+
+def test_generate_with_a_model_endpoint_edits_head_and_fingers_and_hides_the_key(tmp_path, capsys, monkeypatch):
+    monkeypatch.setenv("HARMON_LLM_API_KEY", KEY)
+    out = tmp_path / "vlm"
+    text = "a person raises the right hand to the side, gives a thumbs up and looks to the left"
+    with ChatServer(script_for([True], {})) as server:
+        code, err = _run(
+            ["generate", text, "--out", str(out), "--no-render", "--llm", "test-vlm", "--llm-base-url", server.base_url],
+            capsys,
+        )
+        roles = server.roles()
+    assert code == 0, err
+    assert {"split", "head", "fingers", "classify", "judge"} <= set(roles)
+    motion = load_robot_motion(out)
+    assert np.degrees(motion.column("head_yaw_joint")[10]) == pytest.approx(60.0, abs=2.0)  # looks left
+    assert len(list((out / "agents").glob("*.json"))) >= 5
+    for path in out.rglob("*"):
+        if path.is_file() and path.suffix in (".json", ".jsonl", ".txt"):
+            assert KEY not in path.read_text(), path
+
+
+@pytest.mark.parametrize(
+    "extra, needle",
+    [
+        (["--generator", "library"], "--library"),
+        (["--mode", "dreaming"], "editing mode"),
+        (["--duration", "0.1"], "--duration"),
+        (["--robot", "gr9"], "gr1t1"),
+    ],
+)
+def test_bad_options_end_with_one_line_and_no_folder(extra, needle, tmp_path, capsys):
+    out = tmp_path / "out"
+    code, err = _run(["generate", "a person waves", "--out", str(out), "--no-render", *extra], capsys)
+    assert code == 2 and needle in err and len(err.strip().splitlines()) == 1
+    assert not out.exists()
