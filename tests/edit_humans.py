@@ -16,10 +16,8 @@ def _ease(x: np.ndarray) -> np.ndarray:
     return x * x * (3.0 - 2.0 * x)
 
 
-def arm_raise_human(robot, side: str = "r", peak_deg: float = 90.0, frames: int = 90, fps: float = 30.0,
-                    forward: bool = False, text: str = "") -> HumanMotion:  # fmt: skip
-    """Standing with arms down; the ``side`` arm rises to ``peak_deg`` (0 down, 90 level, 180 up)
-    sideways (or forward) over the first third, holds for the middle third and comes back down."""
+def standing_pose(robot) -> np.ndarray:
+    """(22, 3) [m] a robot-proportioned human standing with the arms down, feet on z = 0."""
     kp = t_pose_keypoints(robot)
     base = np.zeros((22, 3))
     for name, pos in kp.items():
@@ -34,7 +32,14 @@ def arm_raise_human(robot, side: str = "r", peak_deg: float = 90.0, frames: int 
     base[INDEX["spine2"]] = kp["spine3"] * 0.66
     base[INDEX["neck"]] = (kp["spine3"] + kp["head"]) / 2
     base[:, 2] -= base[:, 2].min()
-    joints = np.repeat(base[None], frames, axis=0)
+    return base
+
+
+def arm_raise_human(robot, side: str = "r", peak_deg: float = 90.0, frames: int = 90, fps: float = 30.0,
+                    forward: bool = False, text: str = "") -> HumanMotion:  # fmt: skip
+    """Standing with arms down; the ``side`` arm rises to ``peak_deg`` (0 down, 90 level, 180 up)
+    sideways (or forward) over the first third, holds for the middle third and comes back down."""
+    joints = np.repeat(standing_pose(robot)[None], frames, axis=0)
     u = np.arange(frames) / max(frames - 1, 1)
     angle = np.radians(peak_deg) * (_ease(3 * u) - _ease(3 * u - 2))  # (T,) up, hold, down
     out = 1.0 if side == "l" else -1.0

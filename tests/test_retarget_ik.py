@@ -8,9 +8,9 @@ import pytest
 from harmon.motion.canonical import canonicalize, yup_to_zup
 from harmon.retarget import retarget
 from harmon.retarget.floor import lowest_sole
-from harmon.retarget.robot_keypoints import t_pose_keypoints
 from harmon.skeleton import INDEX
 from harmon.types import HumanMotion
+from tests.edit_humans import LOWER, UPPER, standing_pose
 
 
 @pytest.fixture(scope="module")
@@ -65,27 +65,12 @@ def test_pelvis_starts_over_origin_facing_plus_x(hml_result):
 
 
 def _standing_human(robot, arm_up: str | None = None, frames: int = 30) -> HumanMotion:
-    """A robot-proportioned human standing in a T pose lowered to the sides, one arm optionally up."""
-    kp = t_pose_keypoints(robot)
-    joints = np.zeros((22, 3))
-    for name, pos in kp.items():
-        joints[INDEX[name]] = pos
-    # arms down: elbows and wrists straight below the shoulders
-    for side in ("l", "r"):
-        sh = kp[f"{side}_shoulder"]
-        joints[INDEX[f"{side}_elbow"]] = sh + [0, 0, -0.25]
-        joints[INDEX[f"{side}_wrist"]] = sh + [0, 0, -0.49]
-        joints[INDEX[f"{side}_collar"]] = (sh + kp["spine3"]) / 2
-        joints[INDEX[f"{side}_foot"]] = kp[f"{side}_ankle"] + [0.12, 0, -0.04]
+    """A robot-proportioned human standing with the arms down, one arm optionally straight up."""
+    joints = standing_pose(robot)
     if arm_up:
-        sh = kp[f"{arm_up}_shoulder"]
-        joints[INDEX[f"{arm_up}_elbow"]] = sh + [0, 0, 0.25]
-        joints[INDEX[f"{arm_up}_wrist"]] = sh + [0, 0, 0.49]
-    joints[INDEX["spine1"]] = kp["spine3"] * 0.33
-    joints[INDEX["spine2"]] = kp["spine3"] * 0.66
-    joints[INDEX["neck"]] = (kp["spine3"] + kp["head"]) / 2
-    joints[INDEX["head"]] = kp["head"]
-    joints[:, 2] -= joints[:, 2].min()
+        sh = joints[INDEX[f"{arm_up}_shoulder"]].copy()
+        joints[INDEX[f"{arm_up}_elbow"]] = sh + [0, 0, UPPER]
+        joints[INDEX[f"{arm_up}_wrist"]] = sh + [0, 0, UPPER + LOWER]
     return HumanMotion(np.repeat(joints[None], frames, axis=0), fps=30)
 
 

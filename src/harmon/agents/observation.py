@@ -14,6 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from harmon.motion.rotations import matrix_heading
 from harmon.robots import RobotModel
 from harmon.types import RobotMotion
 
@@ -32,8 +33,7 @@ def sample_frames(num_frames: int, count: int = 4) -> np.ndarray:
     return np.array([int(round(k * (num_frames - 1) / (count - 1))) for k in range(count)])
 
 
-def _yaw(rot: np.ndarray) -> np.ndarray:
-    return np.arctan2(rot[..., 1, 0], rot[..., 0, 0])
+_yaw = matrix_heading
 
 
 def _to_body(points: np.ndarray, origin: np.ndarray, yaw: np.ndarray) -> np.ndarray:

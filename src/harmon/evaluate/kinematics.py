@@ -10,13 +10,14 @@ from functools import cached_property
 
 import numpy as np
 
+from harmon.motion.rotations import matrix_heading
 from harmon.robots import RobotModel, load_robot
 from harmon.types import RobotMotion
 
 
 def yaw_of(rot: np.ndarray) -> np.ndarray:
     """(...,) [rad] heading of a frame's x axis projected on the floor, from rotations (..., 3, 3)."""
-    return np.arctan2(rot[..., 1, 0], rot[..., 0, 0])
+    return matrix_heading(rot)
 
 
 def rot_z(angle: np.ndarray) -> np.ndarray:

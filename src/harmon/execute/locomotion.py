@@ -29,6 +29,7 @@ import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
 from harmon.execute.timeline import Timeline
+from harmon.motion.rotations import quat_heading
 from harmon.types import RobotMotion
 
 
@@ -96,8 +97,7 @@ class LocomotionPlan:
 
 def heading(quat_wxyz: np.ndarray) -> np.ndarray:
     """(T,) [rad] yaw of the body x axis projected on the floor, unwrapped."""
-    w, x, y, z = np.moveaxis(np.asarray(quat_wxyz, dtype=np.float64), -1, 0)
-    return np.unwrap(np.arctan2(2.0 * (x * y + w * z), 1.0 - 2.0 * (y * y + z * z)))
+    return np.unwrap(quat_heading(quat_wxyz))
 
 
 def floor_path(motion: RobotMotion) -> np.ndarray:

@@ -63,3 +63,30 @@ def quat_rotate(q: np.ndarray, v: np.ndarray) -> np.ndarray:
     w, u = q[..., :1], q[..., 1:]
     uv = np.cross(u, v)
     return v + 2.0 * (w * uv + np.cross(u, uv))
+
+
+def quat_multiply(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(..., 4) Hamilton products ``a * b`` of wxyz quaternions (broadcast)."""
+    w1, x1, y1, z1 = np.moveaxis(np.asarray(a, dtype=np.float64), -1, 0)
+    w2, x2, y2, z2 = np.moveaxis(np.asarray(b, dtype=np.float64), -1, 0)
+    return np.stack(
+        [
+            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+        ],
+        axis=-1,
+    )
+
+
+def quat_heading(q: np.ndarray) -> np.ndarray:
+    """(...,) [rad] yaw of the body x axis projected on the floor, for wxyz quaternions (..., 4)."""
+    w, x, y, z = np.moveaxis(np.asarray(q, dtype=np.float64), -1, 0)
+    return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def matrix_heading(rot: np.ndarray) -> np.ndarray:
+    """(...,) [rad] yaw of a frame's x axis projected on the floor, for rotations (..., 3, 3)."""
+    rot = np.asarray(rot)
+    return np.arctan2(rot[..., 1, 0], rot[..., 0, 0])

@@ -21,6 +21,7 @@ import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
 from harmon.errors import UnknownNameError
+from harmon.motion.rotations import quat_heading
 
 VIEWS: tuple[str, ...] = ("front", "side")
 ELEVATION = -10.0  # [deg] slightly above the robot, looking down at it
@@ -63,8 +64,7 @@ def check_view(view: str) -> str:
 
 def heading(quat_wxyz: np.ndarray) -> float:
     """[rad] yaw of the body x axis of the rotation ``quat_wxyz`` (4,)."""
-    w, x, y, z = quat_wxyz
-    return float(np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z)))
+    return float(quat_heading(quat_wxyz))
 
 
 def view_azimuth(view: str, yaw0: float) -> float:

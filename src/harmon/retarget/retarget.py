@@ -13,7 +13,9 @@ from harmon.retarget.floor import contact_offsets, floor_offsets, lowest_sole, s
 from harmon.retarget.ik import IkSolution, Retargeter
 from harmon.retarget.shape_fit import ShapeFit, fit_segments
 from harmon.retarget.targets import POSITION_TASKS, IkTargets, build_targets
-from harmon.robots.model import RobotModel, load_robot, xyzw_to_wxyz
+from harmon.motion.canonical import rotation_z
+from harmon.motion.rotations import matrix_heading, quat_heading, quat_multiply
+from harmon.robots.model import RobotModel, load_robot, wxyz_to_xyzw, xyzw_to_wxyz
 from harmon.types import HumanMotion, RobotMotion
 
 log = logging.getLogger(__name__)
@@ -47,19 +49,18 @@ class RetargetResult:
         return replace(self.targets, positions={k: v + up for k, v in self.targets.positions.items()})
 
 
-def _rot_z(yaw: float) -> np.ndarray:
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+def _move_targets(targets: IkTargets, yaw: float, origin: np.ndarray) -> IkTargets:
+    """Targets shifted by ``-origin`` (3,) [m] then turned by ``-yaw`` [rad] about z."""
+    rot = rotation_z(-yaw)
+    positions = {k: (v - origin) @ rot.T for k, v in targets.positions.items()}
+    rotations = {k: np.einsum("ij,tjk->tik", rot, v) for k, v in targets.rotations.items()}
+    return replace(targets, positions=positions, rotations=rotations)
 
 
 def _align(targets: IkTargets) -> IkTargets:
     """Rotate and shift all targets so the pelvis is over the origin, facing +x, at frame 0."""
-    forward = targets.rotations["pelvis"][0][:, 0]
-    rot = _rot_z(-np.arctan2(forward[1], forward[0]))
-    origin = targets.positions["pelvis"][0] * np.array([1.0, 1.0, 0.0])
-    positions = {k: (v - origin) @ rot.T for k, v in targets.positions.items()}
-    rotations = {k: np.einsum("ij,tjk->tik", rot, v) for k, v in targets.rotations.items()}
-    return replace(targets, positions=positions, rotations=rotations)
+    yaw = float(matrix_heading(targets.rotations["pelvis"][0]))
+    return _move_targets(targets, yaw, targets.positions["pelvis"][0] * np.array([1.0, 1.0, 0.0]))
 
 
 def _expand(robot: RobotModel, solution: IkSolution) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -144,32 +145,11 @@ def _snap_to_origin(
     root_pos: np.ndarray, root_quat: np.ndarray, targets: IkTargets
 ) -> tuple[np.ndarray, np.ndarray, IkTargets]:
     """Rigidly move the motion (and its targets) so frame 0 has the pelvis at x = y = 0 facing +x."""
-    w, x, y, z = root_quat[0]
-    yaw = np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-    rot = _rot_z(-yaw)
+    yaw = float(quat_heading(root_quat[0]))
     origin = root_pos[0] * np.array([1.0, 1.0, 0.0])
-    half = -yaw / 2.0
-    qz = np.array([np.cos(half), 0.0, 0.0, np.sin(half)])  # wxyz rotation about z
-    quat = _quat_mul(qz, root_quat)
-    pos = (root_pos - origin) @ rot.T
-    positions = {k: (v - origin) @ rot.T for k, v in targets.positions.items()}
-    rotations = {k: np.einsum("ij,tjk->tik", rot, v) for k, v in targets.rotations.items()}
-    return pos, quat, replace(targets, positions=positions, rotations=rotations)
-
-
-def _quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Hamilton product of wxyz quaternions, ``a`` (4,) times ``b`` (T, 4)."""
-    w1, x1, y1, z1 = a
-    w2, x2, y2, z2 = b.T
-    return np.stack(
-        [
-            w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
-            w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-            w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
-            w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
-        ],
-        axis=1,
-    )
+    qz = np.array([np.cos(-yaw / 2.0), 0.0, 0.0, np.sin(-yaw / 2.0)])  # wxyz rotation about z
+    pos = (root_pos - origin) @ rotation_z(-yaw).T
+    return pos, quat_multiply(qz, root_quat), _move_targets(targets, yaw, origin)
 
 
 def retarget(
@@ -238,7 +218,7 @@ def _reduced_q(model: RobotModel, retargeter: Retargeter, motion: RobotMotion) -
     """(T, nq) configurations of the IK's reduced model for a robot motion."""
     q = np.empty((motion.num_frames, 7 + len(retargeter.joint_names)))
     q[:, :3] = motion.root_pos
-    q[:, 3:7] = np.concatenate([motion.root_quat[:, 1:], motion.root_quat[:, :1]], axis=1)  # xyzw
+    q[:, 3:7] = wxyz_to_xyzw(motion.root_quat)
     q[:, 7:] = model.reorder(motion)[:, model.indices(retargeter.joint_names)]
     return q
 
