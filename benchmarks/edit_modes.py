@@ -51,9 +51,15 @@ def main() -> None:
                     motion = result.motion
                 else:
                     motion = edit_motion(
-                        result.motion, text=prompt.text, out_dir=Path(tmp) / prompt.id / mode, llm=args.llm,
-                        base_url=args.llm_base_url, mode=mode, primitives=args.primitives, retarget=result,
-                    ).motion  # fmt: skip
+                        result.motion,
+                        text=prompt.text,
+                        out_dir=Path(tmp) / prompt.id / mode,
+                        llm=args.llm,
+                        base_url=args.llm_base_url,
+                        mode=mode,
+                        primitives=args.primitives,
+                        retarget=result,
+                    ).motion
                 seconds[mode] += time.perf_counter() - start
                 preds, contract = evaluate_motion(prompt, motion)
                 ok = all(p.passed for p in preds) and contract.passed

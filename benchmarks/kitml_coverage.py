@@ -79,8 +79,10 @@ def main() -> None:
         print(f"valid motions: {n - len(invalid)}/{n}")
         for cid, text, problem in invalid[:10]:
             print(f"  invalid {cid} {text!r}: {problem}")
-        print(f"generate (parse + synthesis): {1000.0 * synth_s / max(n, 1):.1f} ms per caption, "
-              f"{1000.0 * synth_s / max(synth_len, 1e-9) * 6.0:.1f} ms per 6 s of motion")
+        print(
+            f"generate (parse + synthesis): {1000.0 * synth_s / max(n, 1):.1f} ms per caption, "
+            f"{1000.0 * synth_s / max(synth_len, 1e-9) * 6.0:.1f} ms per 6 s of motion"
+        )
 
 
 def _invalid(joints: np.ndarray, fps: float, seconds: float) -> str:

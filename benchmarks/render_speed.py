@@ -50,7 +50,7 @@ def gl_renderer_name() -> str:
         from OpenGL import GL
 
         return GL.glGetString(GL.GL_RENDERER).decode()
-    except Exception:  # noqa: BLE001 - informative only
+    except Exception:
         return "unknown"
 
 

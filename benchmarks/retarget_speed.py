@@ -64,7 +64,9 @@ def main() -> int:
             f" {err['mean_cm']:8.2f} {err['max_cm']:7.1f} {result.fit.summary()['residual_mean_cm']:9.2f}"
             f" {pos + vel:5d}   ({wall:.2f} s total)"
         )
-    print(f"\nretargeting: {total_frames} frames in {total_ik:.2f} CPU s = {total_frames / total_ik:.0f} frames/s on one core")
+    print(
+        f"\nretargeting: {total_frames} frames in {total_ik:.2f} CPU s = {total_frames / total_ik:.0f} frames/s on one core"
+    )
     return 0
 
 

@@ -18,8 +18,10 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 
 from harmon.agents.prompts import PROMPT_DIR
 
-ROLE_MARKERS = {role: (PROMPT_DIR / f"{role}.txt").read_text()[:60] for role in
-                ("split", "head", "fingers", "classify", "judge", "adjust")}  # fmt: skip
+ROLE_MARKERS = {
+    role: (PROMPT_DIR / f"{role}.txt").read_text()[:60]
+    for role in ("split", "head", "fingers", "classify", "judge", "adjust")
+}
 
 
 @dataclass
@@ -65,14 +67,16 @@ class ChatServer:
             def log_message(self, *args) -> None:  # keep test output quiet
                 pass
 
-            def do_POST(self) -> None:  # noqa: N802
+            def do_POST(self) -> None:
                 length = int(self.headers.get("content-length", 0))
                 body = json.loads(self.rfile.read(length) or b"{}")
                 role = role_of(body)
                 with server._lock:
                     count = server.counts[role]
                     server.counts[role] += 1
-                    server.requests.append({"role": role, "headers": {k.lower(): v for k, v in self.headers.items()}, "body": body})
+                    server.requests.append(
+                        {"role": role, "headers": {k.lower(): v for k, v in self.headers.items()}, "body": body}
+                    )
                     server.in_flight += 1
                     server.max_in_flight = max(server.max_in_flight, server.in_flight)
                 reply = server.script(role, body, count)

@@ -35,8 +35,15 @@ def standing_pose(robot) -> np.ndarray:
     return base
 
 
-def arm_raise_human(robot, side: str = "r", peak_deg: float = 90.0, frames: int = 90, fps: float = 30.0,
-                    forward: bool = False, text: str = "") -> HumanMotion:  # fmt: skip
+def arm_raise_human(
+    robot,
+    side: str = "r",
+    peak_deg: float = 90.0,
+    frames: int = 90,
+    fps: float = 30.0,
+    forward: bool = False,
+    text: str = "",
+) -> HumanMotion:
     """Standing with arms down; the ``side`` arm rises to ``peak_deg`` (0 down, 90 level, 180 up)
     sideways (or forward) over the first third, holds for the middle third and comes back down."""
     joints = np.repeat(standing_pose(robot)[None], frames, axis=0)
@@ -44,9 +51,13 @@ def arm_raise_human(robot, side: str = "r", peak_deg: float = 90.0, frames: int 
     angle = np.radians(peak_deg) * (_ease(3 * u) - _ease(3 * u - 2))  # (T,) up, hold, down
     out = 1.0 if side == "l" else -1.0
     direction = np.stack(
-        [np.sin(angle) if forward else np.zeros(frames),
-         np.zeros(frames) if forward else out * np.sin(angle),
-         -np.cos(angle)], axis=1)  # fmt: skip
+        [
+            np.sin(angle) if forward else np.zeros(frames),
+            np.zeros(frames) if forward else out * np.sin(angle),
+            -np.cos(angle),
+        ],
+        axis=1,
+    )
     sh = joints[:, INDEX[f"{side}_shoulder"]]
     joints[:, INDEX[f"{side}_elbow"]] = sh + UPPER * direction
     joints[:, INDEX[f"{side}_wrist"]] = sh + (UPPER + LOWER) * direction

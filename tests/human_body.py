@@ -9,15 +9,28 @@ from harmon.skeleton import INDEX, JOINT_NAMES, PARENTS
 # joint -> offset from its parent [m] in a Y-up frame, facing +Z, the body's left on +X
 OFFSETS_YUP: dict[str, tuple[float, float, float]] = {
     "pelvis": (0.0, 0.93, 0.0),
-    "l_hip": (0.07, -0.09, 0.0), "r_hip": (-0.07, -0.09, 0.0), "spine1": (0.0, 0.11, -0.02),
-    "l_knee": (0.03, -0.38, 0.0), "r_knee": (-0.03, -0.38, 0.0), "spine2": (0.0, 0.135, 0.0),
-    "l_ankle": (-0.01, -0.40, -0.04), "r_ankle": (0.01, -0.40, -0.04), "spine3": (0.0, 0.053, 0.02),
-    "l_foot": (0.02, -0.055, 0.12), "r_foot": (-0.02, -0.055, 0.12), "neck": (0.0, 0.21, -0.04),
-    "l_collar": (0.08, 0.12, -0.03), "r_collar": (-0.08, 0.12, -0.03), "head": (0.0, 0.065, 0.05),
-    "l_shoulder": (0.09, 0.03, -0.01), "r_shoulder": (-0.09, 0.03, -0.01),
-    "l_elbow": (0.26, 0.0, -0.02), "r_elbow": (-0.26, 0.0, -0.02),
-    "l_wrist": (0.25, 0.0, 0.0), "r_wrist": (-0.25, 0.0, 0.0),
-}  # fmt: skip
+    "l_hip": (0.07, -0.09, 0.0),
+    "r_hip": (-0.07, -0.09, 0.0),
+    "spine1": (0.0, 0.11, -0.02),
+    "l_knee": (0.03, -0.38, 0.0),
+    "r_knee": (-0.03, -0.38, 0.0),
+    "spine2": (0.0, 0.135, 0.0),
+    "l_ankle": (-0.01, -0.40, -0.04),
+    "r_ankle": (0.01, -0.40, -0.04),
+    "spine3": (0.0, 0.053, 0.02),
+    "l_foot": (0.02, -0.055, 0.12),
+    "r_foot": (-0.02, -0.055, 0.12),
+    "neck": (0.0, 0.21, -0.04),
+    "l_collar": (0.08, 0.12, -0.03),
+    "r_collar": (-0.08, 0.12, -0.03),
+    "head": (0.0, 0.065, 0.05),
+    "l_shoulder": (0.09, 0.03, -0.01),
+    "r_shoulder": (-0.09, 0.03, -0.01),
+    "l_elbow": (0.26, 0.0, -0.02),
+    "r_elbow": (-0.26, 0.0, -0.02),
+    "l_wrist": (0.25, 0.0, 0.0),
+    "r_wrist": (-0.25, 0.0, 0.0),
+}
 
 
 def rest_body_yup() -> np.ndarray:
@@ -100,7 +113,13 @@ def write_amass(path, frames=31, width=156, z_up=True, **override):
     poses[:, 3 * INDEX["r_shoulder"] + 2] = np.linspace(0, np.pi / 2, frames)
     forward = np.array([0.0, -1.0, 0.0]) if z_up else np.array([0.0, 0.0, 1.0])  # rest +Z, turned
     trans = np.linspace(0, 1.5, frames)[:, None] * forward + [0.3, 0.2, 0.1]
-    data = {"poses": poses, "trans": trans, "betas": np.zeros(16), "mocap_framerate": np.array(60.0), "gender": "neutral"}
+    data = {
+        "poses": poses,
+        "trans": trans,
+        "betas": np.zeros(16),
+        "mocap_framerate": np.array(60.0),
+        "gender": "neutral",
+    }
     data.update(override)
     np.savez(path, **{k: v for k, v in data.items() if v is not None})
     return path

@@ -15,10 +15,12 @@ from harmon.errors import MissingDependencyError
 from tests.chat_server import ChatServer, Reply
 
 KEY = "sk-test-very-secret-4242"
-HEAD_OUT_OF_RANGE = json.dumps([
-    {"keyframe": 10, "reasoning": "far left", "head_pitch": -35, "head_yaw": 95, "head_roll": 44},
-    {"keyframe": 500, "reasoning": "beyond the end", "head_pitch": 0, "head_yaw": 0, "head_roll": 0},
-])  # fmt: skip
+HEAD_OUT_OF_RANGE = json.dumps(
+    [
+        {"keyframe": 10, "reasoning": "far left", "head_pitch": -35, "head_yaw": 95, "head_roll": 44},
+        {"keyframe": 500, "reasoning": "beyond the end", "head_pitch": 0, "head_yaw": 0, "head_roll": 0},
+    ]
+)
 
 
 @pytest.fixture(autouse=True)
@@ -28,7 +30,9 @@ def _key(monkeypatch):
 
 
 def _backend(server: ChatServer, timeout: float = 5.0, retries: int = 3) -> OpenAICompatibleBackend:
-    return OpenAICompatibleBackend("test-model", base_url=server.base_url, timeout=timeout, retries=retries, backoff=0.01)
+    return OpenAICompatibleBackend(
+        "test-model", base_url=server.base_url, timeout=timeout, retries=retries, backoff=0.01
+    )
 
 
 def test_out_of_range_head_numbers_are_clamped_and_keyframes_kept_inside_the_motion():
@@ -99,8 +103,13 @@ def test_an_authentication_error_fails_at_once_without_showing_the_key(caplog):
 
 def test_the_grid_travels_as_a_png_data_url():
     png = b"\x89PNG\r\n\x1a\n" + b"\x00" * 16
-    entry = {"frame": [0, 1], "reasoning": "", "left_thumb_rot": "Outward", "right_thumb_rot": "inward",
-             **{f"{s}_{f}": 120 for s in ("left", "right") for f in ("thumb", "index", "middle", "ring", "pinky")}}  # fmt: skip
+    entry = {
+        "frame": [0, 1],
+        "reasoning": "",
+        "left_thumb_rot": "Outward",
+        "right_thumb_rot": "inward",
+        **{f"{s}_{f}": 120 for s in ("left", "right") for f in ("thumb", "index", "middle", "ring", "pinky")},
+    }
     with ChatServer(lambda role, body, n: Reply(json.dumps([entry]))) as server:
         out = fingers(_backend(server), "fists", 90, 4, Image(png=png, label="frames.png"))
     parts = server.requests[0]["body"]["messages"][1]["content"]

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from harmon.agents import LlmOptions, Recorder, make_backend, observe
-from harmon.agents.offline.goals import parse_goals
 from harmon.agents.commands import parse_commands
+from harmon.agents.offline.goals import parse_goals
 from harmon.agents.roles import adjust, classify, fingers, head, judge, split
 from harmon.edit.primitives import chain_offset
 from harmon.retarget import retarget
@@ -18,13 +18,17 @@ OFFLINE = make_backend(LlmOptions())
 
 def _series(keys, n):
     frames = [k.keyframe for k in keys]
-    return {a: np.interp(np.arange(n), frames, [getattr(k, f"head_{a}") for k in keys]) for a in ("pitch", "yaw", "roll")}
+    return {
+        a: np.interp(np.arange(n), frames, [getattr(k, f"head_{a}") for k in keys]) for a in ("pitch", "yaw", "roll")
+    }
 
 
 def _reversals(x, amplitude):
     extrema = [x[0]]
     for v in x[1:]:
-        if (v - extrema[-1]) * (extrema[-1] - (extrema[-2] if len(extrema) > 1 else extrema[-1])) >= 0 and len(extrema) > 1:
+        if (v - extrema[-1]) * (extrema[-1] - (extrema[-2] if len(extrema) > 1 else extrema[-1])) >= 0 and len(
+            extrema
+        ) > 1:
             extrema[-1] = v
         elif abs(v - extrema[-1]) >= amplitude:
             extrema.append(v)
@@ -34,15 +38,28 @@ def _reversals(x, amplitude):
 @pytest.mark.parametrize(
     ("text", "head_words", "hand_words", "body_words"),
     [
-        ("A man walks forward, looks to his right, then raises his right hand and shakes hands with someone",
-         "looks to his right", "shakes hands", "walks forward, then raises his right hand"),
-        ("someone nods twice while giving a thumbs up with the left hand", "nods twice", "thumbs up with the left hand", "thumbs up"),
+        (
+            "A man walks forward, looks to his right, then raises his right hand and shakes hands with someone",
+            "looks to his right",
+            "shakes hands",
+            "walks forward, then raises his right hand",
+        ),
+        (
+            "someone nods twice while giving a thumbs up with the left hand",
+            "nods twice",
+            "thumbs up with the left hand",
+            "thumbs up",
+        ),
         ("the robot touches its head with the right hand", None, None, "touches its head with the right hand"),
     ],
-)  # fmt: skip
+)
 def test_split_keeps_the_words_and_says_nothing_for_missing_parts(text, head_words, hand_words, body_words):
     parts = split(OFFLINE, text)
-    for got, want in ((parts.head_motion, head_words), (parts.hand_motion, hand_words), (parts.body_motion, body_words)):
+    for got, want in (
+        (parts.head_motion, head_words),
+        (parts.hand_motion, hand_words),
+        (parts.body_motion, body_words),
+    ):
         assert got.startswith("a person")
         assert (want in got) if want else got == "a person does nothing"
 
@@ -61,7 +78,7 @@ def test_head_words_become_the_right_angles_and_counts():
     tilt = _series(head(OFFLINE, "a person tilts the head to the left", n, fps), n)
     assert tilt["roll"].min() < -10 and tilt["yaw"].max() == 0
     later = _series(head(OFFLINE, "a person waits, then looks left", n, fps), n)
-    assert np.all(later["yaw"][: n // 2] == 0) and later["yaw"][n // 2:].max() > 40
+    assert np.all(later["yaw"][: n // 2] == 0) and later["yaw"][n // 2 :].max() > 40
 
 
 def test_gestures_per_hand_and_interval():
@@ -74,7 +91,9 @@ def test_gestures_per_hand_and_interval():
     assert all(pose(e, "right") == ("outward", [0, 0, 0, 0, 0]) for e in up)
     v = fingers(OFFLINE, "a person makes a peace sign with the right hand", 90, 4, None)[1]
     assert pose(v, "right") == ("inward", [90, 0, 0, 90, 90])
-    late = fingers(OFFLINE, "a person waves in the first half, then makes fists with both hands in the second half", 90, 5, None)
+    late = fingers(
+        OFFLINE, "a person waves in the first half, then makes fists with both hands in the second half", 90, 5, None
+    )
     assert [e.bend("right", "index") for e in late] == [0, 0, 90, 90] and late[3].bend("left", "ring") == 90
     count = fingers(OFFLINE, "a person counts to three on the right hand", 90, 4, None)
     assert [sum(e.bend("right", f) == 0 for f in ("index", "middle", "ring", "pinky")) for e in count] == [1, 2, 3]
@@ -100,7 +119,10 @@ def test_classify_follows_the_three_criteria(text, ok):
 def test_goals_from_spatial_phrases():
     goals = {(g.side, g.kind, g.place) for g in parse_goals("a person covers the face with both hands")}
     assert goals == {("left", "near", "face"), ("right", "near", "face")}
-    goals = {(g.side, g.kind) for g in parse_goals("a person raises the left arm to the side and moves the right hand to the left")}
+    goals = {
+        (g.side, g.kind)
+        for g in parse_goals("a person raises the left arm to the side and moves the right hand to the left")
+    }
     assert goals == {("left", "outward"), ("right", "across")}
 
 

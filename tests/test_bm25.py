@@ -9,10 +9,15 @@ from harmon.motion.generators.bm25 import Bm25Index, analyse, stem, terms
 
 @pytest.mark.parametrize(
     ("words", "stem_"),
-    [(("wave", "waves", "waving", "waved"), "wav"), (("hand", "hands"), "hand"),
-     (("run", "running", "runs"), "run"), (("punch", "punches", "punching"), "punch"),
-     (("bow", "bowing", "bows"), "bow"), (("step", "stepping", "stepped"), "step")],
-)  # fmt: skip
+    [
+        (("wave", "waves", "waving", "waved"), "wav"),
+        (("hand", "hands"), "hand"),
+        (("run", "running", "runs"), "run"),
+        (("punch", "punches", "punching"), "punch"),
+        (("bow", "bowing", "bows"), "bow"),
+        (("step", "stepping", "stepped"), "step"),
+    ],
+)
 def test_stems_fold_plurals_and_verb_forms(words, stem_):
     assert {stem(w) for w in words} == {stem_}
 

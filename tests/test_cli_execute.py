@@ -42,7 +42,7 @@ def test_execute_writes_every_export_and_the_report(motion_dir, tmp_path, capsys
     assert report["rate_hz"] == 40.0 and report["safety"]["exported_violations"] == []
     assert report["backend"]["problems"] == 0 and report["locomotion"]["path_error_max_cm"] < 10
     assert "frames_in_collision" in report["self_collisions"] and report["balance"]["standing_segments"]
-    rate, commands, start, _ = read_locomotion(folder / "locomotion.json")
+    rate, commands, _start, _ = read_locomotion(folder / "locomotion.json")
     assert rate == 40.0 and commands[:, 1].max() > 0.1  # it steps to the left
     assert "path error" in captured.out
 

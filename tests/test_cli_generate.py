@@ -45,7 +45,17 @@ def test_generate_with_a_model_endpoint_edits_head_and_fingers_and_hides_the_key
     text = "a person raises the right hand to the side, gives a thumbs up and looks to the left"
     with ChatServer(script_for([True], {})) as server:
         code, err = _run(
-            ["generate", text, "--out", str(out), "--no-render", "--llm", "test-vlm", "--llm-base-url", server.base_url],
+            [
+                "generate",
+                text,
+                "--out",
+                str(out),
+                "--no-render",
+                "--llm",
+                "test-vlm",
+                "--llm-base-url",
+                server.base_url,
+            ],
             capsys,
         )
         roles = server.roles()

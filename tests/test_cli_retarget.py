@@ -50,9 +50,11 @@ def test_bad_input_is_one_line_exit_2_and_no_output(name, content, needle, tmp_p
     elif content == "shape":
         np.save(path, np.zeros((10, 21, 3)))
     elif content == "truncated":
-        path.write_text("HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n")
+        path.write_text(
+            "HIERARCHY\nROOT Hips\n{\n  OFFSET 0 0 0\n  CHANNELS 6 Xposition Yposition Zposition Zrotation Xrotation Yrotation\n"
+        )
     out = tmp_path / "out"
-    code, stdout, err = _run(["retarget", str(path), "--out", str(out)], capsys)
+    code, _stdout, err = _run(["retarget", str(path), "--out", str(out)], capsys)
     assert code == 2
     lines = [line for line in err.strip().splitlines() if line]
     assert len(lines) == 1 and "Traceback" not in err, err
@@ -63,7 +65,14 @@ def test_bad_input_is_one_line_exit_2_and_no_output(name, content, needle, tmp_p
 
 def test_unknown_robot_is_refused_with_the_valid_names(shared_data, tmp_path, capsys):
     code, _, err = _run(
-        ["retarget", str(shared_data / "humanml3d" / "012314_joints.npy"), "--out", str(tmp_path / "o"), "--robot", "gr9"],
+        [
+            "retarget",
+            str(shared_data / "humanml3d" / "012314_joints.npy"),
+            "--out",
+            str(tmp_path / "o"),
+            "--robot",
+            "gr9",
+        ],
         capsys,
     )
     assert code == 2 and "gr1t1" in err and "gr9" in err

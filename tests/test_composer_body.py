@@ -4,10 +4,10 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from tests.composer_geometry import bone_lengths, motion
 
 from harmon.motion.generators.composer.body import Body, two_bone
 from harmon.skeleton import INDEX
+from tests.composer_geometry import bone_lengths, motion
 
 
 def test_standing_body_is_an_adult_on_the_floor():
@@ -20,7 +20,10 @@ def test_standing_body_is_an_adult_on_the_floor():
     assert first[INDEX["l_hip"], 1] > first[INDEX["r_hip"], 1]  # +y is the person's left
 
 
-@pytest.mark.parametrize("text", ["a person runs forward", "someone does jumping jacks", "a man kicks high with the right leg", "she bows deeply"])
+@pytest.mark.parametrize(
+    "text",
+    ["a person runs forward", "someone does jumping jacks", "a man kicks high with the right leg", "she bows deeply"],
+)
 def test_bones_keep_their_length_in_every_frame(text):
     lengths = bone_lengths(motion(text)[0])
     assert np.ptp(lengths, axis=0).max() < 1e-6

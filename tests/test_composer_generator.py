@@ -115,9 +115,29 @@ def test_kitml_captions_give_valid_motions_of_their_duration(shared_data):
 
 
 _PHRASES = [
-    "walks forward", "turns left", "waves", "jumps twice", "kicks with the right leg", "claps", "squats", "bows",
-    "runs in a circle", "picks up a box", "dances", "stands on one leg", "nods", "throws a ball", "and then",
-    "while", "slowly", "3 times", "to the left", "with both hands", "backwards", "spins around", "plays the violin",
+    "walks forward",
+    "turns left",
+    "waves",
+    "jumps twice",
+    "kicks with the right leg",
+    "claps",
+    "squats",
+    "bows",
+    "runs in a circle",
+    "picks up a box",
+    "dances",
+    "stands on one leg",
+    "nods",
+    "throws a ball",
+    "and then",
+    "while",
+    "slowly",
+    "3 times",
+    "to the left",
+    "with both hands",
+    "backwards",
+    "spins around",
+    "plays the violin",
 ]
 
 

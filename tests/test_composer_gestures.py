@@ -13,7 +13,10 @@ def above(j, wrist: str, joint: str, margin: float = 0.0) -> np.ndarray:
     return j[:, INDEX[wrist], 2] > j[:, INDEX[joint], 2] + margin
 
 
-@pytest.mark.parametrize(("text", "moving", "still"), [("the robot lifts its left hand and waves", "l", "r"), ("someone waves goodbye with the right arm", "r", "l")])
+@pytest.mark.parametrize(
+    ("text", "moving", "still"),
+    [("the robot lifts its left hand and waves", "l", "r"), ("someone waves goodbye with the right arm", "r", "l")],
+)
 def test_wave_swings_the_named_hand_side_to_side_above_the_shoulder(text, moving, still):
     j, _ = motion(text)
     up = above(j, f"{moving}_wrist", f"{moving}_shoulder", 0.1)
@@ -29,7 +32,9 @@ def test_raising_both_arms_puts_both_hands_over_the_head():
     assert both.sum() / 30.0 > 1.0
 
 
-@pytest.mark.parametrize("text", ["a person lifts both hands above the head", "someone raises both hands over their head"])
+@pytest.mark.parametrize(
+    "text", ["a person lifts both hands above the head", "someone raises both hands over their head"]
+)
 def test_hands_raised_above_the_head_are_the_hands_not_the_head(text):
     j, plan = motion(text)
     both = above(j, "l_wrist", "head", 0.1) & above(j, "r_wrist", "head", 0.1)
@@ -81,7 +86,7 @@ def test_clapping_brings_the_hands_together_the_said_number_of_times():
     ],
 )
 def test_hands_go_to_the_body_part(text, target, hands):
-    j, plan = motion(text)
+    j, _plan = motion(text)
     for h in hands:
         dist = np.linalg.norm(j[:, INDEX[f"{h}_wrist"]] - j[:, INDEX[target]], axis=1)
         assert (dist < 0.25).sum() / 30.0 > 1.0, (h, dist.min())

@@ -19,7 +19,10 @@ def test_nodding_pitches_the_head_relative_to_the_torso():
     assert abs(head_pitch(j)[-1]) < 5.0  # back to level (idle drift only)
 
 
-@pytest.mark.parametrize(("text", "direction", "sign"), [("someone glances to the left", "left", 1.0), ("a person looks over to the right side", "right", -1.0)])
+@pytest.mark.parametrize(
+    ("text", "direction", "sign"),
+    [("someone glances to the left", "left", 1.0), ("a person looks over to the right side", "right", -1.0)],
+)
 def test_looking_sideways_records_the_yaw_and_turns_the_head(text, direction, sign):
     j, plan = motion(text)
     (cue,) = plan["head"]

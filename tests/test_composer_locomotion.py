@@ -41,7 +41,10 @@ def test_circle_is_a_full_turn_back_near_the_start():
     assert radius.max() > 0.6
 
 
-@pytest.mark.parametrize(("text", "angle"), [("a person turns around", 180.0), ("he turns to his right", -90.0), ("the robot rotates 45 degrees left", 45.0)])
+@pytest.mark.parametrize(
+    ("text", "angle"),
+    [("a person turns around", 180.0), ("he turns to his right", -90.0), ("the robot rotates 45 degrees left", 45.0)],
+)
 def test_turning_on_the_spot(text, angle):
     j, _ = motion(text)
     assert heading(j)[-1] == pytest.approx(angle, abs=12.0)
@@ -57,7 +60,16 @@ def test_running_is_faster_with_a_flight_phase():
     assert airborne.sum() >= 5  # both toes off the floor in several frames
 
 
-@pytest.mark.parametrize("text", ["a person walks forward", "someone jogs in a circle", "a person turns around", "the robot steps to the left", "a woman walks backward"])
+@pytest.mark.parametrize(
+    "text",
+    [
+        "a person walks forward",
+        "someone jogs in a circle",
+        "a person turns around",
+        "the robot steps to the left",
+        "a woman walks backward",
+    ],
+)
 def test_planted_feet_do_not_slide_and_stay_on_the_floor(text):
     j, _ = motion(text)
     assert planted_slide(j) < 0.01  # [m/s]
@@ -79,7 +91,7 @@ def test_arms_swing_opposite_to_the_legs_while_walking():
 
 def test_walking_then_turning_happens_in_that_order():
     j, plan = motion("a person walks forward and then turns right")
-    walk, turn = plan["actions"]
+    walk, _turn = plan["actions"]
     i = int(walk["end"] * 30)
     assert travel(j)[i, 0] > 1.5 and abs(heading(j)[i]) < 10.0
     assert heading(j)[-1] < -70.0

@@ -120,7 +120,13 @@ def test_head_and_finger_words_are_kept_for_the_editing_stage():
 
 @pytest.mark.parametrize(
     ("text", "gesture"),
-    [("someone makes a fist with the right hand", "fist"), ("a man shows the peace sign", "v_sign"), ("a person gives the ok sign", "ok"), ("she points forward", "point"), ("the robot punches forward", "fist")],
+    [
+        ("someone makes a fist with the right hand", "fist"),
+        ("a man shows the peace sign", "v_sign"),
+        ("a person gives the ok sign", "ok"),
+        ("she points forward", "point"),
+        ("the robot punches forward", "fist"),
+    ],
 )
 def test_finger_gestures(text, gesture):
     assert gesture in [c.gesture for c in plan_motion(text).hands]
@@ -147,7 +153,26 @@ def test_natural_length_is_a_few_seconds():
 
 
 _WORDS = sorted({w for p, _, _ in PATTERNS for e in p.split() for w in e.split("|") if not w.startswith("@")})
-_GLUE = ["and", "then", "while", "left", "right", "both", "hands", "3", "twice", "degrees", ",", ".", "after", "not", "slowly", "to the", "steps", "meters"]
+_GLUE = [
+    "and",
+    "then",
+    "while",
+    "left",
+    "right",
+    "both",
+    "hands",
+    "3",
+    "twice",
+    "degrees",
+    ",",
+    ".",
+    "after",
+    "not",
+    "slowly",
+    "to the",
+    "steps",
+    "meters",
+]
 
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])

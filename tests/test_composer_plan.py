@@ -32,7 +32,9 @@ def test_malformed_plan_is_refused_with_the_reason():
     with pytest.raises(InputError, match="schema"):
         MotionPlan.from_dict({"text": "x"})
     with pytest.raises(InputError, match="unknown Action fields"):
-        MotionPlan.from_dict({"schema": "harmon.motion_plan/1", "text": "x", "duration": 1.0, "actions": [{"kind": "walk", "legs": 3}]})
+        MotionPlan.from_dict(
+            {"schema": "harmon.motion_plan/1", "text": "x", "duration": 1.0, "actions": [{"kind": "walk", "legs": 3}]}
+        )
 
 
 def test_entries_keep_their_parameters():

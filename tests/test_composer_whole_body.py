@@ -43,7 +43,9 @@ def test_jumping_forward_lands_ahead_and_hops_count():
     assert episodes(z > 0.1) == 2
 
 
-@pytest.mark.parametrize(("text", "leg"), [("a man kicks with his left foot", "l"), ("the robot does a right kick", "r")])
+@pytest.mark.parametrize(
+    ("text", "leg"), [("a man kicks with his left foot", "l"), ("the robot does a right kick", "r")]
+)
 def test_kick_lifts_the_named_foot_forward_and_high(text, leg):
     j, _ = motion(text)
     other = "r" if leg == "l" else "l"

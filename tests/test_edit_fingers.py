@@ -28,8 +28,14 @@ def thumbs_up(robot):
     from harmon.types import RobotMotion
 
     n = 91
-    body = RobotMotion("gr1t1", FPS, robot.joint_names, np.zeros((n, len(robot.joint_names))),
-                       np.tile([0, 0, 0.9], (n, 1)), np.tile([1.0, 0, 0, 0], (n, 1)))  # fmt: skip
+    body = RobotMotion(
+        "gr1t1",
+        FPS,
+        robot.joint_names,
+        np.zeros((n, len(robot.joint_names))),
+        np.tile([0, 0, 0.9], (n, 1)),
+        np.tile([1.0, 0, 0, 0], (n, 1)),
+    )
     sampled = np.array([0, 30, 60, 90])
     up = (0, 90, 90, 90, 90)
     traj = finger_trajectory([_entry(0, right=up), _entry(1, right=up), _entry(2)], sampled, n, FPS, robot)
@@ -49,7 +55,9 @@ def test_right_thumbs_up_bends_four_fingers_fully_with_the_thumb_straight(robot,
 def test_mimic_joints_follow_and_speeds_respect_the_limits(robot, thumbs_up):
     motion, traj = thumbs_up
     assert np.allclose(robot.apply_mimic(motion.joint_pos), motion.joint_pos)
-    assert motion.column("R_index_intermediate_joint")[30] == pytest.approx(0.975 * motion.column("R_index_proximal_joint")[30])
+    assert motion.column("R_index_intermediate_joint")[30] == pytest.approx(
+        0.975 * motion.column("R_index_proximal_joint")[30]
+    )
     idx = robot.indices(traj.joint_names)
     speed = np.abs(np.diff(traj.values, axis=0)) * FPS
     assert np.all(speed <= robot.velocity[idx] + 1e-9)
@@ -63,7 +71,9 @@ def test_bend_degrees_scale_to_the_limit_and_inward_turns_the_thumb_across_the_p
     names = finger_joints(robot)
     last = dict(zip(names, traj.values[-1]))
     assert last["L_index_proximal_joint"] == pytest.approx(0.5 * robot.lower[robot.index("L_index_proximal_joint")])
-    assert last["L_thumb_proximal_pitch_joint"] == pytest.approx(0.5 * robot.upper[robot.index("L_thumb_proximal_pitch_joint")])
+    assert last["L_thumb_proximal_pitch_joint"] == pytest.approx(
+        0.5 * robot.upper[robot.index("L_thumb_proximal_pitch_joint")]
+    )
     # inward: the thumb tip swings in front of the palm (toward the body's midline for a hanging arm)
     q = np.zeros((2, len(robot.joint_names)))
     q[1, robot.index("L_thumb_proximal_yaw_joint")] = last["L_thumb_proximal_yaw_joint"]

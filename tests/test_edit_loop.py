@@ -37,17 +37,28 @@ def _fingers(right_up: bool) -> dict:
 
 
 def _adjust(right_at: dict[int, str]) -> str:
-    return json.dumps([
-        {"frame": i, "reasoning": "scripted", "movement": {"left_wrist": "no_change", "right_wrist": right_at.get(i, "no_change")}}
-        for i in range(4)
-    ])  # fmt: skip
+    return json.dumps(
+        [
+            {
+                "frame": i,
+                "reasoning": "scripted",
+                "movement": {"left_wrist": "no_change", "right_wrist": right_at.get(i, "no_change")},
+            }
+            for i in range(4)
+        ]
+    )
 
 
 def script_for(judge_success: list[bool], adjust_cmds: dict[int, str], classify_ok: bool = True, wait: float = 0.0):
-    split = {"head_motion": "a person looks to the left", "hand_motion": "a person gives a thumbs up with the right hand",
-             "body_motion": "a person raises the right hand to the side"}  # fmt: skip
-    head = [{"keyframe": 0, "reasoning": "", "head_pitch": 0, "head_yaw": 0, "head_roll": 0},
-            {"keyframe": 10, "reasoning": "look left", "head_pitch": 0, "head_yaw": 60, "head_roll": 0}]  # fmt: skip
+    split = {
+        "head_motion": "a person looks to the left",
+        "hand_motion": "a person gives a thumbs up with the right hand",
+        "body_motion": "a person raises the right hand to the side",
+    }
+    head = [
+        {"keyframe": 0, "reasoning": "", "head_pitch": 0, "head_yaw": 0, "head_roll": 0},
+        {"keyframe": 10, "reasoning": "look left", "head_pitch": 0, "head_yaw": 60, "head_roll": 0},
+    ]
     fingers = [{"frame": [i, i + 1], "reasoning": "", **_fingers(i < 2)} for i in range(3)]
 
     def script(role, body, n):
@@ -61,8 +72,16 @@ def script_for(judge_success: list[bool], adjust_cmds: dict[int, str], classify_
             return Reply(json.dumps({"reasoning": "limb motion with a direction", "judge": classify_ok}), delay=wait)
         if role == "judge":
             ok = judge_success[min(n, len(judge_success) - 1)]
-            return Reply(json.dumps({"robot_motion": "the green arm is out to the side", "reasoning": "scripted",
-                                     "success": ok, "suggestion": "raise the green hand higher"}))  # fmt: skip
+            return Reply(
+                json.dumps(
+                    {
+                        "robot_motion": "the green arm is out to the side",
+                        "reasoning": "scripted",
+                        "success": ok,
+                        "suggestion": "raise the green hand higher",
+                    }
+                )
+            )
         if role == "adjust":
             return Reply(_adjust(adjust_cmds))
         return Reply(status=400)
@@ -77,8 +96,15 @@ def _hand_z(robot, motion, frames):
 
 def test_scripted_session_moves_head_fingers_and_raises_the_right_wrist_20cm(robot, raised, tmp_path):
     with ChatServer(script_for([False, True], {1: "move_up"})) as server:
-        result = edit_motion(raised.motion, text=TEXT, out_dir=tmp_path, llm="test-vlm", base_url=server.base_url,
-                             retarget=raised, renderer=None)  # fmt: skip
+        result = edit_motion(
+            raised.motion,
+            text=TEXT,
+            out_dir=tmp_path,
+            llm="test-vlm",
+            base_url=server.base_url,
+            retarget=raised,
+            renderer=None,
+        )
     motion = result.motion
     sampled = sample_frames(motion.num_frames, 4)
     before, left_before = _hand_z(robot, raised.motion, sampled)
@@ -87,7 +113,7 @@ def test_scripted_session_moves_head_fingers_and_raises_the_right_wrist_20cm(rob
     assert abs(after[0] - before[0]) < 0.01 and abs(after[3] - before[3]) < 0.01  # rest frames untouched
     assert np.all(np.abs(left_after - left_before) < 0.02)  # the other wrist stays
     # head: 60 degrees left at frame 10 (yaw of the head frame in the torso frame)
-    pos, rot = robot.motion_frames(motion, [robot.spec.keypoints["torso"], robot.spec.keypoints["head"]])
+    _pos, rot = robot.motion_frames(motion, [robot.spec.keypoints["torso"], robot.spec.keypoints["head"]])
     rel = rot[10, 0].T @ rot[10, 1]
     assert np.degrees(np.arctan2(rel[1, 0], rel[0, 0])) == pytest.approx(60.0, abs=2.0)
     # right thumbs up in the first two intervals: four fingers fully bent, thumb straight
@@ -103,6 +129,7 @@ def test_scripted_session_moves_head_fingers_and_raises_the_right_wrist_20cm(rob
     assert [r["judge"]["success"] for r in rounds] == [False, True]
     assert rounds[0]["commands"][1]["movement"]["right_wrist"] == "move_up"
     assert rounds[0]["displacement_cm"]["right"][1] == pytest.approx(20.0, abs=3.0)
+
     def images(role):
         request = next(r for r in server.requests if r["role"] == role)
         parts = request["body"]["messages"][1]["content"]
@@ -114,14 +141,22 @@ def test_scripted_session_moves_head_fingers_and_raises_the_right_wrist_20cm(rob
     assert shown == [f"edit/round1/frames/frame_0{k}.png" for k in range(4)]
     assert all((tmp_path / p).is_file() for p in shown)
     names = sorted(p.name for p in (tmp_path / "agents").iterdir())
-    assert names == ["adjust_round1.json", "classify.json", "fingers.json", "head.json", "judge_round0.json",
-                     "judge_round1.json", "split.json"]  # fmt: skip
+    assert names == [
+        "adjust_round1.json",
+        "classify.json",
+        "fingers.json",
+        "head.json",
+        "judge_round0.json",
+        "judge_round1.json",
+        "split.json",
+    ]
 
 
 def test_loop_stops_after_two_adjustments_and_the_key_is_written_nowhere(robot, raised, tmp_path):
     with ChatServer(script_for([False], {1: "move_up", 2: "move_up"})) as server:
-        result = edit_motion(raised.motion, text=TEXT, out_dir=tmp_path, llm="test-vlm", base_url=server.base_url,
-                             retarget=raised)  # fmt: skip
+        result = edit_motion(
+            raised.motion, text=TEXT, out_dir=tmp_path, llm="test-vlm", base_url=server.base_url, retarget=raised
+        )
     assert server.roles().count("judge") == 3 and server.roles().count("adjust") == 2
     assert len(result.report["rounds"]) == 3 and result.report["success"] is False
     assert all(r["headers"]["authorization"] == f"Bearer {KEY}" for r in server.requests)
@@ -129,15 +164,17 @@ def test_loop_stops_after_two_adjustments_and_the_key_is_written_nowhere(robot, 
     for path in tmp_path.rglob("*"):
         if path.is_file():
             assert KEY not in path.read_text(errors="ignore"), path
-    replayed = edit_motion(raised.motion, text=TEXT, out_dir=tmp_path / "again", llm=f"replay:{tmp_path / 'agents'}",
-                           retarget=raised)  # fmt: skip
+    replayed = edit_motion(
+        raised.motion, text=TEXT, out_dir=tmp_path / "again", llm=f"replay:{tmp_path / 'agents'}", retarget=raised
+    )
     assert np.allclose(replayed.motion.joint_pos, result.motion.joint_pos)
 
 
 def test_classify_no_skips_the_loop_and_independent_requests_overlap(robot, raised, tmp_path):
     with ChatServer(script_for([False], {1: "move_up"}, classify_ok=False, wait=0.3)) as server:
-        result = edit_motion(raised.motion, text=TEXT, out_dir=tmp_path, llm="test-vlm", base_url=server.base_url,
-                             retarget=raised)  # fmt: skip
+        result = edit_motion(
+            raised.motion, text=TEXT, out_dir=tmp_path, llm="test-vlm", base_url=server.base_url, retarget=raised
+        )
     assert "judge" not in server.roles() and "adjust" not in server.roles()
     arms = robot.indices([*robot.spec.groups["left_arm"], *robot.spec.groups["right_arm"]])
     assert np.allclose(result.motion.joint_pos[:, arms], raised.motion.joint_pos[:, arms])
@@ -147,8 +184,15 @@ def test_classify_no_skips_the_loop_and_independent_requests_overlap(robot, rais
 
 def test_flexible_primitives_carry_their_own_distance(robot, raised, tmp_path):
     with ChatServer(script_for([False, True], {2: "move_forward:0.12"})) as server:
-        result = edit_motion(raised.motion, text=TEXT, out_dir=tmp_path, llm="test-vlm", base_url=server.base_url,
-                             retarget=raised, primitives="flexible")  # fmt: skip
+        result = edit_motion(
+            raised.motion,
+            text=TEXT,
+            out_dir=tmp_path,
+            llm="test-vlm",
+            base_url=server.base_url,
+            retarget=raised,
+            primitives="flexible",
+        )
     system = next(r for r in server.requests if r["role"] == "adjust")["body"]["messages"][0]["content"]
     assert "move_up:D" in system and "metres" in system
     frame = sample_frames(raised.motion.num_frames, 4)[2]

@@ -71,8 +71,13 @@ def test_vlm_only_starts_from_a_t_pose_on_the_retargeted_legs(robot, side_raise,
     assert np.array_equal(result.motion.root_pos, side_raise.motion.root_pos)
     legs = _cols(robot, "legs")
     assert np.array_equal(result.motion.joint_pos[:, legs], side_raise.motion.joint_pos[:, legs])
-    edited = edit_motion(side_raise.motion, text="a person raises the right hand above the head", out_dir=tmp_path / "b",
-                         retarget=side_raise, mode="vlm-only")  # fmt: skip
+    edited = edit_motion(
+        side_raise.motion,
+        text="a person raises the right hand above the head",
+        out_dir=tmp_path / "b",
+        retarget=side_raise,
+        mode="vlm-only",
+    )
     assert edited.report["adjusted"] and _right_above_head(robot, edited.motion) >= 0.5
 
 

@@ -18,8 +18,14 @@ def _turned_motion(robot, yaw_deg: float, n: int = 31, right_shoulder: np.ndarra
     q = np.zeros((n, len(robot.joint_names)))
     if right_shoulder is not None:
         q[:, robot.index("right_shoulder_roll_joint")] = right_shoulder
-    return RobotMotion("gr1t1", 30.0, robot.joint_names, q, np.tile([0.3, -0.2, 0.9], (n, 1)),
-                       np.tile([np.cos(half), 0, 0, np.sin(half)], (n, 1)))  # fmt: skip
+    return RobotMotion(
+        "gr1t1",
+        30.0,
+        robot.joint_names,
+        q,
+        np.tile([0.3, -0.2, 0.9], (n, 1)),
+        np.tile([np.cos(half), 0, 0, np.sin(half)], (n, 1)),
+    )
 
 
 def test_directions_follow_the_robots_heading(robot):
@@ -49,12 +55,16 @@ def test_offsets_are_zero_before_the_hand_moves_and_after_it_returns(robot):
     start, end = obs.active_window("right")
     assert 20 < start < 35 and 55 < end < 70
     ramp_start = obs.sampled[1] - 12  # 20 cm ramps in over 0.4 s, even where the hand starts later
-    entries = [AdjustEntry(frame=i, movement=Movement(right_wrist="move_up" if i in (1, 2) else "no_change")) for i in range(4)]
+    entries = [
+        AdjustEntry(frame=i, movement=Movement(right_wrist="move_up" if i in (1, 2) else "no_change")) for i in range(4)
+    ]
     at = sampled_offsets(entries, obs, "fixed")
     assert np.allclose(at["right"][:, 2], [0, 0.2, 0.2, 0]) and np.allclose(at["left"], 0)
     curve = offset_curve("right", at["right"], obs)
-    assert np.allclose(curve[: min(start, ramp_start) + 1], 0) and np.allclose(curve[max(end, obs.sampled[2] + 12):], 0)
-    assert np.all(curve[:ramp_start - 1] == 0) and np.all(curve[obs.sampled[2] + 13:] == 0)
+    assert np.allclose(curve[: min(start, ramp_start) + 1], 0) and np.allclose(
+        curve[max(end, obs.sampled[2] + 12) :], 0
+    )
+    assert np.all(curve[: ramp_start - 1] == 0) and np.all(curve[obs.sampled[2] + 13 :] == 0)
     assert np.allclose(curve[obs.sampled[1:3], 2], 0.2)
     assert np.all(curve[:, 2] <= 0.2 + 1e-12) and np.all(curve[:, 2] >= -1e-12)  # never beyond the command
     assert np.max(np.abs(np.diff(curve[:, 2], 2))) < 0.01  # smooth: no kinks

@@ -24,8 +24,10 @@ def _run(args, capsys):
         (json.dumps(GOOD) + "\n{not json\n", "p.jsonl:2: not valid JSON"),
         (json.dumps({"text": "a person waves"}) + "\n", "p.jsonl:1: missing or invalid 'id'"),
         (json.dumps({"id": "w", "preds": []}) + "\n", "p.jsonl:1: prompt w: missing or empty 'text'"),
-        (json.dumps({**GOOD, "preds": [{"type": "oscillates", "signal": "head.yaw", "min_reversals": 2}]}) + "\n",
-         "prompt p1: preds[0]: missing key 'min_amplitude'"),
+        (
+            json.dumps({**GOOD, "preds": [{"type": "oscillates", "signal": "head.yaw", "min_reversals": 2}]}) + "\n",
+            "prompt p1: preds[0]: missing key 'min_amplitude'",
+        ),
     ],
 )
 def test_bad_prompt_files_are_one_line_exit_2_and_no_output(tmp_path, capsys, content, needle):

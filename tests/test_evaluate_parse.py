@@ -22,15 +22,26 @@ def test_every_dev_prompt_parses(shared_eval):
 
 def test_parsed_types_carry_their_parameters():
     pred = parse_predicate(
-        {"type": "not", "pred": {"type": "holds", "lhs": "pos.right_hand.z", "op": ">",
-                                 "rhs": "pos.right_shoulder.z", "for": 0.5, "offset": 0.1}},
-        "d02", KEYPOINTS,
-    )  # fmt: skip
+        {
+            "type": "not",
+            "pred": {
+                "type": "holds",
+                "lhs": "pos.right_hand.z",
+                "op": ">",
+                "rhs": "pos.right_shoulder.z",
+                "for": 0.5,
+                "offset": 0.1,
+            },
+        },
+        "d02",
+        KEYPOINTS,
+    )
     assert isinstance(pred, Not) and isinstance(pred.pred, Holds)
     assert pred.pred.seconds == 0.5 and pred.pred.condition.offset == 0.1
     assert pred.describe() == "not (holds pos.right_hand.z > pos.right_shoulder.z + 0.1 for 0.5 s)"
-    osc = parse_predicate({"type": "oscillates", "signal": "head.pitch", "min_reversals": 2, "min_amplitude": 8},
-                          "d07", KEYPOINTS)
+    osc = parse_predicate(
+        {"type": "oscillates", "signal": "head.pitch", "min_reversals": 2, "min_amplitude": 8}, "d07", KEYPOINTS
+    )
     assert isinstance(osc, Oscillates) and osc.when is None and osc.min_amplitude == 8.0
 
 
@@ -45,8 +56,17 @@ def test_parsed_types_carry_their_parameters():
         ({"type": "max", "signal": "torso.pitch", "min": 20, "mni": 3}, "preds[0].mni", "unknown key"),
         ({"type": "delta_final", "signal": "root.x"}, "preds[0]", "needs 'min', 'max'"),
         ({"type": "episodes", "lhs": "time", "op": "<", "rhs": 1, "min": 2.5}, "preds[0].min", "integer"),
-        ({"type": "oscillates", "signal": "head.yaw", "min_reversals": 2, "min_amplitude": 15,
-          "when": {"lhs": "head.yaw", "op": ">", "rhs": "curl.left_toe"}}, "preds[0].when.rhs", "unknown signal"),
+        (
+            {
+                "type": "oscillates",
+                "signal": "head.yaw",
+                "min_reversals": 2,
+                "min_amplitude": 15,
+                "when": {"lhs": "head.yaw", "op": ">", "rhs": "curl.left_toe"},
+            },
+            "preds[0].when.rhs",
+            "unknown signal",
+        ),
         ({"type": "any", "preds": []}, "preds[0].preds", "non-empty"),
         ({"type": "not", "pred": {"type": "max", "signal": "root.q", "min": 1}}, "preds[0].pred.signal", "root.x"),
     ],

@@ -96,8 +96,7 @@ def test_oscillates_with_when_counts_within_the_best_single_run():
     z = np.full(180, 1.5)
     z[55:65] = 1.0  # the hand drops below the shoulder mid-wave, splitting the run
     shoulder = np.full(180, 1.3)
-    pred = {**OSC, "min_reversals": 4,
-            "when": {"lhs": "pos.left_hand.z", "op": ">", "rhs": "pos.left_shoulder.z"}}
+    pred = {**OSC, "min_reversals": 4, "when": {"lhs": "pos.left_hand.z", "op": ">", "rhs": "pos.left_shoulder.z"}}
     series = {"pos__left_hand__y": y, "pos__left_hand__z": z, "pos__left_shoulder__z": shoulder}
     whole = evaluate({**OSC, "min_reversals": 4}, **series)
     assert whole.measured == 6
@@ -131,8 +130,13 @@ def test_max_and_min_bound_the_extreme_value():
 
 def test_all_and_any_combine_children():
     yaw = np.linspace(0, -170, 60)  # a turn around to the right
-    around = {"type": "any", "preds": [{"type": "delta_final", "signal": "root.yaw", "min": 135},
-                                       {"type": "delta_final", "signal": "root.yaw", "max": -135}]}
+    around = {
+        "type": "any",
+        "preds": [
+            {"type": "delta_final", "signal": "root.yaw", "min": 135},
+            {"type": "delta_final", "signal": "root.yaw", "max": -135},
+        ],
+    }
     result = evaluate(around, root__yaw=yaw)
     assert result.passed and result.measured == 1 and len(result.children) == 2
     both = evaluate({"type": "all", "preds": around["preds"]}, root__yaw=yaw)

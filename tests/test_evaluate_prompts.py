@@ -37,8 +37,10 @@ def test_blank_lines_are_skipped_and_lines_counted(tmp_path):
         (json.dumps({"id": "p1", "text": "a person jumps", "preds": []}), "duplicate id 'p1' (first on line 1)"),
         (json.dumps({"id": "p2", "preds": []}), "prompt p2: missing or empty 'text'"),
         (json.dumps({"id": "p2", "text": "a person jumps"}), "prompt p2: missing 'preds'"),
-        (json.dumps({"id": "p2", "text": "jump", "preds": [{"type": "max", "signal": "root.h", "min": 1}]}),
-         "prompt p2: preds[0].signal"),
+        (
+            json.dumps({"id": "p2", "text": "jump", "preds": [{"type": "max", "signal": "root.h", "min": 1}]}),
+            "prompt p2: preds[0].signal",
+        ),
     ],
 )
 def test_bad_lines_name_the_file_and_line(tmp_path, second_line, needle):

@@ -30,19 +30,43 @@ def prompts_file(tmp_path, *rows):
     return path
 
 
-RIGHT_UP = {"id": "up", "text": "a person raises the right hand above the head", "preds": [
-    {"type": "holds", "lhs": "pos.right_hand.z", "op": ">", "rhs": "pos.head.z", "for": 0.5},
-    {"type": "not", "pred": {"type": "holds", "lhs": "pos.left_hand.z", "op": ">", "rhs": "pos.head.z", "for": 0.3}},
-]}  # fmt: skip
-LEFT_UP = {"id": "left", "text": "a person stands still", "preds": [  # a prompt a still robot fails
-    {"type": "holds", "lhs": "pos.left_hand.z", "op": ">", "rhs": "pos.head.z", "for": 0.5},
-]}  # fmt: skip
+RIGHT_UP = {
+    "id": "up",
+    "text": "a person raises the right hand above the head",
+    "preds": [
+        {"type": "holds", "lhs": "pos.right_hand.z", "op": ">", "rhs": "pos.head.z", "for": 0.5},
+        {
+            "type": "not",
+            "pred": {"type": "holds", "lhs": "pos.left_hand.z", "op": ">", "rhs": "pos.head.z", "for": 0.3},
+        },
+    ],
+}
+LEFT_UP = {
+    "id": "left",
+    "text": "a person stands still",
+    "preds": [  # a prompt a still robot fails
+        {"type": "holds", "lhs": "pos.left_hand.z", "op": ">", "rhs": "pos.head.z", "for": 0.5},
+    ],
+}
 
 
 def test_a_right_arm_raise_passes_the_right_prompt_and_fails_the_left(tmp_path):
-    up, left = load_prompts(prompts_file(tmp_path, RIGHT_UP, LEFT_UP), ("pelvis", "torso", "head", "left_hand",
-                            "right_hand", "left_shoulder", "right_shoulder", "left_elbow", "right_elbow",
-                            "left_foot", "right_foot"))  # fmt: skip
+    up, left = load_prompts(
+        prompts_file(tmp_path, RIGHT_UP, LEFT_UP),
+        (
+            "pelvis",
+            "torso",
+            "head",
+            "left_hand",
+            "right_hand",
+            "left_shoulder",
+            "right_shoulder",
+            "left_elbow",
+            "right_elbow",
+            "left_foot",
+            "right_foot",
+        ),
+    )
     motion = raise_right_arm()
     preds, contract = evaluate_motion(up, motion)
     assert [p.passed for p in preds] == [True, True] and contract.passed, contract.summary()
@@ -51,13 +75,13 @@ def test_a_right_arm_raise_passes_the_right_prompt_and_fails_the_left(tmp_path):
     assert not fail.passed and fail.measured == 0.0
 
 
-
-
 def test_run_eval_writes_a_folder_per_prompt_and_results(tmp_path):
     path = prompts_file(tmp_path, RIGHT_UP, LEFT_UP)
     out = tmp_path / "eval"
     seen = []
-    run = run_eval(path, out, EvalOptions(duration=3.0), on_result=lambda r, done, total: seen.append((r.id, done, total)))
+    run = run_eval(
+        path, out, EvalOptions(duration=3.0), on_result=lambda r, done, total: seen.append((r.id, done, total))
+    )
     assert [s[1:] for s in seen] == [(1, 2), (2, 2)]
     assert (out / "up" / "motion.npz").is_file() and (out / "left" / "motion.npz").is_file()
     data = json.loads((out / "results.json").read_text())

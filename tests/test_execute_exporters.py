@@ -63,10 +63,12 @@ def test_gmr_pickle_layout_and_frames(exported):
     k = n // 2
     w, x, y, z = plan.root_quat[k]
     rot = np.array(
-        [[1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
-         [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
-         [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)]]
-    )  # fmt: skip
+        [
+            [1 - 2 * (y * y + z * z), 2 * (x * y - w * z), 2 * (x * z + w * y)],
+            [2 * (x * y + w * z), 1 - 2 * (x * x + z * z), 2 * (y * z - w * x)],
+            [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
+        ]
+    )
     local = data["local_body_pos"][k, links.index("left_foot_roll_link")]
     assert np.allclose(plan.root_pos[k] + rot @ local, world[k, 0], atol=1e-6)
 

@@ -12,14 +12,14 @@ import numpy as np
 import pytest
 
 pytest.importorskip("fourier_grx_client", reason="the grx extra is not installed")
-import msgpack  # noqa: E402  (installed with the client)
-import zenoh  # noqa: E402
+import msgpack
+import zenoh
 
-from harmon.execute.adapters import AdapterError, UnsupportedCommandError, make_adapter, stream_plan  # noqa: E402
-from harmon.execute.adapters.grx import GRX_JOINTS  # noqa: E402
-from harmon.execute.plan import plan_execution  # noqa: E402
-from harmon.robots import load_robot  # noqa: E402
-from tests.robot_motions import straight_walk, wave  # noqa: E402
+from harmon.execute.adapters import AdapterError, UnsupportedCommandError, make_adapter, stream_plan
+from harmon.execute.adapters.grx import GRX_JOINTS
+from harmon.execute.plan import plan_execution
+from harmon.robots import load_robot
+from tests.robot_motions import straight_walk, wave
 
 ROBOT = load_robot("gr1t1")
 PORT = 7447  # the client always connects to this port

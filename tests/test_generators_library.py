@@ -91,7 +91,9 @@ def test_index_is_lazy_and_annotations_override_names(shared_data, tmp_path):
     (tmp_path / "broken_jump.bvh").write_text("HIERARCHY\nROOT Hips {")  # never parsed unless chosen
     (tmp_path / "clip_a.bvh").symlink_to(shared_data / "bandai" / "dataset-2_wave-left-hand_normal_001.bvh")
     np.save(tmp_path / "clip_b.npy", swaying_motion_yup(frames=41))
-    (tmp_path / "labels.tsv").write_text("clip_a.bvh\tgreet someone with the left hand\nclip_b.npy\ta person strolls ahead\n")
+    (tmp_path / "labels.tsv").write_text(
+        "clip_a.bvh\tgreet someone with the left hand\nclip_b.npy\ta person strolls ahead\n"
+    )
     library = LibraryGenerator(library=tmp_path)
     assert {c.name: c.label_from for c in library.clips}["clip_a.bvh"] == "labels.tsv"
     assert library.generate("say hello with the left hand").plan["chosen"]["file"] == "clip_a.bvh"

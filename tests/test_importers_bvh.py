@@ -51,10 +51,13 @@ def chain_file(tmp_path: Path, order: str, angles_deg) -> Path:
     """Root at (0, 90, 0) cm; joint A 10 cm up; joint B 20 cm along +x of A, A rotated by angles."""
     rot = tuple(f"{a.upper()}rotation" for a in order)
     return write_bvh(
-        tmp_path / f"chain_{order}.bvh", ["Root", "A", "B"], [-1, 0, 1],
-        [(0, 0, 0), (0, 10, 0), (20, 0, 0)], [ROOT6, rot, rot],
+        tmp_path / f"chain_{order}.bvh",
+        ["Root", "A", "B"],
+        [-1, 0, 1],
+        [(0, 0, 0), (0, 10, 0), (20, 0, 0)],
+        [ROOT6, rot, rot],
         [[0, 90, 0, 0, 0, 0, *angles_deg, 0, 0, 0]],
-    )  # fmt: skip
+    )
 
 
 def test_forward_kinematics_of_a_quarter_turn(tmp_path):
@@ -111,7 +114,9 @@ def test_user_mapping_file_sets_scale_and_up(tmp_path):
     mapping = tmp_path / "map.json"
     mapping.write_text(json.dumps(custom_mapping(scale=0.005, up="y")))
     motion = load_bvh(path, bvh_map=mapping)
-    assert motion.joints[0, INDEX["head"], 2] == pytest.approx(0.5 * load_bvh(path, bvh_map=custom_mapping()).joints[0, INDEX["head"], 2])
+    assert motion.joints[0, INDEX["head"], 2] == pytest.approx(
+        0.5 * load_bvh(path, bvh_map=custom_mapping()).joints[0, INDEX["head"], 2]
+    )
 
 
 def test_mapping_errors_name_the_problem(tmp_path):
@@ -169,7 +174,10 @@ def test_every_bandai_clip_imports_with_the_bandai_preset(shared_data, bandai):
         assert motion.fps == 30.0, name
         head = motion.joints[0, INDEX["head"], 2]
         assert 1.15 < head < 1.45, (name, head)  # head joint [m]: cm scaled, standing (dash leans)
-        toes = motion.joints[0, [INDEX["l_foot"], INDEX["r_foot"]]] - motion.joints[0, [INDEX["l_ankle"], INDEX["r_ankle"]]]
+        toes = (
+            motion.joints[0, [INDEX["l_foot"], INDEX["r_foot"]]]
+            - motion.joints[0, [INDEX["l_ankle"], INDEX["r_ankle"]]]
+        )
         assert np.max(toes[:, 0]) > 0.03, name  # the stance foot's toes point +x: facing +x
         assert motion.joints[0, INDEX["l_hip"], 1] > 0.03 > -0.03 > motion.joints[0, INDEX["r_hip"], 1], name
 

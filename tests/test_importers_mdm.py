@@ -17,7 +17,9 @@ def test_sample_is_trimmed_and_carries_its_prompt(tmp_path):
     assert motion.num_frames == 41 and motion.fps == 20.0
     assert motion.text == "a person walks forward and raises the right hand"
     assert motion.joints[-1, INDEX["pelvis"], 0] == pytest.approx(2.0, abs=1e-5)  # walked +x
-    assert motion.joints[-1, INDEX["r_wrist"], 2] - motion.joints[0, INDEX["r_wrist"], 2] == pytest.approx(0.3, abs=1e-5)
+    assert motion.joints[-1, INDEX["r_wrist"], 2] - motion.joints[0, INDEX["r_wrist"], 2] == pytest.approx(
+        0.3, abs=1e-5
+    )
     still = load_mdm(path, sample=0)
     assert still.num_frames == 30 and still.text == "a person stands still"
     assert np.ptp(still.joints[:, INDEX["head"], 2]) < 1e-6

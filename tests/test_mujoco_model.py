@@ -63,8 +63,14 @@ def test_mimic_joints_import_as_equality_constraints(robot, mjmodel):
 
 def test_link_positions_match_pinocchio_to_the_micrometre(robot, mjmodel):
     motion = _random_motion(robot, 5)
-    frames = ["left_hand_pitch_link", "right_hand_pitch_link", "head_pitch_link", "left_foot_roll_link",
-              "R_index_tip_link", "L_thumb_tip_link"]  # fmt: skip
+    frames = [
+        "left_hand_pitch_link",
+        "right_hand_pitch_link",
+        "head_pitch_link",
+        "left_foot_roll_link",
+        "R_index_tip_link",
+        "L_thumb_tip_link",
+    ]
     pin_pos, pin_rot = robot.motion_frames(motion, frames)
     data = mujoco.MjData(mjmodel)
     qpos = qpos_from_motion(mjmodel, motion, np.arange(5))
@@ -141,7 +147,9 @@ def test_standing_robot_soles_touch_the_floor(robot, mjmodel):
     lowest = []
     for name in robot.spec.foot_frames:
         body = mjmodel.body(name).id
-        geoms = [g for g in range(mjmodel.ngeom) if mjmodel.geom_bodyid[g] == body and mjmodel.geom_group[g] == VISUAL_GROUP]
+        geoms = [
+            g for g in range(mjmodel.ngeom) if mjmodel.geom_bodyid[g] == body and mjmodel.geom_group[g] == VISUAL_GROUP
+        ]
         for g in geoms:
             mesh = mjmodel.geom_dataid[g]
             start, count = mjmodel.mesh_vertadr[mesh], mjmodel.mesh_vertnum[mesh]

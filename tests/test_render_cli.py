@@ -33,7 +33,10 @@ def test_render_into_the_motion_folder(run_dir, capsys):
 def test_with_human_draws_the_human_file_beside_the_motion(run_dir, tmp_path):
     np.save(run_dir / "human_motion.npy", np.tile(np.linspace(0, 1.5, 66).reshape(1, 22, 3), (8, 1, 1)))
     out = tmp_path / "human"
-    assert main(["render", str(run_dir / "motion.npz"), "--out", str(out), "--size", "64", "--with-human", "--no-video"]) == 0
+    assert (
+        main(["render", str(run_dir / "motion.npz"), "--out", str(out), "--size", "64", "--with-human", "--no-video"])
+        == 0
+    )
     assert (out / "frames.png").is_file() and not (out / "video.mp4").exists()
     assert '"with_human": true' in (out / "render.json").read_text()
 

@@ -22,7 +22,9 @@ def test_zero_frames_is_an_input_error():
         sample_frame_indices(100, 0)
 
 
-@pytest.mark.parametrize(("n", "layout"), [(1, (1, 1)), (2, (1, 2)), (3, (2, 2)), (4, (2, 2)), (6, (2, 3)), (9, (3, 3))])
+@pytest.mark.parametrize(
+    ("n", "layout"), [(1, (1, 1)), (2, (1, 2)), (3, (2, 2)), (4, (2, 2)), (6, (2, 3)), (9, (3, 3))]
+)
 def test_grid_is_as_square_as_possible(n, layout):
     assert grid_layout(n) == layout
 

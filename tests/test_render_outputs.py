@@ -42,8 +42,9 @@ def _red(image):
 def test_render_files_frames_grid_and_video(robot, renderer, tmp_path):
     motion = _wave(robot)  # 25 frames at 20 fps: 1.2 s
     done = []
-    result = render_motion(motion, tmp_path, frames=4, size=SIZE, fps=30.0, renderer=renderer,
-                           progress=lambda d, n: done.append((d, n)))  # fmt: skip
+    result = render_motion(
+        motion, tmp_path, frames=4, size=SIZE, fps=30.0, renderer=renderer, progress=lambda d, n: done.append((d, n))
+    )
     assert result.frame_indices == (0, 8, 16, 24)
     assert [p.name for p in result.frames] == ["frame_00.png", "frame_01.png", "frame_02.png", "frame_03.png"]
     assert all(p.parent == tmp_path / "frames" and p.is_file() for p in result.frames)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from functools import lru_cache
+from functools import cache
 
 import numpy as np
 import pytest
@@ -12,15 +12,34 @@ from harmon.retarget import retarget
 from harmon.robots import load_robot
 
 BANDAI = [
-    "bow", "bye", "byebye", "call", "dash", "guide", "kick", "punch", "respond", "run", "slash",
-    "walk-back", "walk-left", "walk-right", "walk", "raise-up-both-hands", "raise-up-left-hand",
-    "raise-up-right-hand", "walk-turn-left", "walk-turn-right", "wave-both-hands", "wave-left-hand",
+    "bow",
+    "bye",
+    "byebye",
+    "call",
+    "dash",
+    "guide",
+    "kick",
+    "punch",
+    "respond",
+    "run",
+    "slash",
+    "walk-back",
+    "walk-left",
+    "walk-right",
+    "walk",
+    "raise-up-both-hands",
+    "raise-up-left-hand",
+    "raise-up-right-hand",
+    "walk-turn-left",
+    "walk-turn-right",
+    "wave-both-hands",
+    "wave-left-hand",
     "wave-right-hand",
-]  # fmt: skip
+]
 HML = ["012314_joints.npy", "012314_vecs.npy", "000612_vecs.npy"]
 
 
-@lru_cache(maxsize=None)
+@cache
 def _retargeted(path: str):
     return retarget(load_motion(path), load_robot("gr1t1"))
 
@@ -61,7 +80,15 @@ def test_every_clip_retargets_within_limits_and_under_4cm(shared_data):
 
 def test_right_hand_wave_waves_the_right_hand_above_the_shoulder(shared_data):
     motion = _retargeted(_clip(shared_data, "wave-right-hand")).motion
-    pos, _ = _frames(motion, ["right_end_effector_link", "right_upper_arm_pitch_link", "left_end_effector_link", "left_upper_arm_pitch_link"])
+    pos, _ = _frames(
+        motion,
+        [
+            "right_end_effector_link",
+            "right_upper_arm_pitch_link",
+            "left_end_effector_link",
+            "left_upper_arm_pitch_link",
+        ],
+    )
     right_up = pos[:, 0, 2] > pos[:, 1, 2]
     assert right_up.mean() > 0.5
     assert not (pos[:, 2, 2] > pos[:, 3, 2]).any(), "the left hand rose above its shoulder"
@@ -71,7 +98,9 @@ def test_right_hand_wave_waves_the_right_hand_above_the_shoulder(shared_data):
 
 def test_raising_the_left_hand_lifts_it_above_the_head_and_not_the_right(shared_data):
     motion = _retargeted(_clip(shared_data, "raise-up-left-hand")).motion
-    pos, _ = _frames(motion, ["left_end_effector_link", "right_end_effector_link", "head_pitch_link", "right_upper_arm_pitch_link"])
+    pos, _ = _frames(
+        motion, ["left_end_effector_link", "right_end_effector_link", "head_pitch_link", "right_upper_arm_pitch_link"]
+    )
     assert (pos[:, 0, 2] - pos[:, 2, 2]).max() > 0.05  # the human lifts it 10 cm above the head
     assert (pos[:, 1, 2] < pos[:, 3, 2]).all()
 

@@ -43,7 +43,9 @@ def test_motion_respects_joint_and_velocity_limits(hml_result, robot):
 def test_mimic_joints_follow_their_rule(hml_result, robot):
     q = robot.reorder(hml_result.motion)
     for rule in robot.mimic:
-        assert np.allclose(q[:, robot.index(rule.joint)], rule.multiplier * q[:, robot.index(rule.source)] + rule.offset)
+        assert np.allclose(
+            q[:, robot.index(rule.joint)], rule.multiplier * q[:, robot.index(rule.source)] + rule.offset
+        )
 
 
 def test_soles_touch_the_floor_and_never_sink_more_than_1cm(hml_result, robot):
@@ -76,7 +78,9 @@ def _standing_human(robot, arm_up: str | None = None, frames: int = 30) -> Human
 
 def test_raised_right_arm_lifts_the_right_hand_above_the_head(robot):
     result = retarget(_standing_human(robot, arm_up="r"), robot)
-    pos, _ = robot.motion_frames(result.motion, ["right_end_effector_link", "left_end_effector_link", "head_pitch_link"])
+    pos, _ = robot.motion_frames(
+        result.motion, ["right_end_effector_link", "left_end_effector_link", "head_pitch_link"]
+    )
     right, left, head = pos[-1]
     assert right[2] > head[2] + 0.1, f"right hand {100 * (right[2] - head[2]):.0f} cm above head"
     assert left[2] < head[2] - 0.4

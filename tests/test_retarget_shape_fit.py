@@ -12,8 +12,8 @@ from harmon.types import HumanMotion
 
 def _random_walker(seed: int = 0, scale: float = 1.2) -> HumanMotion:
     """A standing skeleton of another size with a little motion."""
-    from tests.test_retarget_ik import _standing_human  # robot-proportioned base pose
     from harmon.robots import load_robot
+    from tests.test_retarget_ik import _standing_human  # robot-proportioned base pose
 
     base = _standing_human(load_robot("gr1t1"), frames=20).joints * scale
     rng = np.random.default_rng(seed)
@@ -29,7 +29,9 @@ def test_segment_fit_gives_the_robot_its_own_limb_lengths(robot):
     for a, b in (("l_shoulder", "l_elbow"), ("r_elbow", "r_wrist"), ("l_hip", "l_knee"), ("r_knee", "r_ankle")):
         human_len = np.linalg.norm(j[:, INDEX[b]] - j[:, INDEX[a]], axis=-1)
         robot_len = np.linalg.norm(kp[b] - kp[a])
-        assert np.all(np.abs(human_len - robot_len) < 0.005), f"{a}-{b} off by {100 * np.abs(human_len - robot_len).max():.1f} cm"
+        assert np.all(np.abs(human_len - robot_len) < 0.005), (
+            f"{a}-{b} off by {100 * np.abs(human_len - robot_len).max():.1f} cm"
+        )
 
 
 def test_segment_fit_scales_the_root_path_by_leg_length(robot):

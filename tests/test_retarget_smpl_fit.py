@@ -27,7 +27,9 @@ def test_amass_with_smpl_model_fits_shape_and_keeps_the_motion(tmp_path, capsys)
     motion = load_robot_motion(out)
     assert motion.root_pos[-1, 0] > 1.0  # walked forward ~1.5 m scaled to the robot
     robot = load_robot("gr1t1")
-    pos, _ = robot.motion_frames(motion, ["right_end_effector_link", "right_upper_arm_pitch_link", "left_end_effector_link"])
+    pos, _ = robot.motion_frames(
+        motion, ["right_end_effector_link", "right_upper_arm_pitch_link", "left_end_effector_link"]
+    )
     assert pos[0, 0, 2] > pos[0, 1, 2] - 0.1  # right arm starts out to the side (T pose)
     assert pos[-1, 0, 2] < pos[-1, 1, 2] - 0.3  # and ends hanging down
 

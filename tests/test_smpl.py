@@ -34,7 +34,7 @@ def test_rest_joints_are_linear_in_shape(model_and_rest):
 
 
 def test_rest_joints_in_harmon_axes_stand_up_facing_x(model_and_rest):
-    model, rest = model_and_rest
+    model, _rest = model_and_rest
     j0, a = model.rest_joints_linear(canonical=True)
     body = j0 - j0[0]
     assert body[INDEX["head"], 2] > 0.5  # z up

@@ -107,7 +107,9 @@ def retarget_file(
     with atomic_output_dir(out) as tmp:
         files = _write_core(tmp, result.motion, human)
         report.write(tmp / "report.json")
-    return RunResult(out=Path(out), motion=result.motion, human=human, report=report.to_dict(), files=_moved(files, out))
+    return RunResult(
+        out=Path(out), motion=result.motion, human=human, report=report.to_dict(), files=_moved(files, out)
+    )
 
 
 @dataclass(frozen=True)
@@ -147,21 +149,34 @@ def _edit_stage(
 
     with report.stage("edit"):
         edited = edit_motion(
-            result.motion, text=text, out_dir=tmp, llm=edit.llm, base_url=edit.base_url, mode=edit.mode,
-            primitives=edit.primitives, retarget=result, progress=_stage_progress(progress, "edit"),
-        )  # fmt: skip
+            result.motion,
+            text=text,
+            out_dir=tmp,
+            llm=edit.llm,
+            base_url=edit.base_url,
+            mode=edit.mode,
+            primitives=edit.primitives,
+            retarget=result,
+            progress=_stage_progress(progress, "edit"),
+        )
     report.set("edit", edited.report)
     return edited.motion
 
 
-def _execute_stage(tmp: Path, motion: RobotMotion, options: ExecuteOptions, report: Report, progress: Progress | None) -> None:
+def _execute_stage(
+    tmp: Path, motion: RobotMotion, options: ExecuteOptions, report: Report, progress: Progress | None
+) -> None:
     from harmon.execute import execute_motion
 
     with report.stage("execute"):
         executed = execute_motion(
-            motion, tmp, rate=options.rate, sim=options.sim, backend=options.backend,
+            motion,
+            tmp,
+            rate=options.rate,
+            sim=options.sim,
+            backend=options.backend,
             progress=_stage_progress(progress, "execute"),
-        )  # fmt: skip
+        )
     report.set("execute", executed.report)
 
 

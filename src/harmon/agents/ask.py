@@ -95,14 +95,17 @@ def ask(
             answer = backend.complete(current)
         except Exception as exc:
             if recorder is not None:
-                recorder.write(request.name, {
-                    "role": request.role,
-                    "name": request.name,
-                    "messages": [message_record(m) for m in request.messages],
-                    "attempts": attempts,
-                    "error": str(exc),
-                    "result": None,
-                })  # fmt: skip
+                recorder.write(
+                    request.name,
+                    {
+                        "role": request.role,
+                        "name": request.name,
+                        "messages": [message_record(m) for m in request.messages],
+                        "attempts": attempts,
+                        "error": str(exc),
+                        "result": None,
+                    },
+                )
             raise
         entry: dict[str, Any] = {"answer": answer, "seconds": round(time.perf_counter() - sent_at, 3)}
         try:

@@ -73,9 +73,7 @@ class OpenAICompatibleBackend:
         try:
             import openai
         except ImportError:
-            raise MissingDependencyError(
-                f"--llm {model}", "the openai package: pip install 'harmon[llm]'"
-            ) from None
+            raise MissingDependencyError(f"--llm {model}", "the openai package: pip install 'harmon[llm]'") from None
         key = api_key()
         if key is None and base_url is None:
             raise MissingDependencyError(
@@ -89,9 +87,7 @@ class OpenAICompatibleBackend:
         self.retries = max(int(retries), 0)
         self.backoff = float(backoff)
         self.temperature = temperature
-        self._client = openai.OpenAI(
-            api_key=key or NO_KEY, base_url=base_url, timeout=float(timeout), max_retries=0
-        )
+        self._client = openai.OpenAI(api_key=key or NO_KEY, base_url=base_url, timeout=float(timeout), max_retries=0)
 
     @property
     def label(self) -> str:

@@ -96,8 +96,7 @@ def command_list(primitives: Primitives) -> str:
             lines.append(f"- no_change: {DESCRIPTIONS[name]}")
         elif primitives == "flexible":
             lines.append(
-                f"- {name}:D: {DESCRIPTIONS[name]} by D metres, 0 < D <= {MAX_DISTANCE:g} "
-                f"(typical {distance:g})"
+                f"- {name}:D: {DESCRIPTIONS[name]} by D metres, 0 < D <= {MAX_DISTANCE:g} (typical {distance:g})"
             )
         else:
             lines.append(f"- {name}: {DESCRIPTIONS[name]} by {100 * distance:.0f} cm")

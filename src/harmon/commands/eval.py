@@ -13,9 +13,20 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from harmon.commands.options import (
-    DurationOpt, Generator, GeneratorOpt, LibraryOpt, LlmBaseUrlOpt, LlmOpt, ModeOpt, MotionFileOpt,
-    PrimitivesOpt, RobotOpt, SeedOpt, check_duration, generator_options,
-)  # fmt: skip
+    DurationOpt,
+    Generator,
+    GeneratorOpt,
+    LibraryOpt,
+    LlmBaseUrlOpt,
+    LlmOpt,
+    ModeOpt,
+    MotionFileOpt,
+    PrimitivesOpt,
+    RobotOpt,
+    SeedOpt,
+    check_duration,
+    generator_options,
+)
 from harmon.errors import InputError
 
 
@@ -28,7 +39,9 @@ def run(
     robot: RobotOpt = "gr1t1",
     seed: SeedOpt = 0,
     duration: DurationOpt = None,
-    render: Annotated[bool, typer.Option("--render/--no-render", help="Render each motion (off by default: faster).")] = False,
+    render: Annotated[
+        bool, typer.Option("--render/--no-render", help="Render each motion (off by default: faster).")
+    ] = False,
     mode: ModeOpt = "harmon",
     llm: LlmOpt = "offline",
     llm_base_url: LlmBaseUrlOpt = None,
@@ -43,20 +56,32 @@ def run(
     if jobs < 1:
         raise InputError("--jobs", f"must be at least 1, got {jobs}")
     options = EvalOptions(
-        generator=generator.value, robot=robot, seed=seed, duration=duration, render=render,
+        generator=generator.value,
+        robot=robot,
+        seed=seed,
+        duration=duration,
+        render=render,
         generator_options=generator_options(generator.value, library, motion_file),
         edit=EditOptions(mode=mode, llm=llm, base_url=llm_base_url, primitives=primitives),
         jobs=jobs,
-    )  # fmt: skip
+    )
     console = Console()
     with Progress(
-        TextColumn("eval"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TextColumn("{task.description}"),
-        console=Console(stderr=True), transient=True, disable=not sys.stderr.isatty(),
-    ) as bars:  # fmt: skip
+        TextColumn("eval"),
+        BarColumn(),
+        MofNCompleteColumn(),
+        TimeElapsedColumn(),
+        TextColumn("{task.description}"),
+        console=Console(stderr=True),
+        transient=True,
+        disable=not sys.stderr.isatty(),
+    ) as bars:
         task = bars.add_task("", total=None)
 
         def advance(result, done: int, total: int) -> None:
-            bars.update(task, completed=done, total=total, description=f"{result.id} {'pass' if result.passed else 'FAIL'}")
+            bars.update(
+                task, completed=done, total=total, description=f"{result.id} {'pass' if result.passed else 'FAIL'}"
+            )
 
         run_ = run_eval(prompts, out, options, on_result=advance)
     table = Table(title=f"harmon eval {prompts.name}", show_lines=False)

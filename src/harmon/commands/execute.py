@@ -26,9 +26,7 @@ def run(
     robot_backend: Annotated[
         Backend, typer.Option(help="Where the stream goes: dry-run checks and logs, grx sends to a GR1.")
     ] = Backend.dry_run,
-    grx_server: Annotated[
-        str, typer.Option(help="IP address of the robot's grx server (grx backend).")
-    ] = "localhost",
+    grx_server: Annotated[str, typer.Option(help="IP address of the robot's grx server (grx backend).")] = "localhost",
     grx_namespace: Annotated[str, typer.Option(help="Zenoh namespace of the robot (grx backend).")] = "gr",
 ) -> None:
     """Split a motion into walking commands and upper-body targets inside the safety envelope; write DIR/execute/."""
@@ -40,9 +38,15 @@ def run(
     options = {"server_ip": grx_server, "namespace": grx_namespace} if robot_backend is Backend.grx else {}
     with stage_progress() as progress:
         result = execute_motion(
-            motion, out, rate=rate, sim=sim, backend=robot_backend.value, video=not no_video,
-            backend_options=options, progress=progress,
-        )  # fmt: skip
+            motion,
+            out,
+            rate=rate,
+            sim=sim,
+            backend=robot_backend.value,
+            video=not no_video,
+            backend_options=options,
+            progress=progress,
+        )
     _print(result)
 
 

@@ -7,12 +7,23 @@ from typing import Annotated
 
 import typer
 
+from harmon.commands.options import (
+    DurationOpt,
+    Generator,
+    GeneratorOpt,
+    LibraryOpt,
+    LlmBaseUrlOpt,
+    LlmOpt,
+    ModeOpt,
+    MotionFileOpt,
+    PrimitivesOpt,
+    RobotOpt,
+    SeedOpt,
+    check_duration,
+    generator_options,
+)
 from harmon.commands.progress import stage_progress
 from harmon.commands.summary import print_summary
-from harmon.commands.options import (
-    DurationOpt, Generator, GeneratorOpt, LibraryOpt, LlmBaseUrlOpt, LlmOpt, ModeOpt, MotionFileOpt,
-    PrimitivesOpt, RobotOpt, SeedOpt, check_duration, generator_options,
-)  # fmt: skip
 
 
 def run(
@@ -29,7 +40,13 @@ def run(
     llm: LlmOpt = "offline",
     llm_base_url: LlmBaseUrlOpt = None,
     primitives: PrimitivesOpt = "fixed",
-    execute: Annotated[bool, typer.Option("--execute", help="Run the execution stage last: DIR/execute/ (locomotion commands, upper-body targets, exports).")] = False,
+    execute: Annotated[
+        bool,
+        typer.Option(
+            "--execute",
+            help="Run the execution stage last: DIR/execute/ (locomotion commands, upper-body targets, exports).",
+        ),
+    ] = False,
     sim: Annotated[bool, typer.Option("--sim", help="With --execute: check the motion in MuJoCo physics.")] = False,
     rate: Annotated[float, typer.Option(help="With --execute: control rate in Hz.")] = 50.0,
     robot_backend: Annotated[str, typer.Option(help="With --execute: robot backend (dry-run).")] = "dry-run",
@@ -42,9 +59,16 @@ def run(
     options = generator_options(generator.value, library, motion_file)
     with stage_progress() as progress:
         result = generate(
-            text, out, generator=generator.value, robot=robot, seed=seed, duration=duration,
-            render=not no_render, generator_options=options, progress=progress,
+            text,
+            out,
+            generator=generator.value,
+            robot=robot,
+            seed=seed,
+            duration=duration,
+            render=not no_render,
+            generator_options=options,
+            progress=progress,
             edit=EditOptions(mode=mode, llm=llm, base_url=llm_base_url, primitives=primitives),
             execute=ExecuteOptions(rate=rate, sim=sim, backend=robot_backend) if execute else None,
-        )  # fmt: skip
+        )
     print_summary(result)

@@ -18,22 +18,45 @@ class Generator(str, Enum):
 
 
 GeneratorOpt = Annotated[Generator, typer.Option(help="Human-motion generator.")]
-LibraryOpt = Annotated[Path | None, typer.Option(help="Motion library folder (BVH or HumanML3D files with labels), for --generator library.")]
+LibraryOpt = Annotated[
+    Path | None,
+    typer.Option(help="Motion library folder (BVH or HumanML3D files with labels), for --generator library."),
+]
 MotionFileOpt = Annotated[Path | None, typer.Option(help="Motion file, for --generator file.")]
 RobotOpt = Annotated[str, typer.Option(help="Registered robot name.")]
 SeedOpt = Annotated[int, typer.Option(help="Random seed; the same seed gives the same motion.")]
 DurationOpt = Annotated[float | None, typer.Option(help="Motion length in seconds (default: the generator's choice).")]
-ModeOpt = Annotated[str, typer.Option(help="Editing: harmon (head, fingers, arm adjustment), or a baseline: retarget-only, vlm-only, no-head-finger, none.")]
-LlmOpt = Annotated[str, typer.Option(help="Editing agents: offline (rules, no model), replay:DIR/agents, or a model name at an OpenAI-compatible endpoint (key from HARMON_LLM_API_KEY or OPENAI_API_KEY).")]
-LlmBaseUrlOpt = Annotated[str | None, typer.Option(help="Base URL of the OpenAI-compatible endpoint (OpenAI, Gemini, Azure, vLLM, Ollama, llama.cpp).")]
-PrimitivesOpt = Annotated[str, typer.Option(help="Wrist primitives: fixed (the paper's distances) or flexible (each command carries its distance).")]
+ModeOpt = Annotated[
+    str,
+    typer.Option(
+        help="Editing: harmon (head, fingers, arm adjustment), or a baseline: retarget-only, vlm-only, no-head-finger, none."
+    ),
+]
+LlmOpt = Annotated[
+    str,
+    typer.Option(
+        help="Editing agents: offline (rules, no model), replay:DIR/agents, or a model name at an OpenAI-compatible endpoint (key from HARMON_LLM_API_KEY or OPENAI_API_KEY)."
+    ),
+]
+LlmBaseUrlOpt = Annotated[
+    str | None,
+    typer.Option(help="Base URL of the OpenAI-compatible endpoint (OpenAI, Gemini, Azure, vLLM, Ollama, llama.cpp)."),
+]
+PrimitivesOpt = Annotated[
+    str,
+    typer.Option(
+        help="Wrist primitives: fixed (the paper's distances) or flexible (each command carries its distance)."
+    ),
+]
 
 
 def generator_options(generator: str, library: Path | None, motion_file: Path | None) -> dict:
     """Backend options from the command-line flags; a missing required flag is an input error."""
     if generator == "library":
         if library is None:
-            raise InputError("--library", "the library generator needs --library PATH (a folder of BVH or HumanML3D files)")
+            raise InputError(
+                "--library", "the library generator needs --library PATH (a folder of BVH or HumanML3D files)"
+            )
         return {"library": library}
     if generator == "file":
         if motion_file is None:

@@ -19,14 +19,36 @@ class View(str, Enum):
 
 
 def run(
-    input: Annotated[Path, typer.Argument(help="A motion.npz, or a folder holding one (e.g. a `harmon generate` output).")],
-    out: Annotated[Path, typer.Option("--out", help="Output folder; may be the input folder (only the render files are replaced).")],
-    frames: Annotated[int, typer.Option(help="Equally spaced frames in frames.png and frames/ (first and last included).")] = 4,
+    input: Annotated[
+        Path, typer.Argument(help="A motion.npz, or a folder holding one (e.g. a `harmon generate` output).")
+    ],
+    out: Annotated[
+        Path, typer.Option("--out", help="Output folder; may be the input folder (only the render files are replaced).")
+    ],
+    frames: Annotated[
+        int, typer.Option(help="Equally spaced frames in frames.png and frames/ (first and last included).")
+    ] = 4,
     size: Annotated[int, typer.Option(help="Image side in pixels (square images).")] = 480,
-    view: Annotated[View, typer.Option(help="front: facing the robot (its red left arm on the image's right); side: from the robot's left.")] = View.front,
+    view: Annotated[
+        View,
+        typer.Option(
+            help="front: facing the robot (its red left arm on the image's right); side: from the robot's left."
+        ),
+    ] = View.front,
     fps: Annotated[float, typer.Option(help="Video frame rate; the motion is resampled to it.")] = 30.0,
-    with_human: Annotated[bool, typer.Option("--with-human", help=f"Draw the human motion ({HUMAN_FILE} beside the input motion) as a capsule figure 1 m beside the robot, on the image's left.")] = False,
-    human: Annotated[Path | None, typer.Option(help=f"Human joints file to draw beside the robot: (T, 22, 3) metres, z up, at the motion's frame rate, like {HUMAN_FILE}.")] = None,
+    with_human: Annotated[
+        bool,
+        typer.Option(
+            "--with-human",
+            help=f"Draw the human motion ({HUMAN_FILE} beside the input motion) as a capsule figure 1 m beside the robot, on the image's left.",
+        ),
+    ] = False,
+    human: Annotated[
+        Path | None,
+        typer.Option(
+            help=f"Human joints file to draw beside the robot: (T, 22, 3) metres, z up, at the motion's frame rate, like {HUMAN_FILE}."
+        ),
+    ] = None,
     video: Annotated[bool, typer.Option("--video/--no-video", help="Write video.mp4.")] = True,
 ) -> None:
     """Render a robot motion: DIR/video.mp4, DIR/frames.png, DIR/frames/frame_XX.png, DIR/render.json."""
@@ -36,7 +58,6 @@ def run(
     from harmon.io.motion_file import load_robot_motion, resolve_motion_path
     from harmon.render.human import load_human_joints
     from harmon.render.outputs import render_to_folder
-
     from harmon.render.scene import MAX_SIZE, MIN_SIZE
     from harmon.render.video import MAX_FPS, MIN_FPS
 

@@ -22,21 +22,40 @@ class Format(str, Enum):
 
 
 def run(
-    input: Annotated[Path, typer.Argument(help="Motion file: BVH, HumanML3D .npy (joints or 263-dim), MDM results.npy, AMASS .npz.")],
+    input: Annotated[
+        Path, typer.Argument(help="Motion file: BVH, HumanML3D .npy (joints or 263-dim), MDM results.npy, AMASS .npz.")
+    ],
     out: Annotated[Path, typer.Option("--out", help="Output folder (replaced whole on success).")],
     robot: Annotated[str, typer.Option(help="Registered robot name.")] = "gr1t1",
     format: Annotated[Format, typer.Option("--format", help="Input format; auto detects it.")] = Format.auto,
     sample: Annotated[int, typer.Option(help="Sample index in an MDM results.npy.")] = 0,
-    smpl_model: Annotated[Path | None, typer.Option(help="SMPL model .npz (v_template, shapedirs, J_regressor, kintree_table) for AMASS input and shape fitting.")] = None,
-    bvh_map: Annotated[Path | None, typer.Option(help="JSON mapping SMPL joint names to BVH joint names, for BVH skeletons without a preset.")] = None,
-    fps: Annotated[float | None, typer.Option(help="Frame rate, for formats that do not store it (HumanML3D: 20).")] = None,
+    smpl_model: Annotated[
+        Path | None,
+        typer.Option(
+            help="SMPL model .npz (v_template, shapedirs, J_regressor, kintree_table) for AMASS input and shape fitting."
+        ),
+    ] = None,
+    bvh_map: Annotated[
+        Path | None,
+        typer.Option(help="JSON mapping SMPL joint names to BVH joint names, for BVH skeletons without a preset."),
+    ] = None,
+    fps: Annotated[
+        float | None, typer.Option(help="Frame rate, for formats that do not store it (HumanML3D: 20).")
+    ] = None,
 ) -> None:
     """Retarget a human motion file onto the robot: writes DIR/motion.npz and DIR/report.json."""
     from harmon.pipeline import retarget_file
 
     with stage_progress() as progress:
         result = retarget_file(
-            input, out, robot=robot, format=format.value, sample=sample,
-            smpl_model=smpl_model, bvh_map=bvh_map, fps=fps, progress=progress,
-        )  # fmt: skip
+            input,
+            out,
+            robot=robot,
+            format=format.value,
+            sample=sample,
+            smpl_model=smpl_model,
+            bvh_map=bvh_map,
+            fps=fps,
+            progress=progress,
+        )
     print_summary(result)

@@ -132,8 +132,24 @@ def edit_motion(
         renderer = own_renderer = MotionRenderer(robot, size=size)
     try:
         steps = _Steps(progress, 2 + 2 * max_rounds + 1)
-        result = _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retarget, renderer,
-                       frames, max_rounds, robot, label, started, steps)  # fmt: skip
+        result = _edit(
+            motion,
+            text,
+            out_dir,
+            fps,
+            backend,
+            recorder,
+            spec,
+            primitives,
+            retarget,
+            renderer,
+            frames,
+            max_rounds,
+            robot,
+            label,
+            started,
+            steps,
+        )
         steps.finish()
         return result
     finally:
@@ -156,8 +172,24 @@ class _Steps:
             self.progress(self.total, self.total)
 
 
-def _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retarget, renderer, frames, max_rounds,
-          robot, label, started, steps) -> EditResult:  # fmt: skip
+def _edit(
+    motion,
+    text,
+    out_dir,
+    fps,
+    backend,
+    recorder,
+    spec,
+    primitives,
+    retarget,
+    renderer,
+    frames,
+    max_rounds,
+    robot,
+    label,
+    started,
+    steps,
+) -> EditResult:
     render = _Frames(out_dir, renderer, frames)
     start = retarget
     if spec.t_pose_start:
@@ -184,8 +216,9 @@ def _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retar
     with ThreadPoolExecutor(max_workers=3) as pool:
         head_job = pool.submit(head, backend, parts.head_motion, body0.num_frames, fps, recorder) if want_head else None
         finger_job = (
-            pool.submit(fingers, backend, parts.hand_motion, body0.num_frames, len(sampled), grid, recorder,
-                        sampled.tolist())
+            pool.submit(
+                fingers, backend, parts.hand_motion, body0.num_frames, len(sampled), grid, recorder, sampled.tolist()
+            )
             if want_fingers
             else None
         )
@@ -221,9 +254,19 @@ def _edit(motion, text, out_dir, fps, backend, recorder, spec, primitives, retar
             report["adjust_skipped"] = "no retargeting result to re-solve the arms with"
         else:
             stamp = time.perf_counter()
-            loop = adjust_loop(start, text=parts.body_motion, backend=backend, robot=robot, dress=dress,
-                               render=render, frames=frames, primitives=primitives, recorder=recorder,
-                               max_rounds=max_rounds, on_step=steps.step)  # fmt: skip
+            loop = adjust_loop(
+                start,
+                text=parts.body_motion,
+                backend=backend,
+                robot=robot,
+                dress=dress,
+                render=render,
+                frames=frames,
+                primitives=primitives,
+                recorder=recorder,
+                max_rounds=max_rounds,
+                on_step=steps.step,
+            )
             seconds["adjust_loop"] = time.perf_counter() - stamp
             rounds, success, adjusted = loop.rounds, loop.success, loop.adjusted
             if adjusted:

@@ -23,7 +23,9 @@ UPPER_POSITION_TARGETS: tuple[str, ...] = ("l_shoulder", "r_shoulder", "l_elbow"
 UPPER_ORIENTATION_TARGETS: tuple[str, ...] = ("spine3", "head")
 
 
-def with_joints(motion: RobotMotion, robot: RobotModel, joint_pos: np.ndarray, source: str | None = None) -> RobotMotion:
+def with_joints(
+    motion: RobotMotion, robot: RobotModel, joint_pos: np.ndarray, source: str | None = None
+) -> RobotMotion:
     """``motion`` with a new (T, J) joint matrix in the robot's order, mimic joints applied."""
     return RobotMotion(
         robot=motion.robot,

@@ -17,6 +17,7 @@ their URDF limits.
 from __future__ import annotations
 
 from dataclasses import dataclass
+
 import numpy as np
 from scipy.interpolate import PchipInterpolator
 

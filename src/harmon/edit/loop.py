@@ -46,7 +46,9 @@ class LoopResult:
 
 def _displacement_cm(before: Observation, after: Observation) -> dict[str, list[float]]:
     return {
-        side: np.round(100 * np.linalg.norm(after.world[f"{side}_hand"] - before.world[f"{side}_hand"], axis=1), 1).tolist()
+        side: np.round(
+            100 * np.linalg.norm(after.world[f"{side}_hand"] - before.world[f"{side}_hand"], axis=1), 1
+        ).tolist()
         for side in SIDES
     }
 
@@ -89,7 +91,9 @@ def adjust_loop(
         record["commands"] = [e.model_dump(mode="json") for e in entries]
         at_frames = sampled_offsets(entries, obs, primitives)
         curves = offset_curves(at_frames, obs)
-        record["commanded_cm"] = {s: np.round(100 * np.linalg.norm(v, axis=1), 1).tolist() for s, v in at_frames.items()}
+        record["commanded_cm"] = {
+            s: np.round(100 * np.linalg.norm(v, axis=1), 1).tolist() for s, v in at_frames.items()
+        }
         if not any(np.any(np.abs(c) > 1e-9) for c in curves.values()):
             record["note"] = "the commands move no wrist inside its motion; stopping"
             break

@@ -12,7 +12,18 @@ from harmon.evaluate.prompts import EvalPrompt, load_prompts
 from harmon.evaluate.signals import ArraySignals, Signals, UnknownSignalError, signal_names
 
 __all__ = [
-    "ArraySignals", "ContractResult", "EvalPrompt", "MotionKinematics", "PredicateError", "PredicateResult",
-    "Signals", "UnknownSignalError", "Violation", "check_contract", "load_prompts", "parse_predicate",
-    "parse_predicates", "signal_names",
-]  # fmt: skip
+    "ArraySignals",
+    "ContractResult",
+    "EvalPrompt",
+    "MotionKinematics",
+    "PredicateError",
+    "PredicateResult",
+    "Signals",
+    "UnknownSignalError",
+    "Violation",
+    "check_contract",
+    "load_prompts",
+    "parse_predicate",
+    "parse_predicates",
+    "signal_names",
+]

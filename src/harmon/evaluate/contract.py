@@ -61,23 +61,33 @@ class ContractResult:
         return sorted({v.check for v in self.violations})
 
     def summary(self) -> str:
-        return "ok" if self.passed else "; ".join(v.message for v in self.violations[:3]) + (
-            f" (+{len(self.violations) - 3} more)" if len(self.violations) > 3 else "")
+        return (
+            "ok"
+            if self.passed
+            else "; ".join(v.message for v in self.violations[:3])
+            + (f" (+{len(self.violations) - 3} more)" if len(self.violations) > 3 else "")
+        )
 
     def to_dict(self) -> dict[str, Any]:
         return {"passed": self.passed, "violations": [v.to_dict() for v in self.violations]}
 
 
-def check_contract(motion: RobotMotion, robot: RobotModel | None = None,
-                   kinematics: MotionKinematics | None = None) -> ContractResult:
+def check_contract(
+    motion: RobotMotion, robot: RobotModel | None = None, kinematics: MotionKinematics | None = None
+) -> ContractResult:
     """Every contract violation of ``motion`` (none: it meets the contract)."""
     robot = robot or load_robot(motion.robot)
     found: list[Violation] = []
     missing = sorted(set(robot.joint_names) - set(motion.joint_names))
     extra = sorted(set(motion.joint_names) - set(robot.joint_names))
     if missing or extra:
-        found.append(Violation("joint_names", f"joints missing {missing[:5]} / unknown {extra[:5]}",
-                               {"missing": missing, "unknown": extra}))
+        found.append(
+            Violation(
+                "joint_names",
+                f"joints missing {missing[:5]} / unknown {extra[:5]}",
+                {"missing": missing, "unknown": extra},
+            )
+        )
         return ContractResult(tuple(found))
     found += _finite(motion)
     if found:
@@ -101,8 +111,13 @@ def _finite(motion: RobotMotion) -> list[Violation]:
         bad = ~np.isfinite(getattr(motion, name))
         if bad.any():
             frame = int(np.argwhere(bad)[0][0])
-            out.append(Violation("finite", f"{name} has {int(bad.sum())} non-finite values (first at frame {frame})",
-                                 {"array": name, "count": int(bad.sum()), "first_frame": frame}))
+            out.append(
+                Violation(
+                    "finite",
+                    f"{name} has {int(bad.sum())} non-finite values (first at frame {frame})",
+                    {"array": name, "count": int(bad.sum()), "first_frame": frame},
+                )
+            )
     return out
 
 
@@ -111,8 +126,13 @@ def _unit_quaternions(motion: RobotMotion) -> list[Violation]:
     if err.max() <= QUAT_TOL:
         return []
     frame = int(err.argmax())
-    return [Violation("unit_quaternion", f"root_quat norm off by {err[frame]:.2g} at frame {frame}",
-                      {"frame": frame, "norm_error": float(err[frame])})]
+    return [
+        Violation(
+            "unit_quaternion",
+            f"root_quat norm off by {err[frame]:.2g} at frame {frame}",
+            {"frame": frame, "norm_error": float(err[frame])},
+        )
+    ]
 
 
 def _limits(robot: RobotModel, joints: np.ndarray) -> list[Violation]:
@@ -122,8 +142,13 @@ def _limits(robot: RobotModel, joints: np.ndarray) -> list[Violation]:
         t = int(over[:, j].argmax())
         name, value = robot.joint_names[j], float(joints[t, j])
         lo, hi = float(robot.lower[j]), float(robot.upper[j])
-        out.append(Violation("joint_limits", f"{name} = {value:.3f} rad outside [{lo:.3f}, {hi:.3f}] at frame {t}",
-                             {"joint": name, "frame": t, "value": value, "lower": lo, "upper": hi}))
+        out.append(
+            Violation(
+                "joint_limits",
+                f"{name} = {value:.3f} rad outside [{lo:.3f}, {hi:.3f}] at frame {t}",
+                {"joint": name, "frame": t, "value": value, "lower": lo, "upper": hi},
+            )
+        )
     return out
 
 
@@ -135,8 +160,13 @@ def _speeds(robot: RobotModel, joints: np.ndarray, fps: float) -> list[Violation
     for j in np.flatnonzero((speed - robot.velocity).max(axis=0) > SPEED_TOL):
         t = int(speed[:, j].argmax())
         name, limit = robot.joint_names[j], float(robot.velocity[j])
-        out.append(Violation("joint_speed", f"{name} moves {speed[t, j]:.2f} rad/s > {limit:.2f} at frame {t}",
-                             {"joint": name, "frame": t, "speed": float(speed[t, j]), "limit": limit}))
+        out.append(
+            Violation(
+                "joint_speed",
+                f"{name} moves {speed[t, j]:.2f} rad/s > {limit:.2f} at frame {t}",
+                {"joint": name, "frame": t, "speed": float(speed[t, j]), "limit": limit},
+            )
+        )
     return out
 
 
@@ -147,8 +177,13 @@ def _mimic(robot: RobotModel, joints: np.ndarray) -> list[Violation]:
         err = np.abs(joints[:, robot.index(rule.joint)] - expected)
         if err.max() > MIMIC_TOL:
             t = int(err.argmax())
-            out.append(Violation("mimic", f"{rule.joint} off its rule by {err[t]:.3g} rad at frame {t}",
-                                 {"joint": rule.joint, "source": rule.source, "frame": t, "error": float(err[t])}))
+            out.append(
+                Violation(
+                    "mimic",
+                    f"{rule.joint} off its rule by {err[t]:.3g} rad at frame {t}",
+                    {"joint": rule.joint, "source": rule.source, "frame": t, "error": float(err[t])},
+                )
+            )
     return out
 
 
@@ -158,8 +193,13 @@ def _below_floor(soles: np.ndarray, fps: float) -> list[Violation]:
         t = int(soles[:, side].argmin())
         depth = -float(soles[t, side])
         if depth > MAX_PENETRATION:
-            out.append(Violation("sole_below_floor", f"{name} sole {depth * 100:.1f} cm below the floor at {t / fps:.2f} s",
-                                 {"foot": name, "frame": t, "depth_m": depth}))
+            out.append(
+                Violation(
+                    "sole_below_floor",
+                    f"{name} sole {depth * 100:.1f} cm below the floor at {t / fps:.2f} s",
+                    {"foot": name, "frame": t, "depth_m": depth},
+                )
+            )
     return out
 
 
@@ -169,29 +209,43 @@ def _floating(soles: np.ndarray, fps: float) -> list[Violation]:
     out = []
     share = float(grounded.mean())
     if share < MIN_GROUNDED_SHARE:
-        out.append(Violation("floating", f"a sole touches the floor on only {share:.0%} of frames",
-                             {"grounded_share": share, "lowest_sole_m": float(lowest.min())}))
+        out.append(
+            Violation(
+                "floating",
+                f"a sole touches the floor on only {share:.0%} of frames",
+                {"grounded_share": share, "lowest_sole_m": float(lowest.min())},
+            )
+        )
     flights = series.runs(~grounded)
     if flights:
         a, b = max(flights, key=lambda s: s[1] - s[0])
         seconds = (b - a) / fps
         if seconds > MAX_FLIGHT:
-            out.append(Violation("floating", f"both soles off the floor for {seconds:.2f} s from {a / fps:.2f} s "
-                                 f"(lowest {lowest[a:b].min() * 100:.1f} cm up)",
-                                 {"start_s": a / fps, "seconds": seconds, "lowest_sole_m": float(lowest[a:b].min())}))
+            out.append(
+                Violation(
+                    "floating",
+                    f"both soles off the floor for {seconds:.2f} s from {a / fps:.2f} s "
+                    f"(lowest {lowest[a:b].min() * 100:.1f} cm up)",
+                    {"start_s": a / fps, "seconds": seconds, "lowest_sole_m": float(lowest[a:b].min())},
+                )
+            )
     return out
 
 
 def _initial_pose(motion: RobotMotion) -> list[Violation]:
     x, y = (float(v) for v in motion.root_pos[0, :2])
     w, qx, qy, qz = motion.root_quat[0]
-    rot = np.array([[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * w)],
-                    [2 * (qx * qy + qz * w), 1 - 2 * (qx * qx + qz * qz)]])
+    rot = np.array(
+        [[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * w)], [2 * (qx * qy + qz * w), 1 - 2 * (qx * qx + qz * qz)]]
+    )
     yaw = float(np.degrees(yaw_of(rot)))
     out = []
     if max(abs(x), abs(y)) > START_POS_TOL:
-        out.append(Violation("initial_pose", f"pelvis starts at x = {x:.3f}, y = {y:.3f} m, not at the origin",
-                             {"x": x, "y": y}))
+        out.append(
+            Violation(
+                "initial_pose", f"pelvis starts at x = {x:.3f}, y = {y:.3f} m, not at the origin", {"x": x, "y": y}
+            )
+        )
     if abs(yaw) > START_YAW_TOL:
         out.append(Violation("initial_pose", f"pelvis starts facing {yaw:.1f} deg, not +x", {"yaw_deg": yaw}))
     return out

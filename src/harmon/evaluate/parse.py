@@ -99,14 +99,17 @@ class _Parser:
             raise self.fail(f"{where}.type", f"unknown predicate type {kind!r}; valid: {', '.join(SCHEMA)}")
         self.keys(raw, where, *SCHEMA[kind])
         if kind == "holds":
-            return P.Holds(self.condition(raw, where, inline=True),
-                           self.number(raw, "for", where, positive=True))
+            return P.Holds(self.condition(raw, where, inline=True), self.number(raw, "for", where, positive=True))
         if kind == "episodes":
             return P.Episodes(self.condition(raw, where, inline=True), self.count(raw, "min", where))
         if kind == "oscillates":
             when = self.condition(raw["when"], f"{where}.when") if "when" in raw else None
-            return P.Oscillates(self.signal(raw, "signal", where), self.count(raw, "min_reversals", where),
-                                self.number(raw, "min_amplitude", where, positive=True), when)
+            return P.Oscillates(
+                self.signal(raw, "signal", where),
+                self.count(raw, "min_reversals", where),
+                self.number(raw, "min_amplitude", where, positive=True),
+                when,
+            )
         if kind == "delta_final":
             lo = self.number(raw, "min", where) if "min" in raw else None
             hi = self.number(raw, "max", where) if "max" in raw else None

@@ -42,8 +42,14 @@ class PredicateResult:
         return f"{self.description}: {self.label} {value}{(' ' + self.unit) if self.unit else ''}"
 
     def to_dict(self) -> dict[str, Any]:
-        out: dict[str, Any] = {"type": self.type, "description": self.description, "passed": self.passed,
-                               "measured": self.measured, "label": self.label, "unit": self.unit}
+        out: dict[str, Any] = {
+            "type": self.type,
+            "description": self.description,
+            "passed": self.passed,
+            "measured": self.measured,
+            "label": self.label,
+            "unit": self.unit,
+        }
         if self.children:
             out["children"] = [c.to_dict() for c in self.children]
         return out
@@ -77,11 +83,24 @@ class Condition:
         return f"{self.lhs} {self.op} {rhs}"
 
 
-def _result(pred: Predicate, passed: bool, measured: float | None, label: str, unit: str = "",
-            children: tuple[PredicateResult, ...] = ()) -> PredicateResult:
+def _result(
+    pred: Predicate,
+    passed: bool,
+    measured: float | None,
+    label: str,
+    unit: str = "",
+    children: tuple[PredicateResult, ...] = (),
+) -> PredicateResult:
     value = None if measured is None else float(measured)
-    return PredicateResult(type=pred.type, description=pred.describe(), passed=bool(passed),  # type: ignore[attr-defined]
-                           measured=value, label=label, unit=unit, children=children)
+    return PredicateResult(
+        type=pred.type,
+        description=pred.describe(),
+        passed=bool(passed),  # type: ignore[attr-defined]
+        measured=value,
+        label=label,
+        unit=unit,
+        children=children,
+    )
 
 
 @dataclass(frozen=True)
@@ -142,7 +161,10 @@ class DeltaFinal:
     type: str = field(default="delta_final", init=False)
 
     def describe(self) -> str:
-        bounds = [f">= {self.min:g}" if self.min is not None else "", f"<= {self.max:g}" if self.max is not None else ""]
+        bounds = [
+            f">= {self.min:g}" if self.min is not None else "",
+            f"<= {self.max:g}" if self.max is not None else "",
+        ]
         return f"final change of {self.signal} " + " and ".join(b for b in bounds if b)
 
     def evaluate(self, signals: SignalSource) -> PredicateResult:

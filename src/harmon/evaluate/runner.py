@@ -90,11 +90,17 @@ class PromptResult:
         for entry, raw in zip(preds, raw_preds):
             entry["pred"] = raw
         return {
-            "id": self.id, "text": self.text, "passed": self.passed,
-            "predicates_passed": self.predicates_passed, "contract_passed": self.contract_passed,
-            "seconds": round(self.seconds, 3), "error": self.error, "folder": self.id,
-            "predicates": preds, "contract": self.contract.to_dict() if self.contract else None,
-        }  # fmt: skip
+            "id": self.id,
+            "text": self.text,
+            "passed": self.passed,
+            "predicates_passed": self.predicates_passed,
+            "contract_passed": self.contract_passed,
+            "seconds": round(self.seconds, 3),
+            "error": self.error,
+            "folder": self.id,
+            "predicates": preds,
+            "contract": self.contract.to_dict() if self.contract else None,
+        }
 
 
 @dataclass(frozen=True)
@@ -111,11 +117,14 @@ class EvalRun:
     def summary(self) -> dict[str, Any]:
         n = len(self.results)
         return {
-            "passed": self.passed, "total": n, "pass_rate": self.passed / n if n else 0.0,
+            "passed": self.passed,
+            "total": n,
+            "pass_rate": self.passed / n if n else 0.0,
             "predicates_passed": sum(r.predicates_passed for r in self.results),
             "contract_passed": sum(r.contract_passed for r in self.results),
-            "errors": sum(r.error is not None for r in self.results), "seconds": round(self.seconds, 2),
-        }  # fmt: skip
+            "errors": sum(r.error is not None for r in self.results),
+            "seconds": round(self.seconds, 2),
+        }
 
 
 def evaluate_motion(prompt: EvalPrompt, motion: RobotMotion) -> tuple[tuple[PredicateResult, ...], ContractResult]:
@@ -130,12 +139,18 @@ def run_prompt(prompt: EvalPrompt, folder: Path, options: EvalOptions) -> Prompt
     start = time.perf_counter()
     try:
         result = generate(
-            prompt.text, folder, generator=options.generator, robot=options.robot, seed=options.seed,
-            duration=options.duration, render=options.render, generator_options=options.generator_options,
+            prompt.text,
+            folder,
+            generator=options.generator,
+            robot=options.robot,
+            seed=options.seed,
+            duration=options.duration,
+            render=options.render,
+            generator_options=options.generator_options,
             edit=options.edit,
-        )  # fmt: skip
+        )
         preds, contract = evaluate_motion(prompt, result.motion)
-    except Exception as exc:  # noqa: BLE001 - one prompt's failure is a measurement, not a crash
+    except Exception as exc:
         log.warning("prompt %s failed: %s", prompt.id, exc, exc_info=not isinstance(exc, HarmonError))
         error = str(exc) if isinstance(exc, HarmonError) else f"{type(exc).__name__}: {exc}"
         return PromptResult(prompt.id, prompt.text, (), None, time.perf_counter() - start, error)
@@ -185,13 +200,17 @@ def _write_results(path: Path, run: EvalRun, options: EvalOptions) -> None:
     data = {
         "summary": run.summary(),
         "options": {
-            "generator": options.generator, "robot": options.robot, "seed": options.seed,
-            "duration": options.duration, "render": options.render,
+            "generator": options.generator,
+            "robot": options.robot,
+            "seed": options.seed,
+            "duration": options.duration,
+            "render": options.render,
             "generator_options": {k: str(v) for k, v in options.generator_options.items()},
-            "edit": asdict(options.edit), "jobs": options.jobs,
+            "edit": asdict(options.edit),
+            "jobs": options.jobs,
         },
         "prompts": [r.to_dict(p.raw_preds) for p, r in zip(run.prompts, run.results)],
-    }  # fmt: skip
+    }
     path.write_text(json.dumps(data, indent=2, default=_json_default) + "\n")
 
 

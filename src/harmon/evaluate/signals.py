@@ -111,8 +111,9 @@ class ArraySignals:
 class Signals:
     """Lazily computed, cached signals of one robot motion."""
 
-    def __init__(self, motion: RobotMotion, robot: RobotModel | None = None,
-                 kinematics: MotionKinematics | None = None) -> None:
+    def __init__(
+        self, motion: RobotMotion, robot: RobotModel | None = None, kinematics: MotionKinematics | None = None
+    ) -> None:
         self.kin = kinematics or MotionKinematics.of(motion, robot)
         self.motion = motion
         self.robot = self.kin.robot

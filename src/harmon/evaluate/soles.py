@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 import numpy as np
@@ -36,7 +36,7 @@ def _rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
     return rz @ ry @ rx
 
 
-@lru_cache(maxsize=None)
+@cache
 def link_primitives(urdf: Path, link: str) -> tuple[Primitive, ...]:
     """Primitive collision shapes (cylinders, boxes, spheres) of ``link``; meshes are skipped."""
     root = ET.parse(urdf).getroot()

@@ -86,4 +86,4 @@ def count_by_kind(contacts: list[dict]) -> dict[str, int]:
     return dict(counts)
 
 
-__all__ = ["ContactLog", "count_by_kind", "FLOOR"]
+__all__ = ["FLOOR", "ContactLog", "count_by_kind"]

@@ -68,13 +68,14 @@ def resample_joints(motion: RobotMotion, robot: RobotModel, limits: JointLimits,
 
 
 def joint_slowdown(
-    motion: RobotMotion, robot: RobotModel, limits: JointLimits, rate: float, config: EnvelopeConfig = EnvelopeConfig()
+    motion: RobotMotion, robot: RobotModel, limits: JointLimits, rate: float, config: EnvelopeConfig | None = None
 ) -> np.ndarray:
     """(M,) [-] slow-down the joints need on ``linspace(0, duration, M)`` (capped at ``max_slowdown``).
 
     Only the joints of ``config.time_scaled_groups`` count.
     Slowing by k divides velocities by k and accelerations by k^2.
     """
+    config = config or EnvelopeConfig()
     scaled = {n for g in config.time_scaled_groups for n in robot.spec.groups[g]}
     limits = limits.subset(tuple(n for n in limits.names if n in scaled))
     interp = _interpolant(motion, limits)

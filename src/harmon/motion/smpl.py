@@ -88,7 +88,9 @@ class SmplModel:
         if shapedirs.ndim != 3 or shapedirs.shape[:2] != (num_vertices, 3):
             raise InputError(source, f"shapedirs must be ({num_vertices}, 3, B), got {shapedirs.shape}")
         if j_regressor.ndim != 2 or j_regressor.shape[1] != num_vertices or j_regressor.shape[0] < NUM_JOINTS:
-            raise InputError(source, f"J_regressor must be (J >= {NUM_JOINTS}, {num_vertices}), got {j_regressor.shape}")
+            raise InputError(
+                source, f"J_regressor must be (J >= {NUM_JOINTS}, {num_vertices}), got {j_regressor.shape}"
+            )
         num_joints = j_regressor.shape[0]
         if kintree.shape != (2, num_joints):
             raise InputError(source, f"kintree_table must be (2, {num_joints}), got {kintree.shape}")

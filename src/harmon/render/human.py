@@ -80,5 +80,7 @@ def draw_human(scene, joints: np.ndarray) -> None:
     if scene.ngeom < scene.maxgeom:
         size = np.array([HEAD_RADIUS, 0.0, 0.0])
         centre = joints[HEAD] + [0.0, 0.0, HEAD_LIFT]
-        mujoco.mjv_initGeom(scene.geoms[scene.ngeom], mujoco.mjtGeom.mjGEOM_SPHERE, size, centre, eye, np.array(CENTRE_RGBA))
+        mujoco.mjv_initGeom(
+            scene.geoms[scene.ngeom], mujoco.mjtGeom.mjGEOM_SPHERE, size, centre, eye, np.array(CENTRE_RGBA)
+        )
         scene.ngeom += 1

@@ -198,6 +198,7 @@ def render_to_folder(motion: RobotMotion, out: Path | str, **options) -> RenderR
 
 def _moved(result: RenderResult, out: Path) -> RenderResult:
     """``result`` with its paths pointing into ``out``."""
+
     def move(p: Path) -> Path:
         return out / p.relative_to(result.out_dir)
 

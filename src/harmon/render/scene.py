@@ -91,7 +91,9 @@ class MotionRenderer:
         mujoco.mj_camlight(self.model, self.data)  # light directions (world lights too)
 
     # ---- camera ------------------------------------------------------------------------------
-    def camera_track(self, motion: RobotMotion, *, view: str = "front", human: HumanMotion | None = None) -> CameraTrack:
+    def camera_track(
+        self, motion: RobotMotion, *, view: str = "front", human: HumanMotion | None = None
+    ) -> CameraTrack:
         """Camera placements for every frame of ``motion`` (and the human figure, if drawn)."""
         check_view(view)
         n = motion.num_frames

@@ -33,8 +33,16 @@ def lift_arms(human: np.ndarray, fitted: np.ndarray, robot_kp: dict[str, np.ndar
     head_r = float(robot_kp["head"][2] - robot_kp["l_shoulder"][2])
     for side in ("l", "r"):
         sh, el, wr = INDEX[f"{side}_shoulder"], INDEX[f"{side}_elbow"], INDEX[f"{side}_wrist"]
-        reach_h = float(np.mean(np.linalg.norm(human[:, el] - human[:, sh], axis=-1) + np.linalg.norm(human[:, wr] - human[:, el], axis=-1)))
-        reach_r = float(np.linalg.norm(robot_kp[f"{side}_elbow"] - robot_kp[f"{side}_shoulder"]) + np.linalg.norm(robot_kp[f"{side}_wrist"] - robot_kp[f"{side}_elbow"]))
+        reach_h = float(
+            np.mean(
+                np.linalg.norm(human[:, el] - human[:, sh], axis=-1)
+                + np.linalg.norm(human[:, wr] - human[:, el], axis=-1)
+            )
+        )
+        reach_r = float(
+            np.linalg.norm(robot_kp[f"{side}_elbow"] - robot_kp[f"{side}_shoulder"])
+            + np.linalg.norm(robot_kp[f"{side}_wrist"] - robot_kp[f"{side}_elbow"])
+        )
         h = human[:, wr, 2] - human[:, sh, 2]
         head_h = human[:, INDEX["head"], 2] - human[:, sh, 2]
         v = fitted[:, wr] - fitted[:, sh]

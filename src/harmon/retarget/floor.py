@@ -30,7 +30,9 @@ def lowest_sole(robot: RobotModel, foot_pos: np.ndarray, foot_rot: np.ndarray) -
     return sole_corners(robot, foot_pos, foot_rot)[..., 2].min(axis=1)
 
 
-def contact_offsets(sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[str, np.ndarray], fps: float) -> np.ndarray:
+def contact_offsets(
+    sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[str, np.ndarray], fps: float
+) -> np.ndarray:
     """(T,) [m] height to subtract from the root so the soles in contact touch the floor.
 
     Frames with a foot in contact bring its lowest corner to z = 0; frames in flight only remove
@@ -54,7 +56,9 @@ def swing_penetration(sole: np.ndarray, offset: np.ndarray, stance: np.ndarray) 
     return np.where(stance, 0.0, np.maximum(offset - sole, 0.0))
 
 
-def floor_offsets(sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[str, np.ndarray], fps: float) -> np.ndarray:
+def floor_offsets(
+    sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[str, np.ndarray], fps: float
+) -> np.ndarray:
     """(T,) [m] contact offsets, then any remaining penetration removed exactly."""
     offset = contact_offsets(sole_left, sole_right, stance, fps)
     lowest = np.minimum(sole_left, sole_right)

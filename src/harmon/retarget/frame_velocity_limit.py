@@ -11,7 +11,6 @@ import numpy as np
 import pinocchio as pin
 from pink.limits import Limit
 
-
 SPEED_MARGIN = 0.99  # share of the URDF velocity limit the IK may use
 
 

@@ -13,8 +13,8 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-import pinocchio as pin
 import pink
+import pinocchio as pin
 from pink.limits import ConfigurationLimit
 from pink.tasks import FrameTask, PostureTask
 
@@ -92,7 +92,9 @@ class Retargeter:
         cost = np.full(self.model.nv - 6, POSTURE_COST)
         for side in ("left", "right"):
             for axis in ("yaw", "roll", "pitch"):
-                cost[self.model.joints[self.model.getJointId(f"{side}_wrist_{axis}_joint")].idx_v - 6] = WRIST_POSTURE_COST
+                cost[self.model.joints[self.model.getJointId(f"{side}_wrist_{axis}_joint")].idx_v - 6] = (
+                    WRIST_POSTURE_COST
+                )
         posture.cost = cost
         return tasks, posture
 

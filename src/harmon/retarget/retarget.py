@@ -9,12 +9,12 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from harmon.motion.canonical import rotation_z
+from harmon.motion.rotations import matrix_heading, quat_heading, quat_multiply
 from harmon.retarget.floor import contact_offsets, floor_offsets, lowest_sole, swing_penetration
 from harmon.retarget.ik import IkSolution, Retargeter
 from harmon.retarget.shape_fit import ShapeFit, fit_segments
 from harmon.retarget.targets import POSITION_TASKS, IkTargets, build_targets
-from harmon.motion.canonical import rotation_z
-from harmon.motion.rotations import matrix_heading, quat_heading, quat_multiply
 from harmon.robots.model import RobotModel, load_robot, wxyz_to_xyzw, xyzw_to_wxyz
 from harmon.types import HumanMotion, RobotMotion
 
@@ -114,7 +114,9 @@ def _solve_and_place(
     return root_pos, root_quat, joint_pos, targets, solution.q[0], offset, ik_seconds
 
 
-def _soles(robot: RobotModel, root_pos: np.ndarray, root_quat: np.ndarray, joint_pos: np.ndarray) -> dict[str, np.ndarray]:
+def _soles(
+    robot: RobotModel, root_pos: np.ndarray, root_quat: np.ndarray, joint_pos: np.ndarray
+) -> dict[str, np.ndarray]:
     """Lowest sole corner height (T,) [m] of each foot."""
     fpos, frot = robot.frame_placements(robot.to_q(root_pos, root_quat, joint_pos), list(robot.spec.foot_frames))
     return {"left": lowest_sole(robot, fpos[:, 0], frot[:, 0]), "right": lowest_sole(robot, fpos[:, 1], frot[:, 1])}

@@ -27,16 +27,22 @@ from harmon.types import HumanMotion
 # Joints fixed to a rigid body of the robot: joint -> (anchor joint, body frame); they sit at the
 # robot's offset from the anchor, turned with the human's pelvis or chest.
 _RIGID = {
-    "l_hip": ("pelvis", "pelvis"), "r_hip": ("pelvis", "pelvis"),
-    "l_shoulder": ("spine3", "chest"), "r_shoulder": ("spine3", "chest"),
-}  # fmt: skip
+    "l_hip": ("pelvis", "pelvis"),
+    "r_hip": ("pelvis", "pelvis"),
+    "l_shoulder": ("spine3", "chest"),
+    "r_shoulder": ("spine3", "chest"),
+}
 # Joints whose bone (parent -> joint) takes a robot length directly: joint -> (from, to) robot pair.
 _DIRECT = {
-    "l_knee": ("l_hip", "l_knee"), "r_knee": ("r_hip", "r_knee"),
-    "l_ankle": ("l_knee", "l_ankle"), "r_ankle": ("r_knee", "r_ankle"),
-    "l_elbow": ("l_shoulder", "l_elbow"), "r_elbow": ("r_shoulder", "r_elbow"),
-    "l_wrist": ("l_elbow", "l_wrist"), "r_wrist": ("r_elbow", "r_wrist"),
-}  # fmt: skip
+    "l_knee": ("l_hip", "l_knee"),
+    "r_knee": ("r_hip", "r_knee"),
+    "l_ankle": ("l_knee", "l_ankle"),
+    "r_ankle": ("r_knee", "r_ankle"),
+    "l_elbow": ("l_shoulder", "l_elbow"),
+    "r_elbow": ("r_shoulder", "r_elbow"),
+    "l_wrist": ("l_elbow", "l_wrist"),
+    "r_wrist": ("r_elbow", "r_wrist"),
+}
 # Chains of unmapped joints scaled together so that start -> end matches the robot's distance.
 _CHAINS = {
     ("pelvis", "spine3"): ("spine1", "spine2", "spine3"),
@@ -98,8 +104,12 @@ def body_frames(joints: np.ndarray) -> dict[str, np.ndarray]:
 
     i = INDEX
     return {
-        "pelvis": frame_from_axes(joints[:, i["l_hip"]] - joints[:, i["r_hip"]], joints[:, i["spine3"]] - joints[:, i["pelvis"]]),
-        "chest": frame_from_axes(joints[:, i["l_shoulder"]] - joints[:, i["r_shoulder"]], joints[:, i["neck"]] - joints[:, i["spine3"]]),
+        "pelvis": frame_from_axes(
+            joints[:, i["l_hip"]] - joints[:, i["r_hip"]], joints[:, i["spine3"]] - joints[:, i["pelvis"]]
+        ),
+        "chest": frame_from_axes(
+            joints[:, i["l_shoulder"]] - joints[:, i["r_shoulder"]], joints[:, i["neck"]] - joints[:, i["spine3"]]
+        ),
     }
 
 
@@ -130,9 +140,7 @@ def _rebuild(
 
 
 def _leg_length(kp: dict[str, np.ndarray]) -> float:
-    return float(
-        np.linalg.norm(kp["l_hip"] - kp["l_knee"]) + np.linalg.norm(kp["l_knee"] - kp["l_ankle"])
-    )
+    return float(np.linalg.norm(kp["l_hip"] - kp["l_knee"]) + np.linalg.norm(kp["l_knee"] - kp["l_ankle"]))
 
 
 def human_t_pose(joints: np.ndarray) -> dict[str, np.ndarray]:

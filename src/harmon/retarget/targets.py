@@ -13,12 +13,17 @@ from harmon.types import HumanMotion
 # IK tasks: SMPL joint -> (position cost [cost/m], orientation cost [cost/rad])
 POSITION_TASKS: dict[str, float] = {
     "pelvis": 1.0,
-    "l_shoulder": 0.5, "r_shoulder": 0.5,
-    "l_elbow": 0.8, "r_elbow": 0.8,
-    "l_wrist": 1.0, "r_wrist": 1.0,
-    "l_knee": 0.5, "r_knee": 0.5,
-    "l_ankle": 2.0, "r_ankle": 2.0,
-}  # fmt: skip
+    "l_shoulder": 0.5,
+    "r_shoulder": 0.5,
+    "l_elbow": 0.8,
+    "r_elbow": 0.8,
+    "l_wrist": 1.0,
+    "r_wrist": 1.0,
+    "l_knee": 0.5,
+    "r_knee": 0.5,
+    "l_ankle": 2.0,
+    "r_ankle": 2.0,
+}
 ORIENTATION_TASKS: dict[str, float] = {"pelvis": 1.0, "spine3": 0.5, "head": 0.2, "l_ankle": 0.3, "r_ankle": 0.3}
 
 STANCE_SPEED = 0.3  # [m/s] horizontal ankle speed below which a foot may be in contact
@@ -99,7 +104,7 @@ def build_targets(human: HumanMotion, robot: RobotModel) -> IkTargets:
     stance = {}
     # floor: stance ankles sit at the robot's ankle height above the sole
     lows = []
-    for side, (ankle_i, foot_i) in (("left", LEFT_FOOT), ("right", RIGHT_FOOT)):
+    for side, (ankle_i, _foot_i) in (("left", LEFT_FOOT), ("right", RIGHT_FOOT)):
         mask = stance_mask(j[:, ankle_i], human.fps)
         stance[side] = mask
         lows.append(j[mask, ankle_i, 2] if mask.any() else j[:, ankle_i, 2].min(keepdims=True))

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from functools import cached_property, lru_cache
+from functools import cache, cached_property
 from pathlib import Path
 
 import numpy as np
@@ -161,7 +161,7 @@ class RobotModel:
         )
 
 
-@lru_cache(maxsize=None)
+@cache
 def load_robot(name: str = "gr1t1") -> RobotModel:
     """The robot registered as ``name`` (cached: loading parses the URDF)."""
     return RobotModel(get_spec(name))

@@ -21,11 +21,11 @@ from pathlib import Path
 import numpy as np
 
 os.environ.setdefault("MUJOCO_GL", "egl")  # offscreen; must precede the first ``import mujoco``
-import mujoco  # noqa: E402
+import mujoco
 
-from harmon.errors import InputError, UnknownNameError  # noqa: E402
-from harmon.robots.model import RobotModel, load_robot  # noqa: E402
-from harmon.types import RobotMotion  # noqa: E402
+from harmon.errors import InputError, UnknownNameError
+from harmon.robots.model import RobotModel, load_robot
+from harmon.types import RobotMotion
 
 log = logging.getLogger(__name__)
 
@@ -108,8 +108,10 @@ def triangle_targets(counts: np.ndarray, areas: np.ndarray, budget: int, floor: 
     counts = np.asarray(counts, dtype=np.int64)
     if counts.sum() <= budget:
         return counts
+
     def kept(density: float) -> np.ndarray:
         return np.minimum(counts, np.maximum(floor, density * np.asarray(areas))).astype(np.int64)
+
     low, high = 0.0, float(counts.max() / max(float(np.min(areas)), 1e-12))
     for _ in range(60):
         mid = 0.5 * (low + high)
@@ -200,13 +202,23 @@ def _add_scene(spec: mujoco.MjSpec) -> None:
         group=0,
     )
     spec.worldbody.add_light(
-        name="key", pos=[2.5, -1.5, 4.0], dir=[-0.5, 0.3, -0.8], diffuse=[0.45, 0.45, 0.45],
-        specular=[0.15, 0.15, 0.15], castshadow=False, type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
-    )  # fmt: skip
+        name="key",
+        pos=[2.5, -1.5, 4.0],
+        dir=[-0.5, 0.3, -0.8],
+        diffuse=[0.45, 0.45, 0.45],
+        specular=[0.15, 0.15, 0.15],
+        castshadow=False,
+        type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
+    )
     spec.worldbody.add_light(
-        name="fill", pos=[-2.0, 2.0, 3.0], dir=[0.4, -0.4, -0.8], diffuse=[0.15, 0.15, 0.15],
-        specular=[0.0, 0.0, 0.0], castshadow=False, type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
-    )  # fmt: skip
+        name="fill",
+        pos=[-2.0, 2.0, 3.0],
+        dir=[0.4, -0.4, -0.8],
+        diffuse=[0.15, 0.15, 0.15],
+        specular=[0.0, 0.0, 0.0],
+        castshadow=False,
+        type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
+    )
     spec.visual.headlight.ambient = [0.3, 0.3, 0.3]
     spec.visual.headlight.diffuse = [0.25, 0.25, 0.25]
     spec.visual.headlight.specular = [0.1, 0.1, 0.1]

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import tomllib
 from dataclasses import dataclass, field
-from functools import lru_cache
+from functools import cache
 from pathlib import Path
 
 from harmon.errors import UnknownNameError
@@ -43,7 +43,7 @@ def available() -> list[str]:
     return sorted(p.stem for p in SPEC_DIR.glob("*.toml"))
 
 
-@lru_cache(maxsize=None)
+@cache
 def get_spec(name: str) -> RobotSpec:
     path = SPEC_DIR / f"{name}.toml"
     if not path.is_file():

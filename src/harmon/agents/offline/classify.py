@@ -42,7 +42,9 @@ def classify_answer(text: str) -> dict:
     reasons = []
     place = re.search(BODY_PLACES, words) or re.search(DIRECTIONS, words) or re.search(RAISING, words)
     if not place:
-        reasons.append("it has no positional reference to the face, head, chest, hip, waist, up, down, left, right or forward")
+        reasons.append(
+            "it has no positional reference to the face, head, chest, hip, waist, up, down, left, right or forward"
+        )
     else:
         where = place.group(0)
         reasons.append(f"it places a limb by {where!r}")

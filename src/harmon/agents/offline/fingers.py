@@ -33,15 +33,21 @@ GESTURES: list[tuple[str, Pose]] = [
     (r"\bpoint\w*\b|\bindex finger\b", Pose("pointing", "inward", (90, 0, 90, 90, 90))),
     (r"\bhand\s*shake\b|\bshak\w*\s+hands?\b", Pose("handshake", "outward", (20, 30, 30, 30, 30))),
     (r"\bfists?\b|\bclench\w*\b|\bpunch\w*\b|\bbox\w*\b", Pose("fist", "inward", (60, 90, 90, 90, 90))),
-    (r"\bgrab\w*\b|\bgrasp\w*\b|\bgrip\w*\b|\bhold\w*\s+(a|an|the|some|something|it|them|onto|objects?)\b|"
-     r"\bpick\w*\s+up\b|\bcatch\w*\b|\bclutch\w*\b|\bcarr(y|ies)\b",
-     Pose("grasp", "inward", (50, 60, 60, 60, 60))),  # fmt: skip
-    (r"\bopen\b|\bspread\w*\b|\bhigh\s+five\b|\bstraight\b|\bwave\w*\b|\bflat\b",
-     Pose("open hand", "outward", (0, 0, 0, 0, 0))),  # fmt: skip
+    (
+        r"\bgrab\w*\b|\bgrasp\w*\b|\bgrip\w*\b|\bhold\w*\s+(a|an|the|some|something|it|them|onto|objects?)\b|"
+        r"\bpick\w*\s+up\b|\bcatch\w*\b|\bclutch\w*\b|\bcarr(y|ies)\b",
+        Pose("grasp", "inward", (50, 60, 60, 60, 60)),
+    ),
+    (
+        r"\bopen\b|\bspread\w*\b|\bhigh\s+five\b|\bstraight\b|\bwave\w*\b|\bflat\b",
+        Pose("open hand", "outward", (0, 0, 0, 0, 0)),
+    ),
 ]
 _HANDSHAKE = re.compile(r"\bhand\s*shake\b|\bshak\w*\s+hands?\b")
 _COUNTING = re.compile(r"\bcount(s|ing|ed)?\b")
-_SHOW_N = re.compile(r"\bshow\w*\s+(\d|one|two|three|four|five)\s+fingers?\b|\bholds? up\s+(\d|one|two|three|four|five)\s+fingers?\b")
+_SHOW_N = re.compile(
+    r"\bshow\w*\s+(\d|one|two|three|four|five)\s+fingers?\b|\bholds? up\s+(\d|one|two|three|four|five)\s+fingers?\b"
+)
 _WORDS = {"one": 1, "two": 2, "three": 3, "four": 4, "five": 5}
 
 

@@ -75,9 +75,8 @@ class Goal:
         elif self.kind == "forward":
             if hand[0] < FORWARD_REACH:
                 out[0] = FORWARD_TARGET - hand[0]
-        elif self.kind == "across":
-            if -sign * hand[1] < CROSS:
-                out[1] = -sign * CROSS_TARGET - hand[1]
+        elif self.kind == "across" and -sign * hand[1] < CROSS:
+            out[1] = -sign * CROSS_TARGET - hand[1]
         return out
 
     def holds(self, obs: Observation, i: int) -> bool:
@@ -99,7 +98,10 @@ def _kinds(text: str) -> list[tuple[str, str]]:
         out.append(("near", "hip"))
     if out:
         return out
-    if re.search(r"\b(to the|out to the|to (his|her|its|their)) sides?\b|\bsideways\b|\boutward\b|\bspread\w* (his|her|its|the)? ?arms\b", text):
+    if re.search(
+        r"\b(to the|out to the|to (his|her|its|their)) sides?\b|\bsideways\b|\boutward\b|\bspread\w* (his|her|its|the)? ?arms\b",
+        text,
+    ):
         out.append(("outward", ""))
     m = re.search(r"\b(?:to|toward|towards) (?:the|his|her|its|their) (left|right)\b|\b(left|right)ward\b", text)
     if m:
@@ -123,7 +125,7 @@ def parse_goals(text: str) -> list[Goal]:
         elif side != "both":
             last = side
         for kind, place in _kinds(words):
-            for s in (("left", "right") if side == "both" else (side,)):
+            for s in ("left", "right") if side == "both" else (side,):
                 if kind == "direction":
                     kind_s = "outward" if place == s else "across"
                     goals.append(Goal(s, kind_s, "", c.text))

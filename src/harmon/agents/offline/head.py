@@ -44,7 +44,10 @@ def _pose(text: str) -> tuple[float, float, float] | None:
         return pitch, yaw, roll
     if has(text, r"\b(up|upward|upwards|sky|ceiling|above)\b|\b(rais\w*|lift\w*)\s+(his|her|its|the|their)\s+head"):
         pitch = -LOOK_PITCH
-    elif has(text, r"\b(down|downward|downwards|floor|ground|feet|foot|toes|knees?|legs?|hands?)\b|\b(lower\w*|drop\w*|bow\w*)\s+(his|her|its|the|their)\s+head"):
+    elif has(
+        text,
+        r"\b(down|downward|downwards|floor|ground|feet|foot|toes|knees?|legs?|hands?)\b|\b(lower\w*|drop\w*|bow\w*)\s+(his|her|its|the|their)\s+head",
+    ):
         pitch = LOOK_PITCH
     if left and not right:
         yaw = LOOK_YAW
@@ -53,7 +56,9 @@ def _pose(text: str) -> tuple[float, float, float] | None:
     elif has(text, r"\b(behind|over (his|her|its|the) shoulder)\b"):
         yaw = LOOK_YAW + 15.0
     if pitch == yaw == 0.0:
-        if has(text, r"\b(look\w*|glanc\w*|gaz\w*|star\w*|turn\w*)\b") and not has(text, r"\b(ahead|forward|straight)\b"):
+        if has(text, r"\b(look\w*|glanc\w*|gaz\w*|star\w*|turn\w*)\b") and not has(
+            text, r"\b(ahead|forward|straight)\b"
+        ):
             return None if has(text, r"\baround\b") else (8.0, 0.0, 0.0)  # looking at something near
         return None
     return pitch, yaw, roll
@@ -82,14 +87,18 @@ def _swings(c: Clause, t0: float, t1: float, kind: str) -> list[Key]:
     for i in range(count):
         base = start + i * period
         if kind == "nod":
-            keys += [Key(base, 0.0, 0.0, 0.0, "nod: start"),
-                     Key(base + 0.5 * period, NOD_PITCH, 0.0, 0.0, f"nod {i + 1} down"),
-                     Key(base + period, 0.0, 0.0, 0.0, "nod: up")]  # fmt: skip
+            keys += [
+                Key(base, 0.0, 0.0, 0.0, "nod: start"),
+                Key(base + 0.5 * period, NOD_PITCH, 0.0, 0.0, f"nod {i + 1} down"),
+                Key(base + period, 0.0, 0.0, 0.0, "nod: up"),
+            ]
         else:
-            keys += [Key(base, 0.0, 0.0, 0.0, "shake: centre"),
-                     Key(base + 0.25 * period, 0.0, SHAKE_YAW, 0.0, f"shake {i + 1}: left"),
-                     Key(base + 0.75 * period, 0.0, -SHAKE_YAW, 0.0, f"shake {i + 1}: right"),
-                     Key(base + period, 0.0, 0.0, 0.0, "shake: centre")]  # fmt: skip
+            keys += [
+                Key(base, 0.0, 0.0, 0.0, "shake: centre"),
+                Key(base + 0.25 * period, 0.0, SHAKE_YAW, 0.0, f"shake {i + 1}: left"),
+                Key(base + 0.75 * period, 0.0, -SHAKE_YAW, 0.0, f"shake {i + 1}: right"),
+                Key(base + period, 0.0, 0.0, 0.0, "shake: centre"),
+            ]
     return keys
 
 

@@ -60,13 +60,21 @@ def judge_answer(text: str, obs: Observation) -> dict:
         )
     robot_motion = "; ".join(seen)
     if not goals:
-        return {"robot_motion": robot_motion, "reasoning": "the description places no hand anywhere checkable",
-                "success": True, "suggestion": "No suggestion"}  # fmt: skip
+        return {
+            "robot_motion": robot_motion,
+            "reasoning": "the description places no hand anywhere checkable",
+            "success": True,
+            "suggestion": "No suggestion",
+        }
     fails = failures(goals, obs)
     wanted = "; ".join(f"the {_COLOUR[g.side]} hand {g.describe()}" for g in goals)
     if not any(fails.values()):
-        return {"robot_motion": robot_motion, "reasoning": f"the description asks for {wanted}, and the robot does it",
-                "success": True, "suggestion": "No suggestion"}  # fmt: skip
+        return {
+            "robot_motion": robot_motion,
+            "reasoning": f"the description asks for {wanted}, and the robot does it",
+            "success": True,
+            "suggestion": "No suggestion",
+        }
     advice = []
     for g in goals:
         frames = sorted(i for i, missed in fails[g.side].items() if g in missed)
@@ -101,8 +109,9 @@ def choose_commands(
     if primitives == "flexible":
         error = sum((g.error(obs, i) for g in goals), np.zeros(3))
         out = []
-        for axis, (pos, neg) in enumerate((("move_forward", "move_backward"), ("move_left", "move_right"),
-                                           ("move_up", "move_down"))):  # fmt: skip
+        for axis, (pos, neg) in enumerate(
+            (("move_forward", "move_backward"), ("move_left", "move_right"), ("move_up", "move_down"))
+        ):
             value = float(error[axis])
             name, left = (pos if value > 0 else neg), abs(value)
             while left >= MIN_GAIN and len(out) < 2 * MAX_CHAIN:  # longer than one command allows: chain

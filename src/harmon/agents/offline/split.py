@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import re
 
 from harmon.agents.offline.words import Clause, clauses, explicit_timing, timing_phrase
@@ -43,7 +44,7 @@ def _join(sentences: list[tuple[Clause, str]]) -> str:
     if not sentences:
         return NOTHING
     text = sentences[0][1]
-    for (before, _), (clause, sentence) in zip(sentences, sentences[1:]):
+    for (before, _), (clause, sentence) in itertools.pairwise(sentences):
         glue = ", then " if clause.start > before.start else ", "
         text += glue + sentence.removeprefix("a person ")
     return text

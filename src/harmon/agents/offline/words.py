@@ -15,12 +15,29 @@ _SEQUENTIAL = re.compile(
     r"\s*(?:,\s*)?\b(?:and then|then|after that|afterwards|afterward|finally|followed by|next|"
     r"before finally|and finally|after which|later)\b\s*,?\s*"
 )
-_SIMULTANEOUS = re.compile(r"\s*(?:,|;|\band\b|\bwhile\b|\bas\b|\bwhilst\b|\bwith\b(?=\s+(?:his|her|the|a|its|their)\s+head))\s*")
+_SIMULTANEOUS = re.compile(
+    r"\s*(?:,|;|\band\b|\bwhile\b|\bas\b|\bwhilst\b|\bwith\b(?=\s+(?:his|her|the|a|its|their)\s+head))\s*"
+)
 NUMBERS: dict[str, int] = {
-    "one": 1, "two": 2, "three": 3, "four": 4, "five": 5, "six": 6, "seven": 7, "eight": 8,
-    "nine": 9, "ten": 10, "once": 1, "twice": 2, "thrice": 3, "a couple of": 2, "several": 3,
-    "a few": 3, "repeatedly": 3, "multiple": 3,
-}  # fmt: skip
+    "one": 1,
+    "two": 2,
+    "three": 3,
+    "four": 4,
+    "five": 5,
+    "six": 6,
+    "seven": 7,
+    "eight": 8,
+    "nine": 9,
+    "ten": 10,
+    "once": 1,
+    "twice": 2,
+    "thrice": 3,
+    "a couple of": 2,
+    "several": 3,
+    "a few": 3,
+    "repeatedly": 3,
+    "multiple": 3,
+}
 _COUNT = re.compile(
     r"\b(once|twice|thrice|repeatedly|(\d+|one|two|three|four|five|six|seven|eight|nine|ten|"
     r"a couple of|several|a few|multiple)\s+times)\b"
@@ -159,9 +176,11 @@ def speed_in(text: str) -> float:
 
 _IDIOMS = [
     (r"\bthumbs?\s*(up|down)\b", r"thumbs_\1"),
-    (r"\b(pick|picks|picking|picked|give|gives|giving|gave|stand|stands|standing|stood|get|gets|getting|got|"
-     r"sit|sits|sitting|sat|lie|lies|lying|lay|calm|calms|shut|shuts|end|ends|show|shows|wake|wakes)\s+(up|down)\b",
-     r"\1_\2"),
+    (
+        r"\b(pick|picks|picking|picked|give|gives|giving|gave|stand|stands|standing|stood|get|gets|getting|got|"
+        r"sit|sits|sitting|sat|lie|lies|lying|lay|calm|calms|shut|shuts|end|ends|show|shows|wake|wakes)\s+(up|down)\b",
+        r"\1_\2",
+    ),
     (r"\bhold(s|ing)?\s+up\s+(\d|one|two|three|four|five)\s+fingers?\b", r"shows \2 fingers"),
 ]
 

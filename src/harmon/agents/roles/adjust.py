@@ -18,19 +18,25 @@ log = logging.getLogger(__name__)
 def _system(count: int, primitives: Primitives) -> str:
     if primitives == "flexible":
         note = (
-            "Write the distance in metres after a colon, e.g. \"move_up:0.12\"; "
+            'Write the distance in metres after a colon, e.g. "move_up:0.12"; '
             f"each distance lies between 0 and {MAX_DISTANCE:g}."
         )
-        examples = {"example_left": "move_up:0.1", "example_chain": "move_up:0.15;move_left:0.1",
-                    "example_head": "move_toward_head:0.12"}  # fmt: skip
+        examples = {
+            "example_left": "move_up:0.1",
+            "example_chain": "move_up:0.15;move_left:0.1",
+            "example_head": "move_toward_head:0.12",
+        }
     else:
         note = "Each command moves the wrist by the fixed distance given above."
-        examples = {"example_left": "move_up", "example_chain": "move_up;move_left",
-                    "example_head": "move_toward_head"}  # fmt: skip
+        examples = {"example_left": "move_up", "example_chain": "move_up;move_left", "example_head": "move_toward_head"}
     return prompt(
-        "adjust", num_sampled=count, last=count - 1, commands=command_list(primitives), distance_note=note,
+        "adjust",
+        num_sampled=count,
+        last=count - 1,
+        commands=command_list(primitives),
+        distance_note=note,
         **examples,
-    )  # fmt: skip
+    )
 
 
 def adjust(

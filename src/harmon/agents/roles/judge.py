@@ -10,7 +10,7 @@ from harmon.agents.schemas import JudgeAnswer
 
 
 def frame_parts(images: list[Image], motion_frames: list[int] | None = None) -> tuple[str | Image, ...]:
-    """"Frame i (motion frame f):" then the picture, for every sampled frame."""
+    """ "Frame i (motion frame f):" then the picture, for every sampled frame."""
     parts: list[str | Image] = []
     for i, image in enumerate(images):
         at = f" (motion frame {motion_frames[i]})" if motion_frames is not None and i < len(motion_frames) else ""

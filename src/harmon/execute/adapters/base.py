@@ -59,7 +59,7 @@ class RobotAdapter(ABC):
         if not self._connected:
             raise DeviceNotConnectedError(self.name)
 
-    def check_plan(self, plan) -> None:
+    def check_plan(self, plan) -> None:  # noqa: B027 - optional hook, accepts every plan by default
         """Refuse, before connecting, a plan this backend cannot carry out (raise an AdapterError)."""
 
     @abstractmethod

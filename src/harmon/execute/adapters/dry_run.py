@@ -42,7 +42,7 @@ class DryRunAdapter(RobotAdapter):
 
     def connect(self) -> None:
         if self.log_path is not None:
-            self._fh = open(self.log_path, "w")
+            self._fh = open(self.log_path, "w")  # noqa: SIM115 - closed by disconnect()
         self._connected = True
 
     def _flag(self, what: str) -> None:

@@ -23,7 +23,7 @@ class FileGenerator:
     def __init__(
         self,
         motion_file: Path | str | None = None,
-        format: str = "auto",  # noqa: A002 - the user-facing option name
+        format: str = "auto",
         sample: int = 0,
         smpl_model: Path | str | None = None,
         bvh_map: Path | str | dict[str, Any] | None = None,
@@ -34,8 +34,12 @@ class FileGenerator:
             raise InputError("motion_file", "the file generator needs a motion: pass --motion-file PATH")
         self.motion_file = Path(motion_file)
         self.options: dict[str, Any] = {
-            "format": format, "sample": sample, "smpl_model": smpl_model, "bvh_map": bvh_map, "fps": fps,
-        }  # fmt: skip
+            "format": format,
+            "sample": sample,
+            "smpl_model": smpl_model,
+            "bvh_map": bvh_map,
+            "fps": fps,
+        }
 
     def generate(self, text: str, duration: float | None = None, seed: int = 0) -> GeneratedMotion:
         from harmon.motion.importers import detect_format, load_motion

@@ -71,9 +71,7 @@ class LibraryGenerator:
             "library": str(self.root),
             "text": text,
             "terms": [term for _, term in words],
-            "ranking": [
-                {"file": clip.name, "label": clip.label, "score": round(s, 4)} for clip, s in ranking[:TOP]
-            ],
+            "ranking": [{"file": clip.name, "label": clip.label, "score": round(s, 4)} for clip, s in ranking[:TOP]],
             "chosen": {"file": best.name, "label": best.label, "score": round(score, 4), "label_from": best.label_from},
             "fps": motion.fps,
             "duration": round(motion.duration, 4),

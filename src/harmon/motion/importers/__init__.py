@@ -59,8 +59,12 @@ def _amass(path: Path, o: dict[str, Any]) -> HumanMotion:
 
 
 _LOADERS: dict[str, Callable[[Path, dict[str, Any]], HumanMotion]] = {
-    "bvh": _bvh, "humanml3d": _humanml3d, "hml263": _hml263, "mdm": _mdm, "amass": _amass,
-}  # fmt: skip
+    "bvh": _bvh,
+    "humanml3d": _humanml3d,
+    "hml263": _hml263,
+    "mdm": _mdm,
+    "amass": _amass,
+}
 
 
 def detect_format(path: Path | str) -> tuple[str, np.ndarray | None]:
@@ -101,7 +105,7 @@ def detect_format(path: Path | str) -> tuple[str, np.ndarray | None]:
 
 def load_motion(
     path: Path | str,
-    format: str = "auto",  # noqa: A002 - the user-facing option name
+    format: str = "auto",
     sample: int = 0,
     smpl_model: Path | str | None = None,
     bvh_map: Path | str | dict[str, Any] | None = None,
@@ -118,7 +122,7 @@ def load_motion(
     path = existing_file(path)
     options: dict[str, Any] = {"sample": sample, "smpl_model": smpl_model, "bvh_map": bvh_map, "fps": fps}
     if format == "auto":
-        format, options["array"] = detect_format(path)  # noqa: A001
+        format, options["array"] = detect_format(path)
     return _LOADERS[format](path, options)
 
 

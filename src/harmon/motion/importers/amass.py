@@ -49,7 +49,9 @@ def read_params(path: Path | str) -> tuple[SmplParams, float | None]:
         except (OSError, ValueError, TypeError, EOFError, zipfile.BadZipFile) as exc:
             raise MotionFormatError(source, f"cannot be read as an AMASS .npz ({exc})") from None
     if poses.ndim != 2 or poses.shape[1] % 3 or poses.shape[1] < 3 * NUM_JOINTS or poses.shape[0] < 1:
-        raise MotionFormatError(source, f"poses must be (T, 3 K) with K >= {NUM_JOINTS} (156, 72 or 66), got {poses.shape}")
+        raise MotionFormatError(
+            source, f"poses must be (T, 3 K) with K >= {NUM_JOINTS} (156, 72 or 66), got {poses.shape}"
+        )
     if trans.shape != (poses.shape[0], 3):
         raise MotionFormatError(source, f"trans must be ({poses.shape[0]}, 3) to match poses, got {trans.shape}")
     for name, array in (("poses", poses), ("trans", trans), ("betas", betas)):

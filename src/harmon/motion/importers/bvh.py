@@ -25,6 +25,7 @@ from harmon.types import HumanMotion
 
 log = logging.getLogger(__name__)
 
+
 def mapped_joints(clip: BvhClip, mapping: BvhMapping) -> np.ndarray:
     """(T, 22, 3) [file units, file axes] SMPL joint positions from the clip's forward kinematics."""
     index = {name: j for j, name in enumerate(clip.names)}

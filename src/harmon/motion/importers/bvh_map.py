@@ -50,9 +50,15 @@ BANDAI: dict[str, JointSpec] = {
         f"{s}_{smpl}": f"{bvh}_{side}"
         for s, side in (("l", "L"), ("r", "R"))
         for smpl, bvh in (
-            ("hip", "UpperLeg"), ("knee", "LowerLeg"), ("ankle", "Foot"), ("foot", "Toes"),
-            ("collar", "Shoulder"), ("shoulder", "UpperArm"), ("elbow", "LowerArm"), ("wrist", "Hand"),
-        )  # fmt: skip
+            ("hip", "UpperLeg"),
+            ("knee", "LowerLeg"),
+            ("ankle", "Foot"),
+            ("foot", "Toes"),
+            ("collar", "Shoulder"),
+            ("shoulder", "UpperArm"),
+            ("elbow", "LowerArm"),
+            ("wrist", "Hand"),
+        )
     },
 }
 
@@ -68,9 +74,15 @@ SMPL22: dict[str, JointSpec] = {
         f"{s}_{smpl}": f"{side}{bvh}"
         for s, side in (("l", "Left"), ("r", "Right"))
         for smpl, bvh in (
-            ("hip", "UpLeg"), ("knee", "Leg"), ("ankle", "Foot"), ("foot", "Toe"),
-            ("collar", "Shoulder"), ("shoulder", "Arm"), ("elbow", "ForeArm"), ("wrist", "Hand"),
-        )  # fmt: skip
+            ("hip", "UpLeg"),
+            ("knee", "Leg"),
+            ("ankle", "Foot"),
+            ("foot", "Toe"),
+            ("collar", "Shoulder"),
+            ("shoulder", "Arm"),
+            ("elbow", "ForeArm"),
+            ("wrist", "Hand"),
+        )
     },
 }
 
@@ -111,9 +123,7 @@ def mapping_from_dict(data: dict[str, Any], source: str) -> BvhMapping:
     joints_data = data.get("joints", {k: v for k, v in data.items() if k not in ("scale", "up")})
     unknown = sorted(set(joints_data) - set(JOINT_NAMES))
     if unknown:
-        raise InputError(
-            source, f"BVH mapping names unknown SMPL joints {unknown}; valid: {', '.join(JOINT_NAMES)}"
-        )
+        raise InputError(source, f"BVH mapping names unknown SMPL joints {unknown}; valid: {', '.join(JOINT_NAMES)}")
     missing = [j for j in JOINT_NAMES if j not in joints_data]
     if missing:
         raise InputError(source, f"BVH mapping lacks SMPL joints: {', '.join(missing)}")

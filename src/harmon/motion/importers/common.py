@@ -39,7 +39,9 @@ def check_finite(array: np.ndarray, source: str, what: str = "motion") -> np.nda
     array = np.asarray(array, dtype=np.float64)
     if not np.all(np.isfinite(array)):
         bad = np.argwhere(~np.isfinite(array))
-        raise MotionFormatError(source, f"{what} holds {len(bad)} NaN or infinite values (first at index {tuple(bad[0])})")
+        raise MotionFormatError(
+            source, f"{what} holds {len(bad)} NaN or infinite values (first at index {tuple(bad[0])})"
+        )
     return array
 
 

@@ -153,7 +153,9 @@ def unit(v: np.ndarray) -> np.ndarray:
     return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)
 
 
-def two_bone(root: np.ndarray, target: np.ndarray, pole: np.ndarray, a: float, b: float) -> tuple[np.ndarray, np.ndarray]:
+def two_bone(
+    root: np.ndarray, target: np.ndarray, pole: np.ndarray, a: float, b: float
+) -> tuple[np.ndarray, np.ndarray]:
     """Middle joint and reached end (both (..., 3)) of a two-bone chain of lengths ``a``, ``b``.
 
     The middle joint bends toward ``pole`` (a direction); a target out of reach is approached

@@ -15,7 +15,21 @@ from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue
 from harmon.motion.generators.composer.resolve import RESOLVERS, generic
 
 Entry = Action | HeadCue | HandCue
-TRAVEL_DIRS = ("forward", "backward", "left", "right", "side", "diagonal", "circle", "around", "curve", "clockwise", "counterclockwise", "back_and_forth", "left_and_right")
+TRAVEL_DIRS = (
+    "forward",
+    "backward",
+    "left",
+    "right",
+    "side",
+    "diagonal",
+    "circle",
+    "around",
+    "curve",
+    "clockwise",
+    "counterclockwise",
+    "back_and_forth",
+    "left_and_right",
+)
 
 
 @dataclass
@@ -50,13 +64,18 @@ def interpret(clauses: list[Clause]) -> list[Interpreted]:
                 if side in ("left", "right"):
                     last_side = side
         if not items and _circling(clause):
-            entries.append((Action(kind="walk", direction="circle", angle=_circle_sign(clause) * 360.0, phrase=clause.text), _dummy(clause)))
+            entries.append(
+                (
+                    Action(kind="walk", direction="circle", angle=_circle_sign(clause) * 360.0, phrase=clause.text),
+                    _dummy(clause),
+                )
+            )
         out.append(Interpreted(clause.relation, entries, clause.unparsed, clause.repeat, clause.text))
     return out
 
 
 def _weak_walk_rejected(item: Item, clause: Clause) -> bool:
-    """"moves his arms" is not walking: a weak travel verb needs a direction, distance or steps."""
+    """ "moves his arms" is not walking: a weak travel verb needs a direction, distance or steps."""
     if item.kind != "walk":
         return False
     m = Mods.of(item)
@@ -67,7 +86,9 @@ def _weak_walk_rejected(item: Item, clause: Clause) -> bool:
 
 
 def _circling(clause: Clause) -> bool:
-    return any(t.lemma in ("circle", "around") for t in clause.tokens) and any(t.lemma in ("circle",) for t in clause.tokens)
+    return any(t.lemma in ("circle", "around") for t in clause.tokens) and any(
+        t.lemma in ("circle",) for t in clause.tokens
+    )
 
 
 def _circle_sign(clause: Clause) -> float:
@@ -119,7 +140,9 @@ def _head(kind: str, item: Item, m: Mods, phrase: str) -> HeadCue:
         if "left_and_right" in m.dirs:
             direction = "around"
     elif kind == "tilt":
-        direction = m.first_dir("left", "right") or (m.side(None) if m.side(None) in ("left", "right") else None) or "right"
+        direction = (
+            m.first_dir("left", "right") or (m.side(None) if m.side(None) in ("left", "right") else None) or "right"
+        )
     return HeadCue(kind=kind, direction=direction, count=m.count, phrase=phrase)
 
 

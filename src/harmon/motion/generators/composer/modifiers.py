@@ -8,11 +8,35 @@ from harmon.motion.generators.composer import lexicon as lx
 from harmon.motion.generators.composer.clauses import Clause, Item
 from harmon.motion.generators.composer.text import Token
 
-SIDE_FIRST = frozenset({
-    "wave", "punch", "kick", "salute", "throw", "lift_leg", "stomp", "raise", "show_hand", "high_five", "handshake",
-    "hands_on", "catch", "lunge", "pick_up", "put_down", "drink", "phone", "wipe", "stir", "swing", "clap", "spread",
-    "cross_arms", "reach",
-})  # fmt: skip
+SIDE_FIRST = frozenset(
+    {
+        "wave",
+        "punch",
+        "kick",
+        "salute",
+        "throw",
+        "lift_leg",
+        "stomp",
+        "raise",
+        "show_hand",
+        "high_five",
+        "handshake",
+        "hands_on",
+        "catch",
+        "lunge",
+        "pick_up",
+        "put_down",
+        "drink",
+        "phone",
+        "wipe",
+        "stir",
+        "swing",
+        "clap",
+        "spread",
+        "cross_arms",
+        "reach",
+    }
+)
 
 
 def attach_modifiers(clause: Clause) -> None:
@@ -66,11 +90,17 @@ def _modifier_at(toks: list[Token], used: list[bool], i: int) -> tuple[int, list
         return 1, [("count", lx.COUNT_WORDS[lem], None)]
     if lem == "quarter":
         circle = [("circle", True, None)] if nxt is not None and nxt.lemma == "circle" else []
-        return (2 if nxt is not None and nxt.lemma in ("circle", "turn", "rotation") else 1), [("angle", 90.0, None)] + circle
+        return (2 if nxt is not None and nxt.lemma in ("circle", "turn", "rotation") else 1), [
+            ("angle", 90.0, None)
+        ] + circle
     if lem in ("half", "semicircle") and nxt is not None and nxt.lemma in ("circle", "turn", "rotation", "way", "spin"):
         circle = [("circle", True, None)] if nxt.lemma == "circle" else []
         return 2, [("angle", 180.0, None)] + circle
-    if lem in ("full", "complete", "whole", "entire") and nxt is not None and nxt.lemma in ("circle", "turn", "rotation", "spin", "revolution", "round"):
+    if (
+        lem in ("full", "complete", "whole", "entire")
+        and nxt is not None
+        and nxt.lemma in ("circle", "turn", "rotation", "spin", "revolution", "round")
+    ):
         return 2, [("angle", 360.0, None), ("circle", True, None)]
     if lem in ("left", "right"):
         return _side_or_direction(toks, i)
@@ -89,7 +119,9 @@ def _modifier_at(toks: list[Token], used: list[bool], i: int) -> tuple[int, list
         while j < len(toks) and toks[j].lemma in ("the", "his", "her", "its", "their", "a"):
             j += 1
         if j < len(toks) and toks[j].lemma in ("front", "back", "behind", "left", "right", "side", "rear"):
-            src = {"front": "forward", "back": "backward", "behind": "backward", "rear": "backward"}.get(toks[j].lemma, toks[j].lemma)
+            src = {"front": "forward", "back": "backward", "behind": "backward", "rear": "backward"}.get(
+                toks[j].lemma, toks[j].lemma
+            )
             return j - i + 1, [("source", src, None)]
     if lem in ("in", "at", "on") and nxt is not None:
         j = i + 1
@@ -98,7 +130,11 @@ def _modifier_at(toks: list[Token], used: list[bool], i: int) -> tuple[int, list
         if j > i + 1 and j < len(toks) and toks[j].lemma in ("back", "front", "chest", "rear"):
             src = "backward" if toks[j].lemma in ("back", "rear") else "forward"
             return j - i + 1, [("source", src, None)]
-        if j + 1 < len(toks) and toks[j].lemma in ("left", "right") and toks[j + 1].lemma in ("shoulder", "side", "arm", "hip"):
+        if (
+            j + 1 < len(toks)
+            and toks[j].lemma in ("left", "right")
+            and toks[j + 1].lemma in ("shoulder", "side", "arm", "hip")
+        ):
             return j - i + 2, [("source", toks[j].lemma, None)]
     if lem in ("in", "on") and nxt is not None and nxt.lemma in ("place", "spot"):
         return 2, [("in_place", True, None)]
@@ -122,7 +158,9 @@ def _modifier_at(toks: list[Token], used: list[bool], i: int) -> tuple[int, list
     if lem in lx.SIZES:
         return 1, [("scale", lx.SIZES[lem], None)]
     if lem in lx.ARM_WORDS or lem in lx.LEG_WORDS:
-        return 1, [("limb", "arm" if lem in lx.ARM_WORDS else "leg", None)] + ([("plural", True, _limb(t))] if t.plural else [])
+        return 1, [("limb", "arm" if lem in lx.ARM_WORDS else "leg", None)] + (
+            [("plural", True, _limb(t))] if t.plural else []
+        )
     if lem in lx.BODY_PARTS:
         return 1, [("target", lem, None)]
     if lem in ("table", "window", "wall", "desk", "floor", "ground", "shelf", "counter"):
@@ -177,7 +215,9 @@ def _side_or_direction(toks: list[Token], i: int) -> tuple[int, list]:
     for k in (1, 2):
         if i + k < len(toks):
             limb = _limb(toks[i + k])
-            if limb and all(toks[j].lemma in ("hand", "arm", "leg", "foot", "and", "the", "his", "her") for j in range(i + 1, i + k)):
+            if limb and all(
+                toks[j].lemma in ("hand", "arm", "leg", "foot", "and", "the", "his", "her") for j in range(i + 1, i + k)
+            ):
                 return k + 1, [("side", lem, limb)]
             if toks[i + k].lemma == "side" and k == 1:
                 return 2, [("direction", lem, None)]
@@ -227,7 +267,13 @@ def _leftovers(toks: list[Token], used: list[bool]) -> list[str]:
     phrases: list[str] = []
     run: list[str] = []
     for tok, u in zip(toks, used, strict=True):
-        content = not u and not tok.is_punct and tok.number is None and tok.lemma not in lx.STOPWORDS and tok.lemma not in lx.FILLER
+        content = (
+            not u
+            and not tok.is_punct
+            and tok.number is None
+            and tok.lemma not in lx.STOPWORDS
+            and tok.lemma not in lx.FILLER
+        )
         if content:
             run.append(tok.text)
         elif run and (u or tok.is_punct or tok.lemma not in lx.STOPWORDS):

@@ -24,7 +24,14 @@ def parse(text: str) -> list[Clause]:
         limbs = any(t.lemma in lx.ARM_WORDS or t.lemma in lx.LEG_WORDS for t in clause.tokens)
         carry = not clause.items and out and out[-1].items and _modifiers_only(clause)
         mergeable = limbs or not carry
-        if not clause.items and out and clause.relation in ("and", "comma") and mergeable and not clause.repeat and _has_content(clause):
+        if (
+            not clause.items
+            and out
+            and clause.relation in ("and", "comma")
+            and mergeable
+            and not clause.repeat
+            and _has_content(clause)
+        ):
             merged = Clause(out[-1].tokens + clause.tokens, out[-1].relation)
             match(merged)
             attach_modifiers(merged)
@@ -34,7 +41,9 @@ def parse(text: str) -> list[Clause]:
         if carry:
             # "walks backward and then forward": the verb carries over to a clause of directions
             last = out[-1].items[-1]
-            clause.items = [Item(kind=last.kind, pos=0, words=list(last.words), fixed=dict(last.fixed), matched=list(last.matched))]
+            clause.items = [
+                Item(kind=last.kind, pos=0, words=list(last.words), fixed=dict(last.fixed), matched=list(last.matched))
+            ]
             clause.used = [False] * len(clause.tokens)
             attach_modifiers(clause)
             out.append(clause)
@@ -46,7 +55,15 @@ def parse(text: str) -> list[Clause]:
 def _modifiers_only(clause: Clause) -> bool:
     """A clause of modifiers alone: "... and then forward", "..., then with the right leg"."""
     words = [t for t in clause.tokens if not t.is_punct and t.lemma not in lx.STOPWORDS - {"around", "both"}]
-    known = set(lx.DIRECTIONS) | set(lx.SPEEDS) | set(lx.SIDES) | lx.ARM_WORDS | lx.LEG_WORDS | set(lx.COUNT_WORDS) | {"again", "time"}
+    known = (
+        set(lx.DIRECTIONS)
+        | set(lx.SPEEDS)
+        | set(lx.SIDES)
+        | lx.ARM_WORDS
+        | lx.LEG_WORDS
+        | set(lx.COUNT_WORDS)
+        | {"again", "time"}
+    )
     return bool(words) and all(t.lemma in known or t.number is not None for t in words)
 
 

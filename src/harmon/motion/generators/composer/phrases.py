@@ -10,8 +10,12 @@ from harmon.motion.generators.composer import lexicon as lx
 from harmon.motion.generators.composer.clauses import Clause, Item
 from harmon.motion.generators.composer.text import Token
 
-PASSIVE_MARKERS = frozenset({"be", "is", "are", "was", "were", "been", "being", "get", "gets", "got", "getting", "receive"})
-PASSIVE_FORMS = frozenset({"pushed", "shoved", "bumped", "knocked", "nudged", "jostled", "perturbed", "disturbed", "struck"})
+PASSIVE_MARKERS = frozenset(
+    {"be", "is", "are", "was", "were", "been", "being", "get", "gets", "got", "getting", "receive"}
+)
+PASSIVE_FORMS = frozenset(
+    {"pushed", "shoved", "bumped", "knocked", "nudged", "jostled", "perturbed", "disturbed", "struck"}
+)
 
 
 @dataclass(frozen=True)
@@ -55,11 +59,15 @@ def match(clause: Clause) -> None:
                 if not pat.fixed.get("passive") and passive:
                     start = idx[0] + 1
                     continue
-            if kind == "hands_on" and any(lemmas[k] in ("above", "up", "high", "overhead", "toward", "towards") for k in range(idx[0], idx[-1])):
+            if kind == "hands_on" and any(
+                lemmas[k] in ("above", "up", "high", "overhead", "toward", "towards") for k in range(idx[0], idx[-1])
+            ):
                 start = idx[0] + 1  # "puts a hand up above the head" raises it, touches nothing
                 continue
-            if kind == "hands_on" and "over" in lemmas[idx[0] : idx[-1]] and any(
-                w in ("raise", "lift") for w in lemmas[max(0, idx[0] - 3) : idx[0]]
+            if (
+                kind == "hands_on"
+                and "over" in lemmas[idx[0] : idx[-1]]
+                and any(w in ("raise", "lift") for w in lemmas[max(0, idx[0] - 3) : idx[0]])
             ):
                 start = idx[0] + 1  # "raises both hands over the head" raises them
                 continue
@@ -88,7 +96,7 @@ TRAVEL_KINDS = ("walk", "jog", "run")
 
 
 def _step_nouns(items: list[Item], toks: list[Token], used: list[bool]) -> list[Item]:
-    """"walks 4 steps", "a turn in 4 steps": beside another travel phrase the noun "steps" counts steps."""
+    """ "walks 4 steps", "a turn in 4 steps": beside another travel phrase the noun "steps" counts steps."""
     travel = [it for it in items if it.family == "travel"]
     out = []
     for it in items:

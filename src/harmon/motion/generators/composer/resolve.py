@@ -9,9 +9,61 @@ from harmon.motion.generators.composer.clauses import Item
 from harmon.motion.generators.composer.mods import Mods
 from harmon.motion.generators.composer.plan import Action
 
-INSTRUMENTS = {"guitar": "guitar", "guitarist": "guitar", "strum": "guitar", "bass": "guitar", "violin": "violin", "violinist": "violin", "cello": "violin", "drum": "drums", "drummer": "drums", "piano": "piano", "pianist": "piano", "keyboard": "piano", "flute": "flute", "trumpet": "trumpet", "saxophone": "trumpet", "trombone": "trumpet", "triangle": "triangle", "harp": "guitar"}
-SPORTS = {"golf": "golf", "putt": "golf", "tennis": "tennis", "racket": "tennis", "racquet": "tennis", "badminton": "tennis", "baseball": "bat", "bat": "bat", "cricket": "bat", "hockey": "golf", "club": "golf"}
-BOTH_BY_DEFAULT = frozenset({"clap", "push", "pull", "catch", "cross_arms", "shrug", "hug", "spread", "cheer", "stretch", "arm_circles", "flap", "swim", "row", "juggle", "carry", "swing_arms", "rub"})
+INSTRUMENTS = {
+    "guitar": "guitar",
+    "guitarist": "guitar",
+    "strum": "guitar",
+    "bass": "guitar",
+    "violin": "violin",
+    "violinist": "violin",
+    "cello": "violin",
+    "drum": "drums",
+    "drummer": "drums",
+    "piano": "piano",
+    "pianist": "piano",
+    "keyboard": "piano",
+    "flute": "flute",
+    "trumpet": "trumpet",
+    "saxophone": "trumpet",
+    "trombone": "trumpet",
+    "triangle": "triangle",
+    "harp": "guitar",
+}
+SPORTS = {
+    "golf": "golf",
+    "putt": "golf",
+    "tennis": "tennis",
+    "racket": "tennis",
+    "racquet": "tennis",
+    "badminton": "tennis",
+    "baseball": "bat",
+    "bat": "bat",
+    "cricket": "bat",
+    "hockey": "golf",
+    "club": "golf",
+}
+BOTH_BY_DEFAULT = frozenset(
+    {
+        "clap",
+        "push",
+        "pull",
+        "catch",
+        "cross_arms",
+        "shrug",
+        "hug",
+        "spread",
+        "cheer",
+        "stretch",
+        "arm_circles",
+        "flap",
+        "swim",
+        "row",
+        "juggle",
+        "carry",
+        "swing_arms",
+        "rub",
+    }
+)
 BOTH_TARGETS = frozenset({"hips", "waist", "face", "eyes", "ear", "head_top", "knees"})
 
 
@@ -22,13 +74,26 @@ def _travel(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Actio
         style = None
     common: dict[str, Any] = {"speed": m.speed, "scale": m.scale, "style": style}
     if m.in_place:
-        return [Action(kind="step_in_place", style={"jog": "jog", "run": "jog"}.get(kind, style), count=m.steps or m.count, **{k: common[k] for k in ("speed", "scale")})]
+        return [
+            Action(
+                kind="step_in_place",
+                style={"jog": "jog", "run": "jog"}.get(kind, style),
+                count=m.steps or m.count,
+                **{k: common[k] for k in ("speed", "scale")},
+            )
+        ]
     if "back_and_forth" in dirs:
         d = m.distance or 1.4
-        return [Action(kind=kind, direction="forward", distance=d, **common), Action(kind=kind, direction="backward", distance=d, **common)]
+        return [
+            Action(kind=kind, direction="forward", distance=d, **common),
+            Action(kind=kind, direction="backward", distance=d, **common),
+        ]
     if "left_and_right" in dirs:
         d = m.distance or 0.6
-        return [Action(kind="walk", direction="left", distance=d, **common), Action(kind="walk", direction="right", distance=d, **common)]
+        return [
+            Action(kind="walk", direction="left", distance=d, **common),
+            Action(kind="walk", direction="right", distance=d, **common),
+        ]
     sign = -1.0 if dirs & {"right", "clockwise"} and not dirs & {"left", "counterclockwise"} else 1.0
     if dirs & {"circle", "around", "clockwise", "counterclockwise"} or m.circle:
         angle = sign * abs(m.angle if m.angle is not None else 360.0)
@@ -54,17 +119,31 @@ def _travel(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Actio
         lr = "left" if "left" in lateral else "right"
         if direction == "backward":
             pass
-        elif stepping or "side" in dirs or kind == "walk" and item.matched[:1] in (["move"], ["shift"], ["slide"]):
+        elif stepping or "side" in dirs or (kind == "walk" and item.matched[:1] in (["move"], ["shift"], ["slide"])):
             direction = lr
         elif "diagonal" in dirs or "forward" in dirs:
             direction = f"forward_{lr}"
         else:
-            return [Action(kind=kind, direction="curve", angle=sign * abs(m.angle or 90.0), distance=m.distance, steps=steps, **common)]
+            return [
+                Action(
+                    kind=kind,
+                    direction="curve",
+                    angle=sign * abs(m.angle or 90.0),
+                    distance=m.distance,
+                    steps=steps,
+                    **common,
+                )
+            ]
     elif "side" in dirs:
         direction = "left"
     if stepping and steps is None and m.distance is None and direction in ("forward", "backward"):
         steps = 2
-    if kind == "walk" and style is None and dirs & {"up", "down"} and any(w in ("climb", "stair", "ascend", "descend") for w in item.matched):
+    if (
+        kind == "walk"
+        and style is None
+        and dirs & {"up", "down"}
+        and any(w in ("climb", "stair", "ascend", "descend") for w in item.matched)
+    ):
         common["style"] = "climb"
     return [Action(kind=kind, direction=direction, distance=m.distance, steps=steps, **common)]
 
@@ -85,7 +164,15 @@ def _turn(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
     else:
         magnitude = 180.0
     angle = -magnitude if right else magnitude
-    return [Action(kind="turn", angle=angle, direction="right" if right else "left", speed=m.speed, style=item.fixed.get("style"))]
+    return [
+        Action(
+            kind="turn",
+            angle=angle,
+            direction="right" if right else "left",
+            speed=m.speed,
+            style=item.fixed.get("style"),
+        )
+    ]
 
 
 def _pushed(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
@@ -93,7 +180,9 @@ def _pushed(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Actio
     if m.source:
         direction = opposite.get(m.source, "backward") if m.source in opposite else "left"
     else:
-        direction = m.first_dir("forward", "backward", "left", "right") or ("forward" if kind == "stumble" else "backward")
+        direction = m.first_dir("forward", "backward", "left", "right") or (
+            "forward" if kind == "stumble" else "backward"
+        )
         if kind == "pushed" and m.side(None) in ("left", "right"):
             direction = m.side(None)
     return [Action(kind=kind, direction=direction, scale=m.scale, distance=m.distance)]
@@ -108,7 +197,19 @@ def _jump(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
     if angle is not None and set(m.dirs) & {"right", "clockwise"} and direction != "right":
         angle = -abs(angle)
     side = m.side(None) if style == "hop" else None
-    return [Action(kind="jump", direction=direction, count=m.count, distance=m.distance, angle=angle, speed=m.speed, scale=m.scale, style=style, side=side)]
+    return [
+        Action(
+            kind="jump",
+            direction=direction,
+            count=m.count,
+            distance=m.distance,
+            angle=angle,
+            speed=m.speed,
+            scale=m.scale,
+            style=style,
+            side=side,
+        )
+    ]
 
 
 def _legs(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
@@ -144,14 +245,25 @@ def _legs(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
 
 def _posture(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
     if kind in ("squat", "crouch", "sit", "kneel"):
-        return [Action(kind=kind, count=m.count, scale=m.scale, hold=m.hold, speed=m.speed, style=item.fixed.get("style"))]
+        return [
+            Action(kind=kind, count=m.count, scale=m.scale, hold=m.hold, speed=m.speed, style=item.fixed.get("style"))
+        ]
     if kind in ("bend", "lean", "twist", "dodge"):
         direction = m.first_dir("forward", "backward", "left", "right", "down", "side")
         if direction == "down":
             direction, m.scale = "forward", m.scale * 1.1
         if direction == "side":
             direction = "left" if kind == "bend" else direction
-        return [Action(kind=kind, direction=direction, count=m.count, scale=m.scale * item.fixed.get("scale", 1.0), hold=m.hold, speed=m.speed)]
+        return [
+            Action(
+                kind=kind,
+                direction=direction,
+                count=m.count,
+                scale=m.scale * item.fixed.get("scale", 1.0),
+                hold=m.hold,
+                speed=m.speed,
+            )
+        ]
     if kind == "bow":
         return [Action(kind="bow", angle=m.angle, scale=m.scale, hold=m.hold, speed=m.speed)]
     return [Action(kind=kind, hold=m.hold, scale=m.scale, speed=m.speed, count=m.count, style=item.fixed.get("style"))]
@@ -166,12 +278,18 @@ def _arms(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
     default = "both" if kind in BOTH_BY_DEFAULT else "right"
     if "them" in item.matched:
         m.plural = True  # "takes them up": the arms
-    side = m.side(None, last_side) or ("both" if m.plural else None) or (last_side if default == "right" and last_side else default)
+    side = (
+        m.side(None, last_side)
+        or ("both" if m.plural else None)
+        or (last_side if default == "right" and last_side else default)
+    )
     common: dict[str, Any] = {"speed": m.speed, "scale": m.scale, "hold": m.hold, "count": m.count}
     if kind == "spread" and m.first_dir("up", "forward") and not m.first_dir("side"):
         kind = "raise"  # "stretches the arms above the head", "extends the arms forward"
     if kind == "raise":
-        direction = item.fixed.get("direction") or m.first_dir("up", "forward", "side", "left_and_right", "down") or "up"
+        direction = (
+            item.fixed.get("direction") or m.first_dir("up", "forward", "side", "left_and_right", "down") or "up"
+        )
         if direction == "left_and_right":
             direction, side = "side", "both"
         if direction == "side" and m.first_dir("up") and not m.first_dir("side"):
@@ -183,25 +301,55 @@ def _arms(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
             direction = "down"
         return [Action(kind=kind, side=side, direction=direction, target=m.target, **common)]
     if kind == "hands_on":
-        part = next((w for w in item.matched if w in lx.BODY_PARTS), None) or item.fixed.get("target") or m.target or "hips"
+        part = (
+            next((w for w in item.matched if w in lx.BODY_PARTS), None)
+            or item.fixed.get("target")
+            or m.target
+            or "hips"
+        )
         target = lx.TARGET_ALIASES.get(part, part)
         if any(w in ("cover",) for w in item.matched) and target == "eyes":
             target = "face"
         default = "both" if target in BOTH_TARGETS else "right"
         return [Action(kind="hands_on", side=m.side(default, last_side), target=target, **common)]
     if kind == "punch":
-        style = item.fixed.get("style") or ("boxing" if any(w in ("boxing", "spar", "kickbox", "kickboxing", "karate") for w in item.matched) else None)
+        style = item.fixed.get("style") or (
+            "boxing" if any(w in ("boxing", "spar", "kickbox", "kickboxing", "karate") for w in item.matched) else None
+        )
         direction = m.first_dir("forward", "up", "left", "right", "down") or "forward"
-        return [Action(kind="punch", side=m.side("right", last_side), direction=direction, style=style, count=m.count, speed=m.speed, scale=m.scale)]
+        return [
+            Action(
+                kind="punch",
+                side=m.side("right", last_side),
+                direction=direction,
+                style=style,
+                count=m.count,
+                speed=m.speed,
+                scale=m.scale,
+            )
+        ]
     if kind == "throw":
         direction = m.first_dir("forward", "up", "down", "backward") or "forward"
-        return [Action(kind="throw", side=m.side("right", last_side) if side != "both" else "right", direction=direction, speed=m.speed)]
+        return [
+            Action(
+                kind="throw",
+                side=m.side("right", last_side) if side != "both" else "right",
+                direction=direction,
+                speed=m.speed,
+            )
+        ]
     if kind == "swing":
         style = item.fixed.get("style") or next((SPORTS[w] for w in item.matched if w in SPORTS), "golf")
         return [Action(kind="swing", side=side if side in ("left", "right") else "right", style=style, speed=m.speed)]
     if kind == "play":
-        style = next((INSTRUMENTS[w] for w in item.matched if w in INSTRUMENTS), None) or item.fixed.get("style") or "guitar"
-        return [Action(kind="play", side=m.side(None, last_side), style=style, count=m.count, speed=m.speed, hold=m.hold)]
+        style = (
+            next((INSTRUMENTS[w] for w in item.matched if w in INSTRUMENTS), None)
+            or item.fixed.get("style")
+            or "guitar"
+        )
+        return [
+            Action(kind="play", side=m.side(None, last_side), style=style, count=m.count, speed=m.speed, hold=m.hold)
+        ]
     if kind in ("wipe", "pick_up", "put_down"):
         target = m.target
         if kind != "wipe" and target in ("floor", "ground"):
@@ -229,6 +377,23 @@ RESOLVERS = {
     "jump": _jump,
     "dance": _dance,
     **dict.fromkeys(("kick", "lift_leg", "lunge", "step_in_place", "stomp"), _legs),
-    **dict.fromkeys(("squat", "crouch", "sit", "kneel", "bend", "lean", "twist", "dodge", "bow", "rise", "sway", "stand", "balance"), _posture),
+    **dict.fromkeys(
+        (
+            "squat",
+            "crouch",
+            "sit",
+            "kneel",
+            "bend",
+            "lean",
+            "twist",
+            "dodge",
+            "bow",
+            "rise",
+            "sway",
+            "stand",
+            "balance",
+        ),
+        _posture,
+    ),
     **{k: _arms for k, fam in lx.FAMILY.items() if fam == "arms"},
 }

@@ -20,10 +20,32 @@ MAX_STRETCH = 4.0  # a repeatable block may grow to this many times its natural 
 MAX_SLOW = 1.3  # other blocks may be slowed by this factor
 MIN_SQUEEZE = 0.6  # or sped up to this factor
 # arm actions a person can do while walking (joined with "and": "walks and waves")
-WALKABLE_ARMS = frozenset({
-    "wave", "raise", "spread", "cheer", "lower", "point", "show_hand", "high_five", "clap", "salute", "punch",
-    "cross_arms", "hands_on", "shrug", "phone", "drink", "carry", "swing_arms", "flap", "arm_circles", "hug", "play",
-})  # fmt: skip
+WALKABLE_ARMS = frozenset(
+    {
+        "wave",
+        "raise",
+        "spread",
+        "cheer",
+        "lower",
+        "point",
+        "show_hand",
+        "high_five",
+        "clap",
+        "salute",
+        "punch",
+        "cross_arms",
+        "hands_on",
+        "shrug",
+        "phone",
+        "drink",
+        "carry",
+        "swing_arms",
+        "flap",
+        "arm_circles",
+        "hug",
+        "play",
+    }
+)
 HELD_POSES = frozenset({"raise", "spread", "point", "reach", "stretch", "cheer", "hands_on", "cross_arms", "show_hand"})
 DOWN_POSES = frozenset({"squat", "sit", "kneel", "crouch"})
 
@@ -55,7 +77,11 @@ class Block:
         return {lx.FAMILY.get(a.kind, "body") for a in self.body}
 
     def natural(self) -> float:
-        lengths = [max(BEHAVIOURS[a.kind].natural(a), BEHAVIOURS[a.kind].min_duration) for a in self.body if a.kind in BEHAVIOURS]
+        lengths = [
+            max(BEHAVIOURS[a.kind].natural(a), BEHAVIOURS[a.kind].min_duration)
+            for a in self.body
+            if a.kind in BEHAVIOURS
+        ]
         lengths += [head_timing.natural(c) for c in self.head]
         if not self.body:
             lengths += [HAND_HOLD for _ in self.hands]
@@ -79,9 +105,9 @@ def blocks_of(clauses: list[Interpreted]) -> list[Block]:
             continue
         sub = _within(clause)
         first, rest = sub[0], sub[1:]
-        if blocks and clause.relation == "sim":
-            blocks[-1].merge(first)
-        elif blocks and clause.relation in ("and", "comma") and _joinable(blocks[-1], first):
+        if (blocks and clause.relation == "sim") or (
+            blocks and clause.relation in ("and", "comma") and _joinable(blocks[-1], first)
+        ):
             blocks[-1].merge(first)
         elif blocks and clause.relation == "after":
             blocks[-1:-1] = sub
@@ -94,7 +120,7 @@ def blocks_of(clauses: list[Interpreted]) -> list[Block]:
 
 def _within(clause: Interpreted) -> list[Block]:
     out = [Block()]
-    for entry, item in clause.entries:
+    for entry, _item in clause.entries:
         cur = out[-1]
         if not isinstance(entry, Action) or not cur.body:
             cur.add(entry)
@@ -155,7 +181,9 @@ def _tidy(blocks: list[Block]) -> list[Block]:
     for block in split:
         if len(block.body) > 1:
             block.body = [a for a in block.body if a.kind not in ("stand", "idle")] or block.body[:1]
-            busy = {s for a in block.body if a.kind != "show_hand" and lx.FAMILY.get(a.kind) == "arms" for s in _sides(a)}
+            busy = {
+                s for a in block.body if a.kind != "show_hand" and lx.FAMILY.get(a.kind) == "arms" for s in _sides(a)
+            }
             block.body = [a for a in block.body if a.kind != "show_hand" or not set(_sides(a)) & busy]
         prev = out[-1] if out else None
         if prev is not None and prev.body:
@@ -170,7 +198,12 @@ def _tidy(blocks: list[Block]) -> list[Block]:
                 prev.body = []  # "lifts the left hand and waves": the wave lifts the hand itself
             turned = [a for a in prev.body if a.kind == "turn" and abs(a.angle or 0.0) >= 135.0]
             if turned:  # "turns around and walks back": back is where the person came from, now ahead
-                block.body = [replace(a, direction="forward") if a.kind in ("walk", "jog", "run") and a.direction == "backward" else a for a in block.body]
+                block.body = [
+                    replace(a, direction="forward")
+                    if a.kind in ("walk", "jog", "run") and a.direction == "backward"
+                    else a
+                    for a in block.body
+                ]
         if block.body or block.head or block.hands:
             out.append(block)
     out = [b for b in out if b.body or b.head or b.hands]
@@ -252,7 +285,9 @@ def _fit(blocks: list[Block], duration: float) -> tuple[float, float, str]:
         return lead, duration - lead - gaps - sum(b.length for b in blocks), fit
     lead, tail = max(0.1, min(LEAD_IN, 0.08 * duration)), max(0.15, min(TAIL, 0.1 * duration))
     room = duration - lead - tail - gaps
-    floor = [max(BEHAVIOURS[a.kind].min_duration for a in b.body if a.kind in BEHAVIOURS) if b.body else 0.6 for b in blocks]
+    floor = [
+        max(BEHAVIOURS[a.kind].min_duration for a in b.body if a.kind in BEHAVIOURS) if b.body else 0.6 for b in blocks
+    ]
     squeeze = [max(f, MIN_SQUEEZE * n) for f, n in zip(floor, natural, strict=True)]
     if sum(squeeze) <= room:
         k = (room - sum(squeeze)) / max(sum(natural) - sum(squeeze), 1e-9)

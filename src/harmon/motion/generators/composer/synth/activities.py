@@ -69,7 +69,9 @@ def _wipe(a: Action, buf: PoseBuffer, ctx: Context) -> None:
 def _stir(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     side = limbs(a)[0]
     c = np.array([0.36, -0.06, -0.2])
-    ring = [tuple(c + 0.07 * np.array([np.cos(q), np.sin(q), 0.0])) for q in np.linspace(0, 2 * np.pi, 4, endpoint=False)]
+    ring = [
+        tuple(c + 0.07 * np.array([np.cos(q), np.sin(q), 0.0])) for q in np.linspace(0, 2 * np.pi, 4, endpoint=False)
+    ]
     _oscillate(a, buf, side, ring, 0.9)
     other = 1 - side
     gesture(buf, other, a.start, a.end, hold_keys(a.start, a.end, _hand(buf, other, (0.3, -0.1, -0.24)), RISE, RISE))
@@ -95,7 +97,19 @@ def _instrument(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         return
     if style in ("flute", "trumpet", "triangle"):
         for side in (0, 1):
-            gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, reach_landmark(buf.body, side, "mouth", mirror(np.array([0.1, 0.05, 0.0]), side)), RISE, RISE))
+            gesture(
+                buf,
+                side,
+                a.start,
+                a.end,
+                hold_keys(
+                    a.start,
+                    a.end,
+                    reach_landmark(buf.body, side, "mouth", mirror(np.array([0.1, 0.05, 0.0]), side)),
+                    RISE,
+                    RISE,
+                ),
+            )
         return
     hold_pose = _hand(buf, fret, (0.3, 0.36, -0.06), (0.0, 0.6, -1.0))
     gesture(buf, fret, a.start, a.end, hold_keys(a.start, a.end, hold_pose, RISE, RISE))
@@ -163,7 +177,12 @@ def _flap(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         ks = []
         for j in range(2 * n + 1):
             z = 0.45 if j % 2 == 0 else -0.25
-            ks.append((a.start + rise + j * per / 2, (mirror(_unit((0.0, 1.0, z)), side), mirror(_unit((0.1, 1.0, z + 0.1)), side))))
+            ks.append(
+                (
+                    a.start + rise + j * per / 2,
+                    (mirror(_unit((0.0, 1.0, z)), side), mirror(_unit((0.1, 1.0, z + 0.1)), side)),
+                )
+            )
         gesture(buf, side, a.start, a.end, ks)
 
 

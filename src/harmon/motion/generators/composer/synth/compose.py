@@ -92,7 +92,9 @@ def _reach_drop(body, pelvis: np.ndarray, pelvis_rot: np.ndarray, ankle: np.ndar
 
 def _canonical(joints: np.ndarray) -> np.ndarray:
     """Pelvis over x = y = 0 and facing +x at frame 0 (a rotation about z and a shift)."""
-    across = (joints[0, INDEX["l_hip"]] - joints[0, INDEX["r_hip"]]) + (joints[0, INDEX["l_shoulder"]] - joints[0, INDEX["r_shoulder"]])
+    across = (joints[0, INDEX["l_hip"]] - joints[0, INDEX["r_hip"]]) + (
+        joints[0, INDEX["l_shoulder"]] - joints[0, INDEX["r_shoulder"]]
+    )
     yaw = np.arctan2(-across[0], across[1])  # left axis (0, 1) means facing +x
     rot = rot_z(np.array([-yaw]))[0]
     out = joints @ rot.T

@@ -111,7 +111,9 @@ def _swing(m: FootMove, u: np.ndarray, foot_offset: np.ndarray) -> tuple[np.ndar
         return keys(u, us, pts), yaw, keys(u, us, pitches)
     s = minjerk(u)[:, None]
     ankle = start + (m.end - start) * s
-    ankle[:, 2] += m.lift * np.sin(np.pi * np.clip(u, 0, 1) ** 0.85) ** 1.2  # knee flexes early: peak at 44 % of the swing
+    ankle[:, 2] += (
+        m.lift * np.sin(np.pi * np.clip(u, 0, 1) ** 0.85) ** 1.2
+    )  # knee flexes early: peak at 44 % of the swing
     pitch = np.where(
         u < 0.75,
         pitch0 + (LAND_PITCH * 0.5 - pitch0) * minjerk(u / 0.75),

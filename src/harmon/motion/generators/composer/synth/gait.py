@@ -7,6 +7,7 @@ the pelvis and chest counter-rotation and the arm swing (each arm swings with th
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -163,7 +164,7 @@ def _bob(t: np.ndarray, w: StepWindow, buf: PoseBuffer) -> np.ndarray:
         return np.zeros_like(t)
     lag = 0.18 if w.gait.bob < 0 else 0.0  # running: lowest just after landing, highest in flight
     out = np.zeros_like(t)
-    for a, b in zip(times[:-1], times[1:], strict=True):
+    for a, b in itertools.pairwise(times):
         sel = (t >= a) & (t < b)
         out[sel] = -np.cos(2 * np.pi * ((t[sel] - a) / max(b - a, 1e-3) - lag))
     return out

@@ -76,7 +76,14 @@ def _wave_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
 
 # --- raise / lower / spread / cheer -------------------------------------------------------------
 
-_RAISE_POSE = {"up": "up", "forward": "forward", "side": "side", "left": "side", "right": "side", "down": "forward_down"}
+_RAISE_POSE = {
+    "up": "up",
+    "forward": "forward",
+    "side": "side",
+    "left": "side",
+    "right": "side",
+    "down": "forward_down",
+}
 
 
 def _raise_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
@@ -104,7 +111,12 @@ def _cheer_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         n = max(1, int((span - 1.2 * k) / 0.45))
         for j in range(n):
             tilt = np.deg2rad(14.0) * (1 if j % 2 == 0 else 0)
-            keys.append((a.start + 0.6 * k + (j + 0.5) * (span - 1.2 * k) / n, rotate_about(up, np.array([0.0, 1.0, 0.0]), tilt)))
+            keys.append(
+                (
+                    a.start + 0.6 * k + (j + 0.5) * (span - 1.2 * k) / n,
+                    rotate_about(up, np.array([0.0, 1.0, 0.0]), tilt),
+                )
+            )
         keys.append((a.end - 0.6 * k, up))
         gesture(buf, side, a.start, a.end, keys)
 

@@ -77,7 +77,18 @@ def apply(cue: HeadCue, buf: PoseBuffer) -> None:
         buf.neck += keys(t, times, values)[:, None] * angles[None]
         return
     if cue.kind == "look" and cue.direction == "around":
-        w = keys(t, [cue.start, cue.start + 0.3 * span, cue.start + 0.45 * span, cue.start + 0.75 * span, cue.start + 0.85 * span, cue.end], [0, 1, 1, -1, -1, 0])
+        w = keys(
+            t,
+            [
+                cue.start,
+                cue.start + 0.3 * span,
+                cue.start + 0.45 * span,
+                cue.start + 0.75 * span,
+                cue.start + 0.85 * span,
+                cue.end,
+            ],
+            [0, 1, 1, -1, -1, 0],
+        )
         buf.neck[:, 2] += w * angles[2]
         return
     w = envelope(t, cue.start, cue.end, min(0.45, 0.3 * span))

@@ -61,14 +61,18 @@ def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         t_off = t_crouch + 0.13 * cycle
         t_land = t_off + flight
         dz_t += [t_crouch, t_off]
-        dz_v += [-CROUCH * a.scale ** 0.5, TAKEOFF_RISE]
+        dz_v += [-CROUCH * a.scale**0.5, TAKEOFF_RISE]
         dz_t += [t_land, t_land + 0.16 * cycle]
         dz_v += [TAKEOFF_RISE, -0.1]
         flights.append((t_off, t_land))
         for side in (LEFT, RIGHT):
             up = named("up" if a.style == "jack" else "diagonal_up", side)
             down = named("rest", side) if a.style == "jack" else named("back", side)
-            arm_keys[side] += [(t_crouch, down), (t_off + 0.3 * flight, up), (t_land + 0.1 * cycle, named("forward_down", side))]
+            arm_keys[side] += [
+                (t_crouch, down),
+                (t_off + 0.3 * flight, up),
+                (t_land + 0.1 * cycle, named("forward_down", side)),
+            ]
         _feet(buf, a, j, t_off, t_land, height, step, direction, turn)
     dz_t.append(min(a.end, dz_t[-1] + 0.35))
     dz_v.append(0.0)
@@ -85,7 +89,17 @@ def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         gesture(buf, side, a.start, a.end, arm_keys[side])
 
 
-def _feet(buf: PoseBuffer, a: Action, j: int, t_off: float, t_land: float, height: float, step: float, direction: str | None, turn: float) -> None:
+def _feet(
+    buf: PoseBuffer,
+    a: Action,
+    j: int,
+    t_off: float,
+    t_land: float,
+    height: float,
+    step: float,
+    direction: str | None,
+    turn: float,
+) -> None:
     """Move the root during one flight and plan both feet through the air to their landing spots."""
     if step or turn:
         i0 = buf.frame(t_off)

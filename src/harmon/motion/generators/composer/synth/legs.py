@@ -20,14 +20,23 @@ SHIFT = 0.075  # [m] pelvis over the standing foot
 # ankle keys (fraction of the foot's flight, heading-frame offset from the planted ankle [m], toe pitch [deg]);
 # y is outward (mirrored for the right leg)
 KICK_PATHS = {
-    "forward": ((0.2, (-0.12, 0.0, 0.1), 20), (0.42, (0.25, 0.0, 0.3), 25), (0.58, (0.64, 0.0, 0.43), 40), (0.75, (0.3, 0.0, 0.3), 25), (0.9, (0.05, 0.0, 0.06), 5)),
+    "forward": (
+        (0.2, (-0.12, 0.0, 0.1), 20),
+        (0.42, (0.25, 0.0, 0.3), 25),
+        (0.58, (0.64, 0.0, 0.43), 40),
+        (0.75, (0.3, 0.0, 0.3), 25),
+        (0.9, (0.05, 0.0, 0.06), 5),
+    ),
     "side": ((0.25, (0.08, 0.08, 0.18), 10), (0.55, (0.1, 0.5, 0.42), 20), (0.8, (0.05, 0.12, 0.12), 5)),
     "backward": ((0.3, (0.15, 0.0, 0.2), 10), (0.58, (-0.52, 0.0, 0.36), 30), (0.85, (-0.06, 0.0, 0.06), 5)),
-}  # fmt: skip
+}
 LIFT_POSES = {  # held foot offset for each way of lifting a leg [m]
-    "knee": (0.3, 0.0, 0.36), "leg": (0.5, 0.0, 0.3), "side": (0.02, 0.42, 0.22),
-    "back": (-0.3, 0.0, 0.3), "one_leg": (0.12, 0.0, 0.22),
-}  # fmt: skip
+    "knee": (0.3, 0.0, 0.36),
+    "leg": (0.5, 0.0, 0.3),
+    "side": (0.02, 0.42, 0.22),
+    "back": (-0.3, 0.0, 0.3),
+    "one_leg": (0.12, 0.0, 0.22),
+}
 
 
 def _side(a: Action, default: int = RIGHT) -> int:
@@ -52,7 +61,8 @@ def _lift(buf: PoseBuffer, side: int, t0: float, t1: float, path, scale: float =
     plan = buf.feet[side]
     anchor, yaw = plan.placement(t0)
     pts = tuple(
-        (u, tuple(_world(buf, t0, anchor, (o[0] * scale, o[1] * scale, o[2] * up_scale), side)), np.deg2rad(p)) for u, o, p in path
+        (u, tuple(_world(buf, t0, anchor, (o[0] * scale, o[1] * scale, o[2] * up_scale), side)), np.deg2rad(p))
+        for u, o, p in path
     )
     return plan.add(FootMove(t0=t0, t1=t1, start=anchor, end=anchor, yaw0=yaw, yaw1=yaw, path=pts))
 
@@ -130,7 +140,13 @@ def _lunge_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     span = a.duration
     direction = a.direction or "forward"
     size = float(np.clip(a.scale, 0.6, 1.3))
-    out = {"forward": (0.75, 0.0, 0.0), "backward": (-0.7, 0.0, 0.0), "left": (0.05, 0.55, 0.0), "right": (0.05, 0.55, 0.0), "side": (0.05, 0.55, 0.0)}
+    out = {
+        "forward": (0.75, 0.0, 0.0),
+        "backward": (-0.7, 0.0, 0.0),
+        "left": (0.05, 0.55, 0.0),
+        "right": (0.05, 0.55, 0.0),
+        "side": (0.05, 0.55, 0.0),
+    }
     if direction in ("left", "right"):
         side = LEFT if direction == "left" else RIGHT
     o = np.array(out.get(direction, out["forward"])) * size

@@ -17,11 +17,26 @@ from harmon.motion.generators.composer.synth.pose import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.timing import envelope, ramp
 
 CIRCLE_RADIUS = 0.9  # [m] of a circle walked at normal size
-DEFAULT_DISTANCE = {"walk": 2.6, "jog": 4.5, "run": 6.5, "back": 1.6, "side": 0.9, "sneak": 1.6, "march": 2.4, "climb": 2.0}
+DEFAULT_DISTANCE = {
+    "walk": 2.6,
+    "jog": 4.5,
+    "run": 6.5,
+    "back": 1.6,
+    "side": 0.9,
+    "sneak": 1.6,
+    "march": 2.4,
+    "climb": 2.0,
+}
 HEADING = {  # direction of travel relative to the body's heading [rad]
-    "forward": 0.0, "backward": np.pi, "left": np.pi / 2, "right": -np.pi / 2,
-    "forward_left": np.pi / 4, "forward_right": -np.pi / 4, "backward_left": 3 * np.pi / 4, "backward_right": -3 * np.pi / 4,
-}  # fmt: skip
+    "forward": 0.0,
+    "backward": np.pi,
+    "left": np.pi / 2,
+    "right": -np.pi / 2,
+    "forward_left": np.pi / 4,
+    "forward_right": -np.pi / 4,
+    "backward_left": 3 * np.pi / 4,
+    "backward_right": -3 * np.pi / 4,
+}
 CURVED = ("circle", "around", "curve")
 CLOSE_GAP = 0.35  # [s] a following locomotion starting sooner continues the stepping
 
@@ -100,7 +115,9 @@ def _closing(a: Action, ctx: Context) -> bool:
     return nxt is None or nxt > a.end + CLOSE_GAP
 
 
-def write_path(buf: PoseBuffer, start: float, end: float, distance: float, heading: float, turn: float, ramp_time: float) -> float:
+def write_path(
+    buf: PoseBuffer, start: float, end: float, distance: float, heading: float, turn: float, ramp_time: float
+) -> float:
     """Write a root path of ``distance`` [m] travelled at ``heading`` [rad] relative to the body,
     turning the body by ``turn`` [rad] along the way; returns the cruise speed [m/s]."""
     t = buf.t

@@ -17,8 +17,11 @@ from harmon.motion.generators.composer.synth.pose import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.timing import keys
 
 JOLT = {  # (roll, pitch) [deg] of the trunk thrown toward each direction of travel
-    "forward": (0.0, 20.0), "backward": (0.0, -16.0), "left": (-14.0, 0.0), "right": (14.0, 0.0),
-}  # fmt: skip
+    "forward": (0.0, 20.0),
+    "backward": (0.0, -16.0),
+    "left": (-14.0, 0.0),
+    "right": (14.0, 0.0),
+}
 
 
 def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:

@@ -99,7 +99,14 @@ class PoseBuffer:
         self.spine += weight[:, None] * np.deg2rad([roll, pitch, yaw])[None]
 
     def add_pelvis(
-        self, weight: np.ndarray, dz: float = 0.0, dx: float = 0.0, dy: float = 0.0, pitch: float = 0.0, roll: float = 0.0, yaw: float = 0.0
+        self,
+        weight: np.ndarray,
+        dz: float = 0.0,
+        dx: float = 0.0,
+        dy: float = 0.0,
+        pitch: float = 0.0,
+        roll: float = 0.0,
+        yaw: float = 0.0,
     ) -> None:
         """Move the pelvis by ``dz``/``dx``/``dy`` [m] (heading frame) and tilt it [deg], scaled by ``weight``."""
         self.pelvis_dz += weight * dz

@@ -15,7 +15,6 @@ from harmon.motion.generators.composer.synth.rest import mirror
 from harmon.motion.generators.composer.synth.timing import envelope, keys
 
 
-
 def _unit(v) -> np.ndarray:
     a = np.asarray(v, dtype=np.float64)
     return a / np.linalg.norm(a)
@@ -107,7 +106,9 @@ def _handshake_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     for j in range(2 * n):
         dz = 0.035 if j % 2 == 0 else -0.035
         tk = a.start + rise + (j + 1) * (a.duration - rise - fall) / (2 * n + 1)
-        ks.append((tk, reach(buf.body, side, mirror(base + [0, 0, dz], side), mirror(np.array([0.0, 0.3, -1.0]), side))))
+        ks.append(
+            (tk, reach(buf.body, side, mirror(base + [0, 0, dz], side), mirror(np.array([0.0, 0.3, -1.0]), side)))
+        )
     gesture(buf, side, a.start, a.end, ks)
 
 

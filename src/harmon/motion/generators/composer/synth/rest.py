@@ -73,4 +73,3 @@ def swing_arm(buf: PoseBuffer, side: int, angle: np.ndarray) -> None:
         # rotation about +y by -angle moves the hanging arm (-z) toward +x
         arr[:, 0] = c * x - s * z
         arr[:, 2] = s * x + c * z
-

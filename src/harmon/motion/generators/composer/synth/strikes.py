@@ -57,14 +57,20 @@ def _punch_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     both = a.side == "both" or a.style == "boxing"
     n, period = fit_count(a.duration, rise + fall, PUNCH_PERIOD * k, a.count, 4 if a.style == "boxing" else 1)
     arms = (1, 0) if both else limbs(a)
-    guard_pose = {s: reach(buf.body, s, _pt(buf, s, (0.2, 0.1, 0.13)), mirror(np.array([0.0, 0.5, -1.0]), s)) for s in (0, 1)}
+    guard_pose = {
+        s: reach(buf.body, s, _pt(buf, s, (0.2, 0.1, 0.13)), mirror(np.array([0.0, 0.5, -1.0]), s)) for s in (0, 1)
+    }
     strikes: dict[int, list[tuple[float, tuple]]] = {s: [(a.start + rise, guard_pose[s])] for s in arms}
     twist_t, twist_v = [a.start, a.start + rise], [0.0, 0.0]
     for j in range(n):
         side = arms[j % len(arms)]
         t0 = a.start + rise + j * period
         d = _strike_direction(a.direction, side)
-        strikes[side] += [(t0 + 0.1 * period, guard_pose[side]), (t0 + 0.38 * period, (d, d)), (t0 + 0.55 * period, (d, d))]
+        strikes[side] += [
+            (t0 + 0.1 * period, guard_pose[side]),
+            (t0 + 0.38 * period, (d, d)),
+            (t0 + 0.55 * period, (d, d)),
+        ]
         strikes[side] += [(t0 + 0.95 * period, guard_pose[side])]
         sign = 1.0 if side == 1 else -1.0  # a right punch turns the chest to the left
         twist_t += [t0 + 0.38 * period, t0 + 0.95 * period]
@@ -82,24 +88,44 @@ def _punch_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
 
 def _push_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     span = a.duration
-    near = {s: reach(buf.body, s, _pt(buf, s, (0.17, 0.16, 0.0)), mirror(np.array([-0.2, 0.6, -1.0]), s)) for s in (0, 1)}
+    near = {
+        s: reach(buf.body, s, _pt(buf, s, (0.17, 0.16, 0.0)), mirror(np.array([-0.2, 0.6, -1.0]), s)) for s in (0, 1)
+    }
     far = {s: (mirror(_unit((1.0, 0.1, -0.06)), s),) * 2 for s in (0, 1)}
     first, second = (far, near) if a.kind == "pull" else (near, far)
     t1, t2, t3 = a.start + 0.25 * span, a.start + 0.5 * span, a.start + 0.72 * span
     for side in limbs(a, "both"):
         gesture(buf, side, a.start, a.end, [(t1, first[side]), (t2, second[side]), (t3, second[side])])
     lean = 12.0 if a.kind == "push" else -8.0
-    w = keys(buf.t, [a.start, t1, t2, t3, a.end], [0.0, 0.0 if a.kind == "push" else 1.0, 1.0 if a.kind == "push" else 0.0, 0.5, 0.0])
+    w = keys(
+        buf.t,
+        [a.start, t1, t2, t3, a.end],
+        [0.0, 0.0 if a.kind == "push" else 1.0, 1.0 if a.kind == "push" else 0.0, 0.5, 0.0],
+    )
     buf.add_trunk(w, pitch=lean)
     buf.add_pelvis(w, dx=0.05 if a.kind == "push" else -0.04)
 
 
 def _catch_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     span = a.duration
-    out = {s: reach(buf.body, s, _pt(buf, s, (0.45, 0.12, 0.08)), mirror(np.array([0.0, 1.0, -0.6]), s)) for s in (0, 1)}
-    held = {s: reach(buf.body, s, _pt(buf, s, (0.28, 0.07, -0.02)), mirror(np.array([0.0, 1.0, -0.8]), s)) for s in (0, 1)}
+    out = {
+        s: reach(buf.body, s, _pt(buf, s, (0.45, 0.12, 0.08)), mirror(np.array([0.0, 1.0, -0.6]), s)) for s in (0, 1)
+    }
+    held = {
+        s: reach(buf.body, s, _pt(buf, s, (0.28, 0.07, -0.02)), mirror(np.array([0.0, 1.0, -0.8]), s)) for s in (0, 1)
+    }
     for side in limbs(a, "both"):
-        gesture(buf, side, a.start, a.end, [(a.start + 0.3 * span, out[side]), (a.start + 0.5 * span, held[side]), (a.start + 0.75 * span, held[side])])
+        gesture(
+            buf,
+            side,
+            a.start,
+            a.end,
+            [
+                (a.start + 0.3 * span, out[side]),
+                (a.start + 0.5 * span, held[side]),
+                (a.start + 0.75 * span, held[side]),
+            ],
+        )
 
 
 # --- throw ---------------------------------------------------------------------------------------
@@ -167,7 +193,9 @@ def _span(seconds: float):
 
 
 BEHAVIOURS: dict[str, Behaviour] = {
-    "punch": Behaviour(_punch_natural, _punch_apply, _punch_resolve, lambda a: a.count is None and a.style == "boxing", 0.8),
+    "punch": Behaviour(
+        _punch_natural, _punch_apply, _punch_resolve, lambda a: a.count is None and a.style == "boxing", 0.8
+    ),
     "push": Behaviour(_span(2.2), _push_apply, min_duration=1.0),
     "pull": Behaviour(_span(2.2), _push_apply, min_duration=1.0),
     "catch": Behaviour(_span(2.0), _catch_apply, min_duration=1.0),

@@ -30,7 +30,7 @@ def _squat_style(a: Action) -> str:
 
 
 def _squat_natural(a: Action) -> float:
-    depth, _, _, _, hold = SQUATS[_squat_style(a)]
+    _depth, _, _, _, hold = SQUATS[_squat_style(a)]
     hold = a.hold if a.hold is not None else hold
     return (a.count or 1) * (2 * DOWN * tempo(a) + hold) + 0.2 * ((a.count or 1) - 1)
 
@@ -160,7 +160,9 @@ BEHAVIOURS: dict[str, Behaviour] = {
     "lean": Behaviour(_span(1.4, 1.0), _lean_apply, flexible=lambda a: a.hold is None, min_duration=0.8),
     "twist": Behaviour(lambda a: (a.count or 2) * 1.0 * tempo(a) + 0.6, _twist_apply, min_duration=0.8),
     "sway": Behaviour(lambda a: 4.0 * tempo(a), _sway_apply, flexible=lambda a: True, min_duration=1.0),
-    "stand": Behaviour(lambda a: a.hold if a.hold is not None else 2.0, _stand_apply, flexible=lambda a: True, min_duration=0.3),
+    "stand": Behaviour(
+        lambda a: a.hold if a.hold is not None else 2.0, _stand_apply, flexible=lambda a: True, min_duration=0.3
+    ),
     "idle": Behaviour(lambda a: 4.0, _stand_apply, flexible=lambda a: True, min_duration=0.3),
     "balance": Behaviour(_span(0.0, 3.0), _balance_apply, flexible=lambda a: True, min_duration=1.0),
 }
