@@ -6,12 +6,12 @@ import numpy as np
 import pytest
 
 from harmon.errors import ShapeError, UnknownNameError
+from harmon.geometry import rot_z
 from harmon.motion.canonical import (
     canonicalize,
     detect_up_axis,
     facing_yaw,
     floor_height,
-    rotation_z,
     up_axis_rotation,
     yup_to_zup,
     zup_to_yup,
@@ -51,7 +51,7 @@ def test_detect_up_axis_finds_where_the_head_is():
 
 def test_canonicalize_puts_pelvis_over_origin_facing_x_on_the_floor():
     motion = yup_to_zup(swaying_motion_yup())  # walks towards -y, floor at -5 mm
-    turned = motion @ rotation_z(0.7).T + np.array([3.0, -2.0, 0.25])
+    turned = motion @ rot_z(0.7).T + np.array([3.0, -2.0, 0.25])
     canon = canonicalize(turned)
     assert np.allclose(canon[0, INDEX["pelvis"], :2], 0.0, atol=1e-9)
     assert abs(np.degrees(facing_yaw(canon[:1])[0])) < 1e-6

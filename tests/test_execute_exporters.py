@@ -11,8 +11,8 @@ import pytest
 from harmon.execute.exporters import export_plan, read_locomotion, read_upper_body
 from harmon.execute.locomotion import integrate_commands, path_error
 from harmon.execute.plan import plan_execution
+from harmon.geometry import xyzw_to_wxyz
 from harmon.robots import load_robot
-from harmon.robots.model import xyzw_to_wxyz
 from tests.robot_motions import circle_walk, wave
 
 ROBOT = load_robot("gr1t1")

@@ -6,7 +6,8 @@ import numpy as np
 import pytest
 
 from harmon.errors import InputError
-from harmon.motion.canonical import canonicalize, facing_yaw, rotation_z, yup_to_zup
+from harmon.geometry import rot_z
+from harmon.motion.canonical import canonicalize, facing_yaw, yup_to_zup
 from harmon.motion.generators.fit import fit_duration
 from harmon.skeleton import INDEX
 from harmon.types import HumanMotion, SmplParams
@@ -20,7 +21,7 @@ def walking(frames=41):
 def turning(frames=41, degrees=90.0):
     body = canonicalize(yup_to_zup(rest_body_yup()[None]))[0]
     yaw = np.radians(np.linspace(0, degrees, frames))
-    return HumanMotion(np.stack([body @ rotation_z(a).T for a in yaw]), fps=20.0, source="turn")
+    return HumanMotion(np.stack([body @ rot_z(a).T for a in yaw]), fps=20.0, source="turn")
 
 
 def test_trim_keeps_the_first_frames_and_smpl_parameters():

@@ -14,7 +14,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from harmon.motion.rotations import matrix_heading
+from harmon.geometry import matrix_heading, world_to_heading
 from harmon.robots import RobotModel
 from harmon.types import RobotMotion
 
@@ -34,15 +34,6 @@ def sample_frames(num_frames: int, count: int = 4) -> np.ndarray:
 
 
 _yaw = matrix_heading
-
-
-def _to_body(points: np.ndarray, origin: np.ndarray, yaw: np.ndarray) -> np.ndarray:
-    """(T, K, 3) world points into each frame's body frame."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    d = points - origin[:, None, :]
-    x = c[:, None] * d[..., 0] + s[:, None] * d[..., 1]
-    y = -s[:, None] * d[..., 0] + c[:, None] * d[..., 1]
-    return np.stack([x, y, d[..., 2]], axis=-1)
 
 
 @dataclass(frozen=True)
@@ -105,7 +96,7 @@ def observe(motion: RobotMotion, robot: RobotModel, count: int = 4) -> Observati
     chest = pos[:, names.index("torso")] + CHEST_FORWARD * torso[:, :, 0] + CHEST_UP * torso[:, :, 2]
     pos = np.concatenate([pos, chest[:, None]], axis=1)
     names.append("chest")
-    body = _to_body(pos, origin, yaw)
+    body = world_to_heading(pos - origin[:, None, :], yaw[:, None])  # (T, K, 3) in each frame's body frame
     sampled = sample_frames(motion.num_frames, count)
     deviation = {
         side: np.linalg.norm(body[:, names.index(f"{side}_hand")] - body[0, names.index(f"{side}_hand")], axis=1)

@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harmon.agents.schemas import BEND_RANGE, FINGERS, SIDES, FingerInterval
+from harmon.geometry import smoothstep
 from harmon.robots import RobotModel
 
 MIN_TRANSITION = 0.25  # [s] shortest change of hand pose
@@ -65,11 +66,6 @@ def pose_vector(entry: FingerInterval, robot: RobotModel) -> np.ndarray:
     return np.array(out)
 
 
-def _smoothstep(x: np.ndarray) -> np.ndarray:
-    x = np.clip(x, 0.0, 1.0)
-    return x * x * x * (10.0 - 15.0 * x + 6.0 * x * x)
-
-
 def finger_trajectory(
     intervals: list[FingerInterval],
     sampled: np.ndarray,
@@ -93,7 +89,7 @@ def finger_trajectory(
         duration = max(MIN_TRANSITION, float(np.max(PEAK * np.abs(delta) / speed)))
         centre = duration / 2.0 if centres[i] is None else centres[i]
         start = max(0.0, centre - duration / 2.0)
-        values = values + delta[None] * _smoothstep((times - start) / duration)[:, None]
+        values = values + delta[None] * smoothstep((times - start) / duration)[:, None]
     step = robot.velocity[idx] / fps * 0.95  # (12,) [rad/frame] a safety net where moves overlap
     for t in range(1, num_frames):
         values[t] = values[t - 1] + np.clip(values[t] - values[t - 1], -step, step)

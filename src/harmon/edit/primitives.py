@@ -15,6 +15,7 @@ import numpy as np
 from harmon.agents.commands import Command, Primitives, parse_commands
 from harmon.agents.observation import SIDES, Observation
 from harmon.agents.schemas import AdjustEntry
+from harmon.geometry import heading_to_world
 
 STOP_SHORT = 0.05  # [m] a toward-move ends this far from its place
 _BODY_AXES = {
@@ -28,11 +29,6 @@ _BODY_AXES = {
 _PLACES = {"move_toward_head": "head", "move_toward_chest": "chest", "move_toward_hip": "hip"}
 
 
-def body_to_world(heading: float, vector: np.ndarray) -> np.ndarray:
-    c, s = np.cos(heading), np.sin(heading)
-    return np.array([c * vector[0] - s * vector[1], s * vector[0] + c * vector[1], vector[2]])
-
-
 def command_step(command: Command, wrist: np.ndarray, side: str, obs: Observation, i: int) -> np.ndarray:
     """(3,) [m] world displacement of one command for a wrist at ``wrist`` (world) at sampled frame i."""
     if command.name == "no_change" or command.distance <= 0.0:
@@ -41,7 +37,7 @@ def command_step(command: Command, wrist: np.ndarray, side: str, obs: Observatio
         axis, sign = _BODY_AXES[command.name]
         body = np.zeros(3)
         body[axis] = sign * command.distance
-        return body_to_world(float(obs.heading[i]), body)
+        return heading_to_world(body, float(obs.heading[i]))
     place = _PLACES[command.name]
     target = obs.world[f"{side}_hip" if place == "hip" else place][i]
     d = target - wrist

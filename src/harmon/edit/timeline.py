@@ -17,14 +17,10 @@ from __future__ import annotations
 import numpy as np
 
 from harmon.agents.observation import SIDES, Observation
+from harmon.geometry import smoothstep
 
 MIN_RAMP = 0.4  # [s] shortest ramp of an offset from zero to its commanded value
 RAMP_SPEED = 0.6  # [m/s] fastest average ramp
-
-
-def _smoothstep(x: np.ndarray) -> np.ndarray:
-    x = np.clip(x, 0.0, 1.0)
-    return x * x * x * (10.0 - 15.0 * x + 6.0 * x * x)
 
 
 def offset_curve(side: str, sampled_offsets: np.ndarray, obs: Observation) -> np.ndarray:
@@ -63,7 +59,7 @@ def offset_curve(side: str, sampled_offsets: np.ndarray, obs: Observation) -> np
     t = np.arange(n, dtype=float)
     for (f0, v0), (f1, v1) in zip(zip(frames, values), zip(frames[1:], values[1:])):
         seg = (t >= f0) & (t <= f1)
-        out[seg] = v0 + (v1 - v0) * _smoothstep((t[seg] - f0) / (f1 - f0))[:, None]
+        out[seg] = v0 + (v1 - v0) * smoothstep((t[seg] - f0) / (f1 - f0))[:, None]
     if still_away:
         out[t > end] = values[-1]
     return out

@@ -22,8 +22,9 @@ from typing import Any
 import numpy as np
 
 from harmon.evaluate import series
-from harmon.evaluate.kinematics import MotionKinematics, yaw_of
+from harmon.evaluate.kinematics import MotionKinematics
 from harmon.evaluate.soles import sole_heights
+from harmon.geometry import matrix_heading
 from harmon.robots import RobotModel, load_robot
 from harmon.types import RobotMotion
 
@@ -238,7 +239,7 @@ def _initial_pose(motion: RobotMotion) -> list[Violation]:
     rot = np.array(
         [[1 - 2 * (qy * qy + qz * qz), 2 * (qx * qy - qz * w)], [2 * (qx * qy + qz * w), 1 - 2 * (qx * qx + qz * qz)]]
     )
-    yaw = float(np.degrees(yaw_of(rot)))
+    yaw = float(np.degrees(matrix_heading(rot)))
     out = []
     if max(abs(x), abs(y)) > START_POS_TOL:
         out.append(

@@ -10,24 +10,9 @@ from functools import cached_property
 
 import numpy as np
 
-from harmon.motion.rotations import matrix_heading
+from harmon.geometry import matrix_heading, rot_z
 from harmon.robots import RobotModel, load_robot
 from harmon.types import RobotMotion
-
-
-def yaw_of(rot: np.ndarray) -> np.ndarray:
-    """(...,) [rad] heading of a frame's x axis projected on the floor, from rotations (..., 3, 3)."""
-    return matrix_heading(rot)
-
-
-def rot_z(angle: np.ndarray) -> np.ndarray:
-    """(..., 3, 3) rotations about world z by ``angle`` (...,) [rad]."""
-    c, s = np.cos(angle), np.sin(angle)
-    out = np.zeros((*np.shape(angle), 3, 3))
-    out[..., 0, 0], out[..., 0, 1] = c, -s
-    out[..., 1, 0], out[..., 1, 1] = s, c
-    out[..., 2, 2] = 1.0
-    return out
 
 
 @dataclass(frozen=True)
@@ -73,7 +58,7 @@ class MotionKinematics:
     @cached_property
     def pelvis_yaw(self) -> np.ndarray:
         """(T,) [rad] unwrapped heading of the pelvis."""
-        return np.unwrap(yaw_of(self.rotation("pelvis")))
+        return np.unwrap(matrix_heading(self.rotation("pelvis")))
 
     @cached_property
     def body_pos(self) -> np.ndarray:

@@ -25,7 +25,8 @@ from typing import Protocol
 import numpy as np
 
 from harmon.errors import UnknownNameError
-from harmon.evaluate.kinematics import MotionKinematics, rot_z
+from harmon.evaluate.kinematics import MotionKinematics
+from harmon.geometry import rot_z
 from harmon.robots import RobotModel
 from harmon.types import RobotMotion
 

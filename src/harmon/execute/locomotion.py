@@ -29,7 +29,7 @@ import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
 from harmon.execute.timeline import Timeline
-from harmon.motion.rotations import quat_heading
+from harmon.geometry import quat_heading, world_to_heading
 from harmon.types import RobotMotion
 
 
@@ -128,19 +128,13 @@ def smooth_path(path: np.ndarray, fps: float, sigma_s: float) -> np.ndarray:
     return gaussian_filter1d(padded, sigma=sigma, axis=0, mode="nearest")[pad : pad + len(path)]
 
 
-def world_to_body(vel_xy: np.ndarray, yaw: np.ndarray) -> np.ndarray:
-    """(..., 2) world-frame planar vectors expressed in the heading frame ``yaw``."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.stack([c * vel_xy[..., 0] + s * vel_xy[..., 1], -s * vel_xy[..., 0] + c * vel_xy[..., 1]], axis=-1)
-
-
 def required_slowdown(motion: RobotMotion, config: LocomotionConfig = LocomotionConfig()) -> np.ndarray:
     """(T,) [-] factor by which the smoothed pelvis path exceeds the limits at each frame."""
     if motion.num_frames < 2:
         return np.ones(motion.num_frames)
     ref = smooth_pose_path(floor_path(motion), motion.fps, config)
     vel = np.gradient(ref, 1.0 / motion.fps, axis=0)  # (T, 3)
-    body = world_to_body(vel[:, :2], ref[:, 2])
+    body = world_to_heading(vel[:, :2], ref[:, 2])
     lim = config.limits
     vx_lim = np.where(body[:, 0] >= 0, lim.vx_forward, lim.vx_backward)
     speed = np.column_stack(
@@ -183,9 +177,9 @@ def plan_locomotion(
     for k in range(n - 1):
         step = reference[k + 1] - reference[k]
         mid_yaw = pose[2] + 0.5 * step[2]
-        ff = np.concatenate([world_to_body(step[:2] / dt, mid_yaw), [step[2] / dt]])
+        ff = np.concatenate([world_to_heading(step[:2] / dt, mid_yaw), [step[2] / dt]])
         gap_xy = reference[k, :2] - pose[:2]
-        gap = np.concatenate([world_to_body(gap_xy, pose[2]), [reference[k, 2] - pose[2]]])
+        gap = np.concatenate([world_to_heading(gap_xy, pose[2]), [reference[k, 2] - pose[2]]])
         speed, turn = np.hypot(*(step[:2] / dt)), abs(step[2] / dt)
         drift, drift_yaw = float(np.hypot(*gap_xy)), abs(gap[2])
         if not moving:

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from harmon.geometry import rot_z
 from harmon.skeleton import FOOT_JOINTS, INDEX, NUM_JOINTS
 
 FLOOR_PERCENTILE = 2.0  # [%] of frames whose lowest foot joint may lie below the floor
@@ -83,12 +84,6 @@ def floor_height(joints: np.ndarray) -> float:
     return float(np.percentile(lowest, FLOOR_PERCENTILE))
 
 
-def rotation_z(yaw: float) -> np.ndarray:
-    """(3, 3) rotation by ``yaw`` [rad] about z."""
-    c, s = np.cos(yaw), np.sin(yaw)
-    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
-
-
 def canonical_transform(joints: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """Rotation (3, 3) and offset (3,) [m] with ``canonical = joints @ R.T + offset``."""
     joints = np.asarray(joints, dtype=np.float64)
@@ -96,7 +91,7 @@ def canonical_transform(joints: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
         from harmon.errors import ShapeError
 
         raise ShapeError("joints", f"(T, {NUM_JOINTS}, 3)", tuple(joints.shape))
-    rot = rotation_z(-float(facing_yaw(joints[:1])[0]))
+    rot = rot_z(-float(facing_yaw(joints[:1])[0]))
     pelvis0 = rot @ joints[0, INDEX["pelvis"]]
     floor = floor_height(joints @ rot.T)
     offset = np.array([-pelvis0[0], -pelvis0[1], -floor])

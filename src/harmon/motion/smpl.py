@@ -17,8 +17,8 @@ from pathlib import Path
 import numpy as np
 
 from harmon.errors import InputError, MotionFormatError
-from harmon.motion.canonical import YUP_TO_ZUP, rotation_z
-from harmon.motion.rotations import axis_angle_to_matrix
+from harmon.geometry import axis_angle_to_matrix, rot_z
+from harmon.motion.canonical import YUP_TO_ZUP
 from harmon.skeleton import NUM_JOINTS
 
 log = logging.getLogger(__name__)
@@ -27,7 +27,7 @@ REQUIRED_KEYS = ("v_template", "shapedirs", "J_regressor", "kintree_table")
 
 # (3, 3) rotation from the model's rest frame (Y up, facing +Z, left +X) to Harmon's canonical axes
 # (Z up, facing +X, left +Y): turn Y up to Z up, then a quarter turn about z.
-REST_TO_CANONICAL = rotation_z(np.pi / 2) @ YUP_TO_ZUP
+REST_TO_CANONICAL = rot_z(np.pi / 2) @ YUP_TO_ZUP
 
 
 def _read_npz(path: Path) -> dict[str, np.ndarray]:

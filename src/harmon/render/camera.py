@@ -21,7 +21,7 @@ import numpy as np
 from scipy.ndimage import gaussian_filter1d
 
 from harmon.errors import UnknownNameError
-from harmon.motion.rotations import quat_heading
+from harmon.geometry import quat_heading
 
 VIEWS: tuple[str, ...] = ("front", "side")
 ELEVATION = -10.0  # [deg] slightly above the robot, looking down at it

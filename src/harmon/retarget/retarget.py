@@ -9,13 +9,12 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
-from harmon.motion.canonical import rotation_z
-from harmon.motion.rotations import matrix_heading, quat_heading, quat_multiply
+from harmon.geometry import matrix_heading, quat_heading, quat_multiply, rot_z, wxyz_to_xyzw, xyzw_to_wxyz
 from harmon.retarget.floor import contact_offsets, floor_offsets, lowest_sole, swing_penetration
 from harmon.retarget.ik import IkSolution, Retargeter
 from harmon.retarget.shape_fit import ShapeFit, fit_segments
 from harmon.retarget.targets import POSITION_TASKS, IkTargets, build_targets
-from harmon.robots.model import RobotModel, load_robot, wxyz_to_xyzw, xyzw_to_wxyz
+from harmon.robots.model import RobotModel, load_robot
 from harmon.types import HumanMotion, RobotMotion
 
 log = logging.getLogger(__name__)
@@ -51,7 +50,7 @@ class RetargetResult:
 
 def _move_targets(targets: IkTargets, yaw: float, origin: np.ndarray) -> IkTargets:
     """Targets shifted by ``-origin`` (3,) [m] then turned by ``-yaw`` [rad] about z."""
-    rot = rotation_z(-yaw)
+    rot = rot_z(-yaw)
     positions = {k: (v - origin) @ rot.T for k, v in targets.positions.items()}
     rotations = {k: np.einsum("ij,tjk->tik", rot, v) for k, v in targets.rotations.items()}
     return replace(targets, positions=positions, rotations=rotations)
@@ -150,7 +149,7 @@ def _snap_to_origin(
     yaw = float(quat_heading(root_quat[0]))
     origin = root_pos[0] * np.array([1.0, 1.0, 0.0])
     qz = np.array([np.cos(-yaw / 2.0), 0.0, 0.0, np.sin(-yaw / 2.0)])  # wxyz rotation about z
-    pos = (root_pos - origin) @ rotation_z(-yaw).T
+    pos = (root_pos - origin) @ rot_z(-yaw).T
     return pos, quat_multiply(qz, root_quat), _move_targets(targets, yaw, origin)
 
 

@@ -6,6 +6,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
+from harmon.geometry import unit
 from harmon.robots.model import RobotModel
 from harmon.skeleton import INDEX, LEFT_FOOT, RIGHT_FOOT
 from harmon.types import HumanMotion
@@ -31,14 +32,10 @@ STANCE_HEIGHT = 0.04  # [m] ankle height above its lowest level below which a fo
 LEVEL_HEIGHT = 0.03  # [m] a sole this close to the floor is kept level even while it moves
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-9)
-
-
 def frame_from_axes(left: np.ndarray, up: np.ndarray) -> np.ndarray:
     """(T, 3, 3) rotations with x forward, y ``left``, z ``up`` (orthonormalised, up kept)."""
-    z = _unit(up)
-    y = _unit(left - np.sum(left * z, axis=-1, keepdims=True) * z)
+    z = unit(up)
+    y = unit(left - np.sum(left * z, axis=-1, keepdims=True) * z)
     x = np.cross(y, z)
     return np.stack([x, y, z], axis=-1)
 
@@ -47,7 +44,7 @@ def yaw_frames(forward: np.ndarray) -> np.ndarray:
     """(T, 3, 3) level rotations whose x axis is ``forward`` projected on the floor."""
     f = forward.copy()
     f[..., 2] = 0.0
-    f = _unit(f)
+    f = unit(f)
     z = np.broadcast_to(np.array([0.0, 0.0, 1.0]), f.shape)
     return np.stack([f, np.cross(z, f), z], axis=-1)
 

@@ -9,17 +9,10 @@ import numpy as np
 import pinocchio as pin
 
 from harmon.errors import UnknownNameError
+from harmon.geometry import wxyz_to_xyzw
 from harmon.robots.registry import RobotSpec, get_spec
 from harmon.robots.urdf import MimicRule, mimic_rules, urdf_path
 from harmon.types import RobotMotion
-
-
-def wxyz_to_xyzw(quat: np.ndarray) -> np.ndarray:
-    return np.concatenate([quat[..., 1:], quat[..., :1]], axis=-1)
-
-
-def xyzw_to_wxyz(quat: np.ndarray) -> np.ndarray:
-    return np.concatenate([quat[..., 3:], quat[..., :3]], axis=-1)
 
 
 class RobotModel:

@@ -21,7 +21,8 @@ from pathlib import Path
 import numpy as np
 import pinocchio as pin
 
-from harmon.robots.model import RobotModel, wxyz_to_xyzw
+from harmon.geometry import wxyz_to_xyzw
+from harmon.robots.model import RobotModel
 from harmon.types import RobotMotion
 
 

@@ -13,7 +13,8 @@ from pathlib import Path
 
 import numpy as np
 
-from harmon.robots.model import RobotModel, wxyz_to_xyzw
+from harmon.geometry import wxyz_to_xyzw
+from harmon.robots.model import RobotModel
 from harmon.types import RobotMotion
 
 

@@ -15,6 +15,7 @@ class GeneratedMotion:
     human: HumanMotion
     plan: dict[str, Any] = field(default_factory=dict)  # written to plan.json
     unparsed: tuple[str, ...] = ()  # phrases of the text the generator did not use
+    notes: tuple[str, ...] = ()  # one line each: what was capped or which fallback was taken
 
 
 class MotionGenerator(Protocol):

@@ -13,7 +13,8 @@ from typing import Any
 import numpy as np
 
 from harmon.errors import InputError
-from harmon.motion.canonical import facing_yaw, rotation_z
+from harmon.geometry import rot_z
+from harmon.motion.canonical import facing_yaw
 from harmon.skeleton import INDEX
 from harmon.types import HumanMotion, SmplParams
 
@@ -39,7 +40,7 @@ def loop_joints(joints: np.ndarray, frames: int, blend: int) -> tuple[np.ndarray
     while len(out) < frames:
         start = len(out) - blend
         tail = out[start : start + max(blend, 1)] if blend else out[-1:]
-        turn = rotation_z(_mean_yaw(tail) - _mean_yaw(head))
+        turn = rot_z(_mean_yaw(tail) - _mean_yaw(head))
         anchor = out[start, _PELVIS] if blend else out[-1, _PELVIS]
         piece = (joints - joints[0, _PELVIS] * _FLOOR) @ turn.T + anchor * _FLOOR  # (T, 22, 3)
         if blend:

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from harmon.errors import InputError, MotionFormatError
-from harmon.motion.rotations import euler_to_matrix
+from harmon.geometry import euler_to_matrix
 
 _POSITION = {"xposition": 0, "yposition": 1, "zposition": 2}
 _ROTATION = {"xrotation": "x", "yrotation": "y", "zrotation": "z"}

@@ -18,9 +18,9 @@ from pathlib import Path
 import numpy as np
 
 from harmon.errors import MotionFormatError
+from harmon.geometry import quat_conjugate, quat_rotate
 from harmon.motion.canonical import yup_to_zup
 from harmon.motion.importers.common import check_finite, check_fps, existing_file, finish, load_npy
-from harmon.motion.rotations import quat_conjugate, quat_rotate
 from harmon.skeleton import NUM_JOINTS
 from harmon.types import HumanMotion
 

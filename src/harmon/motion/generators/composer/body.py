@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from harmon.geometry import rpy_to_matrix, unit
 from harmon.skeleton import INDEX, NUM_JOINTS
 
 REFERENCE_HEIGHT = 1.72  # [m] standing height of the offsets below
@@ -115,42 +116,9 @@ class Body:
         return chain[joint].copy()
 
 
-def euler_matrix(angles: np.ndarray) -> np.ndarray:
-    """(..., 3, 3) from (..., 3) [rad] (roll about x, pitch about y, yaw about z): Rz @ Ry @ Rx.
-
-    + roll tilts the top toward the right (-y), + pitch toward the front (+x), + yaw turns left.
-    """
-    a = np.asarray(angles, dtype=np.float64)
-    cx, sx = np.cos(a[..., 0]), np.sin(a[..., 0])
-    cy, sy = np.cos(a[..., 1]), np.sin(a[..., 1])
-    cz, sz = np.cos(a[..., 2]), np.sin(a[..., 2])
-    out = np.empty(a.shape[:-1] + (3, 3))
-    out[..., 0, 0] = cz * cy
-    out[..., 0, 1] = cz * sy * sx - sz * cx
-    out[..., 0, 2] = cz * sy * cx + sz * sx
-    out[..., 1, 0] = sz * cy
-    out[..., 1, 1] = sz * sy * sx + cz * cx
-    out[..., 1, 2] = sz * sy * cx - cz * sx
-    out[..., 2, 0] = -sy
-    out[..., 2, 1] = cy * sx
-    out[..., 2, 2] = cy * cx
-    return out
-
-
-def rot_z(yaw: np.ndarray) -> np.ndarray:
-    """(..., 3, 3) rotation by ``yaw`` [rad] about z."""
-    yaw = np.asarray(yaw, dtype=np.float64)
-    zero = np.zeros_like(yaw)
-    return euler_matrix(np.stack([zero, zero, yaw], axis=-1))
-
-
 def apply(rot: np.ndarray, vec: np.ndarray) -> np.ndarray:
     """(T, 3): each (T, 3, 3) rotation applied to a (3,) or (T, 3) vector."""
     return np.einsum("tij,tj->ti", rot, np.broadcast_to(vec, rot.shape[:-1]))
-
-
-def unit(v: np.ndarray) -> np.ndarray:
-    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)
 
 
 def two_bone(
@@ -202,19 +170,19 @@ def forward_kinematics(body: Body, pose: PoseArrays) -> np.ndarray:
     for name, share in zip(("spine1", "spine2", "spine3"), SPINE_SHARE, strict=True):
         pos = parent + apply(rot, o[INDEX[name]])
         j[:, INDEX[name]] = pos
-        rot = rot @ euler_matrix(pose.spine * share)
+        rot = rot @ rpy_to_matrix(pose.spine * share)
         parent = pos
     chest = rot  # (T, 3, 3) spine3 world orientation
     chest_pos = parent
     neck = chest_pos + apply(chest, o[INDEX["neck"]])
     j[:, INDEX["neck"]] = neck
-    j[:, INDEX["head"]] = neck + apply(chest @ euler_matrix(pose.neck), o[INDEX["head"]])
+    j[:, INDEX["head"]] = neck + apply(chest @ rpy_to_matrix(pose.neck), o[INDEX["head"]])
     zero = np.zeros(n)
     for k, side in enumerate("lr"):
         sign = 1.0 if side == "l" else -1.0
         collar = chest_pos + apply(chest, o[INDEX[f"{side}_collar"]])
         j[:, INDEX[f"{side}_collar"]] = collar
-        lift = euler_matrix(np.stack([sign * pose.collar[k], zero, zero], axis=-1))
+        lift = rpy_to_matrix(np.stack([sign * pose.collar[k], zero, zero], axis=-1))
         shoulder = collar + apply(chest @ lift, o[INDEX[f"{side}_shoulder"]])
         elbow = shoulder + body.upper_arm * apply(chest, unit(pose.arm_upper[k]))
         j[:, INDEX[f"{side}_shoulder"]] = shoulder
@@ -230,7 +198,7 @@ def _leg(body: Body, j: np.ndarray, side: str, k: int, pose: PoseArrays) -> None
     yaw = pose.foot_yaw[k]
     pitch = pose.foot_pitch[k]
     zero = np.zeros_like(yaw)
-    foot_rot = euler_matrix(np.stack([zero, pitch, yaw], axis=-1))  # (T, 3, 3)
+    foot_rot = rpy_to_matrix(np.stack([zero, pitch, yaw], axis=-1))  # (T, 3, 3)
     forward = np.stack([np.cos(yaw), np.sin(yaw), zero], axis=-1)
     leftward = np.stack([-np.sin(yaw), np.cos(yaw), zero], axis=-1)
     target = pose.ankle[k]

@@ -6,6 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from harmon.geometry import unit
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.armkit import fit_count, gesture, hold_keys, limbs, tempo
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
@@ -16,11 +17,6 @@ from harmon.motion.generators.composer.synth.timing import envelope
 
 RISE = 0.6  # [s]
 DOWN_POLE = (0.0, 0.5, -1.0)
-
-
-def _unit(v) -> np.ndarray:
-    a = np.asarray(v, dtype=np.float64)
-    return a / np.linalg.norm(a)
 
 
 def _hand(buf: PoseBuffer, side: int, xyz, pole=DOWN_POLE):
@@ -161,9 +157,9 @@ def _circles(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         for j in range(n * 4 + 1):
             q = j * np.pi / 2
             if small:
-                d = _unit(np.array([0.0, 1.0, 0.05]) + 0.3 * np.array([np.sin(q), 0.0, -np.cos(q)]))
+                d = unit(np.array([0.0, 1.0, 0.05]) + 0.3 * np.array([np.sin(q), 0.0, -np.cos(q)]))
             else:
-                d = _unit((0.95 * np.sin(q), 0.35, -0.95 * np.cos(q)))
+                d = unit((0.95 * np.sin(q), 0.35, -0.95 * np.cos(q)))
             d = mirror(d, side)
             ks.append((a.start + rise + j * per / 4, (d, d)))
         gesture(buf, side, a.start, a.end, ks)
@@ -180,7 +176,7 @@ def _flap(a: Action, buf: PoseBuffer, ctx: Context) -> None:
             ks.append(
                 (
                     a.start + rise + j * per / 2,
-                    (mirror(_unit((0.0, 1.0, z)), side), mirror(_unit((0.1, 1.0, z + 0.1)), side)),
+                    (mirror(unit((0.0, 1.0, z)), side), mirror(unit((0.1, 1.0, z + 0.1)), side)),
                 )
             )
         gesture(buf, side, a.start, a.end, ks)
@@ -194,7 +190,7 @@ def _swim(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         ks = []
         for j in range(n * 4 + 1):
             q = j * np.pi / 2 + (np.pi if side == 1 else 0.0)
-            d = mirror(_unit((0.9 * np.sin(q), 0.3, 0.9 * np.cos(q))), side)
+            d = mirror(unit((0.9 * np.sin(q), 0.3, 0.9 * np.cos(q))), side)
             ks.append((a.start + rise + j * per / 4, (d, d)))
         gesture(buf, side, a.start, a.end, ks)
     buf.add_trunk(envelope(buf.t, a.start, a.end, rise), pitch=15.0)
@@ -226,7 +222,7 @@ def _swing_arms(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         ks = []
         for j in range(2 * n + 1):
             fwd = (j % 2 == 0) ^ (side == 1)
-            d = mirror(_unit((0.8, 0.15, -0.6) if fwd else (-0.55, 0.15, -0.8)), side)
+            d = mirror(unit((0.8, 0.15, -0.6) if fwd else (-0.55, 0.15, -0.8)), side)
             ks.append((a.start + rise + j * per / 2, (d, d)))
         gesture(buf, side, a.start, a.end, ks)
 

@@ -6,6 +6,7 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from harmon.geometry import unit
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.pose import PoseBuffer, sides_of
 from harmon.motion.generators.composer.synth.rest import arm_pose, rest_arm
@@ -16,18 +17,14 @@ BLEND = 0.15  # [s] blend from whatever the arm was doing into the gesture's fir
 MAX_ARC = np.deg2rad(115.0)  # larger swings between keys go through an intermediate direction
 
 
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / max(float(np.linalg.norm(v)), 1e-9)
-
-
 def _angle(a: np.ndarray, b: np.ndarray) -> float:
-    return float(np.arccos(np.clip(np.dot(_unit(a), _unit(b)), -1.0, 1.0)))
+    return float(np.arccos(np.clip(np.dot(unit(a), unit(b)), -1.0, 1.0)))
 
 
 def _via(a: np.ndarray, b: np.ndarray, side: int) -> np.ndarray:
     """A direction between ``a`` and ``b`` that passes in front of the body (and a bit outward)."""
     outward = np.array([0.0, 1.0 if side == 0 else -1.0, 0.0])
-    return _unit(_unit(a) + _unit(b) + 0.9 * np.array([1.0, 0.0, 0.0]) + 0.3 * outward)
+    return unit(unit(a) + unit(b) + 0.9 * np.array([1.0, 0.0, 0.0]) + 0.3 * outward)
 
 
 def with_vias(times: list[float], poses: list[ArmPose], side: int) -> tuple[list[float], list[ArmPose]]:
@@ -36,8 +33,8 @@ def with_vias(times: list[float], poses: list[ArmPose], side: int) -> tuple[list
     for k in range(1, len(times)):
         (ua, fa), (ub, fb) = out_p[-1], poses[k]
         if _angle(ua, ub) > MAX_ARC or _angle(fa, fb) > MAX_ARC:
-            um = _via(ua, ub, side) if _angle(ua, ub) > MAX_ARC else _unit(ua + ub)
-            fm = _via(fa, fb, side) if _angle(fa, fb) > MAX_ARC else _unit(fa + fb)
+            um = _via(ua, ub, side) if _angle(ua, ub) > MAX_ARC else unit(ua + ub)
+            fm = _via(fa, fb, side) if _angle(fa, fb) > MAX_ARC else unit(fa + fb)
             out_t.append(0.5 * (out_t[-1] + times[k]))
             out_p.append((um, fm))
         out_t.append(times[k])
@@ -73,7 +70,7 @@ def named(name: str, side: int) -> ArmPose:
 
 def rotate_about(pose: ArmPose, axis: np.ndarray, angle: float) -> ArmPose:
     """Both directions rotated by ``angle`` [rad] about the chest-frame ``axis``."""
-    k = _unit(np.asarray(axis, float))
+    k = unit(np.asarray(axis, float))
     c, s = np.cos(angle), np.sin(angle)
 
     def rot(v: np.ndarray) -> np.ndarray:

@@ -4,13 +4,12 @@ from __future__ import annotations
 
 import numpy as np
 
+from harmon.geometry import rot_z, rpy_to_matrix
 from harmon.motion.generators.composer.body import (
     SPINE_SHARE,
     PoseArrays,
     apply,
-    euler_matrix,
     forward_kinematics,
-    rot_z,
 )
 from harmon.motion.generators.composer.synth.pose import PoseBuffer
 from harmon.motion.generators.composer.synth.timing import gaussian_smooth, slerp
@@ -35,12 +34,12 @@ def compose(buf: PoseBuffer) -> np.ndarray:
     shift = np.concatenate([buf.pelvis_shift, np.zeros((buf.n, 1))], axis=1)
     pelvis = np.concatenate([buf.root_xy, np.zeros((buf.n, 1))], axis=1) + apply(heading, shift)
     pelvis[:, 2] = body.pelvis_height + buf.pelvis_dz
-    pelvis_rot = heading @ euler_matrix(buf.pelvis_ang)
+    pelvis_rot = heading @ rpy_to_matrix(buf.pelvis_ang)
     pelvis[:, 2] -= _reach_drop(body, pelvis, pelvis_rot, ankle, contact)
 
     chest = pelvis_rot.copy()
     for share in SPINE_SHARE:
-        chest = chest @ euler_matrix(buf.spine * share)
+        chest = chest @ rpy_to_matrix(buf.spine * share)
     upper, lower = buf.arm_upper.copy(), buf.arm_lower.copy()
     for side in (0, 1):
         if np.any(buf.arm_hang[side] > 0):

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from harmon.geometry import unit
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.armkit import gesture, hold_keys, tempo
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
@@ -18,11 +19,6 @@ from harmon.motion.generators.composer.synth.rest import mirror
 from harmon.motion.generators.composer.synth.timing import envelope, ramp
 
 BEAT = 0.5  # [s]
-
-
-def _unit(v) -> np.ndarray:
-    a = np.asarray(v, dtype=np.float64)
-    return a / np.linalg.norm(a)
 
 
 def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
@@ -52,9 +48,9 @@ def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         plan.add(FootMove(tb + beat, tb + 1.7 * beat, there, here, yaw, yaw, lift=0.05))
     rise = 0.5
     for side in (LEFT, RIGHT):
-        upper = mirror(_unit((0.15, 0.35, -1.0)), side)
-        high = (upper, mirror(_unit((0.85, 0.15, 0.5)), side))
-        low = (upper, mirror(_unit((0.9, 0.2, -0.05)), side))
+        upper = mirror(unit((0.15, 0.35, -1.0)), side)
+        high = (upper, mirror(unit((0.85, 0.15, 0.5)), side))
+        low = (upper, mirror(unit((0.9, 0.2, -0.05)), side))
         keys_ = []
         for k in range(n_beats + 1):
             up = (k % 2 == 0) ^ (side == RIGHT)
@@ -73,11 +69,11 @@ def _turning(a: Action, buf: PoseBuffer, ctx: Context, style: str) -> None:
     ctx.windows.append(window)
     for side in (LEFT, RIGHT):
         if style == "ballet":
-            pose = (mirror(_unit((0.3, 0.35, 0.9)), side), mirror(_unit((0.35, -0.6, 0.7)), side))
+            pose = (mirror(unit((0.3, 0.35, 0.9)), side), mirror(unit((0.35, -0.6, 0.7)), side))
         elif side == LEFT:
-            pose = (mirror(_unit((0.2, 0.9, 0.2)), side), mirror(_unit((0.25, 0.15, 0.95)), side))
+            pose = (mirror(unit((0.2, 0.9, 0.2)), side), mirror(unit((0.25, 0.15, 0.95)), side))
         else:
-            pose = (mirror(_unit((0.75, 0.6, -0.1)), side), mirror(_unit((0.35, -0.9, 0.1)), side))
+            pose = (mirror(unit((0.75, 0.6, -0.1)), side), mirror(unit((0.35, -0.9, 0.1)), side))
         gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, pose, 0.6, 0.6))
 
 

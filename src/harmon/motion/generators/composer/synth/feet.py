@@ -6,7 +6,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from harmon.motion.generators.composer.body import euler_matrix
+from harmon.geometry import rpy_to_matrix
 from harmon.motion.generators.composer.synth.timing import keys, minjerk
 
 LAND_PITCH = np.deg2rad(-10.0)  # [rad] toes up at heel strike
@@ -91,10 +91,10 @@ class FootPlan:
 
 def _heel_raised(ankle: np.ndarray, yaw: float, theta: np.ndarray, foot_offset: np.ndarray) -> np.ndarray:
     """(K, 3) ankle positions when the foot pivots by ``theta`` (K,) about its planted toe."""
-    heading = euler_matrix(np.array([0.0, 0.0, yaw]))
+    heading = rpy_to_matrix(np.array([0.0, 0.0, yaw]))
     toe = ankle + heading @ foot_offset
     zero = np.zeros_like(theta)
-    rot = euler_matrix(np.stack([zero, theta, np.full_like(theta, yaw)], axis=-1))
+    rot = rpy_to_matrix(np.stack([zero, theta, np.full_like(theta, yaw)], axis=-1))
     return toe - np.einsum("kij,j->ki", rot, foot_offset)
 
 

@@ -6,6 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from harmon.geometry import unit
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.armkit import (
     fit_count,
@@ -25,11 +26,6 @@ from harmon.motion.generators.composer.synth.timing import envelope
 WAVE_PERIOD = 0.7  # [s] one side-to-side cycle of the hand
 CLAP_PERIOD = 0.5  # [s]
 HOLD = 1.6  # [s] default hold of a held pose
-
-
-def _unit(v) -> np.ndarray:
-    a = np.asarray(v, dtype=np.float64)
-    return a / np.linalg.norm(a)
 
 
 def _held(a: Action, rise: float = 0.75, fall: float = 0.7) -> float:
@@ -63,8 +59,8 @@ def _wave_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     amp = np.deg2rad(28.0) * float(np.clip(a.scale, 0.6, 1.4)) * ctx.jitter(a)
     for side in limbs(a):
         sign = 1.0 if side == 0 else -1.0
-        upper = mirror(_unit((0.3, 0.93, 0.12)), side)
-        up = mirror(_unit((0.12, 0.12, 1.0)), side)
+        upper = mirror(unit((0.3, 0.93, 0.12)), side)
+        up = mirror(unit((0.12, 0.12, 1.0)), side)
         keys = []
         for j in range(2 * n + 1):
             angle = amp * (1.0 if j % 2 else -1.0) * sign  # + rotates the forearm inward
@@ -133,14 +129,14 @@ def point_direction(direction: str | None, side: int) -> np.ndarray:
     same = "left" if side == 0 else "right"
     if direction in ("left", "right"):
         d = (0.15, 1.0, 0.12) if direction == same else (0.7, -0.72, 0.15)
-        return mirror(_unit(d), side)
+        return mirror(unit(d), side)
     table = {
         "up": (0.35, 0.2, 1.0),
         "down": (0.75, 0.12, -0.7),
         "backward": (-0.65, 0.55, 0.1),
         "side": (0.15, 1.0, 0.12),
     }
-    return mirror(_unit(table.get(direction or "forward", (1.0, 0.06, 0.12))), side)
+    return mirror(unit(table.get(direction or "forward", (1.0, 0.06, 0.12))), side)
 
 
 def _point_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
@@ -166,7 +162,7 @@ def _reach_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     if direction == "up":
         buf.add_trunk(w, pitch=-5.0)
     for side in limbs(a):
-        d = point_direction(direction, side) if direction != "forward" else mirror(_unit((1.0, 0.1, -0.08)), side)
+        d = point_direction(direction, side) if direction != "forward" else mirror(unit((1.0, 0.1, -0.08)), side)
         gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, (d, d), 0.8 * k, 0.7 * k))
 
 
@@ -182,7 +178,7 @@ def _show_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
 def _high_five_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     k = tempo(a)
     for side in limbs(a):
-        pose = (mirror(_unit((0.45, 0.25, 0.85)), side), mirror(_unit((0.3, 0.15, 0.95)), side))
+        pose = (mirror(unit((0.45, 0.25, 0.85)), side), mirror(unit((0.3, 0.15, 0.95)), side))
         gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, pose, 0.6 * k, 0.6 * k))
 
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from harmon.geometry import unit
 from harmon.motion.generators.composer.lexicon import TARGET_ALIASES
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.armkit import gesture, hold_keys, limbs, named, tempo
@@ -13,11 +14,6 @@ from harmon.motion.generators.composer.synth.pose import PoseBuffer
 from harmon.motion.generators.composer.synth.reach import LANDMARKS, reach, reach_landmark
 from harmon.motion.generators.composer.synth.rest import mirror
 from harmon.motion.generators.composer.synth.timing import envelope, keys
-
-
-def _unit(v) -> np.ndarray:
-    a = np.asarray(v, dtype=np.float64)
-    return a / np.linalg.norm(a)
 
 
 def _held(a: Action, rise: float = 0.8, fall: float = 0.75) -> float:
@@ -62,7 +58,7 @@ def _shrug_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     times = [a.start, a.start + 0.3 * span, a.start + 0.62 * span, a.end]
     lift = np.deg2rad(keys(buf.t, times, [0.0, 22.0, 22.0, 0.0]))
     buf.collar += lift[None]
-    open_palm = {s: (mirror(_unit((0.12, 0.3, -1.0)), s), mirror(_unit((0.75, 0.6, 0.0)), s)) for s in (0, 1)}
+    open_palm = {s: (mirror(unit((0.12, 0.3, -1.0)), s), mirror(unit((0.75, 0.6, 0.0)), s)) for s in (0, 1)}
     for side in limbs(a, "both"):
         gesture(buf, side, a.start, a.end, [(times[1], open_palm[side]), (times[2], open_palm[side])])
     buf.neck[:, 0] += np.deg2rad(6.0) * envelope(buf.t, a.start, a.end, 0.3 * span)
@@ -91,7 +87,7 @@ def _stretch_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
 def _hug_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     k = tempo(a)
     for side in (0, 1):
-        pose = (mirror(_unit((0.8, 0.55, 0.05)), side), mirror(_unit((0.35, -0.93, 0.0)), side))
+        pose = (mirror(unit((0.8, 0.55, 0.05)), side), mirror(unit((0.35, -0.93, 0.0)), side))
         gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, pose, 0.8 * k, 0.7 * k))
 
 

@@ -6,15 +6,11 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
+from harmon.geometry import unit
 from harmon.motion.generators.composer.synth.timing import smooth_noise
 
 if TYPE_CHECKING:
     from harmon.motion.generators.composer.synth.pose import PoseBuffer
-
-
-def _unit(v: tuple[float, float, float]) -> np.ndarray:
-    a = np.asarray(v, dtype=np.float64)
-    return a / np.linalg.norm(a)
 
 
 def mirror(v: np.ndarray, side: int) -> np.ndarray:
@@ -27,14 +23,14 @@ def mirror(v: np.ndarray, side: int) -> np.ndarray:
 
 # Named arm directions for the LEFT arm in the chest frame: (upper arm, forearm).
 ARM_POSES: dict[str, tuple[np.ndarray, np.ndarray]] = {
-    "rest": (_unit((0.03, 0.13, -1.0)), _unit((0.16, 0.06, -1.0))),
-    "up": (_unit((0.08, 0.2, 1.0)), _unit((0.06, 0.12, 1.0))),
-    "forward": (_unit((1.0, 0.06, 0.04)), _unit((1.0, 0.02, 0.06))),
-    "side": (_unit((0.0, 1.0, 0.1)), _unit((0.0, 1.0, 0.14))),
-    "diagonal_up": (_unit((0.5, 0.6, 0.62)), _unit((0.45, 0.5, 0.74))),
-    "forward_down": (_unit((0.7, 0.1, -0.7)), _unit((0.75, 0.05, -0.65))),
-    "back": (_unit((-0.5, 0.15, -0.85)), _unit((-0.45, 0.1, -0.9))),
-    "run": (_unit((-0.05, 0.12, -1.0)), _unit((0.9, -0.05, 0.35))),
+    "rest": (unit((0.03, 0.13, -1.0)), unit((0.16, 0.06, -1.0))),
+    "up": (unit((0.08, 0.2, 1.0)), unit((0.06, 0.12, 1.0))),
+    "forward": (unit((1.0, 0.06, 0.04)), unit((1.0, 0.02, 0.06))),
+    "side": (unit((0.0, 1.0, 0.1)), unit((0.0, 1.0, 0.14))),
+    "diagonal_up": (unit((0.5, 0.6, 0.62)), unit((0.45, 0.5, 0.74))),
+    "forward_down": (unit((0.7, 0.1, -0.7)), unit((0.75, 0.05, -0.65))),
+    "back": (unit((-0.5, 0.15, -0.85)), unit((-0.45, 0.1, -0.9))),
+    "run": (unit((-0.05, 0.12, -1.0)), unit((0.9, -0.05, 0.35))),
 }
 
 

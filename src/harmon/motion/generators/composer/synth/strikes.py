@@ -6,6 +6,7 @@ from dataclasses import replace
 
 import numpy as np
 
+from harmon.geometry import unit
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.armkit import fit_count, gesture, limbs, tempo
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
@@ -15,11 +16,6 @@ from harmon.motion.generators.composer.synth.rest import mirror
 from harmon.motion.generators.composer.synth.timing import envelope, keys
 
 PUNCH_PERIOD = 0.7  # [s]
-
-
-def _unit(v) -> np.ndarray:
-    a = np.asarray(v, dtype=np.float64)
-    return a / np.linalg.norm(a)
 
 
 def _pt(buf: PoseBuffer, side: int, xyz) -> np.ndarray:
@@ -48,7 +44,7 @@ def _strike_direction(direction: str | None, side: int) -> np.ndarray:
         "down": (0.8, -0.05, -0.55),
     }
     d = table.get(direction or "forward", (1.0, -0.06, 0.05))
-    return _unit(d) if direction in ("left", "right") else mirror(_unit(d), side)
+    return unit(d) if direction in ("left", "right") else mirror(unit(d), side)
 
 
 def _punch_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
@@ -91,7 +87,7 @@ def _push_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     near = {
         s: reach(buf.body, s, _pt(buf, s, (0.17, 0.16, 0.0)), mirror(np.array([-0.2, 0.6, -1.0]), s)) for s in (0, 1)
     }
-    far = {s: (mirror(_unit((1.0, 0.1, -0.06)), s),) * 2 for s in (0, 1)}
+    far = {s: (mirror(unit((1.0, 0.1, -0.06)), s),) * 2 for s in (0, 1)}
     first, second = (far, near) if a.kind == "pull" else (near, far)
     t1, t2, t3 = a.start + 0.25 * span, a.start + 0.5 * span, a.start + 0.72 * span
     for side in limbs(a, "both"):
@@ -138,16 +134,16 @@ def _throw_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     sign = 1.0 if side == 1 else -1.0  # +1: right-handed throw
     t_wind, t_release, t_follow = a.start + 0.35 * span, a.start + 0.55 * span, a.start + 0.7 * span
     if a.style == "underhand" or a.direction == "down":
-        wind = (mirror(_unit((-0.6, 0.2, -0.75)), side), mirror(_unit((-0.55, 0.2, -0.8)), side))
-        release = (mirror(_unit((0.8, 0.05, -0.2)), side), mirror(_unit((0.85, 0.0, 0.3)), side))
+        wind = (mirror(unit((-0.6, 0.2, -0.75)), side), mirror(unit((-0.55, 0.2, -0.8)), side))
+        release = (mirror(unit((0.8, 0.05, -0.2)), side), mirror(unit((0.85, 0.0, 0.3)), side))
         follow = release
     else:
-        wind = (mirror(_unit((-0.45, 0.6, 0.55)), side), mirror(_unit((-0.35, 0.15, 0.92)), side))
-        release = (mirror(_unit((0.75, 0.25, 0.6)), side), mirror(_unit((0.9, 0.1, 0.42)), side))
-        follow = (mirror(_unit((0.6, -0.35, -0.7)), side), mirror(_unit((0.6, -0.5, -0.6)), side))
+        wind = (mirror(unit((-0.45, 0.6, 0.55)), side), mirror(unit((-0.35, 0.15, 0.92)), side))
+        release = (mirror(unit((0.75, 0.25, 0.6)), side), mirror(unit((0.9, 0.1, 0.42)), side))
+        follow = (mirror(unit((0.6, -0.35, -0.7)), side), mirror(unit((0.6, -0.5, -0.6)), side))
     gesture(buf, side, a.start, a.end, [(t_wind, wind), (t_release, release), (t_follow, follow)])
-    aim = (mirror(_unit((0.85, 0.3, 0.3)), other), mirror(_unit((0.9, 0.1, 0.35)), other))
-    tuck = (mirror(_unit((0.2, 0.3, -0.95)), other), mirror(_unit((0.8, -0.4, -0.2)), other))
+    aim = (mirror(unit((0.85, 0.3, 0.3)), other), mirror(unit((0.9, 0.1, 0.35)), other))
+    tuck = (mirror(unit((0.2, 0.3, -0.95)), other), mirror(unit((0.8, -0.4, -0.2)), other))
     gesture(buf, other, a.start, a.end, [(t_wind, aim), (t_follow, tuck)])
     times = [a.start, t_wind, t_release, t_follow, a.end]
     buf.spine[:, 2] += np.deg2rad(keys(buf.t, times, [0.0, -28.0 * sign, 10.0 * sign, 22.0 * sign, 0.0]))
@@ -180,9 +176,9 @@ def _swing_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         return
     side = limbs(a)[0]
     sign = 1.0 if side == 1 else -1.0
-    back = (mirror(_unit((-0.5, 0.85, 0.1)), side), mirror(_unit((-0.6, 0.6, 0.3)), side))
-    hit = (mirror(_unit((0.6, 0.7, 0.05)), side), mirror(_unit((0.95, 0.1, 0.1)), side))
-    follow = (mirror(_unit((0.7, -0.5, 0.4)), side), mirror(_unit((0.3, -0.9, 0.3)), side))
+    back = (mirror(unit((-0.5, 0.85, 0.1)), side), mirror(unit((-0.6, 0.6, 0.3)), side))
+    hit = (mirror(unit((0.6, 0.7, 0.05)), side), mirror(unit((0.95, 0.1, 0.1)), side))
+    follow = (mirror(unit((0.7, -0.5, 0.4)), side), mirror(unit((0.3, -0.9, 0.3)), side))
     gesture(buf, side, a.start, a.end, [(t_addr, back), (t_back, back), (t_hit, hit), (t_follow, follow)])
     buf.spine[:, 2] += np.deg2rad(keys(buf.t, times, [0.0, -30.0 * sign, -35.0 * sign, 0.0, 35.0 * sign, 0.0]))
     buf.add_pelvis(envelope(buf.t, a.start, a.end, 0.2 * span), dz=-0.04)

@@ -6,6 +6,8 @@ from collections.abc import Sequence
 
 import numpy as np
 
+from harmon.geometry import unit
+
 
 def minjerk(x: np.ndarray | float) -> np.ndarray:
     """Minimum-jerk profile 10x^3 - 15x^4 + 6x^5 on [0, 1] (clipped): zero speed and acceleration at both ends."""
@@ -49,8 +51,8 @@ def keys(t: np.ndarray, times: Sequence[float], values: Sequence) -> np.ndarray:
 
 def slerp(a: np.ndarray, b: np.ndarray, w: np.ndarray) -> np.ndarray:
     """(..., 3) unit directions between unit ``a`` and ``b`` at weights ``w`` (...,) along the great circle."""
-    a = _unit(np.asarray(a, dtype=np.float64))
-    b = _unit(np.asarray(b, dtype=np.float64))
+    a = unit(np.asarray(a, dtype=np.float64))
+    b = unit(np.asarray(b, dtype=np.float64))
     w = np.asarray(w, dtype=np.float64)[..., None]
     dot = np.clip(np.sum(a * b, axis=-1, keepdims=True), -1.0, 1.0)
     omega = np.arccos(dot)
@@ -59,13 +61,13 @@ def slerp(a: np.ndarray, b: np.ndarray, w: np.ndarray) -> np.ndarray:
     safe = np.where(near, 1.0, sin_o)
     wa = np.where(near, 1.0 - w, np.sin((1.0 - w) * omega) / safe)
     wb = np.where(near, w, np.sin(w * omega) / safe)
-    return _unit(wa * a + wb * b)
+    return unit(wa * a + wb * b)
 
 
 def direction_keys(t: np.ndarray, times: Sequence[float], dirs: Sequence) -> np.ndarray:
     """(T, 3) unit directions through keyframe directions, minimum-jerk slerp between keys."""
     t = np.asarray(t, dtype=np.float64)
-    d = _unit(np.asarray(dirs, dtype=np.float64))
+    d = unit(np.asarray(dirs, dtype=np.float64))
     tk = np.asarray(times, dtype=np.float64)
     idx = np.clip(np.searchsorted(tk, t, side="right") - 1, 0, len(tk) - 1)
     nxt = np.minimum(idx + 1, len(tk) - 1)
@@ -110,7 +112,3 @@ def gaussian_smooth(x: np.ndarray, sigma: float) -> np.ndarray:
     for i, w in enumerate(k):
         out += w * xp[i : i + x.shape[0]]
     return out
-
-
-def _unit(v: np.ndarray) -> np.ndarray:
-    return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), 1e-12)

@@ -1,0 +1,38 @@
+"""The registry helper imports lazily and names the valid choices on a typo."""
+
+from __future__ import annotations
+
+import sys
+
+import pytest
+
+from harmon.errors import UnknownNameError
+from harmon.registry import Registry
+
+
+def test_lookup_imports_only_when_asked():
+    sys.modules.pop("json.tool", None)
+    reg: Registry = Registry("thing", {"tool": "json.tool:main", "dumps": "json:dumps"})
+    assert "json.tool" not in sys.modules
+    assert reg.load("dumps")({"a": 1}) == '{"a": 1}'
+    assert "json.tool" not in sys.modules
+    assert sorted(reg) == ["dumps", "tool"] and "tool" in reg and len(reg) == 2
+
+
+def test_unknown_name_lists_the_valid_ones():
+    reg: Registry = Registry("generator", {"composer": "json:dumps", "file": "json:loads"})
+    with pytest.raises(UnknownNameError, match=r"unknown generator 'compser'; valid: composer, file"):
+        reg.load("compser")
+
+
+def test_malformed_target_is_refused_at_definition():
+    with pytest.raises(ValueError, match="module:attribute"):
+        Registry("thing", {"x": "json.dumps"})
+
+
+def test_generators_use_the_registry():
+    from harmon.motion.generators import BACKENDS, get_generator
+
+    assert set(BACKENDS) >= {"composer", "file", "library"}
+    with pytest.raises(UnknownNameError, match="valid: composer"):
+        get_generator("nope")
