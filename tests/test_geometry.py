@@ -12,6 +12,7 @@ from harmon.geometry import (
     euler_to_matrix,
     heading_to_world,
     matrix_heading,
+    matrix_to_axis_angle,
     matrix_to_quat,
     quat_conjugate,
     quat_heading,
@@ -42,6 +43,20 @@ def test_axis_angle_quarter_turn_about_z_and_zero():
     assert np.allclose(rot[1], np.eye(3))
     rotvec = np.random.default_rng(1).normal(size=(4, 3))
     assert np.allclose(axis_angle_to_matrix(rotvec), Rotation.from_rotvec(rotvec).as_matrix())
+
+
+def test_matrix_to_axis_angle_inverts_rodrigues_and_matches_scipy():
+    rng = np.random.default_rng(1)
+    rotvec = rng.normal(size=(50, 3))
+    rotvec *= (rng.uniform(0, np.pi - 1e-3, size=50) / np.linalg.norm(rotvec, axis=1))[:, None]
+    rotvec[0] = 0.0
+    rotvec[1] = [1e-9, 0.0, 0.0]
+    back = matrix_to_axis_angle(axis_angle_to_matrix(rotvec))
+    assert np.allclose(back, rotvec, atol=1e-9)
+    mats = Rotation.from_rotvec(rotvec).as_matrix()
+    assert np.allclose(matrix_to_axis_angle(mats), Rotation.from_matrix(mats).as_rotvec(), atol=1e-9)
+    half_turn = np.degrees(np.linalg.norm(matrix_to_axis_angle(rot_z(np.pi))))
+    assert abs(half_turn - 180.0) < 1e-6
 
 
 def test_quat_rotate_wxyz_and_inverse():

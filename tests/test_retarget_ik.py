@@ -8,9 +8,10 @@ import pytest
 from harmon.motion.canonical import canonicalize, yup_to_zup
 from harmon.retarget import retarget
 from harmon.retarget.floor import lowest_sole
+from harmon.retarget.retarget import get_retargeter
 from harmon.skeleton import INDEX
 from harmon.types import HumanMotion
-from tests.edit_humans import LOWER, UPPER, standing_pose
+from tests.edit_humans import LOWER, UPPER, arm_raise_human, standing_pose
 
 
 @pytest.fixture(scope="module")
@@ -91,3 +92,78 @@ def test_standing_pose_has_straight_legs_and_pelvis_near_robot_height(robot):
     z = result.motion.root_pos[:, 2]
     assert 0.85 < z.mean() < 0.95  # GR1 pelvis stands ~0.92 m above its soles
     assert result.report["keypoint_error"]["mean_cm"] < 2.0
+
+
+@pytest.fixture(scope="module")
+def arm_targets(robot):
+    from harmon.retarget.placement import align
+    from harmon.retarget.shape_fit import fit_segments
+    from harmon.retarget.targets import build_targets
+
+    human = arm_raise_human(robot, side="r", peak_deg=120.0, frames=90)
+    return align(build_targets(fit_segments(human, robot).human, robot))
+
+
+def test_partial_resolve_matches_a_full_solve_and_keeps_the_frames_it_did_not_touch(robot, arm_targets):
+    retargeter = get_retargeter(robot)
+    before = retargeter.solve(arm_targets)
+    lift = np.zeros((arm_targets.num_frames, 3))
+    lift[40:55, 2] = 0.05  # the right wrist 5 cm higher for half a second
+    moved = arm_targets.offset("r_wrist", lift)
+    changed = np.any(lift != 0, axis=1)
+    partial = retargeter.resolve(moved, before, changed)
+    full = retargeter.solve(moved)
+    assert np.max(np.abs(partial.q - full.q)) < 1e-3
+    assert np.array_equal(partial.q[:40], before.q[:40])
+    assert partial.steps < full.steps / 2
+    # the run rejoined the earlier solution and stopped: the end is the earlier solution, untouched
+    assert np.array_equal(partial.q[-10:], before.q[-10:])
+    wrist = partial.frames.index(robot.spec.retarget_frames["r_wrist"])
+    higher = partial.positions[47, wrist, 2] - before.positions[47, wrist, 2]
+    assert 3.0 < 100 * higher < 6.0, f"the wrist rose {100 * higher:.1f} cm"
+
+
+def test_upper_body_solve_holds_base_and_legs_exactly(robot, arm_targets):
+    retargeter = get_retargeter(robot)
+    hold = retargeter.solve(arm_targets).q
+    moved = arm_targets.offset("l_wrist", np.tile([0.1, 0.0, 0.1], (arm_targets.num_frames, 1)))
+    solution = retargeter.solve_upper_body(moved, hold)
+    legs = robot.spec.groups["legs"]
+    cols = [7 + retargeter.joint_names.index(j) for j in legs]
+    assert np.array_equal(solution.q[:, :7], hold[:, :7])
+    assert np.array_equal(solution.q[:, cols], hold[:, cols])
+    arm = [7 + retargeter.joint_names.index(j) for j in robot.spec.groups["left_arm"]]
+    assert np.max(np.abs(solution.q[:, arm] - hold[:, arm])) > 0.1
+
+
+def test_ik_failure_names_the_frame_and_only_solver_errors_become_ik_failures(robot, arm_targets, monkeypatch):
+    import harmon.retarget.ik as ik
+    from harmon.retarget.qp import QpError
+
+    retargeter = get_retargeter(robot)
+
+    def infeasible(*args, **kwargs):
+        raise QpError(-1)
+
+    monkeypatch.setattr(ik, "solve_qp", infeasible)
+    with pytest.raises(ik.IkFailure, match="frame 0: DAQP exit flag -1 \\(infeasible\\)") as info:
+        retargeter.solve(arm_targets)
+    assert info.value.frame == 0
+
+    def broken(*args, **kwargs):
+        raise ValueError("a bug, not a solver failure")
+
+    monkeypatch.setattr(ik, "solve_qp", broken)
+    with pytest.raises(ValueError):
+        retargeter.solve(arm_targets)
+
+
+def test_report_records_the_ik_configuration(robot):
+    from harmon.retarget import IkConfig
+
+    result = retarget(_standing_human(robot), robot)
+    recorded = result.report["ik_config"]
+    assert recorded == IkConfig().as_dict()
+    assert recorded["position_costs"]["l_ankle"] == 2.0 and recorded["solver"] == "daqp"
+    stiff = retarget(_standing_human(robot), robot, config=IkConfig(max_iterations=1))
+    assert stiff.report["ik_config"]["max_iterations"] == 1

@@ -90,6 +90,25 @@ def axis_angle_to_matrix(rotvec: np.ndarray) -> np.ndarray:
     return eye + s * k + (1.0 - c) * (k @ k)
 
 
+def matrix_to_axis_angle(rot: np.ndarray) -> np.ndarray:
+    """(..., 3) axis-angle vectors [rad], angle in [0, pi], of rotations (..., 3, 3) (inverse of Rodrigues)."""
+    rot = np.asarray(rot, dtype=np.float64)
+    # the skew part is sin(angle) * axis; the trace gives cos(angle)
+    vec = 0.5 * np.stack(
+        [rot[..., 2, 1] - rot[..., 1, 2], rot[..., 0, 2] - rot[..., 2, 0], rot[..., 1, 0] - rot[..., 0, 1]], -1
+    )
+    cos = 0.5 * (rot[..., 0, 0] + rot[..., 1, 1] + rot[..., 2, 2] - 1.0)
+    sin = np.linalg.norm(vec, axis=-1)
+    angle = np.arctan2(sin, cos)
+    out = vec * np.where(sin > 1e-12, angle / np.maximum(sin, 1e-300), 1.0)[..., None]
+    near_half_turn = cos < -0.9  # the skew part vanishes there: go through the quaternion instead
+    if np.any(near_half_turn):
+        quat = matrix_to_quat(rot[near_half_turn])  # w >= 0
+        half_sin = np.linalg.norm(quat[..., 1:], axis=-1, keepdims=True)
+        out[near_half_turn] = quat[..., 1:] * (2.0 * np.arctan2(half_sin, quat[..., :1]) / half_sin)
+    return out
+
+
 def quat_conjugate(q: np.ndarray) -> np.ndarray:
     """(..., 4) wxyz conjugate (the inverse of a unit quaternion)."""
     return np.asarray(q) * np.array([1.0, -1.0, -1.0, -1.0])

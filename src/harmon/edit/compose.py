@@ -3,24 +3,20 @@
 ``compose`` writes the head and finger trajectories into a body motion's joint columns (mimic
 joints follow). ``t_pose_start`` builds the vlm-only baseline's starting point: legs and pelvis
 from the retargeted motion, waist, arms and head at the robot's T pose, and IK targets to match
-so that re-solving edits that pose.
+(``harmon.retarget.with_upper_body``) so that re-solving edits that pose.
 """
 
 from __future__ import annotations
-
-from dataclasses import replace
 
 import numpy as np
 
 from harmon.edit.fingers import FingerTrajectory, finger_joints
 from harmon.edit.head import HeadTrajectory
-from harmon.retarget import RetargetResult
+from harmon.retarget import RetargetResult, with_upper_body
 from harmon.robots import RobotModel
 from harmon.types import RobotMotion
 
 UPPER_GROUPS: tuple[str, ...] = ("waist", "head", "left_arm", "right_arm")
-UPPER_POSITION_TARGETS: tuple[str, ...] = ("l_shoulder", "r_shoulder", "l_elbow", "r_elbow", "l_wrist", "r_wrist")
-UPPER_ORIENTATION_TARGETS: tuple[str, ...] = ("spine3", "head")
 
 
 def with_joints(
@@ -66,11 +62,6 @@ def compose(
     return with_joints(body, robot, q)
 
 
-def _neutral_rotation(robot: RobotModel, frame: str) -> np.ndarray:
-    q = robot.to_q(np.zeros(3), np.array([1.0, 0.0, 0.0, 0.0]), robot.neutral_joint_pos())
-    return robot.frame_placements(q[None], [frame])[1][0, 0]
-
-
 def t_pose_start(result: RetargetResult, robot: RobotModel) -> RetargetResult:
     """The retargeted result with waist, arms and head replaced by the static T pose."""
     motion = result.motion
@@ -80,16 +71,4 @@ def t_pose_start(result: RetargetResult, robot: RobotModel) -> RetargetResult:
         cols = robot.group_indices(group)
         q[:, cols] = t_pose[cols]
     start = with_joints(motion, robot, q, source=f"{motion.source} (T-pose upper body)".strip())
-    frames = robot.spec.retarget_frames
-    names = [*UPPER_POSITION_TARGETS, *UPPER_ORIENTATION_TARGETS]
-    pos, rot = robot.motion_frames(start, [frames[n] for n in names])
-    positions = dict(result.targets.positions)
-    rotations = dict(result.targets.rotations)
-    for k, name in enumerate(names):
-        if name in UPPER_POSITION_TARGETS:
-            positions[name] = pos[:, k].copy()
-        else:  # IK targets are frame rotations with the frame's neutral rotation taken out
-            rotations[name] = rot[:, k] @ _neutral_rotation(robot, frames[name]).T
-    targets = replace(result.targets, positions=positions, rotations=rotations)
-    # q0 None: IK converges on the T pose at frame 0 instead of starting from the retargeted arms
-    return replace(result, motion=start, targets=targets, q0=None)
+    return with_upper_body(result, start)

@@ -24,7 +24,7 @@ from harmon.agents.observation import SIDES, Observation, observe
 from harmon.agents.roles import adjust, judge
 from harmon.edit.primitives import sampled_offsets
 from harmon.edit.timeline import offset_curves
-from harmon.retarget import RetargetResult, resolve
+from harmon.retarget import RetargetResult, adjust_wrists
 from harmon.robots import RobotModel
 from harmon.types import RobotMotion
 
@@ -99,7 +99,7 @@ def adjust_loop(
             break
         for side, curve in curves.items():
             offsets[side] = offsets[side] + curve
-        current = resolve(start, {s: o for s, o in offsets.items() if np.any(np.abs(o) > 1e-12)})
+        current = adjust_wrists(start, offsets)
         adjusted = True
         after = observe(dress(current.motion), robot, frames)
         record["displacement_cm"] = _displacement_cm(obs, after)

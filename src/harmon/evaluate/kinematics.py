@@ -37,7 +37,7 @@ class MotionKinematics:
         names = tuple(robot.spec.keypoints)
         frames = [robot.spec.keypoints[k] for k in names]
         pos, rot = robot.motion_frames(motion, frames)
-        return cls(motion, robot, names, pos, rot, _neutral_rotations(robot, frames))
+        return cls(motion, robot, names, pos, rot, robot.neutral_rotations(frames))
 
     def index(self, keypoint: str) -> int:
         return self.keypoints.index(keypoint)
@@ -67,10 +67,3 @@ class MotionKinematics:
         origin[:, 2] = 0.0
         to_body = rot_z(-self.pelvis_yaw)  # (T, 3, 3)
         return np.einsum("tij,tkj->tki", to_body, self.pos - origin[:, None])
-
-
-def _neutral_rotations(robot: RobotModel, frames: list[str]) -> np.ndarray:
-    """(F, 3, 3) world rotations of ``frames`` at zero joint angles and identity root."""
-    q = robot.to_q(np.zeros(3), np.array([1.0, 0.0, 0.0, 0.0]), robot.neutral_joint_pos())
-    _, rot = robot.frame_placements(q[None], frames)
-    return rot[0]

@@ -1,9 +1,13 @@
-"""Per-frame inverse kinematics with pink, warm-started from the previous frame.
+"""Per-frame inverse kinematics in the shape of pink, warm-started from the previous frame.
 
 The finger joints are locked (the hands are the editing stage's business), so the QP has the
-floating base plus 32 body joints. Configuration limits and velocity limits at the motion's fps
-are enforced in the QP (the latter over the whole frame, see ``FrameVelocityLimit``); targets come
-from ``IkTargets``.
+floating base plus the body joints. Each step minimises the frame tasks and a posture task under
+the configuration limits, a per-frame velocity budget and the floor (``limits/``), with all frame
+Jacobians from one kinematics pass (``FrameKinematics``) and the QP assembled in one go (``qp``).
+
+Three ways to use it, one method each: ``solve`` (every frame), ``resolve`` (only the frames whose
+targets changed, each run continued until it rejoins an earlier solution) and ``solve_upper_body``
+(the floating base and the legs follow a given trajectory exactly).
 """
 
 from __future__ import annotations
@@ -13,30 +17,21 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
-import pink
 import pinocchio as pin
-from pink.limits import ConfigurationLimit
-from pink.tasks import FrameTask, PostureTask
 
 from harmon.errors import HarmonError
-from harmon.retarget.floor_limit import FloorLimit
-from harmon.retarget.frame_velocity_limit import FrameVelocityLimit
-from harmon.retarget.frozen_limit import FrozenLimit
-from harmon.retarget.targets import ORIENTATION_TASKS, POSITION_TASKS, IkTargets
+from harmon.retarget.config import IkConfig
+from harmon.retarget.frame_tasks import FrameTasks, StackedTargets
+from harmon.retarget.frames import FrameKinematics
+from harmon.retarget.limits import ConfigurationLimit, FloorLimit, FrameVelocityLimit
+from harmon.retarget.posture_task import PostureTask
+from harmon.retarget.qp import QpError, solve_qp
+from harmon.retarget.targets import IkTargets
 from harmon.robots.model import RobotModel
 
 log = logging.getLogger(__name__)
 
-POSTURE_COST = 1e-2  # [cost] / [rad]
-WRIST_POSTURE_COST = 0.3  # [cost] / [rad]: wrists have no target; near a straight elbow their yaw
-# shares an axis with the shoulder's and would otherwise spin freely
-SOLVER = "daqp"
-WARMUP_ITERATIONS = 60  # iterations at frame 0, starting from the standing pose
-MAX_ITERATIONS = 3  # iterations per later frame; the first alone usually suffices
-TOLERANCE = 0.02  # [m] a frame stops iterating once the end points below are this close
-CONVERGENCE_TASKS = ("pelvis", "l_wrist", "r_wrist", "l_ankle", "r_ankle")
-PROGRESS = 0.7  # stop iterating when an iteration removes less than 30 % of the remaining error
-REJOIN_TOLERANCE = 1e-4  # [rad] or [m]: a partial re-solve has rejoined the earlier solution
+Progress = Callable[[int, int], None]  # (frames done, frames in all)
 
 
 class IkFailure(HarmonError):
@@ -50,158 +45,222 @@ class IkFailure(HarmonError):
 
 @dataclass(frozen=True)
 class IkSolution:
-    q: np.ndarray  # (T, nq) reduced-model configurations (free-flyer xyzw + body joints)
+    q: np.ndarray  # (T, nq) reduced-model configurations (free flyer xyz + quaternion xyzw, body joints)
     joint_names: tuple[str, ...]  # body joints of the reduced model, in q order
+    frames: tuple[str, ...]  # the IK's frames, the order of ``positions`` and ``rotations``
+    positions: np.ndarray  # (T, F, 3) [m] world positions of those frames at the solution
+    rotations: np.ndarray  # (T, F, 3, 3) their world rotations
+    steps: int = 0  # QP steps taken
 
 
 class Retargeter:
-    """pink IK over a robot model with the fingers locked."""
+    """IK over a robot model with the fingers locked."""
 
-    def __init__(self, robot: RobotModel) -> None:
+    def __init__(self, robot: RobotModel, config: IkConfig | None = None) -> None:
         self.robot = robot
+        self.config = config or IkConfig()
         full = robot.model
-        hands = [*robot.spec.groups["left_hand"], *robot.spec.groups["right_hand"]]
+        hands = {*robot.spec.groups["left_hand"], *robot.spec.groups["right_hand"]}
         locked = [full.getJointId(n) for n in robot.joint_names if n in robot.mimic_joints or n in hands]
         self.model: pin.Model = pin.buildReducedModel(full, locked, pin.neutral(full))
         self.joint_names = tuple(self.model.names[i] for i in range(2, self.model.njoints))
-        self.frames = {n: robot.spec.retarget_frames[n] for n in set(POSITION_TASKS) | set(ORIENTATION_TASKS)}
-        self.configuration_limit = ConfigurationLimit(self.model)
-        self.floor_limit = FloorLimit(self.model, robot)
-        self._neutral_rot = self._neutral_rotations()
-        self._frame_ids = {n: self.model.getFrameId(f) for n, f in self.frames.items()}
-        legs = [self.model.joints[self.model.getJointId(j)].idx_q for j in robot.spec.groups["legs"]]
-        self._held_q = np.array([*range(7), *legs])  # configuration indices of base and legs
-        self._held_v = np.array([*range(6), *(i - 1 for i in legs)])  # their tangent indices
+        names = self.config.task_names
+        self.frames = {n: robot.spec.retarget_frames[n] for n in names}
+        frame_list = list(dict.fromkeys([*self.frames.values(), *robot.spec.foot_frames]))
+        self.kinematics = FrameKinematics(self.model, frame_list)
+        neutral = robot.neutral_rotations([self.frames[n] for n in names])
+        self.tasks = FrameTasks(self.kinematics, self.frames, dict(zip(names, neutral, strict=True)), self.config)
+        self.posture = PostureTask(self.model, self._posture_cost())
+        self.configuration_limit = ConfigurationLimit(self.model, self.config.configuration_gain)
+        self.velocity_limit = FrameVelocityLimit(self.model, self.config.speed_margin)
+        self.floor_limit = FloorLimit(self.kinematics, robot, self.config.floor_gain)
+        held = ["root_joint", *robot.spec.groups["legs"]]
+        self._held_q = np.concatenate([self._q_span(j) for j in held])  # base and legs, configuration
+        held_v = np.concatenate([self._v_span(j) for j in held])
+        self._upper_v = np.setdiff1d(np.arange(self.model.nv), held_v)  # tangent coordinates of the upper body
+        self.steps = 0
 
-    def _neutral_rotations(self) -> dict[str, np.ndarray]:
-        data = self.model.createData()
-        q = pin.neutral(self.model)
-        pin.framesForwardKinematics(self.model, data, q)
-        return {n: data.oMf[self.model.getFrameId(f)].rotation.copy() for n, f in self.frames.items()}
+    # ---- set-up ------------------------------------------------------------------------------
+    def _q_span(self, joint: str) -> np.ndarray:
+        jm = self.model.joints[self.model.getJointId(joint)]
+        return np.arange(jm.idx_q, jm.idx_q + jm.nq)
 
-    def _tasks(self) -> tuple[dict[str, FrameTask], PostureTask]:
-        tasks = {}
-        for name, frame in self.frames.items():
-            tasks[name] = FrameTask(
-                frame,
-                position_cost=POSITION_TASKS.get(name, 0.0),
-                orientation_cost=ORIENTATION_TASKS.get(name, 0.0),
-                lm_damping=1e-6,
-            )
-        posture = PostureTask(cost=POSTURE_COST)
-        cost = np.full(self.model.nv - 6, POSTURE_COST)
-        for side in ("left", "right"):
-            for axis in ("yaw", "roll", "pitch"):
-                cost[self.model.joints[self.model.getJointId(f"{side}_wrist_{axis}_joint")].idx_v - 6] = (
-                    WRIST_POSTURE_COST
-                )
-        posture.cost = cost
-        return tasks, posture
+    def _v_span(self, joint: str) -> np.ndarray:
+        jm = self.model.joints[self.model.getJointId(joint)]
+        return np.arange(jm.idx_v, jm.idx_v + jm.nv)
 
-    @staticmethod
-    def _step(configuration: pink.Configuration, tasks: list, dt: float, limits: list, frame: int) -> None:
-        try:
-            v = pink.solve_ik(configuration, tasks, dt, solver=SOLVER, limits=limits, safety_break=False)
-        except Exception as exc:  # pink raises several types; keep the frame in the error
-            raise IkFailure(frame, str(exc)) from exc
-        configuration.integrate_inplace(v, dt)
+    def _wrist_joints(self) -> list[str]:
+        """Joints between each elbow's frame and its wrist's frame (no position task moves them alone)."""
+        out = []
+        for side in ("l", "r"):
+            elbow = self.model.frames[self.model.getFrameId(self.frames[f"{side}_elbow"])].parentJoint
+            joint = self.model.frames[self.model.getFrameId(self.frames[f"{side}_wrist"])].parentJoint
+            while joint > 0 and joint != elbow:
+                out.append(self.model.names[joint])
+                joint = self.model.parents[joint]
+        return out
 
-    def _error(self, configuration: pink.Configuration, tasks: dict[str, FrameTask]) -> float:
-        """[m] largest position error among the end points that decide convergence."""
-        data = configuration.data
-        worst = 0.0
-        for name in CONVERGENCE_TASKS:
-            here = data.oMf[self._frame_ids[name]].translation
-            worst = max(worst, float(np.sum((here - tasks[name].transform_target_to_world.translation) ** 2)))
-        return worst**0.5
+    def _posture_cost(self) -> np.ndarray:
+        cost = np.full(self.model.nv, self.config.posture_cost)
+        cost[:6] = 0.0  # the floating base has no posture
+        for joint in self._wrist_joints():
+            cost[self._v_span(joint)] = self.config.wrist_posture_cost
+        return cost
+
+    def upper_body_tasks(self) -> tuple[str, ...]:
+        """Tasks (SMPL joints) whose frame the upper body moves: those ``solve_upper_body`` can change."""
+        kin = self.kinematics
+        return tuple(n for n, f in self.frames.items() if kin.support[kin.index(f), self._upper_v].any())
 
     def initial_q(self, targets: IkTargets) -> np.ndarray:
+        """(nq,) the neutral pose at the pelvis target of frame 0."""
         q = pin.neutral(self.model)
         q[:3] = targets.positions["pelvis"][0]
-        quat = pin.Quaternion(targets.rotations["pelvis"][0] @ self._neutral_rot["pelvis"])
-        q[3:7] = quat.coeffs()  # xyzw
+        rot = targets.rotations["pelvis"][0] @ self.tasks.neutral["pelvis"]
+        q[3:7] = pin.Quaternion(rot).coeffs()  # xyzw
         return q
 
-    def solve(
+    # ---- one frame ---------------------------------------------------------------------------
+    def _step(
+        self,
+        targets: StackedTargets,
+        t: int,
+        start: np.ndarray,
+        dt: float,
+        errors: np.ndarray,
+        *,
+        velocity: bool,
+        floor: bool,
+        free: np.ndarray | None,
+    ) -> None:
+        kin = self.kinematics
+        hessian, linear = self.tasks.objective(kin, targets, t, errors)
+        self.posture.add_to(hessian, linear, kin.q)
+        hessian.flat[:: hessian.shape[0] + 1] += self.config.damping
+        lower = np.full(self.model.nv, -np.inf)
+        upper = np.full(self.model.nv, np.inf)
+        limits = [self.configuration_limit, self.velocity_limit] if velocity else [self.configuration_limit]
+        for limit in limits:
+            lo, hi = limit.bounds(kin, start, dt)
+            lower[limit.indices] = np.maximum(lower[limit.indices], lo)
+            upper[limit.indices] = np.minimum(upper[limit.indices], hi)
+        rows, bound = self.floor_limit.compute_qp_inequalities(kin, start, dt) if floor else (None, None)
+        try:
+            if free is None:
+                dq = solve_qp(hessian, linear, lower, upper, rows, bound)
+            else:
+                dq = np.zeros(self.model.nv)
+                dq[free] = solve_qp(hessian[np.ix_(free, free)], linear[free], lower[free], upper[free])
+        except QpError as exc:
+            raise IkFailure(t, str(exc)) from exc
+        q = kin.integrate(dq)
+        if free is not None:
+            q[self._held_q] = kin.q[self._held_q]  # exactly, not renormalised by the integration
+        kin.update(q)
+        self.steps += 1
+
+    def _solve_frame(
+        self, targets: StackedTargets, t: int, dt: float, *, warm_up: bool = False, free: np.ndarray | None = None
+    ) -> None:
+        """In place on ``self.kinematics``: frame ``t`` solved from the configuration it holds."""
+        cfg = self.config
+        start = self.kinematics.q
+        errors = self.tasks.position_errors(self.kinematics, targets, t)
+        if warm_up:  # no previous frame: converge from the standing pose, velocity limits do not apply
+            for _ in range(cfg.warmup_iterations):
+                before = self.kinematics.q
+                self._step(targets, t, start, dt, errors, velocity=False, floor=False, free=free)
+                errors = self.tasks.position_errors(self.kinematics, targets, t)
+                if np.max(np.abs(pin.difference(self.model, before, self.kinematics.q))) < cfg.warmup_step:
+                    break
+            return
+        error = np.inf
+        for _ in range(cfg.max_iterations):
+            self._step(targets, t, start, dt, errors, velocity=True, floor=free is None, free=free)
+            errors = self.tasks.position_errors(self.kinematics, targets, t)
+            previous, error = error, self.tasks.convergence_error(errors)
+            if error < cfg.tolerance or error > cfg.progress * previous:
+                break  # close enough, or another iteration would not help much
+
+    # ---- whole motions -----------------------------------------------------------------------
+    def _sweep(
         self,
         targets: IkTargets,
-        q0: np.ndarray | None = None,
-        progress: Callable[[int, int], None] | None = None,
+        start: np.ndarray | None,
         *,
-        reference: np.ndarray | None = None,
+        reference: IkSolution | None = None,
         changed: np.ndarray | None = None,
         hold: np.ndarray | None = None,
+        progress: Progress | None = None,
     ) -> IkSolution:
-        """Joint trajectory tracking ``targets``; ``q0`` (nq,) warm start for frame 0.
-
-        With ``reference`` (T, nq), an earlier solution, and ``changed`` (T,) bool, the frames whose
-        targets changed: only those are solved again, each run warm-started from the reference frame
-        before it and continued until the new solution rejoins the reference.
-
-        With ``hold`` (T, nq), the floating base and the legs follow ``hold`` exactly and only the
-        upper body is solved (the editing stage moves the arms, never the lower body).
-        """
-        n = targets.num_frames
-        dt = 1.0 / targets.fps
-        tasks, posture = self._tasks()
-        posture.set_target(pin.neutral(self.model))
-        q_start = self.initial_q(targets) if q0 is None else np.array(q0, dtype=float)
-        configuration = pink.Configuration(self.model, self.model.createData(), q_start)
-        all_tasks = [*tasks.values(), posture]
-        out = np.empty((n, self.model.nq))
-        frame_limit = FrameVelocityLimit(self.model, dt)
-        limits = [self.configuration_limit, frame_limit, self.floor_limit]
-        if hold is not None:
-            limits = [self.configuration_limit, frame_limit, FrozenLimit(self.model.nv, self._held_v)]
-        # soles are kept level while the foot is on or just above the floor
-        level = {name: targets.level_sole(name) for name in ("l_ankle", "r_ankle")}
-        partial = reference is not None and changed is not None
-        next_changed = _next_true(changed) if partial else None
-        solving = not partial
+        """Frames solved in order; with ``reference`` only the runs from each ``changed`` frame until
+        the solution rejoins the reference; with ``hold`` (T, nq) base and legs follow it."""
+        stacked = self.tasks.stack(targets)
+        n, dt, kin = stacked.num_frames, 1.0 / targets.fps, self.kinematics
+        free = None if hold is None else self._upper_v
+        todo = np.ones(n, dtype=bool) if changed is None else np.asarray(changed, dtype=bool)
+        if reference is None:
+            q_out = np.empty((n, self.model.nq))
+            pos = np.empty((n, len(kin.frames), 3))
+            rot = np.empty((n, len(kin.frames), 3, 3))
+        else:
+            q_out, pos, rot = reference.q.copy(), reference.positions.copy(), reference.rotations.copy()
+        self.steps = 0
         t = 0
         while t < n:
-            if not solving:
-                nxt = int(next_changed[t])
-                out[t:nxt] = reference[t:nxt]
-                if nxt >= n:
+            if not todo[t]:
+                t += 1
+                continue
+            first = q_out[t - 1] if t > 0 else (self.initial_q(targets) if start is None else start)
+            kin.update(first)
+            while t < n:
+                if hold is not None:
+                    q = kin.q.copy()
+                    q[self._held_q] = hold[t, self._held_q]
+                    kin.update(q)
+                self._solve_frame(stacked, t, dt, warm_up=t == 0 and start is None, free=free)
+                rejoined = (
+                    reference is not None
+                    and not todo[t]
+                    and (np.max(np.abs(kin.q - reference.q[t])) < self.config.rejoin_tolerance)
+                )
+                q_out[t], pos[t], rot[t] = kin.q, kin.pos, kin.rot
+                if progress is not None:
+                    progress(t + 1, n)
+                t += 1
+                if rejoined:
                     break
-                t, solving = nxt, True
-                configuration.update(reference[t - 1] if t > 0 else q_start)
-            for name, mask in level.items():
-                tasks[name].set_orientation_cost(ORIENTATION_TASKS[name] if mask[t] else 0.0)
-            for name, task in tasks.items():
-                rot = targets.rotations.get(name)
-                rot = (rot[t] @ self._neutral_rot[name]) if rot is not None else np.eye(3)
-                task.set_target(pin.SE3(rot, targets.positions[name][t] if name in targets.positions else np.zeros(3)))
-            if hold is not None:
-                q = configuration.q.copy()
-                q[self._held_q] = hold[t][self._held_q]
-                configuration.update(q)
-            if t == 0 and q0 is None and hold is None:
-                # no previous frame: converge from the standing pose, velocity limits do not apply
-                for _ in range(WARMUP_ITERATIONS):
-                    self._step(configuration, all_tasks, dt, [self.configuration_limit], t)
-            else:
-                frame_limit.begin_frame(configuration.q)
-                error = np.inf
-                for _ in range(MAX_ITERATIONS):
-                    self._step(configuration, all_tasks, dt, limits, t)
-                    previous, error = error, self._error(configuration, tasks)
-                    if error < TOLERANCE or error > PROGRESS * previous:
-                        break  # close enough, or another iteration would not help much
-            out[t] = configuration.q
-            if progress is not None:
-                progress(t + 1, n)
-            if partial and not changed[t] and np.max(np.abs(out[t] - reference[t])) < REJOIN_TOLERANCE:
-                solving = False
-            t += 1
-        return IkSolution(q=out, joint_names=self.joint_names)
+        return IkSolution(q_out, self.joint_names, kin.frames, pos, rot, self.steps)
+
+    def placements(self, q: np.ndarray) -> IkSolution:
+        """The configurations ``q`` (T, nq) as a solution, with their frame placements."""
+        kin = self.kinematics
+        pos = np.empty((len(q), len(kin.frames), 3))
+        rot = np.empty((len(q), len(kin.frames), 3, 3))
+        for t, qt in enumerate(q):
+            kin.update(qt)
+            pos[t], rot[t] = kin.pos, kin.rot
+        return IkSolution(np.array(q, dtype=float), self.joint_names, kin.frames, pos, rot)
+
+    def solve(self, targets: IkTargets, q0: np.ndarray | None = None, progress: Progress | None = None) -> IkSolution:
+        """Every frame; ``q0`` (nq,) warm-starts frame 0 (else it converges from the standing pose)."""
+        return self._sweep(targets, q0, progress=progress)
+
+    def resolve(
+        self, targets: IkTargets, reference: IkSolution, changed: np.ndarray, q0: np.ndarray | None = None
+    ) -> IkSolution:
+        """Only the frames whose targets changed (``changed`` (T,) bool), each run warm-started from the
+        reference frame before it and continued until the new solution rejoins ``reference``."""
+        return self._sweep(targets, q0, reference=reference, changed=changed)
+
+    def solve_upper_body(self, targets: IkTargets, hold: np.ndarray, changed: np.ndarray | None = None) -> IkSolution:
+        """Waist, head and arms solved again; floating base and legs follow ``hold`` (T, nq) exactly.
+
+        With ``changed`` (T,) bool, only those frames (and the frames after each run until the
+        solution rejoins ``hold``) are solved; the others keep ``hold``.
+        """
+        reference = None if changed is None else self.placements(hold)
+        return self._sweep(targets, hold[0], reference=reference, changed=changed, hold=hold)
 
 
-def _next_true(mask: np.ndarray) -> np.ndarray:
-    """(T,) index of the first True at or after each frame (T where there is none)."""
-    n = len(mask)
-    nxt = np.full(n + 1, n)
-    for t in range(n - 1, -1, -1):
-        nxt[t] = t if mask[t] else nxt[t + 1]
-    return nxt[:n]
+__all__ = ["IkFailure", "IkSolution", "Retargeter"]

@@ -7,25 +7,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from harmon.geometry import unit
+from harmon.retarget.config import POSITION_COSTS
 from harmon.robots.model import RobotModel
 from harmon.skeleton import INDEX, LEFT_FOOT, RIGHT_FOOT
 from harmon.types import HumanMotion
-
-# IK tasks: SMPL joint -> (position cost [cost/m], orientation cost [cost/rad])
-POSITION_TASKS: dict[str, float] = {
-    "pelvis": 1.0,
-    "l_shoulder": 0.5,
-    "r_shoulder": 0.5,
-    "l_elbow": 0.8,
-    "r_elbow": 0.8,
-    "l_wrist": 1.0,
-    "r_wrist": 1.0,
-    "l_knee": 0.5,
-    "r_knee": 0.5,
-    "l_ankle": 2.0,
-    "r_ankle": 2.0,
-}
-ORIENTATION_TASKS: dict[str, float] = {"pelvis": 1.0, "spine3": 0.5, "head": 0.2, "l_ankle": 0.3, "r_ankle": 0.3}
 
 STANCE_SPEED = 0.3  # [m/s] horizontal ankle speed below which a foot may be in contact
 STANCE_HEIGHT = 0.04  # [m] ankle height above its lowest level below which a foot may be in contact
@@ -66,6 +51,8 @@ class IkTargets:
     rotations: dict[str, np.ndarray]  # SMPL joint -> (T, 3, 3)
     stance: dict[str, np.ndarray]  # "left" / "right" -> (T,) bool foot contact
 
+    level_sole_joints = ("l_ankle", "r_ankle")  # joints whose sole ``level_sole`` keeps flat
+
     @property
     def num_frames(self) -> int:
         return int(next(iter(self.positions.values())).shape[0])
@@ -97,7 +84,7 @@ def build_targets(human: HumanMotion, robot: RobotModel) -> IkTargets:
         "spine3": frame_from_axes(shoulders, chest_up),
         "head": frame_from_axes(shoulders, head_up),
     }
-    positions = {name: j[:, INDEX[name]].copy() for name in POSITION_TASKS}
+    positions = {name: j[:, INDEX[name]].copy() for name in POSITION_COSTS}
     stance = {}
     # floor: stance ankles sit at the robot's ankle height above the sole
     lows = []

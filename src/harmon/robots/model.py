@@ -121,6 +121,15 @@ class RobotModel:
                 rot[t, k] = placement.rotation
         return pos, rot
 
+    def neutral_rotations(self, frames: list[str] | tuple[str, ...]) -> np.ndarray:
+        """(F, 3, 3) world rotations of ``frames`` at zero joint angles with an identity root.
+
+        A frame's rotation times the transpose of its neutral rotation says how the frame turned
+        from the robot's neutral pose (x forward, z up for every frame).
+        """
+        q = self.to_q(np.zeros(3), np.array([1.0, 0.0, 0.0, 0.0]), self.neutral_joint_pos())
+        return self.frame_placements(q, list(frames))[1][0]
+
     def motion_frames(self, motion: RobotMotion, frames: list[str]) -> tuple[np.ndarray, np.ndarray]:
         """Forward kinematics of a robot motion: (T, F, 3) positions, (T, F, 3, 3) rotations."""
         q = self.to_q(motion.root_pos, motion.root_quat, self.reorder(motion))

@@ -1,0 +1,88 @@
+"""The editing stage's entry points into the IK: wrist offsets re-solve the upper body, nothing else.
+
+``adjust_wrists`` moves the wrist targets and solves the waist, head and arms again only where an
+offset is non-zero (each edited run continues until it rejoins the motion), with the floating base
+and the legs kept exactly. ``with_upper_body`` gives a result whose upper-body targets are those
+of another upper body (the static T pose of the vlm-only baseline), so that editing starts there.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+
+import numpy as np
+
+from harmon.geometry import wxyz_to_xyzw
+from harmon.retarget.ik import Retargeter
+from harmon.retarget.retarget import RetargetResult, expand, frame_positions, get_retargeter, keypoint_errors
+from harmon.robots.model import RobotModel, load_robot
+from harmon.types import RobotMotion
+
+SIDES = {"left": "l_wrist", "right": "r_wrist"}
+MOVED = 1e-12  # [m] an offset smaller than this leaves its frame as it is
+
+
+def reduced_q(model: RobotModel, retargeter: Retargeter, motion: RobotMotion) -> np.ndarray:
+    """(T, nq) configurations of the IK's reduced model for a robot motion."""
+    q = np.empty((motion.num_frames, retargeter.model.nq))
+    q[:, :3] = motion.root_pos
+    q[:, 3:7] = wxyz_to_xyzw(motion.root_quat)
+    q[:, 7:] = model.reorder(motion)[:, model.indices(retargeter.joint_names)]
+    return q
+
+
+def adjust_wrists(result: RetargetResult, wrist_offsets: dict[str, np.ndarray]) -> RetargetResult:
+    """Re-solve the upper body with the wrist targets moved by ``wrist_offsets``, all else unchanged.
+
+    ``wrist_offsets`` maps "left" / "right" (or "l_wrist" / "r_wrist") to (T, 3) [m] world-frame
+    displacements. Frames where every offset is zero keep their joints (unless a run of edited
+    frames before them has not rejoined the motion yet). Returns a new result; the input is not
+    modified.
+    """
+    model = load_robot(result.motion.robot)
+    targets = result.targets
+    changed = np.zeros(result.motion.num_frames, dtype=bool)
+    for side, delta in wrist_offsets.items():
+        delta = np.asarray(delta, dtype=float)
+        targets = targets.offset(SIDES.get(side, side), delta)
+        changed |= np.any(np.abs(delta) > MOVED, axis=1)
+    retargeter = get_retargeter(model)
+    old = result.motion
+    hold = reduced_q(model, retargeter, old)
+    start = time.perf_counter()
+    solution = retargeter.solve_upper_body(targets, hold, changed)
+    t_ik = time.perf_counter() - start
+    joint_pos = expand(model, solution)
+    keep = np.setdiff1d(np.arange(len(model.joint_names)), model.indices(solution.joint_names))
+    joint_pos[:, keep] = model.reorder(old)[:, keep]  # fingers (locked in IK) as they were
+    motion = model.make_motion(old.fps, joint_pos, old.root_pos, old.root_quat, text=old.text, source=old.source)
+    report = dict(result.report)
+    names = list(retargeter.config.position_costs)
+    report["keypoint_error"] = keypoint_errors(frame_positions(retargeter, solution.positions, names), targets)
+    report["seconds"] = {**report.get("seconds", {}), "ik": t_ik}
+    report["edited_frames"] = int(changed.sum())
+    return replace(result, motion=motion, targets=targets, report=report, q0=hold[0])
+
+
+def with_upper_body(result: RetargetResult, motion: RobotMotion) -> RetargetResult:
+    """``result`` with ``motion`` (the same base and legs, another upper body) as its motion, and the IK
+    targets of every task the upper body moves placed where ``motion`` puts their frames."""
+    model = load_robot(motion.robot)
+    retargeter = get_retargeter(model)
+    solution = retargeter.placements(reduced_q(model, retargeter, motion))
+    positions = dict(result.targets.positions)
+    rotations = dict(result.targets.rotations)
+    moved = retargeter.upper_body_tasks()
+    for name in moved:
+        k = solution.frames.index(retargeter.frames[name])
+        if name in positions:
+            positions[name] = solution.positions[:, k].copy()
+        if name in retargeter.config.orientation_costs:
+            rotations[name] = solution.rotations[:, k] @ retargeter.tasks.neutral[name].T
+    targets = replace(result.targets, positions=positions, rotations=rotations)
+    # q0 None: IK converges on the new upper body at frame 0 instead of starting from the old one
+    return replace(result, motion=motion, targets=targets, q0=None)
+
+
+__all__ = ["adjust_wrists", "reduced_q", "with_upper_body"]

@@ -1,0 +1,69 @@
+"""What every IK limit provides: the constrained values and their linearisation.
+
+A limit keeps ``g(q) <= 0`` for some values ``g`` (m,). One IK step ``dq`` may close a share
+``gain`` of the remaining distance: ``g(q) + G dq <= (1 - gain) g(q)`` with ``G = dg / d(dq)``
+(m, nv), that is ``G dq <= h = -gain g(q)``. ``values`` returns ``g`` so that tests can check ``G``
+against finite differences. Limits hold only constants; everything that changes from frame to
+frame comes in as arguments.
+"""
+
+from __future__ import annotations
+
+from abc import ABC, abstractmethod
+
+import numpy as np
+
+from harmon.retarget.frames import FrameKinematics
+
+
+class Limit(ABC):
+    """Linear inequalities on the tangent displacement of one IK step."""
+
+    @abstractmethod
+    def values(self, kinematics: FrameKinematics, start: np.ndarray, dt: float) -> np.ndarray:
+        """(m,) the constrained values ``g`` at the current configuration (feasible where ``<= 0``)."""
+
+    @abstractmethod
+    def compute_qp_inequalities(
+        self, kinematics: FrameKinematics, start: np.ndarray, dt: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """``G`` (m, nv) and ``h`` (m,) such that the step must satisfy ``G dq <= h``."""
+
+
+class BoxLimit(Limit):
+    """A limit on some tangent coordinates only: ``lower <= dq[indices] <= upper``.
+
+    Subclasses give the signed distances (k,) from the current configuration to the lower edge
+    (``<= 0`` when feasible) and to the upper edge (``>= 0``); the values are ``[-upper ; lower]``,
+    so ``G`` is the constant selection ``[P ; -P]`` (2k, nv), built once.
+    """
+
+    gain: float = 1.0
+
+    def __init__(self, nv: int, indices: np.ndarray) -> None:
+        self.indices = np.asarray(indices, dtype=int)  # (k,) tangent coordinates bounded
+        projection = np.eye(nv)[self.indices]
+        self.selection = np.vstack([projection, -projection])  # (2k, nv)
+        self.selection.setflags(write=False)
+
+    @abstractmethod
+    def distances(self, kinematics: FrameKinematics, start: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """Tangent distances (k,) to the lower and the upper edge."""
+
+    def bounds(self, kinematics: FrameKinematics, start: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper bounds (k,) on ``dq[indices]`` for one step (never excluding ``dq = 0``)."""
+        lower, upper = self.distances(kinematics, start, dt)
+        return self.gain * np.minimum(lower, 0.0), self.gain * np.maximum(upper, 0.0)
+
+    def values(self, kinematics: FrameKinematics, start: np.ndarray, dt: float) -> np.ndarray:
+        lower, upper = self.distances(kinematics, start, dt)
+        return np.concatenate([-upper, lower])
+
+    def compute_qp_inequalities(
+        self, kinematics: FrameKinematics, start: np.ndarray, dt: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        lower, upper = self.bounds(kinematics, start, dt)
+        return self.selection, np.concatenate([upper, -lower])
+
+
+__all__ = ["BoxLimit", "Limit"]

@@ -1,0 +1,49 @@
+"""An IK inequality keeping every sole corner on or above the floor (z = 0).
+
+A corner ``p = p_f + R_f c`` of a foot frame ``f`` moves with ``dz = (J_z + r_y J_wx - r_x J_wy) dq``
+(``r = R_f c``, Jacobians in world-aligned axes), so ``z + dz >= 0`` is one linear row per corner.
+The values are ``-z`` (feasible where ``<= 0``); a corner above the floor may close ``gain`` of its
+height in one step, one below it must come back up at once.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from harmon.retarget.floor import sole_corner_offsets
+from harmon.retarget.frames import FrameKinematics
+from harmon.retarget.limits.base import Limit
+from harmon.robots.model import RobotModel
+
+
+class FloorLimit(Limit):
+    """No sole corner of the robot's feet may go below z = 0."""
+
+    def __init__(self, kinematics: FrameKinematics, robot: RobotModel, gain: float = 0.5) -> None:
+        self.rows = np.array([kinematics.index(f) for f in robot.spec.foot_frames])  # (2,) feet
+        self.corners = sole_corner_offsets(robot)  # (4, 3) [m] in the foot frame
+        self.gain = gain
+
+    def _arms(self, kinematics: FrameKinematics) -> np.ndarray:
+        """(2, 4, 3) [m] corners relative to their foot frame, in world axes."""
+        return np.einsum("fij,kj->fki", kinematics.rot[self.rows], self.corners)
+
+    def values(self, kinematics: FrameKinematics, start: np.ndarray, dt: float) -> np.ndarray:
+        z = kinematics.pos[self.rows, 2][:, None] + self._arms(kinematics)[..., 2]
+        return -z.ravel()  # (8,)
+
+    def compute_qp_inequalities(
+        self, kinematics: FrameKinematics, start: np.ndarray, dt: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        arms = self._arms(kinematics)
+        linear, angular = kinematics.jacobians()
+        linear, angular = linear[self.rows], angular[self.rows]  # (2, 3, nv) each
+        jz = (
+            linear[:, None, 2] + arms[..., 1:2] * angular[:, None, 0] - arms[..., 0:1] * angular[:, None, 1]
+        )  # (2, 4, nv)
+        z = kinematics.pos[self.rows, 2][:, None] + arms[..., 2]  # (2, 4)
+        h = np.where(z > 0, self.gain * z, z)
+        return -jz.reshape(-1, jz.shape[-1]), h.ravel()
+
+
+__all__ = ["FloorLimit"]

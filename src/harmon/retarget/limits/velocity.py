@@ -1,0 +1,39 @@
+"""A velocity limit for a whole frame, shared by the frame's IK iterations.
+
+pink's ``VelocityLimit`` bounds one step's displacement by ``dt * v_max``. When a frame takes several
+iterations, this limit bounds their sum instead: the body joints may move at most ``dt * v_max``
+away from the frame's starting configuration ``start`` (the previous frame's solution), whatever
+the iterations before used of it. The start comes in with every call: the limit keeps no state.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+import pinocchio as pin
+
+from harmon.retarget.frames import FrameKinematics
+from harmon.retarget.limits.base import BoxLimit
+
+
+class FrameVelocityLimit(BoxLimit):
+    """``|q - start| <= margin * dt * v_max`` for the joints with a URDF velocity limit."""
+
+    def __init__(self, model: pin.Model, margin: float = 0.99) -> None:
+        indices: list[int] = []
+        for joint in model.joints[1:]:
+            span = range(joint.idx_v, joint.idx_v + joint.nv)
+            limit = model.velocityLimit[list(span)]
+            if joint.nq == joint.nv and np.all((limit > 0) & (limit < 1e20)):  # no free flyer, no zero limits
+                indices.extend(span)
+        super().__init__(model.nv, np.array(indices, dtype=int))
+        self.model = model
+        # (k,) [rad/s] a hair under the limit, so that the QP's tolerance never exceeds it
+        self.speed = model.velocityLimit[self.indices] * margin
+
+    def distances(self, kinematics: FrameKinematics, start: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+        moved = pin.difference(self.model, start, kinematics.q)[self.indices]  # (k,) since the frame's start
+        budget = self.speed * dt
+        return -budget - moved, budget - moved
+
+
+__all__ = ["FrameVelocityLimit"]

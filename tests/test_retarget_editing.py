@@ -1,0 +1,68 @@
+"""The editing stage's entry points into the IK: wrist offsets re-solve only the frames they move,
+never the base or the legs; a new upper body becomes the IK's targets."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from harmon.retarget import adjust_wrists, retarget, with_upper_body
+from tests.edit_humans import arm_raise_human
+
+
+@pytest.fixture(scope="module")
+def raised(robot):
+    return retarget(arm_raise_human(robot, side="r", peak_deg=90.0, frames=90), robot)
+
+
+def _hand(robot, motion, side="right"):
+    pos, _ = robot.motion_frames(motion, [robot.spec.keypoints[f"{side}_hand"]])
+    return pos[:, 0]
+
+
+def test_wrist_offsets_move_the_hand_only_where_they_are_non_zero(robot, raised):
+    offset = np.zeros((raised.motion.num_frames, 3))
+    offset[35:55, 2] = 0.10  # 10 cm up while the arm is held out
+    edited = adjust_wrists(raised, {"right": offset})
+    before, after = _hand(robot, raised.motion), _hand(robot, edited.motion)
+    rise = 100 * (after[45, 2] - before[45, 2])
+    assert 7.0 < rise < 11.0, f"the right hand rose {rise:.1f} cm"
+    assert np.array_equal(edited.motion.joint_pos[:35], raised.motion.joint_pos[:35])
+    unchanged = np.all(edited.motion.joint_pos == raised.motion.joint_pos, axis=1)
+    assert unchanged[-20:].all(), "frames long after the edit were solved again"
+    assert edited.report["edited_frames"] == 20
+    assert (
+        np.max(np.linalg.norm(_hand(robot, edited.motion, "left") - _hand(robot, raised.motion, "left"), axis=1)) < 0.01
+    )
+
+
+def test_wrist_offsets_never_move_the_base_or_the_legs(robot, raised):
+    offset = np.tile([0.0, -0.15, 0.05], (raised.motion.num_frames, 1))
+    edited = adjust_wrists(raised, {"left": offset})
+    legs = robot.group_indices("legs")
+    assert np.array_equal(edited.motion.root_pos, raised.motion.root_pos)
+    assert np.allclose(edited.motion.root_quat, raised.motion.root_quat, rtol=0, atol=1e-12)
+    assert np.array_equal(edited.motion.joint_pos[:, legs], raised.motion.joint_pos[:, legs])
+    assert raised.report["keypoint_error"] != edited.report["keypoint_error"]
+
+
+def test_zero_offsets_change_nothing(robot, raised):
+    edited = adjust_wrists(raised, {"left": np.zeros((raised.motion.num_frames, 3))})
+    assert np.array_equal(edited.motion.joint_pos, raised.motion.joint_pos)
+    assert edited.report["edited_frames"] == 0
+
+
+def test_a_new_upper_body_becomes_the_targets_of_the_tasks_it_moves(robot, raised):
+    q = robot.reorder(raised.motion).copy()
+    q[:, robot.group_indices("left_arm")] = robot.t_pose_joint_pos()[robot.group_indices("left_arm")]
+    t_pose_arm = raised.motion.__class__(**{**raised.motion.__dict__, "joint_pos": robot.apply_mimic(q)})
+    rebased = with_upper_body(raised, t_pose_arm)
+    elbow, _ = robot.motion_frames(t_pose_arm, [robot.spec.retarget_frames["l_elbow"]])
+    assert np.allclose(rebased.targets.positions["l_elbow"], elbow[:, 0])
+    for name in ("pelvis", "l_knee", "r_ankle"):
+        assert np.array_equal(rebased.targets.positions[name], raised.targets.positions[name])
+    assert rebased.motion is t_pose_arm and rebased.q0 is None
+    # solving the rebased result again with no offset keeps the T-pose arm
+    again = adjust_wrists(rebased, {"left": np.full((raised.motion.num_frames, 3), 1e-9)})
+    arm = robot.group_indices("left_arm")
+    assert np.max(np.abs(again.motion.joint_pos[:, arm] - t_pose_arm.joint_pos[:, arm])) < np.radians(3)
