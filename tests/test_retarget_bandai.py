@@ -124,3 +124,17 @@ def test_bow_pitches_the_torso_forward(shared_data):
     up = rot[:, 0, :, 2]
     pitch = np.degrees(np.arctan2(up[:, 0], up[:, 2]))
     assert pitch.max() > 25
+
+
+def test_captured_walks_plant_their_feet(shared_data):
+    """Soles within 5 mm of the floor moved faster than 0.3 m/s on 31 % of such frames of the walk
+    (heel strikes and toe-offs the ankle-only contact test missed, toes scraping in swing)."""
+    from harmon.quality import assess
+
+    shares = {}
+    for label in ("walk", "walk-turn-left", "kick"):
+        result = _retargeted(_clip(shared_data, label))
+        feet = assess(result.motion, targets=result.targets, collisions=False).metrics["feet"]
+        shares[label] = round(feet["sliding_share"], 3)
+    assert max(shares.values()) <= 0.05, shares
+    assert np.mean(list(shares.values())) <= 0.03, shares

@@ -22,15 +22,16 @@ def _hand(robot, motion, side="right"):
 
 def test_wrist_offsets_move_the_hand_only_where_they_are_non_zero(robot, raised):
     offset = np.zeros((raised.motion.num_frames, 3))
-    offset[35:55, 2] = 0.10  # 10 cm up while the arm is held out
+    offset[30:45, 2] = 0.10  # 10 cm up while the arm is held out
     edited = adjust_wrists(raised, {"right": offset})
     before, after = _hand(robot, raised.motion), _hand(robot, edited.motion)
-    rise = 100 * (after[45, 2] - before[45, 2])
+    rise = 100 * (after[40, 2] - before[40, 2])
     assert 7.0 < rise < 11.0, f"the right hand rose {rise:.1f} cm"
-    assert np.array_equal(edited.motion.joint_pos[:35], raised.motion.joint_pos[:35])
+    assert np.array_equal(edited.motion.joint_pos[:30], raised.motion.joint_pos[:30])
     unchanged = np.all(edited.motion.joint_pos == raised.motion.joint_pos, axis=1)
-    assert unchanged[-20:].all(), "frames long after the edit were solved again"
-    assert edited.report["edited_frames"] == 20
+    assert unchanged[-10:].all(), "frames long after the edit were solved again"
+    assert np.max(np.linalg.norm(after[60:] - before[60:], axis=1)) < 0.01  # the hand is back where it was
+    assert edited.report["edited_frames"] == 15
     assert (
         np.max(np.linalg.norm(_hand(robot, edited.motion, "left") - _hand(robot, raised.motion, "left"), axis=1)) < 0.01
     )

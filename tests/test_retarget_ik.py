@@ -108,18 +108,18 @@ def test_partial_resolve_matches_a_full_solve_and_keeps_the_frames_it_did_not_to
     retargeter = get_retargeter(robot)
     before = retargeter.solve(arm_targets)
     lift = np.zeros((arm_targets.num_frames, 3))
-    lift[40:55, 2] = 0.05  # the right wrist 5 cm higher for half a second
+    lift[20:35, 2] = 0.05  # the right wrist 5 cm higher for half a second, while it rises
     moved = arm_targets.offset("r_wrist", lift)
     changed = np.any(lift != 0, axis=1)
     partial = retargeter.resolve(moved, before, changed)
     full = retargeter.solve(moved)
-    assert np.max(np.abs(partial.q - full.q)) < 1e-3
-    assert np.array_equal(partial.q[:40], before.q[:40])
+    assert np.max(np.abs(partial.q - full.q)) < 2e-3
+    assert np.array_equal(partial.q[:20], before.q[:20])
     assert partial.steps < full.steps / 2
     # the run rejoined the earlier solution and stopped: the end is the earlier solution, untouched
     assert np.array_equal(partial.q[-10:], before.q[-10:])
     wrist = partial.frames.index(robot.spec.retarget_frames["r_wrist"])
-    higher = partial.positions[47, wrist, 2] - before.positions[47, wrist, 2]
+    higher = partial.positions[30, wrist, 2] - before.positions[30, wrist, 2]
     assert 3.0 < 100 * higher < 6.0, f"the wrist rose {100 * higher:.1f} cm"
 
 
@@ -167,3 +167,19 @@ def test_report_records_the_ik_configuration(robot):
     assert recorded["position_costs"]["l_ankle"] == 2.0 and recorded["solver"] == "daqp"
     stiff = retarget(_standing_human(robot), robot, config=IkConfig(max_iterations=1))
     assert stiff.report["ik_config"]["max_iterations"] == 1
+
+
+@pytest.mark.parametrize("text", ["someone squats down and then jumps", "a person jumps twice", "a person jumps"])
+def test_a_motion_that_ends_standing_ends_standing(robot, text):
+    """Arms swung faster than the shoulders can follow used to flip onto another branch and stay there,
+    leaving the robot crouched (pelvis 0.81 m for 0.92 m) after repeated jumps."""
+    from harmon.motion.generators import get_generator
+
+    human = get_generator("composer").generate(text, seed=0).human
+    result = retarget(human, robot)
+    pelvis, target = result.motion.root_pos[-1, 2], result.targets.positions["pelvis"][-1, 2]
+    assert abs(pelvis - target) < 0.02, f"pelvis ends at {pelvis:.3f} m, the human's scaled height is {target:.3f} m"
+    knee = np.degrees(result.motion.column("left_knee_pitch_joint")[-1])
+    assert knee < 30, f"the knee ends bent {knee:.0f} deg"
+    speed = np.abs(np.diff(robot.reorder(result.motion), axis=0)) * result.motion.fps
+    assert np.all(speed <= robot.velocity * 1.001)

@@ -28,6 +28,7 @@ COMMANDS: dict[str, str] = {
     "eval": "eval",
     "execute": "execute",
     "render": "render",
+    "check": "check",
 }
 
 
@@ -43,7 +44,7 @@ _register()
 def main(argv: list[str] | None = None) -> int:
     logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
     try:
-        app(args=argv, standalone_mode=False)
+        code = app(args=argv, standalone_mode=False)  # a command's typer.Exit(code) comes back here
     except HarmonError as exc:
         print(f"harmon: error: {exc}", file=sys.stderr)
         return 2
@@ -61,7 +62,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"harmon: error: {exc.format_message()}", file=sys.stderr)
             return 2
         raise
-    return 0
+    return code if isinstance(code, int) else 0
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -67,9 +67,13 @@ def _retarget_stage(
 
             fit = fit_smpl_motion(human, smpl_model, model)
         result = retarget(human, model, fit=fit, progress=_stage_progress(progress, "retarget"))
+    from harmon.quality import assess
+
+    with report.stage("quality"):
+        quality = assess(result.motion, human, targets=result.targets, robot=model)
     report.set("frames", result.motion.num_frames)
     report.set("fps", result.motion.fps)
-    report.set("retarget", result.report)
+    report.set("retarget", {**result.report, "quality": quality.as_dict()})
     return result
 
 

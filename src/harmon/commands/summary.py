@@ -17,5 +17,14 @@ def print_summary(result: RunResult) -> None:
         f" on {result.motion.robot}; keypoint error mean {err.get('mean_cm', float('nan')):.1f} cm,"
         f" max {err.get('max_cm', float('nan')):.1f} cm; {stages}"
     )
+    quality = report.get("retarget", {}).get("quality")
+    if quality:
+        checks = quality["checks"]
+        failed = [c for c in checks if c["passed"] is False]
+        shown = "; ".join(f"{c['metric']} {c['value']:.3g} (limit {c['op']} {c['threshold']:g})" for c in failed)
+        console.print(
+            f"  quality: {len(checks) - len(failed)} / {len(checks)} checks pass"
+            + (f"; failed: {shown}" if failed else "")
+        )
     for name, path in sorted(result.files.items()):
         console.print(f"  {name}: {path.name if path.parent == result.out else path}")

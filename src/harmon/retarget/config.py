@@ -21,8 +21,8 @@ POSITION_COSTS: MappingProxyType[str, float] = MappingProxyType(
         "r_elbow": 0.8,
         "l_wrist": 1.0,
         "r_wrist": 1.0,
-        "l_knee": 0.5,
-        "r_knee": 0.5,
+        "l_knee": 1.5,  # knees decide thigh and shank directions: followed closely
+        "r_knee": 1.5,
         "l_ankle": 2.0,
         "r_ankle": 2.0,
     }
@@ -43,6 +43,8 @@ class IkConfig:
     # [cost]/[rad] wrists have no target; near a straight elbow their yaw shares an axis with the
     # shoulder's and would otherwise spin freely
     wrist_posture_cost: float = 0.3
+    catch_up_cost: float = 1.0  # [cost]/[rad] pull towards the ideal configuration where the robot is too slow
+    step_cost: float = 0.03  # [cost]/[rad] on every body joint's step: keeps joints the tasks barely see still
     lm_damping: float = 1e-6  # Levenberg-Marquardt damping, times the squared residual [cost]^2
     damping: float = 1e-12  # Tikhonov damping on every tangent coordinate
     solver: str = "daqp"
@@ -52,7 +54,7 @@ class IkConfig:
     tolerance: float = 0.02  # [m] a frame stops iterating once the convergence frames are this close
     convergence_tasks: tuple[str, ...] = ("pelvis", "l_wrist", "r_wrist", "l_ankle", "r_ankle")
     progress: float = 0.7  # stop iterating when an iteration removes less than 30 % of the remaining error
-    rejoin_tolerance: float = 1e-4  # [rad] or [m]: a partial re-solve has rejoined the earlier solution
+    rejoin_tolerance: float = 1e-3  # [rad] or [m]: a partial re-solve has rejoined the earlier solution
     configuration_gain: float = 0.5  # share of the distance to a joint limit one step may close
     speed_margin: float = 0.99  # share of the URDF velocity limit the IK may use
     floor_gain: float = 0.5  # share of the distance to the floor one step may close

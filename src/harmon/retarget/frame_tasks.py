@@ -29,6 +29,7 @@ class StackedTargets:
     positions: np.ndarray  # (T, P, 3) [m] position targets
     rotations: np.ndarray  # (T, O, 3, 3) target frame rotations (neutral rotation included)
     orientation_cost: np.ndarray  # (T, O) [cost]/[rad], zero where a task is off
+    clearance: np.ndarray  # (T, 2) [m] least height of the left and right sole's corners
 
     @property
     def num_frames(self) -> int:
@@ -74,7 +75,10 @@ class FrameTasks:
                 cost[:, k] = 0.0
             if name in targets.level_sole_joints:
                 cost[:, k] *= targets.level_sole(name)
-        return StackedTargets(positions=positions, rotations=rotations, orientation_cost=cost)
+        clearance = np.stack(
+            [np.where(targets.stance[s], 0.0, targets.clearance[s]) for s in ("left", "right")], axis=1
+        )
+        return StackedTargets(positions=positions, rotations=rotations, orientation_cost=cost, clearance=clearance)
 
     def position_errors(self, kinematics: FrameKinematics, targets: StackedTargets, t: int) -> np.ndarray:
         """(P, 3) [m] target minus current position of every position task at frame ``t``."""

@@ -51,6 +51,43 @@ class IkSolution:
     positions: np.ndarray  # (T, F, 3) [m] world positions of those frames at the solution
     rotations: np.ndarray  # (T, F, 3, 3) their world rotations
     steps: int = 0  # QP steps taken
+    ideal: np.ndarray | None = None  # (T, nq) the ideal chain (no velocity limit), ``q`` where within it
+
+
+@dataclass
+class _Output:
+    """The arrays a sweep fills, frame by frame."""
+
+    q: np.ndarray  # (T, nq)
+    ideal: np.ndarray  # (T, nq)
+    positions: np.ndarray  # (T, F, 3)
+    rotations: np.ndarray  # (T, F, 3, 3)
+
+    def __init__(self, n: int, nq: int, frames: int) -> None:
+        self.q = np.empty((n, nq))
+        self.ideal = np.empty((n, nq))
+        self.positions = np.empty((n, frames, 3))
+        self.rotations = np.empty((n, frames, 3, 3))
+
+    @classmethod
+    def of(cls, reference: IkSolution) -> _Output:
+        out = cls.__new__(cls)
+        out.q = reference.q.copy()
+        out.ideal = (reference.q if reference.ideal is None else reference.ideal).copy()
+        out.positions = reference.positions.copy()
+        out.rotations = reference.rotations.copy()
+        return out
+
+    def rejoins(self, t: int, q: np.ndarray, ideal: np.ndarray, config: IkConfig) -> bool:
+        """Whether a re-solve at frame ``t`` is back on the reference it started from."""
+        tol = config.rejoin_tolerance
+        return bool(np.max(np.abs(q - self.q[t])) < tol and np.max(np.abs(ideal - self.ideal[t])) < tol)
+
+    def set(self, t: int, kin: FrameKinematics, ideal: np.ndarray) -> None:
+        self.q[t], self.ideal[t], self.positions[t], self.rotations[t] = kin.q, ideal, kin.pos, kin.rot
+
+    def solution(self, joint_names: tuple[str, ...], frames: tuple[str, ...], steps: int) -> IkSolution:
+        return IkSolution(self.q, joint_names, frames, self.positions, self.rotations, steps, self.ideal)
 
 
 class Retargeter:
@@ -71,6 +108,10 @@ class Retargeter:
         neutral = robot.neutral_rotations([self.frames[n] for n in names])
         self.tasks = FrameTasks(self.kinematics, self.frames, dict(zip(names, neutral, strict=True)), self.config)
         self.posture = PostureTask(self.model, self._posture_cost())
+        self._step_weight = (
+            np.r_[np.zeros(6), np.full(self.model.nv - 6, self.config.step_cost**2)] + self.config.damping
+        )
+        self._catch_up_cost = np.r_[np.zeros(6), np.full(self.model.nv - 6, self.config.catch_up_cost)]
         self.configuration_limit = ConfigurationLimit(self.model, self.config.configuration_gain)
         self.velocity_limit = FrameVelocityLimit(self.model, self.config.speed_margin)
         self.floor_limit = FloorLimit(self.kinematics, robot, self.config.floor_gain)
@@ -130,13 +171,15 @@ class Retargeter:
         errors: np.ndarray,
         *,
         velocity: bool,
-        floor: bool,
         free: np.ndarray | None,
+        toward: PostureTask | None,
     ) -> None:
         kin = self.kinematics
         hessian, linear = self.tasks.objective(kin, targets, t, errors)
         self.posture.add_to(hessian, linear, kin.q)
-        hessian.flat[:: hessian.shape[0] + 1] += self.config.damping
+        if toward is not None:
+            toward.add_to(hessian, linear, kin.q)
+        hessian.flat[:: hessian.shape[0] + 1] += self._step_weight
         lower = np.full(self.model.nv, -np.inf)
         upper = np.full(self.model.nv, np.inf)
         limits = [self.configuration_limit, self.velocity_limit] if velocity else [self.configuration_limit]
@@ -144,9 +187,9 @@ class Retargeter:
             lo, hi = limit.bounds(kin, start, dt)
             lower[limit.indices] = np.maximum(lower[limit.indices], lo)
             upper[limit.indices] = np.minimum(upper[limit.indices], hi)
-        rows, bound = self.floor_limit.compute_qp_inequalities(kin, start, dt) if floor else (None, None)
         try:
-            if free is None:
+            if free is None:  # the whole body: the soles stay above the floor, swinging ones clear it
+                rows, bound = self.floor_limit.compute_qp_inequalities(kin, start, dt, targets.clearance[t])
                 dq = solve_qp(hessian, linear, lower, upper, rows, bound)
             else:
                 dq = np.zeros(self.model.nv)
@@ -159,28 +202,65 @@ class Retargeter:
         kin.update(q)
         self.steps += 1
 
-    def _solve_frame(
-        self, targets: StackedTargets, t: int, dt: float, *, warm_up: bool = False, free: np.ndarray | None = None
+    def _iterate(
+        self,
+        targets: StackedTargets,
+        t: int,
+        dt: float,
+        *,
+        velocity: bool,
+        free: np.ndarray | None,
+        toward: PostureTask | None = None,
     ) -> None:
         """In place on ``self.kinematics``: frame ``t`` solved from the configuration it holds."""
         cfg = self.config
         start = self.kinematics.q
         errors = self.tasks.position_errors(self.kinematics, targets, t)
-        if warm_up:  # no previous frame: converge from the standing pose, velocity limits do not apply
-            for _ in range(cfg.warmup_iterations):
-                before = self.kinematics.q
-                self._step(targets, t, start, dt, errors, velocity=False, floor=False, free=free)
-                errors = self.tasks.position_errors(self.kinematics, targets, t)
-                if np.max(np.abs(pin.difference(self.model, before, self.kinematics.q))) < cfg.warmup_step:
-                    break
-            return
         error = np.inf
         for _ in range(cfg.max_iterations):
-            self._step(targets, t, start, dt, errors, velocity=True, floor=free is None, free=free)
+            self._step(targets, t, start, dt, errors, velocity=velocity, free=free, toward=toward)
             errors = self.tasks.position_errors(self.kinematics, targets, t)
             previous, error = error, self.tasks.convergence_error(errors)
             if error < cfg.tolerance or error > cfg.progress * previous:
                 break  # close enough, or another iteration would not help much
+
+    def _warm_up(self, targets: StackedTargets, dt: float, free: np.ndarray | None) -> None:
+        """Frame 0 converged from the configuration held (no previous frame, no velocity limit)."""
+        start = self.kinematics.q
+        errors = self.tasks.position_errors(self.kinematics, targets, 0)
+        for _ in range(self.config.warmup_iterations):
+            before = self.kinematics.q
+            self._step(targets, 0, start, dt, errors, velocity=False, free=free, toward=None)
+            errors = self.tasks.position_errors(self.kinematics, targets, 0)
+            if np.max(np.abs(pin.difference(self.model, before, self.kinematics.q))) < self.config.warmup_step:
+                break
+
+    def _frame(
+        self, targets: StackedTargets, t: int, dt: float, ideal: np.ndarray, free: np.ndarray | None
+    ) -> np.ndarray:
+        """Frame ``t`` from the previous solution held in ``self.kinematics``; returns the new ideal.
+
+        Two chains run side by side. The ideal one tracks the targets without the velocity limit,
+        warm-started from its own previous frame ``ideal`` (nq,); where it stays within the velocity
+        budget of the previous solution, it is the solution. Where it would move faster, the
+        solution moves within the budget and is pulled towards the ideal configuration in joint
+        space, so that a robot too slow for the human keeps to the same arm and leg branches and
+        catches up along them, instead of finding another way to its targets that it then cannot
+        leave (an arm swung over the shoulder's limit).
+        """
+        kin = self.kinematics
+        previous = kin.q
+        if not np.array_equal(ideal, previous):
+            kin.update(ideal)
+        self._iterate(targets, t, dt, velocity=False, free=free)
+        ideal = kin.q
+        to_lower, to_upper = self.velocity_limit.distances(kin, previous, dt)
+        if np.all(to_lower <= 0.0) and np.all(to_upper >= 0.0):  # within the budget: the ideal is the solution
+            return ideal
+        kin.update(previous)
+        toward = PostureTask(self.model, self._catch_up_cost, ideal)
+        self._iterate(targets, t, dt, velocity=True, free=free, toward=toward)
+        return ideal
 
     # ---- whole motions -----------------------------------------------------------------------
     def _sweep(
@@ -199,38 +279,39 @@ class Retargeter:
         n, dt, kin = stacked.num_frames, 1.0 / targets.fps, self.kinematics
         free = None if hold is None else self._upper_v
         todo = np.ones(n, dtype=bool) if changed is None else np.asarray(changed, dtype=bool)
-        if reference is None:
-            q_out = np.empty((n, self.model.nq))
-            pos = np.empty((n, len(kin.frames), 3))
-            rot = np.empty((n, len(kin.frames), 3, 3))
-        else:
-            q_out, pos, rot = reference.q.copy(), reference.positions.copy(), reference.rotations.copy()
+        out = _Output(n, self.model.nq, len(kin.frames)) if reference is None else _Output.of(reference)
         self.steps = 0
         t = 0
         while t < n:
             if not todo[t]:
                 t += 1
                 continue
-            first = q_out[t - 1] if t > 0 else (self.initial_q(targets) if start is None else start)
-            kin.update(first)
+            if t > 0:
+                kin.update(out.q[t - 1])
+                ideal = out.ideal[t - 1]
+            else:
+                kin.update(self.initial_q(targets) if start is None else start)
+                ideal = kin.q
             while t < n:
                 if hold is not None:
                     q = kin.q.copy()
                     q[self._held_q] = hold[t, self._held_q]
+                    ideal = ideal.copy()
+                    ideal[self._held_q] = hold[t, self._held_q]
                     kin.update(q)
-                self._solve_frame(stacked, t, dt, warm_up=t == 0 and start is None, free=free)
-                rejoined = (
-                    reference is not None
-                    and not todo[t]
-                    and (np.max(np.abs(kin.q - reference.q[t])) < self.config.rejoin_tolerance)
-                )
-                q_out[t], pos[t], rot[t] = kin.q, kin.pos, kin.rot
+                if t == 0 and start is None:
+                    self._warm_up(stacked, dt, free)
+                    ideal = kin.q
+                else:
+                    ideal = self._frame(stacked, t, dt, ideal, free)
+                rejoined = reference is not None and not todo[t] and out.rejoins(t, kin.q, ideal, self.config)
+                out.set(t, kin, ideal)
                 if progress is not None:
                     progress(t + 1, n)
                 t += 1
                 if rejoined:
                     break
-        return IkSolution(q_out, self.joint_names, kin.frames, pos, rot, self.steps)
+        return out.solution(self.joint_names, kin.frames, self.steps)
 
     def placements(self, q: np.ndarray) -> IkSolution:
         """The configurations ``q`` (T, nq) as a solution, with their frame placements."""
@@ -240,7 +321,8 @@ class Retargeter:
         for t, qt in enumerate(q):
             kin.update(qt)
             pos[t], rot[t] = kin.pos, kin.rot
-        return IkSolution(np.array(q, dtype=float), self.joint_names, kin.frames, pos, rot)
+        q = np.array(q, dtype=float)
+        return IkSolution(q, self.joint_names, kin.frames, pos, rot, ideal=q)
 
     def solve(self, targets: IkTargets, q0: np.ndarray | None = None, progress: Progress | None = None) -> IkSolution:
         """Every frame; ``q0`` (nq,) warm-starts frame 0 (else it converges from the standing pose)."""

@@ -57,8 +57,9 @@ def sole_heights(retargeter: Retargeter, solution: IkSolution) -> dict[str, np.n
 def raise_swing_feet(
     targets: IkTargets, soles: dict[str, np.ndarray], contact: np.ndarray, tolerance: float
 ) -> tuple[IkTargets, np.ndarray] | None:
-    """Targets with swinging ankles lifted where they would sink more than ``tolerance`` [m], and the
-    (T,) mask of frames changed; None if no foot sinks."""
+    """Targets with swinging ankles lifted where their sole would sink more than ``tolerance`` [m] once
+    the motion is lowered by ``contact`` (T,) [m], and the (T,) mask of frames changed; None if no
+    foot does."""
     positions = dict(targets.positions)
     changed = np.zeros(targets.num_frames, dtype=bool)
     for side, ankle in (("left", "l_ankle"), ("right", "r_ankle")):
@@ -67,7 +68,7 @@ def raise_swing_feet(
             continue
         lift = np.convolve(np.pad(sink, 3, mode="edge"), np.ones(7) / 7, mode="valid")
         lift = np.maximum(lift, sink) + LIFT_MARGIN
-        lift = np.where(lift > LIFT_MARGIN + 1e-9, lift, 0.0)
+        lift = np.where((lift > LIFT_MARGIN + 1e-9) & ~targets.stance[side], lift, 0.0)  # stance soles stay down
         positions[ankle] = positions[ankle] + np.outer(lift, [0.0, 0.0, 1.0])
         changed |= lift > 0
     if not changed.any():

@@ -2,18 +2,17 @@
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from harmon.geometry import unit
 from harmon.retarget.config import POSITION_COSTS
+from harmon.retarget.footing import approach, plant, stance_mask, swing_clearance
 from harmon.robots.model import RobotModel
 from harmon.skeleton import INDEX, LEFT_FOOT, RIGHT_FOOT
 from harmon.types import HumanMotion
 
-STANCE_SPEED = 0.3  # [m/s] horizontal ankle speed below which a foot may be in contact
-STANCE_HEIGHT = 0.04  # [m] ankle height above its lowest level below which a foot may be in contact
 LEVEL_HEIGHT = 0.03  # [m] a sole this close to the floor is kept level even while it moves
 
 
@@ -34,14 +33,6 @@ def yaw_frames(forward: np.ndarray) -> np.ndarray:
     return np.stack([f, np.cross(z, f), z], axis=-1)
 
 
-def stance_mask(ankle: np.ndarray, fps: float) -> np.ndarray:
-    """(T,) bool: the foot whose ankle path is ``ankle`` (T, 3) rests on the floor."""
-    vel = np.gradient(ankle[:, :2], axis=0) * fps if len(ankle) > 1 else np.zeros((1, 2))
-    speed = np.linalg.norm(vel, axis=-1)
-    low = ankle[:, 2] < np.percentile(ankle[:, 2], 5) + STANCE_HEIGHT
-    return (speed < STANCE_SPEED) & low
-
-
 @dataclass(frozen=True)
 class IkTargets:
     """World-frame targets for every IK task, one per frame."""
@@ -50,6 +41,8 @@ class IkTargets:
     positions: dict[str, np.ndarray]  # SMPL joint -> (T, 3) [m]
     rotations: dict[str, np.ndarray]  # SMPL joint -> (T, 3, 3)
     stance: dict[str, np.ndarray]  # "left" / "right" -> (T,) bool foot contact
+    # "left" / "right" -> (T,) [m] height the lowest sole corner of a swinging foot should keep
+    clearance: dict[str, np.ndarray] = field(default_factory=dict)
 
     level_sole_joints = ("l_ankle", "r_ankle")  # joints whose sole ``level_sole`` keeps flat
 
@@ -63,6 +56,10 @@ class IkTargets:
         z = self.positions[ankle][:, 2]
         return self.stance[side] | (z < z.min() + LEVEL_HEIGHT)
 
+    def __post_init__(self) -> None:
+        for side in ("left", "right"):
+            self.clearance.setdefault(side, np.zeros(self.num_frames))
+
     def offset(self, joint: str, delta: np.ndarray) -> IkTargets:
         """Copy with ``delta`` (T, 3) [m] added to the position target of ``joint``."""
         positions = dict(self.positions)
@@ -71,7 +68,7 @@ class IkTargets:
 
 
 def build_targets(human: HumanMotion, robot: RobotModel) -> IkTargets:
-    """IK targets from a robot-sized human motion; soles planted during contact."""
+    """IK targets from a robot-sized human motion; soles planted during contact (``footing``)."""
     j = human.joints
     sole = robot.spec.sole_offset
     left_hip_axis = j[:, INDEX["l_hip"]] - j[:, INDEX["r_hip"]]
@@ -85,7 +82,8 @@ def build_targets(human: HumanMotion, robot: RobotModel) -> IkTargets:
         "head": frame_from_axes(shoulders, head_up),
     }
     positions = {name: j[:, INDEX[name]].copy() for name in POSITION_COSTS}
-    stance = {}
+    stance: dict[str, np.ndarray] = {}
+    clearance: dict[str, np.ndarray] = {}
     # floor: stance ankles sit at the robot's ankle height above the sole
     lows = []
     for side, (ankle_i, _foot_i) in (("left", LEFT_FOOT), ("right", RIGHT_FOOT)):
@@ -99,22 +97,8 @@ def build_targets(human: HumanMotion, robot: RobotModel) -> IkTargets:
         name = f"{side[0]}_ankle"
         ankle = positions[name]
         ankle[:, 2] = np.maximum(ankle[:, 2], sole)
-        _plant(ankle, stance[side], sole)
         rotations[name] = yaw_frames(j[:, foot_i] - j[:, ankle_i])
-    return IkTargets(fps=human.fps, positions=positions, rotations=rotations, stance=stance)
-
-
-def _plant(ankle: np.ndarray, mask: np.ndarray, sole: float) -> None:
-    """In place: each contact run keeps its mean horizontal position and the sole height."""
-    t = 0
-    n = len(mask)
-    while t < n:
-        if not mask[t]:
-            t += 1
-            continue
-        end = t
-        while end < n and mask[end]:
-            end += 1
-        ankle[t:end, :2] = ankle[t:end, :2].mean(axis=0)
-        ankle[t:end, 2] = sole
-        t = end
+        plant(ankle, rotations[name], stance[side], sole)
+        approach(ankle, stance[side], sole)
+        clearance[side] = swing_clearance(ankle, sole)
+    return IkTargets(fps=human.fps, positions=positions, rotations=rotations, stance=stance, clearance=clearance)

@@ -1,9 +1,11 @@
-"""An IK inequality keeping every sole corner on or above the floor (z = 0).
+"""An IK inequality keeping every sole corner on or above the floor (z = 0), or a given height.
 
 A corner ``p = p_f + R_f c`` of a foot frame ``f`` moves with ``dz = (J_z + r_y J_wx - r_x J_wy) dq``
 (``r = R_f c``, Jacobians in world-aligned axes), so ``z + dz >= 0`` is one linear row per corner.
-The values are ``-z`` (feasible where ``<= 0``); a corner above the floor may close ``gain`` of its
-height in one step, one below it must come back up at once.
+The values are ``heights - z`` (feasible where ``<= 0``): a corner above its least height may close
+``gain`` of the gap in one step, one below it must come back up by ``gain`` of the gap at once (at
+the floor itself, all of it). ``heights`` (2,) [m] per foot default to zero: a swinging foot is
+given its clearance.
 """
 
 from __future__ import annotations
@@ -28,12 +30,15 @@ class FloorLimit(Limit):
         """(2, 4, 3) [m] corners relative to their foot frame, in world axes."""
         return np.einsum("fij,kj->fki", kinematics.rot[self.rows], self.corners)
 
-    def values(self, kinematics: FrameKinematics, start: np.ndarray, dt: float) -> np.ndarray:
-        z = kinematics.pos[self.rows, 2][:, None] + self._arms(kinematics)[..., 2]
-        return -z.ravel()  # (8,)
+    def values(
+        self, kinematics: FrameKinematics, start: np.ndarray, dt: float, heights: np.ndarray | None = None
+    ) -> np.ndarray:
+        z = kinematics.pos[self.rows, 2][:, None] + self._arms(kinematics)[..., 2]  # (2, 4)
+        least = np.zeros((2, 1)) if heights is None else np.asarray(heights, dtype=float)[:, None]
+        return (least - z).ravel()  # (8,)
 
     def compute_qp_inequalities(
-        self, kinematics: FrameKinematics, start: np.ndarray, dt: float
+        self, kinematics: FrameKinematics, start: np.ndarray, dt: float, heights: np.ndarray | None = None
     ) -> tuple[np.ndarray, np.ndarray]:
         arms = self._arms(kinematics)
         linear, angular = kinematics.jacobians()
@@ -42,7 +47,11 @@ class FloorLimit(Limit):
             linear[:, None, 2] + arms[..., 1:2] * angular[:, None, 0] - arms[..., 0:1] * angular[:, None, 1]
         )  # (2, 4, nv)
         z = kinematics.pos[self.rows, 2][:, None] + arms[..., 2]  # (2, 4)
-        h = np.where(z > 0, self.gain * z, z)
+        least = np.zeros((2, 1)) if heights is None else np.asarray(heights, dtype=float)[:, None]
+        gap = z - least
+        # above: close a share of the gap; below the floor: come back up at once; below a clearance
+        # (but above the floor): come up by a share of the gap, never forced through the floor
+        h = np.where(gap > 0, self.gain * gap, np.where(z < 0, z, self.gain * gap))
         return -jz.reshape(-1, jz.shape[-1]), h.ravel()
 
 

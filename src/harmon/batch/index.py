@@ -1,0 +1,72 @@
+"""``OUT/index.jsonl``: one JSON line per input of a batch, appended as each input finishes.
+
+Fields: ``input`` (path as given), ``output`` (folder below OUT), ``status`` ("done" or "failed"),
+``frames``, ``seconds``, ``metrics`` (the quality checks: metric -> value, and ``passed``), ``error``
+(the reason of a failure), ``sha256`` (of the input's content) and ``options`` (a digest of the
+retargeting options). Lines are flushed one by one, so a batch killed half way keeps every input
+it finished; a later line for the same input replaces an earlier one, and a finished batch
+rewrites the file with one line per input.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+FILE_NAME = "index.jsonl"
+
+
+@dataclass(frozen=True)
+class Record:
+    input: str
+    output: str
+    status: str  # "done" | "failed"
+    sha256: str
+    options: str
+    frames: int | None = None
+    seconds: float = 0.0
+    metrics: dict[str, Any] | None = None
+    error: str | None = None
+
+    def as_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+class Index:
+    """The index file of an output folder."""
+
+    def __init__(self, out: Path) -> None:
+        self.path = Path(out) / FILE_NAME
+
+    def load(self) -> dict[str, Record]:
+        """input -> its latest record; unreadable lines (a line cut by a kill) are ignored."""
+        records: dict[str, Record] = {}
+        if not self.path.is_file():
+            return records
+        for line in self.path.read_text().splitlines():
+            try:
+                raw = json.loads(line)
+                record = Record(**raw)
+            except (json.JSONDecodeError, TypeError):
+                continue
+            records[record.input] = record
+        return records
+
+    def append(self, record: Record) -> None:
+        self.path.parent.mkdir(parents=True, exist_ok=True)
+        with open(self.path, "a") as fh:
+            fh.write(json.dumps(record.as_dict(), sort_keys=True) + "\n")
+            fh.flush()
+            os.fsync(fh.fileno())
+
+    def rewrite(self, records: list[Record]) -> None:
+        """Replace the file by one line per record (through a temporary file)."""
+        tmp = self.path.with_suffix(".jsonl.tmp")
+        tmp.write_text("".join(json.dumps(r.as_dict(), sort_keys=True) + "\n" for r in records))
+        os.replace(tmp, self.path)
+
+
+__all__ = ["FILE_NAME", "Index", "Record"]

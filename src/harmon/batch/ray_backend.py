@@ -1,0 +1,33 @@
+"""Running a batch's tasks as Ray tasks on an existing cluster (``pip install "harmon[ray]"``).
+
+Every node must see the inputs and the output folder at the same paths (shared storage) and have
+Harmon installed in the same environment; the driver only sends paths and collects index records.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterator
+
+from harmon.batch.index import Record
+from harmon.batch.tasks import Task, retarget_one
+from harmon.errors import MissingDependencyError
+
+
+def ray_records(tasks: list[Task], address: str) -> Iterator[Record]:
+    """Records of ``tasks`` as they finish. ``address``: a cluster's head ("HOST:6379"), "auto" (the
+    cluster this machine belongs to), or "local" (a runtime started here); an already initialised
+    Ray is used as it is."""
+    try:
+        import ray
+    except ImportError:
+        raise MissingDependencyError("--ray", 'Ray: pip install "harmon[ray]"') from None
+    if not ray.is_initialized():
+        ray.init(address=None if address == "local" else address, log_to_driver=False)
+    remote = ray.remote(num_cpus=1)(retarget_one)
+    pending = [remote.remote(t) for t in tasks]
+    while pending:
+        ready, pending = ray.wait(pending, num_returns=1)
+        yield ray.get(ready[0])
+
+
+__all__ = ["ray_records"]

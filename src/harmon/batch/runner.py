@@ -1,0 +1,111 @@
+"""A batch: plan (what is new, changed or failed), run (serially, on local processes or on Ray),
+record every input in the index as it finishes."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterator
+from concurrent.futures import ProcessPoolExecutor, as_completed
+from dataclasses import dataclass
+from multiprocessing import get_context
+from pathlib import Path
+
+from harmon.batch.index import Index, Record
+from harmon.batch.inputs import content_hash, expand_inputs, output_name
+from harmon.batch.tasks import BatchOptions, Task, retarget_one
+
+BatchProgress = Callable[[int, int, Record], None]  # (inputs finished, inputs to run, the latest record)
+
+
+@dataclass(frozen=True)
+class BatchResult:
+    out: Path
+    records: tuple[Record, ...]  # every input of the batch, in input order
+    skipped: int  # inputs already done with the same content and options
+    seconds: float  # [s] wall time of the run
+
+    @property
+    def failed(self) -> tuple[Record, ...]:
+        return tuple(r for r in self.records if r.status == "failed")
+
+    @property
+    def frames(self) -> int:
+        return sum(r.frames or 0 for r in self.records)
+
+
+def _names(root: Path, files: list[Path]) -> list[str]:
+    """Output names; inputs that would share one keep their suffix ("clip_bvh", "clip_npy")."""
+    names = [output_name(root, f) for f in files]
+    clash = {n for n in names if names.count(n) > 1}
+    return [f"{n}_{f.suffix.lstrip('.')}" if n in clash else n for n, f in zip(names, files, strict=True)]
+
+
+def plan(spec: str | Path, out: Path, options: BatchOptions) -> tuple[list[Task], list[Record], list[str]]:
+    """Tasks to run, records of inputs kept as they are, and every input (absolute path) in order."""
+    root, files = expand_inputs(spec)
+    known = Index(out).load()
+    todo, kept, order = [], [], []
+    for path, name in zip(files, _names(root, files), strict=True):
+        key = str(path.resolve())
+        order.append(key)
+        sha = content_hash(path)
+        old = known.get(key)
+        folder = (Path(out) / name).resolve()
+        if (
+            old is not None
+            and old.status == "done"
+            and old.sha256 == sha
+            and old.options == options.digest()
+            and (folder / "motion.npz").is_file()
+        ):
+            kept.append(old)
+            continue
+        todo.append(Task(key, str(folder), name, sha, options))
+    return todo, kept, order
+
+
+def _local(tasks: list[Task], jobs: int) -> Iterator[Record]:
+    if jobs <= 1:
+        yield from (retarget_one(t) for t in tasks)
+        return
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn")) as pool:
+        futures = [pool.submit(retarget_one, t) for t in tasks]
+        for future in as_completed(futures):
+            yield future.result()
+
+
+def run_batch(
+    spec: str | Path,
+    out: Path,
+    options: BatchOptions | None = None,
+    *,
+    jobs: int = 1,
+    ray_address: str | None = None,
+    progress: BatchProgress | None = None,
+) -> BatchResult:
+    """Retarget every input of ``spec`` (a folder or a glob) into ``out/<name>/`` and index them."""
+    options = options or BatchOptions()
+    out = Path(out)
+    out.mkdir(parents=True, exist_ok=True)
+    start = time.perf_counter()
+    todo, kept, order = plan(spec, out, options)
+    index = Index(out)
+    latest = {r.input: r for r in kept}
+    if ray_address is not None:
+        from harmon.batch.ray_backend import ray_records
+
+        records: Iterator[Record] = ray_records(todo, ray_address)
+    else:
+        records = _local(todo, jobs)
+    for done, record in enumerate(records, start=1):
+        index.append(record)
+        latest[record.input] = record
+        if progress is not None:
+            progress(done, len(todo), record)
+    others = [r for k, r in index.load().items() if k not in latest]  # inputs of earlier batches
+    ordered = [latest[k] for k in order if k in latest]
+    index.rewrite([*ordered, *others])
+    return BatchResult(out, tuple(ordered), len(kept), time.perf_counter() - start)
+
+
+__all__ = ["BatchProgress", "BatchResult", "plan", "run_batch"]

@@ -1,0 +1,55 @@
+"""Self-collision between non-adjacent links, on the URDF's collision geometry.
+
+The checker of the execution stage (``harmon.execute.collisions``) is reused as it is: adjacent
+links, the links of one hand and pairs touching at the neutral pose are never counted. A frame is
+in collision when some pair penetrates deeper than ``DEPTH_TOLERANCE``: the URDF's primitives are
+a little larger than the links, so grazing contacts say little.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import numpy as np
+
+from harmon.execute.collisions import collision_checker
+from harmon.quality.sample import MotionSample
+
+DEPTH_TOLERANCE = 0.005  # [m]
+
+
+@dataclass(frozen=True)
+class CollisionQuality:
+    frames: int  # frames with a pair deeper than the tolerance
+    share: float  # of all frames
+    pairs: tuple[str, ...]  # "link/link" of every pair deeper than the tolerance somewhere, most frames first
+    max_depth_cm: float  # [cm] deepest penetration
+
+    def as_dict(self) -> dict:
+        return {**asdict(self), "pairs": list(self.pairs)}
+
+
+def collision_quality(sample: MotionSample) -> CollisionQuality:
+    checker = collision_checker(sample.motion.robot)
+    frames = 0
+    deepest = 0.0
+    counts: dict[str, int] = {}
+    for q in sample.q:
+        hit, depth = checker.collide(q, checker.active)
+        deep = np.flatnonzero(hit & (depth > DEPTH_TOLERANCE))
+        deepest = max(deepest, float(depth.max(initial=0.0)))
+        if len(deep):
+            frames += 1
+        for k in deep:
+            a, b = checker.pair_index[k]
+            name = f"{checker.links[a]}/{checker.links[b]}"
+            counts[name] = counts.get(name, 0) + 1
+    return CollisionQuality(
+        frames=frames,
+        share=frames / max(sample.num_frames, 1),
+        pairs=tuple(sorted(counts, key=lambda n: -counts[n])),
+        max_depth_cm=100 * deepest,
+    )
+
+
+__all__ = ["DEPTH_TOLERANCE", "CollisionQuality", "collision_quality"]

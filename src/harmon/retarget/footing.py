@@ -1,0 +1,88 @@
+"""Where the robot's feet go: contact detection on the human, planted soles, and landings.
+
+A foot is in contact while its ankle is low and slow. Each contact run keeps one horizontal
+position and one heading (its mean) at the sole height, so the sole cannot slide. The robot's
+sole is flat while a human foot rolls from heel to toe, so near the floor the swinging ankle is
+also drawn to the plant it leaves or reaches: its horizontal target blends from the human's
+ankle (at ``APPROACH_HEIGHT`` and above) to the plant (at the floor) with a smoothstep of the
+height, whose zero slope at the floor brings the sole down and up without sliding. A swinging
+sole must also clear the floor (``swing_clearance``): a robot foot pitched toe-down while the
+human's foot is high would otherwise scrape its toe along the floor.
+"""
+
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from harmon.geometry import matrix_heading, rot_z, smoothstep
+
+STANCE_SPEED = 0.3  # [m/s] horizontal ankle speed below which a foot may be in contact
+STANCE_HEIGHT = 0.04  # [m] ankle height above its lowest level below which a foot may be in contact
+APPROACH_HEIGHT = 0.02  # [m] a swinging ankle lower than this above its plant is drawn towards it
+SWING_CLEARANCE = 0.02  # [m] least height of a swinging sole once its ankle is APPROACH_HEIGHT up or more
+
+
+def stance_mask(ankle: np.ndarray, fps: float) -> np.ndarray:
+    """(T,) bool: the foot whose ankle path is ``ankle`` (T, 3) rests on the floor."""
+    vel = np.gradient(ankle[:, :2], axis=0) * fps if len(ankle) > 1 else np.zeros((1, 2))
+    speed = np.linalg.norm(vel, axis=-1)
+    low = ankle[:, 2] < np.percentile(ankle[:, 2], 5) + STANCE_HEIGHT
+    return (speed < STANCE_SPEED) & low
+
+
+def contact_runs(mask: np.ndarray) -> list[tuple[int, int]]:
+    """(start, end) of every run of True in ``mask`` (T,), end exclusive."""
+    edges = np.diff(np.concatenate([[0], mask.astype(np.int8), [0]]))
+    return list(zip(np.flatnonzero(edges == 1).tolist(), np.flatnonzero(edges == -1).tolist(), strict=True))
+
+
+def plant(ankle: np.ndarray, heading: np.ndarray, mask: np.ndarray, sole: float) -> None:
+    """In place: each contact run of ``ankle`` (T, 3) [m] and ``heading`` (T, 3, 3) keeps its mean
+    horizontal position and mean heading, at the sole height ``sole`` [m]."""
+    for start, end in contact_runs(mask):
+        ankle[start:end, :2] = ankle[start:end, :2].mean(axis=0)
+        ankle[start:end, 2] = sole
+        yaw = matrix_heading(heading[start:end])
+        heading[start:end] = rot_z(float(np.arctan2(np.sin(yaw).mean(), np.cos(yaw).mean())))
+
+
+def approach(ankle: np.ndarray, mask: np.ndarray, sole: float) -> None:
+    """In place: swinging ankle positions (T, 3) near the floor drawn horizontally towards the plant
+    before them (first half of the swing) or after them (second half)."""
+    runs = contact_runs(mask)
+    if not runs:
+        return
+    n = len(mask)
+    bounds = [(0, runs[0][0], None, runs[0][0])]  # (start, end, plant before, plant after)
+    bounds += [(a[1], b[0], a[1] - 1, b[0]) for a, b in itertools.pairwise(runs)]
+    bounds.append((runs[-1][1], n, runs[-1][1] - 1, None))
+    for start, end, before, after in bounds:
+        if end <= start:
+            continue
+        middle = 0.5 * (start + end)
+        frames = np.arange(start, end)
+        for part, plant_at in ((frames[frames < middle], before), (frames[frames >= middle], after)):
+            if plant_at is None or len(part) == 0:
+                continue
+            weight = 1.0 - smoothstep((ankle[part, 2] - sole) / APPROACH_HEIGHT)  # 1 at the floor
+            ankle[part, :2] += weight[:, None] * (ankle[plant_at, :2] - ankle[part, :2])
+
+
+def swing_clearance(ankle: np.ndarray, sole: float) -> np.ndarray:
+    """(T,) [m] height the lowest corner of a swinging sole should keep, from its ankle target (T, 3):
+    ``SWING_CLEARANCE`` once the ankle is ``APPROACH_HEIGHT`` above the sole height, less below."""
+    return SWING_CLEARANCE * smoothstep((ankle[:, 2] - sole) / APPROACH_HEIGHT)
+
+
+__all__ = [
+    "APPROACH_HEIGHT",
+    "STANCE_HEIGHT",
+    "STANCE_SPEED",
+    "approach",
+    "contact_runs",
+    "plant",
+    "stance_mask",
+    "swing_clearance",
+]
