@@ -7,7 +7,7 @@ import pytest
 
 from harmon.agents.schemas import FingerInterval
 from harmon.edit.compose import compose
-from harmon.edit.fingers import bend_limit, finger_joints, finger_trajectory
+from harmon.edit.fingers import finger_joints, finger_trajectory
 
 FPS = 30.0
 FINGERS = ("thumb", "index", "middle", "ring", "pinky")
@@ -19,8 +19,8 @@ def _entry(i, left=(0, 0, 0, 0, 0), right=(0, 0, 0, 0, 0), left_rot="outward", r
 
 
 def _curl(robot, motion, side, finger):
-    joint = robot.spec.fingers[side][finger]
-    return motion.column(joint) / bend_limit(robot, joint)
+    joint = robot.spec.finger(side, finger)[0]
+    return joint.fraction(motion.column(joint.joint))
 
 
 @pytest.fixture

@@ -119,9 +119,9 @@ def test_scripted_session_moves_head_fingers_and_raises_the_right_wrist_20cm(rob
     # right thumbs up in the first two intervals: four fingers fully bent, thumb straight
     t = sampled[1]
     for finger in ("index", "middle", "ring", "pinky"):
-        joint = robot.spec.fingers["right"][finger]
+        joint = robot.spec.finger("right", finger)[0].joint
         assert motion.column(joint)[t] == pytest.approx(robot.lower[robot.index(joint)], abs=1e-6)
-    assert motion.column(robot.spec.fingers["right"]["thumb"])[t] == pytest.approx(0.0, abs=1e-9)
+    assert motion.column(robot.spec.finger("right", "thumb")[0].joint)[t] == pytest.approx(0.0, abs=1e-9)
     # the report and the recordings
     assert server.roles()[0] == "split" and server.roles()[-1] == "judge"
     assert server.roles().count("judge") == 2 and server.roles().count("adjust") == 1

@@ -16,7 +16,6 @@ import msgpack
 import zenoh
 
 from harmon.execute.adapters import AdapterError, UnsupportedCommandError, make_adapter, stream_plan
-from harmon.execute.adapters.grx import GRX_JOINTS
 from harmon.execute.plan import plan_execution
 from harmon.robots import load_robot
 from tests.robot_motions import straight_walk, wave
@@ -107,7 +106,7 @@ def test_upper_body_stream_reaches_the_robot_in_grx_order_and_degrees(server):
     sent = np.array(server.commands)  # (K, 32) [deg]
     assert sent.shape[1] == 32 and len(sent) >= stats.ticks
     assert np.allclose(sent[:, :12], LEG_POSE)  # legs held where the robot reports them
-    elbow = GRX_JOINTS.index("right_elbow_pitch_joint")
+    elbow = ROBOT.spec.adapters.grx.joints.index("right_elbow_pitch_joint")
     expected = np.rad2deg(plan.upper_body.select(("right_elbow_pitch_joint",)).targets[-1, 0])
     streamed = sent[:, elbow]
     assert np.any(np.abs(streamed - expected) < 1e-6)  # the last target arrived, in degrees

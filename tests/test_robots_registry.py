@@ -8,18 +8,31 @@ import pytest
 from harmon.errors import UnknownNameError
 from harmon.robots import available, get_spec, load_robot
 
-GROUP_SIZES = {"legs": 12, "waist": 3, "head": 3, "left_arm": 7, "right_arm": 7, "left_hand": 6, "right_hand": 6}
-
 
 @pytest.mark.parametrize("name", available())
-def test_every_registered_robot_loads_with_its_groups(name):
+def test_every_registered_robot_loads_with_what_its_spec_expects(name):
     robot = load_robot(name)
+    expect = robot.spec.expect
     assert robot.urdf_path.is_file()
-    for group, size in GROUP_SIZES.items():
-        assert len(robot.group_indices(group)) == size
+    assert expect.groups, f"{name}: the spec's [expect] table names no group sizes"
+    for group, size in expect.groups.items():
+        assert len(robot.group_indices(group)) == size, group
     # every movable joint is listed, mimic joints included; those follow a rule from the URDF
-    assert len(robot.joint_names) == 54 and len(robot.mimic) == 10
+    assert len(robot.joint_names) == expect.movable_joints
+    assert len(robot.mimic) == expect.mimic_joints
     assert set(robot.actuated_names) >= set(robot.spec.groups["left_hand"])
+    # standing straight, the head keypoint is as high as the spec says and +y is the robot's left
+    feet, _ = robot.frame_placements(
+        robot.to_q(np.zeros(3), np.array([1.0, 0, 0, 0]), robot.neutral_joint_pos()), list(robot.spec.foot_frames)
+    )
+    lift = robot.spec.sole_offset - feet[0, :, 2].min()
+    q = robot.to_q(np.array([0, 0, lift]), np.array([1.0, 0, 0, 0]), robot.neutral_joint_pos())
+    keys = robot.spec.keypoints
+    pos, _ = robot.frame_placements(q, [keys["head"], keys["left_hand"], keys["right_hand"]])
+    if expect.head_height is not None:
+        low, high = expect.head_height
+        assert low < pos[0, 0, 2] < high
+    assert pos[0, 1, 1] > 0.1 and pos[0, 2, 1] < -0.1
 
 
 def test_registry_lists_both_gr1_versions():
@@ -49,14 +62,10 @@ def test_mimic_rule_bends_the_finger_tip_with_its_base(robot):
     assert q[robot.index("L_thumb_distal_joint")] == pytest.approx(0.0)
 
 
-def test_standing_robot_keypoints_are_where_a_gr1_has_them(robot):
+def test_standing_gr1_puts_its_soles_on_the_floor_at_the_documented_pelvis_height(robot):
     q = robot.to_q(np.array([0, 0, 0.923]), np.array([1.0, 0, 0, 0]), robot.neutral_joint_pos())
-    frames = [robot.spec.keypoints[k] for k in ("left_foot", "head", "left_hand", "right_hand")]
-    pos, _ = robot.frame_placements(q, frames)
-    left_foot, head, left_hand, right_hand = pos[0]
-    assert left_foot[2] - robot.spec.sole_offset == pytest.approx(0.0, abs=0.002)  # sole on the floor
-    assert 1.5 < head[2] < 1.65  # head pitch joint height [m]
-    assert left_hand[1] > 0.15 and right_hand[1] < -0.15  # +y is the robot's left
+    pos, _ = robot.frame_placements(q, [robot.spec.keypoints["left_foot"]])
+    assert pos[0, 0, 2] - robot.spec.sole_offset == pytest.approx(0.0, abs=0.002)  # sole on the floor
 
 
 def test_readme_robot_table_matches_the_registry():

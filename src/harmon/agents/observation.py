@@ -47,6 +47,7 @@ class Observation:
     world: dict[str, np.ndarray]  # name -> (N, 3) [m] world frame at the sampled frames
     heading: np.ndarray  # (N,) [rad] pelvis yaw at the sampled frames
     deviation: dict[str, np.ndarray]  # side -> (T,) [m] hand distance from its frame-0 body position
+    arm_reach: float  # [m] how far a hand gets from its shoulder keypoint (the spec's arms.reach)
 
     @property
     def count(self) -> int:
@@ -110,4 +111,5 @@ def observe(motion: RobotMotion, robot: RobotModel, count: int = 4) -> Observati
         world={n: pos[sampled, i] for i, n in enumerate(names)},
         heading=yaw[sampled],
         deviation=deviation,
+        arm_reach=spec.arms.reach,
     )

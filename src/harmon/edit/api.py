@@ -29,6 +29,7 @@ from harmon.agents.commands import PRIMITIVE_MODES
 from harmon.agents.observation import sample_frames
 from harmon.agents.roles import classify, fingers, head, split
 from harmon.agents.schemas import NOTHING, ClassifyAnswer, FingerInterval, HeadKeyframe, SplitAnswer
+from harmon.edit.capabilities import can_move_fingers, can_move_head, finger_report, hands_phrase, head_report
 from harmon.edit.compose import compose, t_pose_start
 from harmon.edit.fingers import FingerTrajectory, finger_trajectory
 from harmon.edit.head import HeadTrajectory, head_trajectory
@@ -208,8 +209,10 @@ def _edit(
     parts = split(backend, text, recorder)
     seconds["split"] = time.perf_counter() - stamp
     steps.step()
-    want_head = spec.head_and_fingers and not _is_nothing(parts.head_motion)
-    want_fingers = spec.head_and_fingers and not _is_nothing(parts.hand_motion)
+    asked_head = spec.head_and_fingers and not _is_nothing(parts.head_motion)
+    asked_fingers = spec.head_and_fingers and not _is_nothing(parts.hand_motion)
+    want_head = asked_head and can_move_head(robot)  # else reported "not possible on this robot"
+    want_fingers = asked_fingers and can_move_fingers(robot)
     want_adjust = spec.adjust and not _is_nothing(parts.body_motion)
     stamp = time.perf_counter()
     _, grid = render(body0, "start") if want_fingers else ([], None)
@@ -217,7 +220,15 @@ def _edit(
         head_job = pool.submit(head, backend, parts.head_motion, body0.num_frames, fps, recorder) if want_head else None
         finger_job = (
             pool.submit(
-                fingers, backend, parts.hand_motion, body0.num_frames, len(sampled), grid, recorder, sampled.tolist()
+                fingers,
+                backend,
+                parts.hand_motion,
+                body0.num_frames,
+                len(sampled),
+                grid,
+                recorder,
+                sampled.tolist(),
+                hands_phrase(robot),
             )
             if want_fingers
             else None
@@ -244,8 +255,8 @@ def _edit(
         "primitives": primitives,
         "frames": sampled.tolist(),
         "split": parts.model_dump(),
-        "head": {"keyframes": [k.model_dump() for k in keyframes]} if keyframes else None,
-        "fingers": {"intervals": [i.model_dump(mode="json") for i in intervals]} if intervals else None,
+        "head": head_report(robot, parts.head_motion, keyframes) if keyframes or asked_head else None,
+        "fingers": finger_report(robot, parts.hand_motion, intervals) if intervals or asked_fingers else None,
         "classify": verdict.model_dump() if verdict else None,
     }
     body, final_result, rounds, success, adjusted = body0, start, [], None, False

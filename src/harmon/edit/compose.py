@@ -60,7 +60,11 @@ def compose(
         q[:, finger_cols] = 0.0
     else:
         if head is not None:
-            q[:, robot.indices(head.joint_names)] = head.values
+            cols = robot.indices(head.joint_names)
+            if head.additive:  # head cues carried by the waist: on top of the body's own waist motion
+                q[:, cols] = np.clip(q[:, cols] + head.values, robot.lower[cols], robot.upper[cols])
+            else:
+                q[:, cols] = head.values
         if fingers is not None:
             q[:, robot.indices(fingers.joint_names)] = fingers.values
     return with_joints(body, robot, q)

@@ -7,7 +7,13 @@ head frame's rotation relative to the torso gives the joint's axis. A joint abou
 up axis is the yaw (a positive turn about +z looks left), one about the left axis the pitch (a
 positive turn about +y tips the gaze down), one about the forward axis the roll (a positive
 turn about +x tips the head's top toward -y, the right shoulder). On the GR1 all three signs
-come out +1: ``head_yaw_joint`` = yaw, ``head_pitch_joint`` = pitch, ``head_roll_joint`` = roll.
+come out +1 (its yaw, pitch and roll joints carry the angles of their names).
+
+The robot spec's ``editing.head_cues`` says who answers: ``head`` (the head group), ``waist``
+(a robot without a head turns its torso instead: the waist joints, found the same way from the
+torso's rotation relative to the pelvis, and added to the body's own waist motion), or ``none``.
+An angle no joint can carry (the GR2 and GR3 heads have no roll) is left out and named by
+:attr:`HeadMapping.missing`, for the report.
 
 Between keyframes the angles follow a monotone cubic (PCHIP: no overshoot past a keyframe),
 then are held at the last keyframe, rate-limited to the joints' velocity limits and clipped to
@@ -32,28 +38,35 @@ PROBE = 0.2  # [rad] turn used to find a joint's axis
 
 @dataclass(frozen=True)
 class HeadMapping:
-    """Which head joint carries each angle, and the sign from the role's convention to the joint."""
+    """Which joint carries each angle, and the sign from the role's convention to the joint."""
 
     joints: dict[str, str]  # angle -> joint name
     signs: dict[str, float]  # angle -> +1 / -1
+    carrier: str = "head"  # "head", or "waist" for a robot that turns its torso instead
+
+    @property
+    def missing(self) -> tuple[str, ...]:
+        """Angles no joint of the carrier can make."""
+        return tuple(a for a in ANGLES if a not in self.joints)
 
 
 @dataclass(frozen=True)
 class HeadTrajectory:
-    joint_names: tuple[str, ...]  # the head joints
-    values: np.ndarray  # (T, 3) [rad] in joint_names order
+    joint_names: tuple[str, ...]  # the carrier's joints (head, or waist)
+    values: np.ndarray  # (T, len(joint_names)) [rad] in joint_names order
+    additive: bool = False  # True: added to the body's own angles of these joints (the waist)
 
 
-def _axis_in_torso(robot: RobotModel, joint: str) -> np.ndarray:
-    """Unit rotation axis (torso frame) of a small positive turn of ``joint`` at the zero pose."""
-    torso, head = robot.spec.keypoints["torso"], robot.spec.keypoints["head"]
+def _axis_in_base(robot: RobotModel, joint: str, base: str, moved: str) -> np.ndarray:
+    """Unit rotation axis (frame ``base``) of a small positive turn of ``joint`` at the zero pose,
+    seen in the rotation of frame ``moved`` relative to ``base``."""
     q = np.zeros((2, len(robot.joint_names)))
     q[1, robot.index(joint)] = PROBE
     conf = robot.to_q(np.zeros((2, 3)), np.tile([1.0, 0.0, 0.0, 0.0], (2, 1)), q)
-    _, rot = robot.frame_placements(conf, [torso, head])
+    _, rot = robot.frame_placements(conf, [base, moved])
     rel0 = rot[0, 0].T @ rot[0, 1]
     rel1 = rot[1, 0].T @ rot[1, 1]
-    delta = rel1 @ rel0.T  # rotation added by the probe, torso frame
+    delta = rel1 @ rel0.T  # rotation added by the probe, base frame
     axis = np.array([delta[2, 1] - delta[1, 2], delta[0, 2] - delta[2, 0], delta[1, 0] - delta[0, 1]])
     return axis / max(np.linalg.norm(axis), 1e-12)
 
@@ -62,28 +75,35 @@ _MAPPINGS: dict[str, HeadMapping] = {}
 
 
 def _mapping(robot: RobotModel) -> HeadMapping:
+    carrier = robot.spec.editing.head_cues
+    keypoints = robot.spec.keypoints
+    if carrier == "waist":
+        joints, base, moved = robot.spec.groups["waist"], keypoints["pelvis"], keypoints["torso"]
+    elif carrier == "head":
+        joints, base, moved = robot.spec.groups["head"], keypoints["torso"], keypoints["head"]
+    else:
+        joints, base, moved = (), "", ""
     names: dict[str, str] = {}
     signs: dict[str, float] = {}
-    for joint in robot.spec.groups["head"]:
-        axis = _axis_in_torso(robot, joint)
+    for joint in joints:
+        axis = _axis_in_base(robot, joint, base, moved)
         k = int(np.argmax(np.abs(axis)))
         if abs(axis[k]) < 0.9:
-            raise HarmonError(f"head joint {joint} turns about {axis.round(2)}, not a torso axis")
+            raise HarmonError(f"{carrier} joint {joint} turns about {axis.round(2)}, not a torso axis")
         angle = {v: a for a, v in _AXIS_OF.items()}[k]
         # pitch: role + is down = a positive turn about +y; yaw: + left = about +z; roll: + right = about +x
-        names[angle] = joint
-        signs[angle] = float(np.sign(axis[k]))
-    missing = [a for a in ANGLES if a not in names]
-    if missing:
-        raise HarmonError(f"robot {robot.spec.name}: no head joint for {', '.join(missing)}")
-    return HeadMapping(joints=names, signs=signs)
+        if angle not in names:  # the first joint about an axis carries it (the nearest the torso)
+            names[angle] = joint
+            signs[angle] = float(np.sign(axis[k]))
+    return HeadMapping(joints=names, signs=signs, carrier=carrier)
 
 
 def head_mapping(robot: RobotModel) -> HeadMapping:
-    """Angle -> joint and sign for ``robot``'s head group, found by forward kinematics."""
-    if robot.spec.name not in _MAPPINGS:
-        _MAPPINGS[robot.spec.name] = _mapping(robot)
-    return _MAPPINGS[robot.spec.name]
+    """Angle -> joint and sign for ``robot``'s head cues, found by forward kinematics (cached by the
+    robot model's identity)."""
+    if robot.identity not in _MAPPINGS:
+        _MAPPINGS[robot.identity] = _mapping(robot)
+    return _MAPPINGS[robot.identity]
 
 
 def keyframe_angles(keyframes: list[HeadKeyframe]) -> tuple[np.ndarray, np.ndarray]:
@@ -101,9 +121,14 @@ def _rate_limit(values: np.ndarray, max_step: np.ndarray) -> np.ndarray:
     return out
 
 
-def head_trajectory(keyframes: list[HeadKeyframe], num_frames: int, fps: float, robot: RobotModel) -> HeadTrajectory:
-    """Per-frame head joint angles through the keyframes (role convention, degrees)."""
+def head_trajectory(
+    keyframes: list[HeadKeyframe], num_frames: int, fps: float, robot: RobotModel
+) -> HeadTrajectory | None:
+    """Per-frame angles of the carrier's joints through the keyframes (role convention, degrees);
+    None when the robot cannot answer head cues at all."""
     mapping = head_mapping(robot)
+    if not mapping.joints:
+        return None
     frames, angles = keyframe_angles(keyframes)
     t = np.arange(num_frames, dtype=float)
     if len(frames) == 1:
@@ -112,12 +137,16 @@ def head_trajectory(keyframes: list[HeadKeyframe], num_frames: int, fps: float, 
         degrees = PchipInterpolator(frames, angles, axis=0, extrapolate=False)(t)
         degrees[t < frames[0]] = angles[0]
         degrees[t > frames[-1]] = angles[-1]
-    names = tuple(robot.spec.groups["head"])
+    names = tuple(dict.fromkeys(mapping.joints[a] for a in ANGLES if a in mapping.joints))
     values = np.zeros((num_frames, len(names)))
     for a, angle in enumerate(ANGLES):
-        col = names.index(mapping.joints[angle])
-        values[:, col] = mapping.signs[angle] * np.radians(degrees[:, a])
+        if angle in mapping.joints:
+            col = names.index(mapping.joints[angle])
+            values[:, col] = mapping.signs[angle] * np.radians(degrees[:, a])
     idx = robot.indices(names)
-    values = _rate_limit(values, robot.velocity[idx] / fps * 0.95)
+    additive = mapping.carrier == "waist"
+    # an added motion leaves half the speed to the body's own waist motion
+    share = 0.5 if additive else 0.95
+    values = _rate_limit(values, robot.velocity[idx] / fps * share)
     values = np.clip(values, robot.lower[idx], robot.upper[idx])
-    return HeadTrajectory(joint_names=names, values=values)
+    return HeadTrajectory(joint_names=names, values=values, additive=additive)

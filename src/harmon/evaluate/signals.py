@@ -11,8 +11,9 @@ once per motion for every keypoint. Names:
   right shoulder (gaze azimuth, gaze elevation, rotation about the gaze)
 - ``torso.pitch`` [deg] lean of the torso's up axis from vertical toward the torso's front, + forward
 - ``dist.K1.K2`` [m] distance between two keypoints
-- ``curl.S_F`` [0..1] finger proximal joint (thumb: pitch joint) over its limit in the bending
-  direction (the limit farther from zero)
+- ``curl.S_F`` [0..1] the finger's first joint in the robot spec (its proximal joint; the thumb's
+  pitch joint) over its curl range in the closing direction (on the Fourier hands: the joint angle
+  over its limit farther from zero); 0 for a finger the robot's hand does not have
 - ``time`` [s] since frame 0
 """
 
@@ -178,11 +179,11 @@ class Signals:
 
     def _curl(self, rest: str) -> np.ndarray:
         side, finger = _split_finger(rest)  # type: ignore[misc]  # validated by check_signal_name
-        joint = self.robot.spec.fingers[side][finger]
-        j = self.robot.index(joint)
-        lo, hi = self.robot.lower[j], self.robot.upper[j]
-        bend = hi if abs(hi) >= abs(lo) else lo  # [rad] the limit in the bending direction
-        return self.motion.column(joint) / bend + 0.0  # + 0.0 turns -0.0 into 0.0
+        joints = self.robot.spec.finger(side, finger)
+        if not joints:  # the robot's hand has no such finger: it never bends
+            return np.zeros(self.num_frames)
+        first = joints[0]  # the proximal joint: its signed angle over its curl range
+        return first.fraction(self.motion.column(first.joint)) + 0.0  # + 0.0 turns -0.0 into 0.0
 
     def _time(self, rest: str) -> np.ndarray:
         return np.arange(self.num_frames) / self.fps

@@ -2,8 +2,8 @@
 
 The GR1 foot collision is two cylinders along the foot whose lowest line lies ``sole_offset``
 below the foot frame. For a tilted foot the lowest point of a cylinder is on one of its end
-circles: ``end_z - radius * sqrt(1 - axis_z**2)``. Feet without primitive collision shapes fall
-back to the foot frame height minus ``spec.sole_offset``.
+circles: ``end_z - radius * sqrt(1 - axis_z**2)``. Feet without primitive collision shapes (mesh
+feet) fall back to the lowest corner of the spec's sole rectangle.
 """
 
 from __future__ import annotations
@@ -88,5 +88,6 @@ def sole_heights(kin: MotionKinematics) -> np.ndarray:
         if shapes:
             out[:, side] = np.min([_lowest(s, pos, rot) for s in shapes], axis=0)
         else:
-            out[:, side] = pos[:, 2] - spec.sole_offset
+            corners = pos[:, None, :] + np.einsum("tij,kj->tki", rot, spec.sole.corners())  # (T, 4, 3)
+            out[:, side] = corners[..., 2].min(axis=1)
     return out

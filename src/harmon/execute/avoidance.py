@@ -4,7 +4,8 @@ A retargeted human motion often brushes the robot's bulkier collision shapes (ha
 thighs while walking, palms through each other when clapping, a forearm through the chest). Sent
 as is, the real arm would hit itself. For every control tick whose pose puts an arm or hand into
 another body part (the other arm included; contacts within one arm are left to its joint limits),
-the shoulder of that arm is abducted (rolled outward, away from the body) in small steps until the
+the shoulder of that arm is abducted (rolled outward, away from the body: the spec's
+``arms.SIDE.shoulder_roll`` joint, in the direction of its ``abduction`` sign) in small steps until the
 pose is free or ``max_offset_deg`` is reached. The offsets are spread over neighbouring ticks
 (moving maximum, then smoothing) so the correction fades in and out, and the joint envelope is
 applied afterwards. What could not be freed is left to the final collision report.
@@ -21,7 +22,6 @@ from harmon.execute.collisions import SelfCollisionChecker
 from harmon.robots.model import RobotModel
 
 SIDES = ("left", "right")
-ABDUCTION_SIGN = {"left": 1.0, "right": -1.0}  # shoulder roll direction that lifts each arm outward
 
 
 @dataclass(frozen=True)
@@ -63,7 +63,9 @@ def avoid_self_collisions(
     n = len(joint_pos)
     if not config.enabled or n == 0:
         return joint_pos, {"enabled": config.enabled, "ticks_adjusted": 0}
-    roll = {side: robot.index(f"{side}_shoulder_roll_joint") for side in SIDES}
+    arms = {side: robot.spec.arms.side(side) for side in SIDES}  # shoulder roll joint and its outward sign
+    roll = {side: robot.index(arms[side].shoulder_roll) for side in SIDES}
+    sign = {side: float(arms[side].abduction) for side in SIDES}
     pairs = {side: _side_pairs(checker, side) for side in SIDES}
     cap, resolution = np.deg2rad(config.max_offset_deg), np.deg2rad(config.resolution_deg)
     q = robot.to_q(root_pos, root_quat, joint_pos)
@@ -76,7 +78,7 @@ def avoid_self_collisions(
         qt = q[t].copy()
         for side in sides:
             j = roll[side]
-            qt[7 + j] = np.clip(joint_pos[t, j] + ABDUCTION_SIGN[side] * delta, robot.lower[j], robot.upper[j])
+            qt[7 + j] = np.clip(joint_pos[t, j] + sign[side] * delta, robot.lower[j], robot.upper[j])
         return qt
 
     unresolved = 0
@@ -108,6 +110,6 @@ def avoid_self_collisions(
             spread = maximum_filter1d(raw, size=2 * width + 1, mode="nearest")
             smooth = np.maximum(gaussian_filter1d(spread, sigma=width / 2.0, mode="nearest"), raw)
             j = roll[side]
-            out[:, j] = np.clip(joint_pos[:, j] + ABDUCTION_SIGN[side] * smooth, robot.lower[j], robot.upper[j])
+            out[:, j] = np.clip(joint_pos[:, j] + sign[side] * smooth, robot.lower[j], robot.upper[j])
         summary["max_offset_deg"][side] = round(float(np.rad2deg(smooth.max())), 2)
     return out, summary

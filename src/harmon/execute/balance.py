@@ -46,8 +46,9 @@ def sole_corners(robot: RobotModel, motion: RobotMotion) -> np.ndarray:
     """(T, 2, 4, 3) [m] world corners of the left and right soles."""
     spec = robot.spec
     pos, rot = robot.motion_frames(motion, list(spec.foot_frames))  # (T, 2, 3), (T, 2, 3, 3)
-    hl, hw, cx = spec.sole_half_length, spec.sole_half_width, spec.sole_center_x
+    hl, hw, cx, cy = spec.sole_half_length, spec.sole_half_width, spec.sole_center_x, spec.sole_center_y
     local = np.array([[cx + hl, hw, 0], [cx + hl, -hw, 0], [cx - hl, -hw, 0], [cx - hl, hw, 0]], dtype=float)
+    local[:, 1] += cy
     local[:, 2] = -spec.sole_offset
     return pos[:, :, None, :] + np.einsum("tfij,kj->tfki", rot, local)
 

@@ -7,6 +7,7 @@ Pairs that are never checked:
 
 - geometries on the same joint or on directly connected joints (adjacent links);
 - two geometries of the same hand (fingers touch each other and the palm by design);
+- link pairs the robot spec lists in ``collisions.ignore``;
 - pairs already in contact at the neutral pose (the URDF primitives overlap there, so contact
   says nothing about the motion).
 
@@ -18,7 +19,6 @@ the deepest penetration and the time ranges on the execution clock.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
 from itertools import combinations
 
 import coal
@@ -74,21 +74,11 @@ class CollisionReport:
         }
 
 
-def body_part(robot: RobotModel, link: str, joint: str) -> str:
-    """Coarse body part of a link: left_hand, right_arm, torso, head, left_leg, pelvis, ..."""
-    groups = robot.spec.groups
-    if link.startswith("L_"):
-        return "left_hand"
-    if link.startswith("R_"):
-        return "right_hand"
-    for group in ("left_arm", "right_arm", "head"):
-        if joint in groups[group]:
-            return group
-    if joint in groups["waist"]:
-        return "torso"
-    if joint in groups["legs"]:
-        return "left_leg" if joint.startswith("left") else "right_leg"
-    return "pelvis"
+def body_part(robot: RobotModel, link: str) -> str:
+    """Coarse body part of a link: left_hand, right_arm, torso, head, left_leg, pelvis, ...
+
+    From the robot's kinematic tree and joint groups (``harmon.robots.parts``)."""
+    return robot.parts.get(link, "pelvis")
 
 
 class SelfCollisionChecker:
@@ -96,17 +86,15 @@ class SelfCollisionChecker:
 
     def __init__(self, robot: RobotModel) -> None:
         self.robot = robot
-        pkg = str(robot.urdf_path.parent)
-        self.geom = pin.buildGeomFromUrdf(robot.model, str(robot.urdf_path), pin.COLLISION, package_dirs=[pkg])
+        # the prepared URDF: mesh paths are absolute, package:// resolved
+        self.geom = pin.buildGeomFromUrdfString(robot.model, robot.urdf_text, pin.COLLISION)
         objs = self.geom.geometryObjects
         for g in objs:  # hand meshes -> their convex hulls: GJK instead of triangle-soup tests
             if isinstance(g.geometry, coal.BVHModelBase):
                 g.geometry.buildConvexHull(True, "Qt")
                 g.geometry = g.geometry.convex
         self.links = [robot.model.frames[g.parentFrame].name for g in objs]
-        self.parts = [
-            body_part(robot, link, robot.model.names[g.parentJoint]) for link, g in zip(self.links, objs, strict=True)
-        ]
+        self.parts = [body_part(robot, link) for link in self.links]
         self.radius = np.empty(len(objs))
         self.center = np.empty((len(objs), 3))
         for i, g in enumerate(objs):
@@ -114,7 +102,8 @@ class SelfCollisionChecker:
             self.radius[i] = g.geometry.aabb_radius
             self.center[i] = g.geometry.aabb_center
         parents = robot.model.parents
-        excluded = {"adjacent": 0, "same_hand": 0, "touching_at_neutral": 0}
+        excluded = {"adjacent": 0, "same_hand": 0, "ignored_by_spec": 0, "touching_at_neutral": 0}
+        ignored = {frozenset(pair) for pair in robot.spec.collisions.ignore}
         candidates = []
         for a, b in combinations(range(len(objs)), 2):
             ja, jb = objs[a].parentJoint, objs[b].parentJoint
@@ -122,6 +111,8 @@ class SelfCollisionChecker:
                 excluded["adjacent"] += 1
             elif self.parts[a] == self.parts[b] and self.parts[a].endswith("_hand"):
                 excluded["same_hand"] += 1
+            elif frozenset((self.links[a], self.links[b])) in ignored:
+                excluded["ignored_by_spec"] += 1
             else:
                 candidates.append((a, b))
         for a, b in candidates:
@@ -208,12 +199,20 @@ def _ranges(times: np.ndarray, step: float) -> tuple[tuple[float, float], ...]:
     return tuple((a, b) for a, b in out)
 
 
-@lru_cache(maxsize=4)
-def collision_checker(name: str) -> SelfCollisionChecker:
-    """The checker of the robot registered as ``name`` (cached: building it parses the meshes)."""
+_CHECKERS: dict[str, SelfCollisionChecker] = {}
+
+
+def collision_checker(robot: RobotModel | str) -> SelfCollisionChecker:
+    """The checker of ``robot`` (a model or a robot name), cached by the model's identity (building
+    it parses the meshes)."""
     from harmon.robots.model import load_robot
 
-    return SelfCollisionChecker(load_robot(name))
+    model = load_robot(robot) if isinstance(robot, str) else robot
+    if model.identity not in _CHECKERS:
+        if len(_CHECKERS) >= 4:
+            _CHECKERS.pop(next(iter(_CHECKERS)))
+        _CHECKERS[model.identity] = SelfCollisionChecker(model)
+    return _CHECKERS[model.identity]
 
 
 def check_self_collisions(motion: RobotMotion, *, stride: int = 1) -> CollisionReport:

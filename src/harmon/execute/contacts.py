@@ -23,8 +23,7 @@ class ContactLog:
         self._part = {}
         for name in self._body_names:
             if robot.model.existFrame(name):
-                frame = robot.model.frames[robot.model.getFrameId(name)]
-                self._part[name] = body_part(robot, name, robot.model.names[frame.parentJoint])
+                self._part[name] = body_part(robot, name)
         self._feet = set(robot.spec.foot_frames)
         self._times: dict[tuple[str, str], list[float]] = defaultdict(list)
         self._depth: dict[tuple[str, str], float] = defaultdict(float)

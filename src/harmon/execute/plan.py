@@ -126,7 +126,7 @@ def plan_execution(
 
         full, avoidance = avoid_self_collisions(
             robot,
-            collision_checker(robot.spec.name),
+            collision_checker(robot),
             root_pos,
             root_quat,
             expand_mimic(robot, safe, act.names),

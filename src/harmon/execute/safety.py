@@ -2,12 +2,13 @@
 
 Limits come from the URDF through :class:`~harmon.robots.model.RobotModel` (``lower``,
 ``upper``, ``velocity``; joints whose URDF velocity is 0, the fingers, get the spec's
-``default_finger_velocity``). The URDF has no accelerations: every joint gets the spec's
-``default_acceleration`` (60 rad/s^2 on the GR1) unless :class:`EnvelopeConfig` names a value for
-its group or for the joint itself. The defaults, :data:`DEFAULT_ACCELERATION`, follow from half the
-URDF effort over the joint's largest own inertia (Pinocchio CRBA diagonal over the neutral and T
-poses), rounded down: the waist moves the whole upper body (66 N m over ~2 kg m^2), the
-shoulders the arm (38 N m over ~0.3 kg m^2), elbows and wrists much less, the head very little.
+``execution.finger_velocity``). The URDF has no accelerations: they come from the robot spec's
+``[execution]`` table (a joint's own value, else its group's, else ``execution.acceleration``),
+and :class:`EnvelopeConfig` may override any group or joint. The GR1 specs' values follow from
+half the URDF effort over the joint's largest own inertia (Pinocchio CRBA diagonal over the
+neutral and T poses), rounded down: the waist moves the whole upper body (66 N m over ~2 kg m^2),
+the shoulders the arm (38 N m over ~0.3 kg m^2), elbows and wrists much less, the head very little;
+``harmon robot init`` computes the same figure for a new robot.
 
 Mimic joints are never commanded on their own: the envelope works on the actuated joints with
 limits tightened so that every mimic joint ``m * source + offset`` stays inside its own limits
@@ -32,24 +33,10 @@ from harmon.robots.model import RobotModel
 REL_TOL = 1e-6  # relative slack when checking finite differences against a limit
 
 
-# group or joint -> [rad/s^2]; joints named nowhere get the spec's default_acceleration
-DEFAULT_ACCELERATION: dict[str, float] = {
-    "waist": 15.0,
-    "head": 200.0,
-    "left_elbow_pitch_joint": 200.0,
-    "right_elbow_pitch_joint": 200.0,
-    "left_wrist_yaw_joint": 400.0,
-    "left_wrist_roll_joint": 400.0,
-    "left_wrist_pitch_joint": 400.0,
-    "right_wrist_yaw_joint": 400.0,
-    "right_wrist_roll_joint": 400.0,
-    "right_wrist_pitch_joint": 400.0,
-}
-
-
 @dataclass(frozen=True)
 class EnvelopeConfig:
-    acceleration: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_ACCELERATION))  # [rad/s^2]
+    # group or joint -> [rad/s^2], overriding the robot spec's execution settings
+    acceleration: dict[str, float] = field(default_factory=dict)
     max_slowdown: float = 2.0  # [-] most a joint's speed may slow the whole clock; beyond, clamp
     # groups whose speed may slow the clock; the others (legs: owned by the walking controller,
     # hands: default limits, harmless to lag) are only clamped
@@ -77,7 +64,9 @@ class JointLimits:
 
 def robot_limits(robot: RobotModel, config: EnvelopeConfig = EnvelopeConfig()) -> JointLimits:
     """Limits of every movable joint of ``robot`` (mimic joints included), in its order."""
-    acc = np.full(len(robot.joint_names), robot.spec.default_acceleration)
+    spec = robot.spec
+    acc = np.array([spec.execution.setting(n, spec.group_of(n), "acceleration") or 0.0 for n in robot.joint_names])
+    acc[acc <= 0] = spec.default_acceleration
     for name, value in config.acceleration.items():  # groups first, then single joints
         if name in robot.spec.groups:
             acc[robot.group_indices(name)] = value

@@ -2,11 +2,13 @@
 
 The model is :func:`harmon.robots.mujoco_model.build_mjspec` with, added here:
 
-- a mocap body welded to the pelvis (``base_link``): the base is driven along the planned root
-  trajectory by a stiff weld constraint (the walking controller's job on the real robot);
+- a mocap body welded to the root link (the spec's ``root_frame``): the base is driven along the
+  planned root trajectory by a stiff weld constraint (the walking controller's job on the real robot);
 - a PD position actuator on every actuated joint (mimic joints follow through the model's joint
-  equality constraints), gains per joint group in :class:`SimConfig`, force-limited to the URDF
-  efforts, plus rotor armature so that the light finger links stay stable at the time step;
+  equality constraints), force-limited to the URDF efforts, plus rotor armature so that the light
+  finger links stay stable at the time step. Stiffness and armature come from the robot spec's
+  ``[execution]`` settings (the joint's own, else its group's), else the generic per-group values
+  below; :class:`SimConfig` may override a group;
 - the control targets are the exported joint targets, linearly interpolated between control ticks
   (as joint drivers do between 50 Hz set points).
 
@@ -31,8 +33,9 @@ log = logging.getLogger(__name__)
 
 TARGET_BODY = "harmon_root_target"
 
-# kp [N m/rad] per group; kd from a damping ratio on the joint's own inertia (+ armature)
-DEFAULT_KP = {
+# Generic per-group values for a spec that gives none (a ~1.5 m electric humanoid):
+# kp [N m/rad]; kd from a damping ratio on the joint's own inertia (+ armature)
+GENERIC_KP = {
     "legs": 600.0,
     "waist": 600.0,
     "head": 60.0,
@@ -41,8 +44,8 @@ DEFAULT_KP = {
     "left_hand": 3.0,
     "right_hand": 3.0,
 }
-# rotor inertia reflected through the gearbox [kg m^2], per group, then per joint-name suffix
-DEFAULT_ARMATURE = {
+# rotor inertia reflected through the gearbox [kg m^2]
+GENERIC_ARMATURE = {
     "legs": 0.1,
     "waist": 0.1,
     "head": 0.005,
@@ -51,20 +54,28 @@ DEFAULT_ARMATURE = {
     "left_hand": 0.0005,
     "right_hand": 0.0005,
 }
-WRIST_ARMATURE = 0.005  # [kg m^2] the wrist joints' smaller motors
 REPORT_GROUPS = ("waist", "head", "left_arm", "right_arm", "left_hand", "right_hand", "legs")
 
 
 @dataclass(frozen=True)
 class SimConfig:
     timestep: float = 0.002  # [s]
-    kp: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_KP))  # group -> [N m/rad]
+    kp: dict[str, float] = field(default_factory=dict)  # group -> [N m/rad], overriding the spec
     damping_ratio: float = 1.0  # [-] kd = 2 * ratio * sqrt(kp * (inertia + armature))
-    armature: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_ARMATURE))  # group -> [kg m^2]
-    wrist_armature: float = WRIST_ARMATURE  # [kg m^2]
+    armature: dict[str, float] = field(default_factory=dict)  # group -> [kg m^2], overriding the spec
     weld_solref: tuple[float, float] = (0.01, 1.0)  # MuJoCo solref of the base weld
     video_fps: float = 30.0  # [Hz]
     video_size: int = 480  # [px]
+
+    def value(self, robot: RobotModel, joint: str, group: str, key: str) -> float:
+        """kp or armature of ``joint`` (in ``group``): this config, the spec, the generic table."""
+        override = (self.kp if key == "kp" else self.armature).get(group)
+        if override is not None:
+            return override
+        spec_value = robot.spec.execution.setting(joint, group, key)
+        if spec_value is not None:
+            return spec_value
+        return (GENERIC_KP if key == "kp" else GENERIC_ARMATURE)[group]
 
 
 @dataclass(frozen=True)
@@ -110,20 +121,22 @@ def build_sim_model(robot: RobotModel, config: SimConfig):
     effort = dict(zip(robot.joint_names, _efforts(robot), strict=True))
     actuated = [n for n in robot.actuated_names if n in group_of]
     for name in robot.joint_names:
-        armature = config.armature[group_of.get(name, _mimic_group(robot, name, group_of))]
-        spec.joint(name).armature = min(armature, config.wrist_armature) if "_wrist_" in name else armature
+        group = group_of.get(name, _mimic_group(robot, name, group_of))
+        spec.joint(name).armature = config.value(robot, name, group, "armature")
     for name in actuated:
         act = spec.add_actuator(name=f"pd_{name}", target=name, trntype=mujoco.mjtTrn.mjTRN_JOINT)
-        act.set_to_position(kp=config.kp[group_of[name]], dampratio=config.damping_ratio)
+        act.set_to_position(kp=config.value(robot, name, group_of[name], "kp"), dampratio=config.damping_ratio)
         if effort[name] > 0:
             act.forcelimited = True
             act.forcerange = [-effort[name], effort[name]]
     # the fingers of one hand touch each other and the palm by design
-    for side in ("L_", "R_"):
-        bodies = [b.name for b in spec.bodies if b.name.startswith(side)]
+    for hand in ("left_hand", "right_hand"):
+        bodies = [b.name for b in spec.bodies if robot.parts.get(b.name) == hand]
         for i, a in enumerate(bodies):
             for b in bodies[i + 1 :]:
                 spec.add_exclude(bodyname1=a, bodyname2=b)
+    for a, b in robot.spec.collisions.ignore:  # pairs the spec says touch by design
+        spec.add_exclude(bodyname1=a, bodyname2=b)
     return spec.compile(), tuple(actuated)
 
 
@@ -135,7 +148,7 @@ def _efforts(robot: RobotModel) -> np.ndarray:
 def _mimic_group(robot: RobotModel, joint: str, group_of: dict[str, str]) -> str:
     for rule in robot.mimic:
         if rule.joint == joint:
-            return group_of[rule.source]
+            return group_of.get(rule.source, "legs")
     return "legs"
 
 
@@ -211,6 +224,8 @@ def _tracking(robot: RobotModel, error: np.ndarray) -> tuple[dict, dict, dict]:
     rms, worst = {}, {}
     for group in REPORT_GROUPS:
         cols = robot.group_indices(group)
+        if len(cols) == 0:
+            continue  # the robot has no such group (no head, no hands)
         rms[group] = round(float(np.sqrt(np.mean(error[:, cols] ** 2))), 3)
         worst[group] = round(float(np.max(np.abs(error[:, cols]))), 3)
     per_joint = {n: round(float(np.sqrt(np.mean(error[:, j] ** 2))), 3) for j, n in enumerate(robot.joint_names)}

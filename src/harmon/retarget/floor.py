@@ -9,14 +9,7 @@ from harmon.robots.model import RobotModel
 
 def sole_corner_offsets(robot: RobotModel) -> np.ndarray:
     """(4, 3) [m] the sole's corners in the foot frame."""
-    s = robot.spec
-    return np.array(
-        [
-            [s.sole_center_x + dx * s.sole_half_length, dy * s.sole_half_width, -s.sole_offset]
-            for dx in (-1.0, 1.0)
-            for dy in (-1.0, 1.0)
-        ]
-    )
+    return robot.spec.sole.corners()
 
 
 def sole_corners(robot: RobotModel, foot_pos: np.ndarray, foot_rot: np.ndarray) -> np.ndarray:

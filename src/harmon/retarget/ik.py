@@ -1,9 +1,9 @@
 """Per-frame inverse kinematics with pink, warm-started from the previous frame.
 
-The finger joints are locked (the hands are the editing stage's business), so the QP has the
-floating base plus 32 body joints. Configuration limits and velocity limits at the motion's fps
-are enforced in the QP (the latter over the whole frame, see ``FrameVelocityLimit``); targets come
-from ``IkTargets``.
+The finger joints, and any joint in no body group, are locked (the hands are the editing stage's
+business), so the QP has the floating base plus the body joints (32 on the GR1). Configuration
+limits and velocity limits at the motion's fps are enforced in the QP (the latter over the whole
+frame, see ``FrameVelocityLimit``); targets come from ``IkTargets``.
 """
 
 from __future__ import annotations
@@ -60,8 +60,8 @@ class Retargeter:
     def __init__(self, robot: RobotModel) -> None:
         self.robot = robot
         full = robot.model
-        hands = [*robot.spec.groups["left_hand"], *robot.spec.groups["right_hand"]]
-        locked = [full.getJointId(n) for n in robot.joint_names if n in robot.mimic_joints or n in hands]
+        body = {n for g in ("legs", "waist", "head", "left_arm", "right_arm") for n in robot.spec.groups[g]}
+        locked = [full.getJointId(n) for n in robot.joint_names if n in robot.mimic_joints or n not in body]
         self.model: pin.Model = pin.buildReducedModel(full, locked, pin.neutral(full))
         self.joint_names = tuple(self.model.names[i] for i in range(2, self.model.njoints))
         self.frames = {n: robot.spec.retarget_frames[n] for n in set(POSITION_TASKS) | set(ORIENTATION_TASKS)}
@@ -91,10 +91,8 @@ class Retargeter:
         posture = PostureTask(cost=POSTURE_COST)
         cost = np.full(self.model.nv - 6, POSTURE_COST)
         for side in ("left", "right"):
-            for axis in ("yaw", "roll", "pitch"):
-                cost[self.model.joints[self.model.getJointId(f"{side}_wrist_{axis}_joint")].idx_v - 6] = (
-                    WRIST_POSTURE_COST
-                )
+            for joint in self.robot.spec.arms.side(side).wrist:
+                cost[self.model.joints[self.model.getJointId(joint)].idx_v - 6] = WRIST_POSTURE_COST
         posture.cost = cost
         return tasks, posture
 

@@ -1,4 +1,4 @@
-"""Retargeting: a human motion becomes a GR1 motion with the same meaning."""
+"""Retargeting: a human motion becomes a robot motion with the same meaning."""
 
 from __future__ import annotations
 
@@ -228,10 +228,10 @@ _RETARGETERS: dict[str, Retargeter] = {}
 
 
 def _retargeter(model: RobotModel) -> Retargeter:
-    """One Retargeter per robot and process (building the reduced model takes a moment)."""
-    if model.spec.name not in _RETARGETERS:
-        _RETARGETERS[model.spec.name] = Retargeter(model)
-    return _RETARGETERS[model.spec.name]
+    """One Retargeter per robot model (by identity) and process (building the reduced model takes a moment)."""
+    if model.identity not in _RETARGETERS:
+        _RETARGETERS[model.identity] = Retargeter(model)
+    return _RETARGETERS[model.identity]
 
 
 __all__ = ["RetargetResult", "resolve", "retarget"]

@@ -1,8 +1,11 @@
-"""A registered robot loaded into Pinocchio with a free-flyer root."""
+"""A robot (built-in name or spec file) loaded into Pinocchio with a free-flyer root."""
 
 from __future__ import annotations
 
-from functools import cache, cached_property
+import difflib
+import json
+from collections.abc import Iterable
+from functools import cached_property
 from pathlib import Path
 
 import numpy as np
@@ -10,8 +13,10 @@ import pinocchio as pin
 
 from harmon.errors import UnknownNameError
 from harmon.geometry import wxyz_to_xyzw
-from harmon.robots.registry import RobotSpec, get_spec
-from harmon.robots.urdf import MimicRule, mimic_rules, urdf_path
+from harmon.robots.parts import KinematicTree, link_parts
+from harmon.robots.registry import get_spec
+from harmon.robots.spec import RobotSpec, SpecError
+from harmon.robots.urdf import MimicRule, content_hash, mimic_rules, package_dirs, prepared_urdf, urdf_bytes, urdf_path
 from harmon.types import RobotMotion
 
 
@@ -24,10 +29,15 @@ class RobotModel:
 
     def __init__(self, spec: RobotSpec) -> None:
         self.spec = spec
-        self.urdf_path: Path = urdf_path(spec.description)
-        self.model: pin.Model = pin.buildModelFromUrdf(str(self.urdf_path), pin.JointModelFreeFlyer())
+        self.urdf_path: Path = urdf_path(spec)
+        self.urdf_text: str = prepared_urdf(self.urdf_path, package_dirs(spec))  # see robots/urdf.py
+        self.identity: str = model_identity(spec, self.urdf_path)
+        self.model: pin.Model = pin.buildModelFromXML(self.urdf_text, pin.JointModelFreeFlyer())
         self.data: pin.Data = self.model.createData()
         names = [self.model.names[i] for i in range(2, self.model.njoints)]
+        multi = [n for n in names if self.model.joints[self.model.getJointId(n)].nq != 1]
+        if multi:
+            raise SpecError(str(self.urdf_path), "joint", f"{multi[0]!r} is not a 1-DoF joint (revolute or prismatic)")
         self.joint_names: tuple[str, ...] = tuple(names)
         self._q_index = {n: self.model.joints[self.model.getJointId(n)].idx_q for n in names}
         idx = np.array([self._q_index[n] for n in names])
@@ -36,20 +46,42 @@ class RobotModel:
         vel = self.model.velocityLimit[idx - 1].copy()  # idx_v = idx_q - 1 for 1-DoF joints
         vel[vel <= 0] = spec.default_finger_velocity
         self.velocity: np.ndarray = vel  # (J,) [rad/s], URDF or documented default
-        self.mimic: list[MimicRule] = mimic_rules(self.urdf_path)
+        self.mimic: list[MimicRule] = mimic_rules(self.urdf_text)
         self.mimic_joints = frozenset(r.joint for r in self.mimic)
         self._check_spec()
 
     # ---- names ---------------------------------------------------------------------------
     def _check_spec(self) -> None:
-        for group, joints in self.spec.groups.items():
-            for j in joints:
+        """Every joint and frame the spec names exists in the URDF (else one SpecError line)."""
+        spec = self.spec
+        joints: list[tuple[str, Iterable[str]]] = [(f"groups.{g}", js) for g, js in spec.groups.items()]
+        joints += [(f"hands.{side}", hand.joints()) for side, hand in spec.hands.items()]
+        joints += [
+            (f"arms.{s}", (spec.arms.side(s).shoulder_roll, *spec.arms.side(s).wrist)) for s in ("left", "right")
+        ]
+        joints += [("retarget.t_pose", spec.t_pose), ("execution.joints", spec.execution.joints)]
+        if spec.adapters.grx is not None:
+            joints.append(("adapters.grx.joints", spec.adapters.grx.joints))
+        for field, names in joints:
+            for j in names:
                 if j not in self._q_index:
-                    raise UnknownNameError(f"joint in group {group}", j, self.joint_names)
-        frames = [*self.spec.keypoints.values(), *self.spec.retarget_frames.values()]
-        for f in frames:
-            if not self.model.existFrame(f):
-                raise UnknownNameError("frame", f, [fr.name for fr in self.model.frames])
+                    raise SpecError(
+                        spec.label,
+                        field,
+                        f"no movable joint {j!r} in {self.urdf_path.name}{_close(j, self.joint_names)}",
+                    )
+        frames = [fr.name for fr in self.model.frames]
+        named = [(f"keypoints.{k}", f) for k, f in spec.keypoints.items()]
+        named += [(f"retarget.frames.{k}", f) for k, f in spec.retarget_frames.items()]
+        named += [("collisions.ignore", link) for pair in spec.collisions.ignore for link in pair]
+        for field, frame in named:
+            if not self.model.existFrame(frame):
+                raise SpecError(
+                    spec.label, field, f"no frame {frame!r} in {self.urdf_path.name}{_close(frame, frames)}"
+                )
+        root = _root_link(self.model)
+        if spec.root_frame != root:
+            raise SpecError(spec.label, "root_frame", f"is {spec.root_frame!r}, but the URDF's root link is {root!r}")
 
     def index(self, joint: str) -> int:
         """Column of ``joint`` in ``joint_names``."""
@@ -65,6 +97,16 @@ class RobotModel:
         if group not in self.spec.groups:
             raise UnknownNameError("joint group", group, self.spec.groups)
         return self.indices(self.spec.groups[group])
+
+    @cached_property
+    def tree(self) -> KinematicTree:
+        """Links and joints of the (prepared) URDF."""
+        return KinematicTree.of(self.urdf_text)
+
+    @cached_property
+    def parts(self) -> dict[str, str]:
+        """URDF link -> body part (``robots/parts.py``)."""
+        return link_parts(self.tree, self.spec)
 
     @cached_property
     def actuated_names(self) -> tuple[str, ...]:
@@ -154,7 +196,29 @@ class RobotModel:
         )
 
 
-@cache
-def load_robot(name: str = "gr1t1") -> RobotModel:
-    """The robot registered as ``name`` (cached: loading parses the URDF)."""
-    return RobotModel(get_spec(name))
+def _close(name: str, valid: Iterable[str]) -> str:
+    near = difflib.get_close_matches(name, list(valid), n=1)
+    return f" (did you mean {near[0]!r}?)" if near else ""
+
+
+def _root_link(model: pin.Model) -> str:
+    """The URDF link carried by the free-flyer (the first body frame on joint 1)."""
+    return next(f.name for f in model.frames if f.parentJoint == 1 and f.type == pin.FrameType.BODY)
+
+
+def model_identity(spec: RobotSpec, urdf: Path) -> str:
+    """Hash of the URDF's content and the spec's (not their names): the key of every per-robot cache."""
+    described = spec.model_dump(mode="json", exclude={"spec_file"})
+    return content_hash(urdf_bytes(urdf), json.dumps(described, sort_keys=True).encode())
+
+
+_MODELS: dict[str, RobotModel] = {}
+
+
+def load_robot(robot: str | RobotSpec = "gr1t1") -> RobotModel:
+    """The robot named ``robot`` (built-in name, spec file path, or a spec), cached by identity."""
+    spec = robot if isinstance(robot, RobotSpec) else get_spec(robot)
+    key = model_identity(spec, urdf_path(spec))
+    if key not in _MODELS:
+        _MODELS[key] = RobotModel(spec)
+    return _MODELS[key]

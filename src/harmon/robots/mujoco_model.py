@@ -1,6 +1,6 @@
-"""A registered robot as a MuJoCo model, built from the same URDF and meshes as the Pinocchio model.
+"""A robot as a MuJoCo model, built from the same prepared URDF and meshes as the Pinocchio model.
 
-The model has a free joint on the root link (``base_link``): its ``qpos[0:7]`` is the root link's
+The model has a free joint on the root link (the spec's ``root_frame``): its ``qpos[0:7]`` is the root link's
 pose in the world (position, quaternion wxyz), exactly ``RobotMotion.root_pos`` / ``root_quat``.
 Every movable URDF joint, mimic joints included, is a hinge of the same name; MuJoCo turns the URDF
 ``<mimic>`` tags into joint equality constraints, which only matter for simulation (rendering sets
@@ -66,11 +66,12 @@ def ensure_offscreen_gl() -> str:
     return wanted
 
 
-def _urdf_for_mujoco(urdf: Path) -> str:
-    """URDF text with absolute mesh paths and MuJoCo compiler settings that keep visual meshes."""
-    root = ET.parse(urdf).getroot()
-    for mesh in root.iter("mesh"):
-        mesh.set("filename", str((urdf.parent / mesh.attrib["filename"]).resolve()))
+def _urdf_for_mujoco(urdf_text: str) -> str:
+    """The prepared URDF (absolute mesh paths) with MuJoCo compiler settings that keep visual meshes
+    (any ``<mujoco>`` element of the vendor's file is replaced)."""
+    root = ET.fromstring(urdf_text)
+    for old in root.findall("mujoco"):
+        root.remove(old)
     ext = ET.Element("mujoco")
     ET.SubElement(ext, "compiler", discardvisual="false", fusestatic="false", strippath="false")
     root.insert(0, ext)
@@ -247,7 +248,7 @@ def build_mjspec(
         robot = load_robot(robot)
     if triangles is not None and triangles < 1:
         raise InputError("triangles", f"triangle budget must be positive, got {triangles}")
-    spec = mujoco.MjSpec.from_string(_urdf_for_mujoco(robot.urdf_path))
+    spec = mujoco.MjSpec.from_string(_urdf_for_mujoco(robot.urdf_text))
     spec.modelname = robot.spec.name
     root = spec.body(robot.spec.root_frame)
     if root is None:

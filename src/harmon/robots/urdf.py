@@ -1,12 +1,24 @@
-"""Locating a robot's URDF and reading what Pinocchio does not keep (mimic rules)."""
+"""Locating a robot's URDF, preparing it for the loaders, and reading what Pinocchio does not keep.
+
+Preparation (:func:`prepared_urdf`) turns a URDF as vendors ship it into one every loader reads the
+same way: a leading ``world`` link with a ``floating`` (or ``fixed``) joint to the robot is dropped
+(Harmon adds its own free-flyer root), and every mesh path becomes absolute: relative paths are
+relative to the URDF's folder, ``package://NAME/rest`` is looked up in the spec's package folders
+and then in the URDF's parent folders (a folder named NAME, or holding one), ``file://`` is a path.
+"""
 
 from __future__ import annotations
 
+import hashlib
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 
 from harmon.errors import MissingDependencyError
+from harmon.robots.spec import RobotSpec, SpecError
+
+PACKAGE = "package://"
 
 
 @dataclass(frozen=True)
@@ -19,7 +31,7 @@ class MimicRule:
     offset: float  # [rad]
 
 
-def urdf_path(description: str) -> Path:
+def fourier_urdf(description: str) -> Path:
     """Path of a URDF shipped by ``fourier-robot-descriptions``."""
     try:
         from fourier_robot_descriptions.fourier import PACKAGE_PATH
@@ -31,8 +43,110 @@ def urdf_path(description: str) -> Path:
     return path
 
 
-def mimic_rules(path: Path) -> list[MimicRule]:
-    root = ET.parse(path).getroot()
+def urdf_path(spec: RobotSpec) -> Path:
+    """The URDF file of ``spec``: its ``description`` in fourier-robot-descriptions, or its ``urdf``
+    path relative to the spec file."""
+    if spec.description is not None:
+        return fourier_urdf(spec.description)
+    assert spec.urdf is not None  # the spec validator requires one of the two
+    base = spec.spec_file.parent if spec.spec_file is not None else Path.cwd()
+    path = (base / spec.urdf).expanduser().resolve()
+    if not path.is_file():
+        raise SpecError(spec.label, "urdf", f"no URDF file at {path}")
+    return path
+
+
+def package_dirs(spec: RobotSpec) -> tuple[Path, ...]:
+    base = spec.spec_file.parent if spec.spec_file is not None else Path.cwd()
+    return tuple((base / p).resolve() for p in spec.package_dirs)
+
+
+@lru_cache(maxsize=64)
+def _content(path: Path, mtime_ns: int, size: int) -> bytes:
+    return path.read_bytes()
+
+
+def urdf_bytes(path: Path) -> bytes:
+    """The file's bytes (cached while its modification time and size stay the same)."""
+    stat = path.stat()
+    return _content(path, stat.st_mtime_ns, stat.st_size)
+
+
+def content_hash(*parts: bytes) -> str:
+    digest = hashlib.sha256()
+    for part in parts:
+        digest.update(hashlib.sha256(part).digest())
+    return digest.hexdigest()[:16]
+
+
+def _resolve_mesh(filename: str, urdf: Path, packages: tuple[Path, ...]) -> Path | None:
+    if filename.startswith("file://"):
+        return Path(filename[len("file://") :])
+    if not filename.startswith(PACKAGE):
+        return (urdf.parent / filename).resolve()
+    package, _, rest = filename[len(PACKAGE) :].partition("/")
+    for folder in packages:
+        for candidate in (folder / package / rest, folder / rest):
+            if candidate.is_file():
+                return candidate.resolve()
+    for parent in urdf.resolve().parents:
+        for candidate in ((parent / rest) if parent.name == package else None, parent / package / rest):
+            if candidate is not None and candidate.is_file():
+                return candidate.resolve()
+    return None
+
+
+def _drop_world(root: ET.Element) -> None:
+    """Remove a leading ``world`` link and the floating or fixed joint that hangs the robot on it."""
+    children = {j.find("child").attrib["link"] for j in root.iter("joint") if j.find("child") is not None}  # type: ignore[union-attr]
+    roots = [link for link in root.findall("link") if link.attrib.get("name") not in children]
+    if len(roots) != 1:
+        return
+    world = roots[0]
+    hanging = [
+        j
+        for j in root.findall("joint")
+        if j.find("parent") is not None and j.find("parent").attrib.get("link") == world.attrib.get("name")
+    ]  # type: ignore[union-attr]
+    empty = not any(world.find(tag) is not None for tag in ("visual", "collision", "inertial"))
+    if empty and len(hanging) == 1 and hanging[0].attrib.get("type") in ("floating", "fixed"):
+        root.remove(world)
+        root.remove(hanging[0])
+
+
+def prepare_tree(urdf: Path, packages: tuple[Path, ...] = ()) -> ET.Element:
+    """The URDF's XML tree, prepared (see the module docstring); a missing mesh is a one-line error."""
+    try:
+        root = ET.fromstring(urdf_bytes(urdf))
+    except ET.ParseError as exc:
+        raise SpecError(str(urdf), "", f"not a readable URDF: {exc}") from None
+    _drop_world(root)
+    for mesh in root.iter("mesh"):
+        filename = mesh.attrib.get("filename", "")
+        path = _resolve_mesh(filename, urdf, packages)
+        if path is None or not path.is_file():
+            where = (
+                f" (looked in {', '.join(map(str, packages))} and the URDF's parent folders)"
+                if filename.startswith(PACKAGE)
+                else ""
+            )
+            raise SpecError(str(urdf), "mesh", f"{filename!r} not found{where}")
+        mesh.set("filename", str(path))
+    return root
+
+
+@lru_cache(maxsize=16)
+def _prepared(urdf: Path, packages: tuple[Path, ...], digest: str) -> str:
+    return ET.tostring(prepare_tree(urdf, packages), encoding="unicode")
+
+
+def prepared_urdf(urdf: Path, packages: tuple[Path, ...] = ()) -> str:
+    """The prepared URDF text (cached by the file's content)."""
+    return _prepared(urdf, packages, content_hash(urdf_bytes(urdf)))
+
+
+def mimic_rules(urdf_text: str) -> list[MimicRule]:
+    root = ET.fromstring(urdf_text)
     rules = []
     for joint in root.iter("joint"):
         mimic = joint.find("mimic")

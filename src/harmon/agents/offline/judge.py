@@ -40,9 +40,6 @@ def failures(goals: list[Goal], obs: Observation) -> dict[str, dict[int, list[Go
     return out
 
 
-ARM_REACH = 0.58  # [m] shoulder keypoint to hand of the GR1's straight arm is 0.60 m
-
-
 def _residual(goals: list[Goal], obs: Observation, i: int, hand: np.ndarray) -> float:
     """[m] how far a hand at ``hand`` (body frame) is from meeting every goal at sampled frame i."""
     return float(np.linalg.norm(sum((g.error(obs, i, hand) for g in goals), np.zeros(3))))
@@ -123,7 +120,7 @@ def choose_commands(
 
     def cost(point: np.ndarray) -> float:
         # a target past the arm's reach cannot be met: count the overreach as error too
-        return _residual(goals, obs, i, point) + max(float(np.linalg.norm(point - shoulder)) - ARM_REACH, 0.0)
+        return _residual(goals, obs, i, point) + max(float(np.linalg.norm(point - shoulder)) - obs.arm_reach, 0.0)
 
     for _ in range(MAX_CHAIN):
         now = cost(hand)

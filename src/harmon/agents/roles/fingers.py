@@ -20,11 +20,15 @@ def fingers(
     grid: Image | None,
     recorder: Recorder | None = None,
     sampled: list[int] | None = None,
+    hands: str = "two five-fingered hands",
 ) -> list[FingerInterval]:
-    """Exactly ``num_sampled - 1`` intervals, in order; a missing one repeats its nearest neighbour."""
+    """Exactly ``num_sampled - 1`` intervals, in order; a missing one repeats its nearest neighbour.
+
+    ``hands`` describes the robot's hands in the prompt (``edit.capabilities.hands_phrase``)."""
     intervals = max(num_sampled - 1, 1)
     system = prompt(
         "fingers",
+        hands=hands,
         num_sampled=num_sampled,
         second_last=intervals - 1,
         last=intervals,

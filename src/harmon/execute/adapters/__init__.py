@@ -27,8 +27,8 @@ __all__ = [
 def make_adapter(backend: str, plan: ExecutionPlan, *, log_dir: Path | None = None, **options) -> RobotAdapter:
     """The adapter named ``backend`` for ``plan`` (not yet connected).
 
-    ``dry-run``: logs into ``log_dir/dry_run.jsonl``. ``grx``: Fourier's GRx client over Zenoh;
-    options ``server_ip`` and ``namespace`` (needs the ``grx`` extra).
+    ``dry-run``: logs into ``log_dir/dry_run.jsonl``. ``grx``: Fourier's GRx client over Zenoh, GR1
+    only; options ``server_ip`` and ``namespace`` (needs the ``grx`` extra).
     """
     if backend == "dry-run":
         from harmon.execute.adapters.dry_run import DryRunAdapter
@@ -37,7 +37,8 @@ def make_adapter(backend: str, plan: ExecutionPlan, *, log_dir: Path | None = No
         log_path = Path(log_dir) / DRY_RUN_LOG if log_dir is not None else None
         return DryRunAdapter(limits, plan.locomotion.limits, plan.rate, log_path)
     if backend == "grx":
-        from harmon.execute.adapters.grx import GrxAdapter
+        from harmon.execute.adapters.grx import GrxAdapter, streamed_joints
+        from harmon.robots import get_spec
 
-        return GrxAdapter(plan.rate, **options)
+        return GrxAdapter(plan.rate, streamed_joints(get_spec(plan.robot)), **options)
     raise UnknownNameError("robot backend", backend, BACKENDS)

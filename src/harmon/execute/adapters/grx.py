@@ -2,9 +2,11 @@
 
 Install with the ``grx`` extra (``pip install 'harmon[grx]'``; it pulls the Zenoh release the client
 pins). The client talks to the ``fourier-grx`` server running on the robot (TCP port 7447, Zenoh
-namespace ``gr`` by default) and streams 32 joint position targets in degrees, in this order:
-legs (12), waist (3), head (3), left arm (7), right arm (7). The order and the head's
-pitch-roll-yaw sequence follow the client's documentation of ``RobotClient.move_joints``.
+namespace ``gr`` by default) and streams 32 joint position targets in degrees, in the order the
+robot spec's ``[adapters.grx]`` table gives as URDF joint names (on the GR1: legs (12), waist (3),
+head (3), left arm (7), right arm (7); the order and the head's pitch-roll-yaw sequence follow the
+client's documentation of ``RobotClient.move_joints``). Only the GR1 specs have that table: for any
+other robot the backend refuses with a clear error.
 
 What this adapter does:
 
@@ -28,47 +30,22 @@ import numpy as np
 
 from harmon.errors import MissingDependencyError
 from harmon.execute.adapters.base import AdapterError, RobotAdapter, UnsupportedCommandError
+from harmon.robots.spec import RobotSpec
 
 log = logging.getLogger(__name__)
 
-# GRx joint order (32) as URDF joint names of the GR1T1
-GRX_JOINTS: tuple[str, ...] = (
-    "left_hip_roll_joint",
-    "left_hip_yaw_joint",
-    "left_hip_pitch_joint",
-    "left_knee_pitch_joint",
-    "left_ankle_pitch_joint",
-    "left_ankle_roll_joint",
-    "right_hip_roll_joint",
-    "right_hip_yaw_joint",
-    "right_hip_pitch_joint",
-    "right_knee_pitch_joint",
-    "right_ankle_pitch_joint",
-    "right_ankle_roll_joint",
-    "waist_yaw_joint",
-    "waist_pitch_joint",
-    "waist_roll_joint",
-    "head_pitch_joint",
-    "head_roll_joint",
-    "head_yaw_joint",
-    "left_shoulder_pitch_joint",
-    "left_shoulder_roll_joint",
-    "left_shoulder_yaw_joint",
-    "left_elbow_pitch_joint",
-    "left_wrist_yaw_joint",
-    "left_wrist_roll_joint",
-    "left_wrist_pitch_joint",
-    "right_shoulder_pitch_joint",
-    "right_shoulder_roll_joint",
-    "right_shoulder_yaw_joint",
-    "right_elbow_pitch_joint",
-    "right_wrist_yaw_joint",
-    "right_wrist_roll_joint",
-    "right_wrist_pitch_joint",
-)
-UPPER_START = 12  # ControlGroup.UPPER_EXTENDED = (12, 20): waist, head, arms
-STREAMED: tuple[str, ...] = GRX_JOINTS[UPPER_START:]
 ZERO = 1e-9  # walking commands below this are "stand"
+
+
+def streamed_joints(spec: RobotSpec) -> tuple[str, ...]:
+    """The joints the upper-body control group streams, in GRx order (only the GR1 has them)."""
+    grx = spec.adapters.grx
+    if grx is None:
+        raise AdapterError(
+            f"the grx backend drives only the Fourier GR1 (gr1t1, gr1t2); robot {spec.name!r} has no "
+            "[adapters.grx] joint order in its spec; use --robot-backend dry-run"
+        )
+    return grx.joints[grx.upper_start :]
 
 
 class GrxAdapter(RobotAdapter):
@@ -78,13 +55,14 @@ class GrxAdapter(RobotAdapter):
     def __init__(
         self,
         rate: float,
+        joints: tuple[str, ...],
         *,
         server_ip: str = "localhost",
         namespace: str = "gr",
         enable: bool = False,
         approach_s: float = 2.0,
     ) -> None:
-        super().__init__(STREAMED, rate)
+        super().__init__(joints, rate)
         self.server_ip = server_ip
         self.namespace = namespace
         self.enable = enable

@@ -3,7 +3,7 @@
 A pickled ``dict`` with the keys read by GMR-based tracking code:
 
 - ``fps`` (float) [Hz]: the control rate;
-- ``root_pos`` (N, 3) [m]: pelvis (``base_link``) position in the world, z up;
+- ``root_pos`` (N, 3) [m]: root link (the pelvis on most robots) position in the world, z up;
 - ``root_rot`` (N, 4): pelvis orientation, quaternion **xyzw** (scalar last, as GMR writes it);
 - ``dof_pos`` (N, J) [rad]: every movable joint in the robot model's order (mimic joints included);
 - ``local_body_pos`` (N, B, 3) [m]: each link's origin expressed in the pelvis frame;
