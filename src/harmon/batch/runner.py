@@ -21,6 +21,7 @@ BatchProgress = Callable[[int, int, Record], None]  # (inputs finished, inputs t
 class BatchResult:
     out: Path
     records: tuple[Record, ...]  # every input of the batch, in input order
+    ran: tuple[Record, ...]  # the inputs retargeted by this run, in the order they finished
     skipped: int  # inputs already done with the same content and options
     seconds: float  # [s] wall time of the run
 
@@ -31,6 +32,12 @@ class BatchResult:
     @property
     def frames(self) -> int:
         return sum(r.frames or 0 for r in self.records)
+
+    @property
+    def worker_frames_per_second(self) -> float:
+        """Frames retargeted by this run over the seconds its workers spent on them (0 if none)."""
+        seconds = sum(r.seconds for r in self.ran if r.status == "done")
+        return sum(r.frames or 0 for r in self.ran) / seconds if seconds > 0 else 0.0
 
 
 def _names(root: Path, files: list[Path]) -> list[str]:
@@ -91,6 +98,7 @@ def run_batch(
     todo, kept, order = plan(spec, out, options)
     index = Index(out)
     latest = {r.input: r for r in kept}
+    ran: list[Record] = []
     if ray_address is not None:
         from harmon.batch.ray_backend import ray_records
 
@@ -100,12 +108,13 @@ def run_batch(
     for done, record in enumerate(records, start=1):
         index.append(record)
         latest[record.input] = record
+        ran.append(record)
         if progress is not None:
             progress(done, len(todo), record)
     others = [r for k, r in index.load().items() if k not in latest]  # inputs of earlier batches
     ordered = [latest[k] for k in order if k in latest]
     index.rewrite([*ordered, *others])
-    return BatchResult(out, tuple(ordered), len(kept), time.perf_counter() - start)
+    return BatchResult(out, tuple(ordered), tuple(ran), len(kept), time.perf_counter() - start)
 
 
 __all__ = ["BatchProgress", "BatchResult", "plan", "run_batch"]

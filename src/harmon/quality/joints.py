@@ -21,7 +21,7 @@ TOLERANCE = 1e-6  # [rad] slack on position limits
 
 @dataclass(frozen=True)
 class JointQuality:
-    position_margin_deg: float  # [deg] closest approach to a position limit (negative: outside)
+    position_margin_deg: float  # [deg] closest approach of a body joint to a position limit (negative: outside)
     position_violations: int  # (frame, joint) samples outside the limits
     velocity_ratio_max: float  # [-] fastest joint speed over its URDF limit
     velocity_violations: int  # (frame, joint) samples faster than the limit (1 ‰ slack)
@@ -41,6 +41,8 @@ def joint_quality(sample: MotionSample) -> JointQuality:
     limits = robot_limits(robot)
     lower, upper = robot.lower[cols], robot.upper[cols]
     margin = np.minimum(q - lower, upper - q)
+    body = {j for g in ("legs", "waist", "head", "left_arm", "right_arm") for j in robot.spec.groups[g]}
+    body_cols = [k for k, n in enumerate(names) if n in body]  # fingers rest on a limit by design
     vel = np.abs(np.diff(q, axis=0)) * sample.fps if len(q) > 1 else np.zeros((0, len(cols)))
     ratio = vel / robot.velocity[cols]
     dv = np.abs(np.diff(q, n=2, axis=0)) * sample.fps if len(q) > 2 else np.zeros((0, len(cols)))  # [rad/s]
@@ -48,7 +50,7 @@ def joint_quality(sample: MotionSample) -> JointQuality:
     acc_ratio = dv * sample.fps / limits.acceleration[cols]
     worst = int(np.argmax(jolt.max(axis=0))) if len(jolt) else 0
     return JointQuality(
-        position_margin_deg=float(np.degrees(margin.min())),
+        position_margin_deg=float(np.degrees(margin[:, body_cols].min())),
         position_violations=int(np.sum(margin < -TOLERANCE)),
         velocity_ratio_max=float(ratio.max()) if len(ratio) else 0.0,
         velocity_violations=int(np.sum(ratio > 1.001)),

@@ -1,7 +1,7 @@
 """Per-frame inverse kinematics in the shape of pink, warm-started from the previous frame.
 
-The finger joints are locked (the hands are the editing stage's business), so the QP has the
-floating base plus the body joints. Each step minimises the frame tasks and a posture task under
+The finger joints, and any joint in no body group, are locked (the hands are the editing stage's
+business), so the QP has the floating base plus the body joints (32 on the GR1). Each step minimises the frame tasks and a posture task under
 the configuration limits, a per-frame velocity budget and the floor (``limits/``), with all frame
 Jacobians from one kinematics pass (``FrameKinematics``) and the QP assembled in one go (``qp``).
 
@@ -97,8 +97,9 @@ class Retargeter:
         self.robot = robot
         self.config = config or IkConfig()
         full = robot.model
-        hands = {*robot.spec.groups["left_hand"], *robot.spec.groups["right_hand"]}
-        locked = [full.getJointId(n) for n in robot.joint_names if n in robot.mimic_joints or n in hands]
+        # fingers (the editing stage's business), mimic joints and joints in no body group are locked
+        body = {n for g in ("legs", "waist", "head", "left_arm", "right_arm") for n in robot.spec.groups[g]}
+        locked = [full.getJointId(n) for n in robot.joint_names if n in robot.mimic_joints or n not in body]
         self.model: pin.Model = pin.buildReducedModel(full, locked, pin.neutral(full))
         self.joint_names = tuple(self.model.names[i] for i in range(2, self.model.njoints))
         names = self.config.task_names
@@ -115,7 +116,7 @@ class Retargeter:
         self.configuration_limit = ConfigurationLimit(self.model, self.config.configuration_gain)
         self.velocity_limit = FrameVelocityLimit(self.model, self.config.speed_margin)
         self.floor_limit = FloorLimit(self.kinematics, robot, self.config.floor_gain)
-        held = ["root_joint", *robot.spec.groups["legs"]]
+        held = [self.model.names[1], *robot.spec.groups["legs"]]  # the floating base is joint 1
         self._held_q = np.concatenate([self._q_span(j) for j in held])  # base and legs, configuration
         held_v = np.concatenate([self._v_span(j) for j in held])
         self._upper_v = np.setdiff1d(np.arange(self.model.nv), held_v)  # tangent coordinates of the upper body
@@ -130,22 +131,12 @@ class Retargeter:
         jm = self.model.joints[self.model.getJointId(joint)]
         return np.arange(jm.idx_v, jm.idx_v + jm.nv)
 
-    def _wrist_joints(self) -> list[str]:
-        """Joints between each elbow's frame and its wrist's frame (no position task moves them alone)."""
-        out = []
-        for side in ("l", "r"):
-            elbow = self.model.frames[self.model.getFrameId(self.frames[f"{side}_elbow"])].parentJoint
-            joint = self.model.frames[self.model.getFrameId(self.frames[f"{side}_wrist"])].parentJoint
-            while joint > 0 and joint != elbow:
-                out.append(self.model.names[joint])
-                joint = self.model.parents[joint]
-        return out
-
     def _posture_cost(self) -> np.ndarray:
         cost = np.full(self.model.nv, self.config.posture_cost)
         cost[:6] = 0.0  # the floating base has no posture
-        for joint in self._wrist_joints():
-            cost[self._v_span(joint)] = self.config.wrist_posture_cost
+        for side in ("left", "right"):
+            for joint in self.robot.spec.arms.side(side).wrist:
+                cost[self._v_span(joint)] = self.config.wrist_posture_cost
         return cost
 
     def upper_body_tasks(self) -> tuple[str, ...]:

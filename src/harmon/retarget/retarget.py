@@ -121,9 +121,10 @@ _RETARGETERS: dict[tuple[str, str], Retargeter] = {}
 
 
 def get_retargeter(model: RobotModel, config: IkConfig | None = None) -> Retargeter:
-    """One Retargeter per robot, configuration and process (building the reduced model takes a moment)."""
+    """One Retargeter per robot model (by identity), configuration and process (building the reduced
+    model takes a moment)."""
     config = config or IkConfig()
-    key = (model.spec.name, json.dumps(config.as_dict(), sort_keys=True))
+    key = (model.identity, json.dumps(config.as_dict(), sort_keys=True))
     if key not in _RETARGETERS:
         _RETARGETERS[key] = Retargeter(model, config)
     return _RETARGETERS[key]
