@@ -53,3 +53,12 @@ class MissingDependencyError(HarmonError):
         self.feature = feature
         self.remedy = remedy
         super().__init__(f"{feature} needs {remedy}")
+
+
+class CheckpointError(InputError):
+    """A model checkpoint does not fit the architecture its options declare."""
+
+    def __init__(self, source: str, problem: str, missing: Iterable[str] = (), unexpected: Iterable[str] = ()) -> None:
+        self.missing = list(missing)
+        self.unexpected = list(unexpected)
+        super().__init__(source, problem)
