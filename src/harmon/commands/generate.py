@@ -8,19 +8,29 @@ from typing import Annotated
 import typer
 
 from harmon.commands.options import (
+    CheckpointsOpt,
+    ClipOpt,
+    DeviceOpt,
     DurationOpt,
     Generator,
     GeneratorOpt,
+    GuidanceOpt,
+    Humanml3dOpt,
     LibraryOpt,
     LlmBaseUrlOpt,
     LlmOpt,
+    ModelNameOpt,
+    ModelOpt,
     ModeOpt,
     MotionFileOpt,
     PrimitivesOpt,
+    ResNameOpt,
     RobotOpt,
     SeedOpt,
+    StepsOpt,
     check_duration,
     generator_options,
+    learned_options,
 )
 from harmon.commands.progress import stage_progress
 from harmon.commands.summary import print_summary
@@ -50,6 +60,15 @@ def run(
     sim: Annotated[bool, typer.Option("--sim", help="With --execute: check the motion in MuJoCo physics.")] = False,
     rate: Annotated[float, typer.Option(help="With --execute: control rate in Hz.")] = 50.0,
     robot_backend: Annotated[str, typer.Option(help="With --execute: robot backend (dry-run).")] = "dry-run",
+    model: ModelOpt = None,
+    checkpoints: CheckpointsOpt = None,
+    model_name: ModelNameOpt = None,
+    res_name: ResNameOpt = None,
+    clip: ClipOpt = None,
+    steps: StepsOpt = None,
+    guidance: GuidanceOpt = None,
+    device: DeviceOpt = None,
+    humanml3d: Humanml3dOpt = None,
 ) -> None:
     """Generate a robot motion from text: DIR/motion.npz, human_motion.npy, plan.json, report.json,
     video.mp4 and frames (unless --no-render), agents/ (the editing exchanges), execute/ (with --execute)."""
@@ -57,6 +76,20 @@ def run(
 
     check_duration(duration)
     options = generator_options(generator.value, library, motion_file)
+    options.update(
+        learned_options(
+            generator.value,
+            model=model,
+            checkpoints=checkpoints,
+            model_name=model_name,
+            res_name=res_name,
+            clip=clip,
+            steps=steps,
+            guidance=guidance,
+            device=device,
+            humanml3d=humanml3d,
+        )
+    )
     with stage_progress() as progress:
         result = generate(
             text,

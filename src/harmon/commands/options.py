@@ -15,6 +15,8 @@ class Generator(str, Enum):
     composer = "composer"
     library = "library"
     file = "file"
+    mdm = "mdm"
+    momask = "momask"
 
 
 GeneratorOpt = Annotated[Generator, typer.Option(help="Human-motion generator.")]
@@ -48,6 +50,50 @@ PrimitivesOpt = Annotated[
         help="Wrist primitives: fixed (the paper's distances) or flexible (each command carries its distance)."
     ),
 ]
+
+
+ModelOpt = Annotated[
+    Path | None, typer.Option(help="MDM checkpoint PATH/model000XXXXXX.pt (args.json beside it), for --generator mdm.")
+]
+CheckpointsOpt = Annotated[
+    Path | None, typer.Option(help="MoMask's checkpoints folder PATH/checkpoints/t2m, for --generator momask.")
+]
+ModelNameOpt = Annotated[
+    str | None,
+    typer.Option(help="MoMask masked-transformer folder (default t2m_nlayer8_nhead6_ld384_ff1024_cdp0.1_rvq6ns)."),
+]
+ResNameOpt = Annotated[
+    str | None,
+    typer.Option(help="MoMask residual-transformer folder (default tres_nlayer8_ld384_ff1024_rvq6ns_cdp0.2_sw)."),
+]
+ClipOpt = Annotated[
+    Path | None, typer.Option(help="OpenAI's CLIP ViT-B-32.pt, for mdm and momask (default ~/.cache/clip/ViT-B-32.pt).")
+]
+StepsOpt = Annotated[
+    int | None,
+    typer.Option(help="mdm: diffusion steps, respaced (default the checkpoint's); momask: masked steps (18)."),
+]
+GuidanceOpt = Annotated[
+    float | None, typer.Option(help="Classifier-free guidance scale (mdm 2.5, momask 4; 1 turns it off).")
+]
+DeviceOpt = Annotated[str | None, typer.Option(help="cpu or cuda, for mdm and momask (default cuda when available).")]
+Humanml3dOpt = Annotated[
+    Path | None,
+    typer.Option(
+        help="Folder with HumanML3D Mean.npy and Std.npy, for mdm (default beside the checkpoint, or MDM's dataset/HumanML3D)."
+    ),
+]
+
+
+def learned_options(generator: str, **values: object) -> dict:
+    """The learned generators' options that were given (mdm needs --model, momask --checkpoints)."""
+    if generator == "mdm" and values.get("model") is None:
+        raise InputError("--model", "the mdm generator needs --model PATH/model000XXXXXX.pt (args.json beside it)")
+    if generator == "momask" and values.get("checkpoints") is None:
+        raise InputError("--checkpoints", "the momask generator needs --checkpoints PATH/checkpoints/t2m")
+    if generator not in ("mdm", "momask"):
+        return {}
+    return {key: value for key, value in values.items() if value is not None}
 
 
 def generator_options(generator: str, library: Path | None, motion_file: Path | None) -> dict:

@@ -14,6 +14,8 @@ BACKENDS: Registry[MotionGenerator] = Registry(
         "composer": "harmon.motion.generators.composer:ComposerGenerator",
         "file": "harmon.motion.generators.file:FileGenerator",
         "library": "harmon.motion.generators.library:LibraryGenerator",
+        "mdm": "harmon.motion.generators.learned.mdm:MdmGenerator",
+        "momask": "harmon.motion.generators.learned.momask:MomaskGenerator",
     },
 )
 

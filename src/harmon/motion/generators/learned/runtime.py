@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import importlib.util
 from typing import Any
 
 from harmon.errors import InputError, MissingDependencyError
@@ -13,8 +12,10 @@ DEVICES = ("cpu", "cuda")
 
 def require_torch(feature: str) -> None:
     """Raise :class:`MissingDependencyError` naming ``feature`` when torch cannot be imported."""
-    if importlib.util.find_spec("torch") is None:
-        raise MissingDependencyError(feature, INSTALL)
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        raise MissingDependencyError(feature, INSTALL) from None
 
 
 def resolve_device(device: str | None) -> str:
