@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import logging
 import re
+import warnings
 from pathlib import Path
 
 import torch
@@ -106,7 +107,9 @@ class ClipTextEncoder(nn.Module):
 def _read_weights(path: Path) -> dict[str, torch.Tensor]:
     """A TorchScript archive's state dict (OpenAI's release), else a plain state dict saved with torch.save."""
     try:
-        archive = torch.jit.load(str(path), map_location="cpu")
+        with warnings.catch_warnings():  # torch.jit.load is deprecated in new torch; OpenAI's file needs it
+            warnings.simplefilter("ignore", DeprecationWarning)
+            archive = torch.jit.load(str(path), map_location="cpu")
         return {k: v.detach() for k, v in archive.state_dict().items()}
     except RuntimeError as exc:
         log.debug("%s is not a TorchScript archive (%s); trying a state dict", path, str(exc).splitlines()[0])
