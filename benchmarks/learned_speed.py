@@ -14,8 +14,8 @@ into a temporary folder, loads them through the ``mdm`` and ``momask`` generator
   residual transformers latent 384, 8 layers, 6 heads, feed-forward 1024; 18 masked steps,
   guidance 4 and 5, the length given (the estimator is not timed).
 
-Reports the best and median of ``--repeats`` runs (text encoding and sampling apart) and the load
-time. Random weights make random motion: the numbers are speed only. torch uses every core this
+Reports the best and median wall time of ``--repeats`` runs (text encoding and sampling apart),
+the process CPU time of the best run (less sensitive to a busy machine) and the load time. Random weights make random motion: the numbers are speed only. torch uses every core this
 process may run on (``taskset -c 0`` gives one).
 """
 
@@ -124,9 +124,11 @@ def timed(name: str, make, seconds: float, repeats: int) -> dict:
     load = time.perf_counter() - started
     runs = []
     for seed in range(repeats):
-        started = time.perf_counter()
+        started, cpu = time.perf_counter(), time.process_time()
         result = generator.generate(TEXT, duration=seconds, seed=seed)
-        runs.append({"total_s": time.perf_counter() - started, **result.plan["timing"]})
+        runs.append(
+            {"total_s": time.perf_counter() - started, "cpu_s": time.process_time() - cpu, **result.plan["timing"]}
+        )
     totals = [r["total_s"] for r in runs]
     row = {
         "model": name,
@@ -136,9 +138,10 @@ def timed(name: str, make, seconds: float, repeats: int) -> dict:
         "median_s": round(statistics.median(totals), 2),
         "text_s": round(min(r["text_s"] for r in runs), 3),
         "sample_s": round(min(r["sample_s"] for r in runs), 2),
+        "cpu_s": round(min(r["cpu_s"] for r in runs), 2),
     }
     print(
-        f"{name:<34} {row['frames']:>6} {row['load_s']:>7.2f} {row['text_s']:>7.3f} {row['sample_s']:>9.2f} {row['best_s']:>7.2f} {row['median_s']:>8.2f}",
+        f"{name:<34} {row['frames']:>6} {row['load_s']:>7.2f} {row['text_s']:>7.3f} {row['sample_s']:>9.2f} {row['best_s']:>7.2f} {row['median_s']:>8.2f} {row['cpu_s']:>7.2f}",
         flush=True,
     )
     return row
@@ -154,7 +157,9 @@ def main() -> int:
     print(
         f"torch {torch.__version__}, {torch.get_num_threads()} threads, device {options.device}, load {os.getloadavg()[0]:.2f}"
     )
-    print(f"{'model':<34} {'frames':>6} {'load s':>7} {'text s':>7} {'sample s':>9} {'best s':>7} {'median s':>8}")
+    print(
+        f"{'model':<34} {'frames':>6} {'load s':>7} {'text s':>7} {'sample s':>9} {'best s':>7} {'median s':>8} {'cpu s':>7}"
+    )
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         root = Path(tmp)
