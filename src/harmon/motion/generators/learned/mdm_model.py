@@ -67,6 +67,8 @@ class _Timestep(nn.Module):
 class MdmDenoiser(nn.Module):
     """Attribute names follow MDM's checkpoints (``seqTransEncoder``, ``embed_timestep`` ...)."""
 
+    pe: torch.Tensor
+
     def __init__(self, config: MdmConfig) -> None:
         super().__init__()
         self.config = config

@@ -55,6 +55,8 @@ class _Tokens(nn.Module):
 
 
 class _Positions(nn.Module):
+    pe: torch.Tensor
+
     def __init__(self, max_len: int, width: int) -> None:
         super().__init__()
         self.register_buffer("pe", sinusoid_table(max_len, width))  # (max_len, 1, D), stored in the checkpoints

@@ -102,6 +102,8 @@ def build_decoder(c: RvqConfig) -> Coder:
 
 
 class Codebook(nn.Module):
+    codebook: torch.Tensor
+
     def __init__(self, nb_code: int, code_dim: int) -> None:
         super().__init__()
         self.register_buffer("codebook", torch.zeros(nb_code, code_dim))  # (K, C)
@@ -110,17 +112,18 @@ class Codebook(nn.Module):
 class ResidualQuantizer(nn.Module):
     def __init__(self, c: RvqConfig) -> None:
         super().__init__()
-        self.layers = nn.ModuleList([Codebook(c.nb_code, c.code_dim) for _ in range(c.num_quantizers)])
+        self.books = [Codebook(c.nb_code, c.code_dim) for _ in range(c.num_quantizers)]
+        self.layers = nn.ModuleList(self.books)
 
     def codebooks(self) -> torch.Tensor:
-        return torch.stack([layer.codebook for layer in self.layers])  # (Q, K, C)
+        return torch.stack([layer.codebook for layer in self.books])  # (Q, K, C)
 
     def quantize(self, latent: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
         """``latent`` (B, C, N) -> indices (B, N, Q) and each layer's quantized value (Q, B, C, N)."""
         batch, width, tokens = latent.shape
         residual = latent
         indices, quantized = [], []
-        for layer in self.layers:
+        for layer in self.books:
             flat = residual.permute(0, 2, 1).reshape(-1, width)  # (B·N, C)
             book = layer.codebook  # (K, C)
             distance = (flat**2).sum(-1, keepdim=True) - 2 * flat @ book.t() + (book.t() ** 2).sum(0, keepdim=True)
