@@ -155,3 +155,11 @@ def test_bad_input_is_one_line_and_exit_2(setup, message, tmp_path, capsys, monk
     code, err = _run(args, capsys)
     assert code == 2 and message in err and err.count("\n") == 1 and "Traceback" not in err
     assert not (tmp_path / "out").exists()
+
+
+def test_sampling_steps_are_reported_for_a_progress_bar():
+    need_fixtures()
+    calls: list[tuple[int, int]] = []
+    generator = MdmGenerator(**_options(steps=4), progress=lambda done, total: calls.append((done, total)))
+    generator.generate("a man jumps.", duration=1.0)
+    assert calls == [(1, 4), (2, 4), (3, 4), (4, 4)]

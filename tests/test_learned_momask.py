@@ -125,3 +125,11 @@ def test_bad_input_is_one_line_and_exit_2(args, message, tmp_path, capsys):
     )
     assert code == 2 and message in err and err.count("\n") == 1 and "Traceback" not in err
     assert not (tmp_path / "o").exists()
+
+
+def test_masked_steps_are_reported_for_a_progress_bar():
+    need_fixtures()
+    calls: list[tuple[int, int]] = []
+    generator = MomaskGenerator(**_options(steps=5), progress=lambda done, total: calls.append((done, total)))
+    generator.generate("a man jumps.", duration=1.0)
+    assert calls == [(i, 5) for i in range(1, 6)]

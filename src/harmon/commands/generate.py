@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 from typing import Annotated
 
@@ -91,6 +92,8 @@ def run(
         )
     )
     with stage_progress() as progress:
+        if progress is not None and generator.value in ("mdm", "momask"):  # their sampling steps get a bar
+            options["progress"] = functools.partial(progress, "generate")
         result = generate(
             text,
             out,

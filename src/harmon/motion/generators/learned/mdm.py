@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Callable
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -113,6 +114,7 @@ class MdmGenerator:
         guidance: float | None = None,
         device: str | None = None,
         humanml3d: Path | str | None = None,
+        progress: Callable[[int, int], None] | None = None,
         **_: Any,
     ) -> None:
         require_torch("the mdm generator")
@@ -133,6 +135,7 @@ class MdmGenerator:
             raise InputError("--guidance", "this checkpoint was trained without condition dropout: use --guidance 1")
         self.device = resolve_device(device)
         self.steps = steps
+        self.progress = progress  # (done, total) sampling steps
         self._load()
         self.load_seconds = time.perf_counter() - started
 
@@ -184,6 +187,7 @@ class MdmGenerator:
             Conditioning(embed, scale, valid),
             (1, self.model.config.features, 1, frames),
             generator_noise(seeded_generator(seed, self.device)),
+            self.progress,
         )
         timing["sample_s"] = round(time.perf_counter() - started, 3)
         features = denormalise(x[0, :, 0].T.cpu().numpy(), self.mean, self.std)  # (T, 263)

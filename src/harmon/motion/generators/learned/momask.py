@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import logging
 import time
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
@@ -48,6 +49,7 @@ class MomaskGenerator:
         guidance: float | None = None,
         device: str | None = None,
         gumbel: bool = False,
+        progress: Callable[[int, int], None] | None = None,
         **_: Any,
     ) -> None:
         require_torch("the momask generator")
@@ -66,6 +68,7 @@ class MomaskGenerator:
             raise InputError("--steps", f"must be at least 1, got {self.steps}")
         self.guidance = GUIDANCE if guidance is None else float(guidance)
         self.gumbel = gumbel
+        self.progress = progress  # (done, total) masked steps
         self.device = resolve_device(device)
         self._load()
         self.load_seconds = time.perf_counter() - started
@@ -217,7 +220,7 @@ class MomaskGenerator:
         lengths = torch.tensor([tokens], device=self.device)
         draws = GeneratorDraws(generator)
         settings = MaskedSettings(steps=self.steps, scale=self.guidance, gumbel=self.gumbel)
-        base = generate_base(self.masked, embed, lengths, settings, draws)
+        base = generate_base(self.masked, embed, lengths, settings, draws, progress=self.progress)
         ids = generate_residual(self.residual, base, embed, lengths, ResidualSettings(), draws)
         with torch.no_grad():
             decoded = self.vq.decode(ids)[0, : tokens * UNIT].cpu().numpy()  # (T, 263) normalised
