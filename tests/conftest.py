@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import os
 from pathlib import Path
 
@@ -34,3 +35,24 @@ def robot():
     from harmon.robots import load_robot
 
     return load_robot("gr1t1")
+
+
+class _SkippedModule(pytest.Module):
+    def collect(self):
+        pytest.skip("the learned generators need torch: pip install -e '.[test]'", allow_module_level=True)
+
+
+@functools.cache
+def _torch_importable() -> bool:
+    try:
+        import torch  # noqa: F401
+    except ImportError:
+        return False
+    return True
+
+
+def pytest_pycollect_makemodule(module_path, parent):
+    """Test files of the learned priors import torch; without it they are skipped with the reason."""
+    if module_path.name.startswith("test_learned_") and not _torch_importable():
+        return _SkippedModule.from_parent(parent, path=module_path)
+    return None

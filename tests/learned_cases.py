@@ -1,6 +1,7 @@
 """The reference fixtures for MDM and MoMask (``../shared/reference/learned``): paths, cases, tiny models.
 
-Tests using them skip with a reason when torch or the fixtures are absent.
+Tests using them skip with a reason when the fixtures are absent (``conftest.py`` skips the
+``test_learned_*`` files when torch is).
 """
 
 from __future__ import annotations
@@ -10,12 +11,9 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+import torch
 
 from tests.conftest import SHARED
-
-pytest.importorskip("torch", reason="the learned generators need torch (pip install -e '.[test]')")
-
-import torch
 
 ROOT = SHARED / "reference" / "learned"
 MDM = ROOT / "mdm"
