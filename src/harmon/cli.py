@@ -15,7 +15,7 @@ from harmon.errors import HarmonError
 
 app = typer.Typer(
     name="harmon",
-    help="Language to whole-body humanoid motion for the Fourier GR1.",
+    help="Language to whole-body humanoid motion for the Fourier GR1 and other humanoids.",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
@@ -28,13 +28,18 @@ COMMANDS: dict[str, str] = {
     "eval": "eval",
     "execute": "execute",
     "render": "render",
+    "robots": "robots",
 }
+# command group name -> module in harmon.commands defining a typer ``app``
+GROUPS: dict[str, str] = {"robot": "robot"}
 
 
 def _register() -> None:
     for name, module in COMMANDS.items():
         mod = importlib.import_module(f"harmon.commands.{module}")
         app.command(name, help=mod.run.__doc__)(mod.run)
+    for name, module in GROUPS.items():
+        app.add_typer(importlib.import_module(f"harmon.commands.{module}").app, name=name)
 
 
 _register()

@@ -20,6 +20,7 @@ from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
 from harmon.retarget import RetargetResult, retarget
 from harmon.robots import load_robot
+from harmon.robots.registry import spec_reference
 from harmon.types import HumanMotion, RobotMotion
 
 log = logging.getLogger(__name__)
@@ -98,12 +99,13 @@ def retarget_file(
     from harmon.motion import load_motion
 
     report = Report()
-    load_robot(robot)  # an unknown robot fails before any work
+    spec = load_robot(robot).spec  # an unknown robot fails before any work
     with report.stage("import"):
         human = load_motion(path, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map, fps=fps)
     result = _retarget_stage(human, robot, report, progress, smpl_model=smpl_model)
     report.set("source", str(path))
-    report.set("robot", robot)
+    report.set("robot", spec.name)
+    report.set("robot_spec", spec_reference(spec))
     with atomic_output_dir(out) as tmp:
         files = _write_core(tmp, result.motion, human)
         report.write(tmp / "report.json")
@@ -200,7 +202,7 @@ def generate(
     edit = edit or EditOptions()
     edit.check()
     report = Report()
-    load_robot(robot)
+    spec = load_robot(robot).spec
     backend = get_generator(generator, **(generator_options or {}))
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)
@@ -208,7 +210,8 @@ def generate(
     report.set("text", text)
     report.set("generator", generator)
     report.set("seed", seed)
-    report.set("robot", robot)
+    report.set("robot", spec.name)
+    report.set("robot_spec", spec_reference(spec))
     with atomic_output_dir(out) as tmp:
         result = _retarget_stage(human, robot, report, progress)
         motion = _edit_stage(tmp, result, text, edit, report, progress)

@@ -28,13 +28,21 @@ def run(
     ] = Backend.dry_run,
     grx_server: Annotated[str, typer.Option(help="IP address of the robot's grx server (grx backend).")] = "localhost",
     grx_namespace: Annotated[str, typer.Option(help="Zenoh namespace of the robot (grx backend).")] = "gr",
+    robot: Annotated[
+        str | None,
+        typer.Option(
+            help="Your robot's spec.toml, for a motion of your own robot (default: the one its report.json names)."
+        ),
+    ] = None,
 ) -> None:
     """Split a motion into walking commands and upper-body targets inside the safety envelope; write DIR/execute/."""
     from harmon.commands.progress import stage_progress
     from harmon.execute import execute_motion
-    from harmon.io.motion_file import load_robot_motion
+    from harmon.io.motion_file import load_robot_motion, resolve_motion_path
+    from harmon.robots.registry import recall_robot
 
     motion = load_robot_motion(motion_dir)
+    recall_robot(motion.robot, resolve_motion_path(motion_dir).parent, robot)
     options = {"server_ip": grx_server, "namespace": grx_namespace} if robot_backend is Backend.grx else {}
     with stage_progress() as progress:
         result = execute_motion(

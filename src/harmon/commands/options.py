@@ -23,7 +23,9 @@ LibraryOpt = Annotated[
     typer.Option(help="Motion library folder (BVH or HumanML3D files with labels), for --generator library."),
 ]
 MotionFileOpt = Annotated[Path | None, typer.Option(help="Motion file, for --generator file.")]
-RobotOpt = Annotated[str, typer.Option(help="Registered robot name.")]
+RobotOpt = Annotated[
+    str, typer.Option(help="Robot: a built-in name (harmon robots) or the path of a robot spec (spec.toml).")
+]
 SeedOpt = Annotated[int, typer.Option(help="Random seed; the same seed gives the same motion.")]
 DurationOpt = Annotated[float | None, typer.Option(help="Motion length in seconds (default: the generator's choice).")]
 ModeOpt = Annotated[

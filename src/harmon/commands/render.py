@@ -50,6 +50,12 @@ def run(
         ),
     ] = None,
     video: Annotated[bool, typer.Option("--video/--no-video", help="Write video.mp4.")] = True,
+    robot: Annotated[
+        str | None,
+        typer.Option(
+            help="Your robot's spec.toml, for a motion of your own robot (default: the one its report.json names)."
+        ),
+    ] = None,
 ) -> None:
     """Render a robot motion: DIR/video.mp4, DIR/frames.png, DIR/frames/frame_XX.png, DIR/render.json."""
     from rich.console import Console
@@ -60,6 +66,7 @@ def run(
     from harmon.render.outputs import render_to_folder
     from harmon.render.scene import MAX_SIZE, MIN_SIZE
     from harmon.render.video import MAX_FPS, MIN_FPS
+    from harmon.robots.registry import recall_robot
 
     if frames < 1:
         raise InputError("--frames", f"must be at least 1, got {frames}")
@@ -69,6 +76,7 @@ def run(
         raise InputError("--fps", f"must be between {MIN_FPS:g} and {MAX_FPS:g}, got {fps:g}")
     path = resolve_motion_path(input)
     motion = load_robot_motion(path)
+    recall_robot(motion.robot, path.parent, robot)
     if with_human and human is None:
         human = path.parent / HUMAN_FILE
         if not human.is_file():

@@ -26,7 +26,9 @@ def run(
         Path, typer.Argument(help="Motion file: BVH, HumanML3D .npy (joints or 263-dim), MDM results.npy, AMASS .npz.")
     ],
     out: Annotated[Path, typer.Option("--out", help="Output folder (replaced whole on success).")],
-    robot: Annotated[str, typer.Option(help="Registered robot name.")] = "gr1t1",
+    robot: Annotated[
+        str, typer.Option(help="Robot: a built-in name (harmon robots) or the path of a robot spec (spec.toml).")
+    ] = "gr1t1",
     format: Annotated[Format, typer.Option("--format", help="Input format; auto detects it.")] = Format.auto,
     sample: Annotated[int, typer.Option(help="Sample index in an MDM results.npy.")] = 0,
     smpl_model: Annotated[

@@ -33,6 +33,7 @@ class RobotModel:
         self.urdf_text: str = prepared_urdf(self.urdf_path, package_dirs(spec))  # see robots/urdf.py
         self.identity: str = model_identity(spec, self.urdf_path)
         self.model: pin.Model = pin.buildModelFromXML(self.urdf_text, pin.JointModelFreeFlyer())
+        self._add_frames()
         self.data: pin.Data = self.model.createData()
         names = [self.model.names[i] for i in range(2, self.model.njoints)]
         multi = [n for n in names if self.model.joints[self.model.getJointId(n)].nq != 1]
@@ -49,6 +50,24 @@ class RobotModel:
         self.mimic: list[MimicRule] = mimic_rules(self.urdf_text)
         self.mimic_joints = frozenset(r.joint for r in self.mimic)
         self._check_spec()
+
+    def _add_frames(self) -> None:
+        """The spec's extra frames, each fixed to its parent link."""
+        for name, extra in self.spec.frames.items():
+            if self.model.existFrame(name):
+                raise SpecError(self.spec.label, f"frames.{name}", "the URDF already has a frame of that name")
+            if not self.model.existFrame(extra.parent):
+                names = [f.name for f in self.model.frames]
+                raise SpecError(
+                    self.spec.label, f"frames.{name}.parent", f"no link {extra.parent!r}{_close(extra.parent, names)}"
+                )
+            parent = self.model.frames[self.model.getFrameId(extra.parent)]
+            placement = parent.placement * pin.SE3(np.eye(3), np.array(extra.xyz, dtype=float))
+            self.model.addFrame(
+                pin.Frame(
+                    name, parent.parentJoint, self.model.getFrameId(extra.parent), placement, pin.FrameType.OP_FRAME
+                )
+            )
 
     # ---- names ---------------------------------------------------------------------------
     def _check_spec(self) -> None:

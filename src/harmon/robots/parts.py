@@ -78,6 +78,15 @@ class KinematicTree:
             stack.extend(self.joint_child[j] for j in self.children(here))
         return out
 
+    def rigid_links(self, link: str) -> set[str]:
+        """``link`` and the links fixed to it (below it through fixed joints only)."""
+        out, stack = set(), [link]
+        while stack:
+            here = stack.pop()
+            out.add(here)
+            stack.extend(self.joint_child[j] for j in self.children(here) if not self.movable(j))
+        return out
+
 
 def palm_link(tree: KinematicTree, hand_joints: tuple[str, ...]) -> str | None:
     """The deepest link above every joint of a hand (where its fingers branch off)."""

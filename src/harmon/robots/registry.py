@@ -74,3 +74,28 @@ def get_spec(robot: str) -> RobotSpec:
     if robot in _USER_SPECS:
         return _USER_SPECS[robot]
     raise UnknownRobotError(robot, available() + sorted(_USER_SPECS))
+
+
+def spec_reference(spec: RobotSpec) -> str | None:
+    """What a report records to find a user's robot again: its spec file (None for a built-in)."""
+    return None if spec.name in available() else str(spec.spec_file)
+
+
+def recall_robot(name: str, folder: Path, spec: str | None = None) -> RobotSpec:
+    """The spec of robot ``name`` for a motion saved in ``folder``: ``spec`` (a name or spec path) when
+    given, else the built-in or already known robot, else the spec file that the run which wrote the
+    motion recorded in ``folder/report.json`` (``robot_spec``)."""
+    import json
+
+    if spec is None and name not in available() and name not in _USER_SPECS:
+        report = Path(folder) / "report.json"
+        try:
+            spec = json.loads(report.read_text()).get("robot_spec") if report.is_file() else None
+        except (OSError, ValueError, AttributeError):
+            spec = None
+        if not spec:
+            raise UnknownRobotError(name, available() + sorted(_USER_SPECS))
+    found = get_spec(spec or name)
+    if found.name != name:
+        raise SpecError(found.label, "name", f"is {found.name!r}, but the motion is for robot {name!r}")
+    return found

@@ -150,6 +150,13 @@ class Hand(_Part):
         return (*out, *(j.joint for role in FINGER_ROLES for j in self.fingers.get(role, ())))
 
 
+class ExtraFrame(_Part):
+    """A frame the URDF lacks, fixed to a link: e.g. a headless robot's head centre."""
+
+    parent: Name  # link
+    xyz: tuple[float, float, float]  # [m] origin in the parent link's frame
+
+
 class Arm(_Part):
     shoulder_roll: Name  # the joint that swings the arm away from the body (self-collision avoidance)
     abduction: Literal[-1, 1]  # sign of ``shoulder_roll`` that lifts the arm outward
@@ -250,6 +257,7 @@ class RobotSpec(_Part):
     urdf: str | None = None  # URDF path, relative to the spec file
     package_dirs: tuple[str, ...] = ()  # folders holding the packages of package:// URIs, relative to the spec
     root_frame: Name
+    frames: dict[Name, ExtraFrame] = Field(default_factory=dict)  # added to the URDF's frames
     sole: Sole
     groups: dict[str, tuple[Name, ...]]  # every name of GROUPS, empty when the robot lacks it
     arms: Arms
