@@ -94,6 +94,10 @@ def execute_motion(
         raise InputError("--rate", f"control rate must be between 1 and 1000 Hz, got {rate}")
     config = replace(config or PlanConfig(), rate=float(rate))
     robot = load_robot(motion.robot)
+    if backend == "grx":
+        from harmon.execute.adapters.grx import streamed_joints
+
+        streamed_joints(robot.spec)  # the grx backend drives a GR1 only: refuse before any work
     report = Report()
     report.set("robot", robot.spec.name)
     report.set(

@@ -1,0 +1,53 @@
+"""Real motion capture on robots that are not a GR1 keeps its meaning, inside every limit, soles on
+the floor (the clip cases of ``benchmarks/robots_acceptance.jsonl``; the benchmark reports them all)."""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import pytest
+
+from harmon.cli import main
+from harmon.evaluate.kinematics import MotionKinematics
+from harmon.evaluate.prompts import load_prompts
+from harmon.evaluate.runner import evaluate_motion
+from harmon.evaluate.soles import sole_heights
+from harmon.motion import load_motion
+from harmon.retarget import retarget
+from harmon.robots import load_robot
+
+from .conftest import REPO, SHARED
+
+CASES = REPO / "benchmarks" / "robots_acceptance.jsonl"
+G1 = SHARED / "robots" / "unitree_g1" / "g1_29dof_with_hand_rev_1_0.urdf"
+
+
+def _clip_cases(robot) -> list:
+    clips = {json.loads(line)["id"] for line in CASES.read_text().splitlines() if '"kind": "clip"' in line}
+    return [p for p in load_prompts(CASES, tuple(robot.spec.keypoints)) if p.id in clips]
+
+
+@pytest.fixture(scope="module")
+def g1(tmp_path_factory) -> str:
+    if not G1.is_file():
+        pytest.skip(f"the Unitree G1 URDF is not at {G1}")
+    out = tmp_path_factory.mktemp("g1") / "spec.toml"
+    assert main(["robot", "init", str(G1), "--out", str(out), "--name", "g1"]) == 0
+    return str(out)
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["gr2t2", "gr3", "g1"])
+def test_six_bandai_clips_keep_their_meaning_within_limits_on_the_floor(shared_data, g1, name):
+    robot = load_robot(g1 if name == "g1" else name)
+    failed = []
+    for case in _clip_cases(robot):
+        clip = sorted(Path(shared_data, "bandai").glob(f"dataset-*_{case.id}_normal_*.bvh"))[0]
+        result = retarget(load_motion(clip), robot)
+        preds, contract = evaluate_motion(case, result.motion)
+        lowest = float(sole_heights(MotionKinematics.of(result.motion, robot)).min())  # [m]
+        error = result.report["keypoint_error"]["mean_cm"]
+        if not all(p.passed for p in preds) or contract.checks_failed() or lowest < -0.02 or error > 3.0:
+            failed.append((case.id, [p.summary() for p in preds if not p.passed], contract.summary(), lowest, error))
+    assert not failed, failed
