@@ -8,7 +8,6 @@ from pathlib import Path
 
 import pytest
 
-from harmon.cli import main
 from harmon.evaluate.kinematics import MotionKinematics
 from harmon.evaluate.prompts import load_prompts
 from harmon.evaluate.runner import evaluate_motion
@@ -17,10 +16,9 @@ from harmon.motion import load_motion
 from harmon.retarget import retarget
 from harmon.robots import load_robot
 
-from .conftest import REPO, SHARED
+from .conftest import REPO
 
 CASES = REPO / "benchmarks" / "robots_acceptance.jsonl"
-G1 = SHARED / "robots" / "unitree_g1" / "g1_29dof_with_hand_rev_1_0.urdf"
 
 
 def _clip_cases(robot) -> list:
@@ -28,19 +26,10 @@ def _clip_cases(robot) -> list:
     return [p for p in load_prompts(CASES, tuple(robot.spec.keypoints)) if p.id in clips]
 
 
-@pytest.fixture(scope="module")
-def g1(tmp_path_factory) -> str:
-    if not G1.is_file():
-        pytest.skip(f"the Unitree G1 URDF is not at {G1}")
-    out = tmp_path_factory.mktemp("g1") / "spec.toml"
-    assert main(["robot", "init", str(G1), "--out", str(out), "--name", "g1"]) == 0
-    return str(out)
-
-
 @pytest.mark.slow
 @pytest.mark.parametrize("name", ["gr2t2", "gr3", "g1"])
-def test_six_bandai_clips_keep_their_meaning_within_limits_on_the_floor(shared_data, g1, name):
-    robot = load_robot(g1 if name == "g1" else name)
+def test_six_bandai_clips_keep_their_meaning_within_limits_on_the_floor(shared_data, g1_spec, name):
+    robot = load_robot(str(g1_spec) if name == "g1" else name)
     failed = []
     for case in _clip_cases(robot):
         clip = sorted(Path(shared_data, "bandai").glob(f"dataset-*_{case.id}_normal_*.bvh"))[0]

@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import tomllib
 import xml.etree.ElementTree as ET
-from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,19 +12,6 @@ from harmon.cli import main
 from harmon.robots import load_robot
 from harmon.robots.registry import SPEC_DIR
 from harmon.robots.urdf import fourier_urdf
-
-from .conftest import SHARED
-
-G1 = SHARED / "robots" / "unitree_g1" / "g1_29dof_with_hand_rev_1_0.urdf"
-
-
-@pytest.fixture(scope="module")
-def g1_spec(tmp_path_factory) -> Path:
-    if not G1.is_file():
-        pytest.skip(f"the Unitree G1 URDF is not at {G1}")
-    out = tmp_path_factory.mktemp("g1") / "spec.toml"
-    assert main(["robot", "init", str(G1), "--out", str(out), "--name", "g1"]) == 0
-    return out
 
 
 def test_the_g1_spec_from_init_loads_and_reads_the_body_right(g1_spec):

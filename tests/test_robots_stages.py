@@ -16,28 +16,20 @@ from harmon.evaluate.kinematics import MotionKinematics
 from harmon.io.motion_file import load_robot_motion
 from harmon.robots import load_robot
 
-from .conftest import SHARED
-
-G1 = SHARED / "robots" / "unitree_g1" / "g1_29dof_with_hand_rev_1_0.urdf"
 TEXT = "a person waves with the right hand, nods and makes a fist with the left hand"
 
 
 @pytest.fixture(scope="module")
-def g1_specs(tmp_path_factory) -> dict[str, Path]:
-    """The G1 spec as init writes it, and a copy whose waist carries head cues."""
-    if not G1.is_file():
-        pytest.skip(f"the Unitree G1 URDF is not at {G1}")
-    folder = tmp_path_factory.mktemp("g1")
-    plain = folder / "spec.toml"
-    assert main(["robot", "init", str(G1), "--out", str(plain), "--name", "g1"]) == 0
-    waist = folder / "waist.toml"
+def g1_specs(g1_spec) -> dict[str, Path]:
+    """The G1 spec as init writes it, and a copy beside it whose waist carries head cues."""
+    waist = g1_spec.parent / "waist.toml"
     text = (
-        plain.read_text()
+        g1_spec.read_text()
         .replace('head_cues = "none"', 'head_cues = "waist"')
         .replace('name = "g1"', 'name = "g1_waist"')
     )
     waist.write_text(text)
-    return {"g1": plain, "g1_waist": waist}
+    return {"g1": g1_spec, "g1_waist": waist}
 
 
 @pytest.fixture(scope="module")
@@ -113,3 +105,24 @@ def test_simulation_tracks_the_g1s_upper_body(generated, tmp_path):
     result = simulate_plan(plan, config=SimConfig(video_size=96), video=False)
     assert set(result.tracking_rms_deg) == {"waist", "left_arm", "right_arm", "left_hand", "right_hand", "legs"}
     assert result.tracking_rms_deg["right_arm"] < 5.0 and result.base_error_cm < 2.0
+
+
+@pytest.mark.slow
+def test_eval_runs_on_a_users_robot_spec(g1_spec, tmp_path, capsys):
+    prompts = tmp_path / "prompts.jsonl"
+    lines = [
+        {
+            "id": "up",
+            "text": "a person raises the left hand above the head",
+            "preds": [{"type": "holds", "lhs": "pos.left_hand.z", "op": ">", "rhs": "pos.head.z", "for": 0.5}],
+        },
+        {
+            "id": "fist",
+            "text": "a person makes a fist with the right hand",
+            "preds": [{"type": "holds", "lhs": "curl.right_index", "op": ">", "rhs": 0.6, "for": 0.5}],
+        },
+    ]
+    prompts.write_text("\n".join(json.dumps(line) for line in lines) + "\n")
+    assert main(["eval", str(prompts), "--robot", str(g1_spec), "--out", str(tmp_path / "eval")]) == 0
+    summary = json.loads((tmp_path / "eval" / "results.json").read_text())["summary"]
+    assert summary["passed"] == 2 and summary["contract_passed"] == 2

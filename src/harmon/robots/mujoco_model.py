@@ -66,7 +66,7 @@ def ensure_offscreen_gl() -> str:
     return wanted
 
 
-def _urdf_for_mujoco(urdf_text: str) -> str:
+def urdf_for_mujoco(urdf_text: str) -> str:
     """The prepared URDF (absolute mesh paths) with MuJoCo compiler settings that keep visual meshes
     (any ``<mujoco>`` element of the vendor's file is replaced)."""
     root = ET.fromstring(urdf_text)
@@ -248,7 +248,7 @@ def build_mjspec(
         robot = load_robot(robot)
     if triangles is not None and triangles < 1:
         raise InputError("triangles", f"triangle budget must be positive, got {triangles}")
-    spec = mujoco.MjSpec.from_string(_urdf_for_mujoco(robot.urdf_text))
+    spec = mujoco.MjSpec.from_string(urdf_for_mujoco(robot.urdf_text))
     spec.modelname = robot.spec.name
     root = spec.body(robot.spec.root_frame)
     if root is None:

@@ -90,24 +90,26 @@ def _resolve_mesh(filename: str, urdf: Path, packages: tuple[Path, ...]) -> Path
             if candidate.is_file():
                 return candidate.resolve()
     for parent in urdf.resolve().parents:
-        for candidate in ((parent / rest) if parent.name == package else None, parent / package / rest):
-            if candidate is not None and candidate.is_file():
+        candidates = [parent / rest] if parent.name == package else []
+        for candidate in [*candidates, parent / package / rest]:
+            if candidate.is_file():
                 return candidate.resolve()
     return None
 
 
+def _link_of(joint: ET.Element, tag: str) -> str | None:
+    node = joint.find(tag)
+    return node.attrib.get("link") if node is not None else None
+
+
 def _drop_world(root: ET.Element) -> None:
     """Remove a leading ``world`` link and the floating or fixed joint that hangs the robot on it."""
-    children = {j.find("child").attrib["link"] for j in root.iter("joint") if j.find("child") is not None}  # type: ignore[union-attr]
+    children = {_link_of(j, "child") for j in root.iter("joint")}
     roots = [link for link in root.findall("link") if link.attrib.get("name") not in children]
     if len(roots) != 1:
         return
     world = roots[0]
-    hanging = [
-        j
-        for j in root.findall("joint")
-        if j.find("parent") is not None and j.find("parent").attrib.get("link") == world.attrib.get("name")
-    ]  # type: ignore[union-attr]
+    hanging = [j for j in root.findall("joint") if _link_of(j, "parent") == world.attrib.get("name")]
     empty = not any(world.find(tag) is not None for tag in ("visual", "collision", "inertial"))
     if empty and len(hanging) == 1 and hanging[0].attrib.get("type") in ("floating", "fixed"):
         root.remove(world)

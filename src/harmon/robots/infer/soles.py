@@ -39,10 +39,10 @@ def _shape_points(geometry: ET.Element) -> np.ndarray:
         half = 0.5 * np.array([float(v) for v in a["size"].split()])
         return np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * half
     if geometry.tag == "cylinder":
-        r, half = float(a["radius"]), 0.5 * float(a["length"])
+        r, length = float(a["radius"]), float(a["length"])
         t = np.linspace(0, 2 * np.pi, RIM, endpoint=False)
         ring = np.column_stack([r * np.cos(t), r * np.sin(t)])
-        return np.vstack([np.column_stack([ring, np.full(RIM, z)]) for z in (-half, half)])
+        return np.vstack([np.column_stack([ring, np.full(RIM, z)]) for z in (-0.5 * length, 0.5 * length)])
     if geometry.tag == "sphere":
         r = float(a["radius"])
         return np.vstack([np.eye(3) * r, -np.eye(3) * r])

@@ -14,6 +14,7 @@ from pathlib import Path
 import numpy as np
 
 from harmon.robots.infer.body import Body, BodyError, read_body
+from harmon.robots.infer.contacts import touching_pairs
 from harmon.robots.infer.draft import Draft
 from harmon.robots.infer.execution import accelerations, group_settings
 from harmon.robots.infer.hands import read_hand
@@ -175,7 +176,9 @@ def infer_spec(urdf: Path, spec_file: Path, name: str | None = None) -> Draft:
     draft.set("execution.groups", by_group, guess="kp and armature are generic values; accelerations from efforts")
     draft.set("execution.joints", by_joint)
     draft.set("editing.head_cues", "head" if body.head else "none")
-    draft.set("collisions.ignore", [])
+    hands = {lk for limb in body.sides.values() if limb.palm for lk in kin.tree.subtree(limb.palm)}
+    touching = touching_pairs(kin, hands)
+    draft.set("collisions.ignore", touching, guess="collision shapes touching at the zero pose" if touching else None)
     movable = len(kin.joints)
     draft.set("expect.movable_joints", movable)
     draft.set("expect.mimic_joints", len(kin.mimic))
