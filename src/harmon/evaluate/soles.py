@@ -11,7 +11,6 @@ from __future__ import annotations
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from functools import cache
-from pathlib import Path
 
 import numpy as np
 
@@ -37,9 +36,10 @@ def _rpy(roll: float, pitch: float, yaw: float) -> np.ndarray:
 
 
 @cache
-def link_primitives(urdf: Path, link: str) -> tuple[Primitive, ...]:
-    """Primitive collision shapes (cylinders, boxes, spheres) of ``link``; meshes are skipped."""
-    root = ET.parse(urdf).getroot()
+def link_primitives(urdf_text: str, link: str) -> tuple[Primitive, ...]:
+    """Primitive collision shapes (cylinders, boxes, spheres) of ``link`` in a URDF's text (the cache
+    key is the content, not a path); meshes are skipped."""
+    root = ET.fromstring(urdf_text)
     shapes = []
     for node in root.iter("link"):
         if node.attrib.get("name") != link:
@@ -84,7 +84,7 @@ def sole_heights(kin: MotionKinematics) -> np.ndarray:
     out = np.empty((kin.motion.num_frames, 2))
     for side, keypoint in enumerate(("left_foot", "right_foot")):
         pos, rot = kin.position(keypoint), kin.frame_rotation(keypoint)
-        shapes = link_primitives(kin.robot.urdf_path, spec.keypoints[keypoint])
+        shapes = link_primitives(kin.robot.urdf_text, spec.keypoints[keypoint])
         if shapes:
             out[:, side] = np.min([_lowest(s, pos, rot) for s in shapes], axis=0)
         else:
