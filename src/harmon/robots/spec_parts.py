@@ -1,0 +1,234 @@
+"""The parts of a robot spec (``spec.py``): sole, hands and fingers, arms, execution settings, ...
+
+Each is a small frozen pydantic model refusing unknown keys; names that need the URDF to check
+(joints, frames) are checked when the robot model is loaded.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Any, Literal
+
+import numpy as np
+from pydantic import BaseModel, ConfigDict, Field, PositiveFloat, field_validator
+
+SPEC_VERSION = 2
+SIDES: tuple[str, ...] = ("left", "right")
+GROUPS: tuple[str, ...] = ("legs", "waist", "head", "left_arm", "right_arm", "left_hand", "right_hand")
+REQUIRED_GROUPS: tuple[str, ...] = ("legs", "left_arm", "right_arm")
+FINGER_ROLES: tuple[str, ...] = ("thumb", "index", "middle", "ring", "pinky")
+KEYPOINTS: tuple[str, ...] = (
+    "pelvis",
+    "torso",
+    "head",
+    "left_hand",
+    "right_hand",
+    "left_shoulder",
+    "right_shoulder",
+    "left_elbow",
+    "right_elbow",
+    "left_foot",
+    "right_foot",
+)
+# SMPL joints with a robot frame: shape fitting and the IK's position and orientation targets
+RETARGET_JOINTS: tuple[str, ...] = (
+    "pelvis",
+    "l_hip",
+    "r_hip",
+    "l_knee",
+    "r_knee",
+    "l_ankle",
+    "r_ankle",
+    "spine3",
+    "head",
+    "l_shoulder",
+    "r_shoulder",
+    "l_elbow",
+    "r_elbow",
+    "l_wrist",
+    "r_wrist",
+)
+HEAD_CUES: tuple[str, ...] = ("head", "waist", "none")
+
+Name = Annotated[str, Field(min_length=1)]
+
+
+def known_keys(value: dict[str, Any], valid: tuple[str, ...], what: str) -> dict[str, Any]:
+    """``value`` itself when each key is one of ``valid``, else a ValueError naming the first other."""
+    unknown = [k for k in value if k not in valid]
+    if unknown:
+        raise ValueError(f"unknown {what} {unknown[0]!r}; valid: {', '.join(valid)}")
+    return value
+
+
+def exact_keys(value: dict[str, Any], names: tuple[str, ...], what: str) -> dict[str, Any]:
+    """``value`` itself when its keys are exactly ``names``, else a ValueError naming the missing."""
+    missing = [k for k in names if k not in value]
+    if missing:
+        raise ValueError(f"missing {what}(s) {', '.join(missing)}")
+    return known_keys(value, names, what)
+
+
+class _Part(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class Sole(_Part):
+    """The sole as a rectangle in the foot frame (the foot keypoint's frame)."""
+
+    offset: float  # [m] foot frame height above the sole
+    half_length: PositiveFloat  # [m] along the foot's x
+    half_width: PositiveFloat  # [m] along the foot's y
+    center_x: float = 0.0  # [m] sole centre ahead of the foot frame
+    center_y: float = 0.0  # [m] sole centre to the foot frame's left
+
+    def corners(self) -> np.ndarray:
+        """(4, 3) [m] the sole's corners in the foot frame."""
+        return np.array(
+            [
+                [self.center_x + dx * self.half_length, self.center_y + dy * self.half_width, -self.offset]
+                for dx in (-1.0, 1.0)
+                for dy in (-1.0, 1.0)
+            ]
+        )
+
+
+class FingerJoint(_Part):
+    """One actuated joint of a finger: ``close`` is the sign of the rotation that curls the finger,
+    ``curl`` the range [rad] of ``close * angle`` from open to fully curled."""
+
+    joint: Name
+    close: Literal[-1, 1]
+    curl: tuple[float, float]
+
+    @field_validator("curl")
+    @classmethod
+    def _ordered(cls, value: tuple[float, float]) -> tuple[float, float]:
+        if not all(math.isfinite(v) for v in value) or value[1] <= value[0]:
+            raise ValueError(f"must be [open, closed] with open < closed [rad], got {list(value)}")
+        return value
+
+    def angle(self, fraction: float) -> float:
+        """[rad] the joint angle that curls the finger by ``fraction`` (0 open ... 1 fully curled)."""
+        return self.close * (self.curl[0] + fraction * (self.curl[1] - self.curl[0]))
+
+    def fraction(self, angle: Any) -> Any:
+        """Curl (0 open ... 1 fully curled) of joint angle(s) ``angle`` [rad]."""
+        return (self.close * angle - self.curl[0]) / (self.curl[1] - self.curl[0])
+
+
+class ThumbRotation(_Part):
+    """The joint that swings the thumb across the palm ("inward") or beside it ("outward")."""
+
+    joint: Name
+    inward: float  # [rad]
+    outward: float = 0.0  # [rad]
+
+
+class Hand(_Part):
+    title: str = ""
+    fingers: dict[str, tuple[FingerJoint, ...]]  # role (FINGER_ROLES) -> joints
+    thumb_rotation: ThumbRotation | None = None
+
+    @field_validator("fingers")
+    @classmethod
+    def _nonempty(cls, value: dict[str, tuple[FingerJoint, ...]]) -> dict[str, tuple[FingerJoint, ...]]:
+        if not value:
+            raise ValueError("a hand needs at least one finger")
+        known_keys(value, FINGER_ROLES, "finger")
+        for role, joints in value.items():
+            if not joints:
+                raise ValueError(f"finger {role} lists no joint")
+        return value
+
+    def joints(self) -> tuple[str, ...]:
+        """Every joint the hand description names (thumb rotation first)."""
+        out = [self.thumb_rotation.joint] if self.thumb_rotation else []
+        return (*out, *(j.joint for role in FINGER_ROLES for j in self.fingers.get(role, ())))
+
+
+class ExtraFrame(_Part):
+    """A frame the URDF lacks, fixed to a link: e.g. a headless robot's head centre."""
+
+    parent: Name  # link
+    xyz: tuple[float, float, float]  # [m] origin in the parent link's frame
+
+
+class Arm(_Part):
+    shoulder_roll: Name  # the joint that swings the arm away from the body (self-collision avoidance)
+    abduction: Literal[-1, 1]  # sign of ``shoulder_roll`` that lifts the arm outward
+    wrist: tuple[Name, ...]  # wrist joints: no IK target of their own; lighter motors
+
+
+class Arms(_Part):
+    reach: PositiveFloat  # [m] what the offline judge lets a hand reach from its shoulder keypoint
+    left: Arm
+    right: Arm
+
+    def side(self, side: str) -> Arm:
+        return self.left if side == "left" else self.right
+
+
+class JointSettings(_Part):
+    """Execution settings of a joint or a group; unset values fall back to the next level."""
+
+    acceleration: PositiveFloat | None = None  # [rad/s^2]
+    kp: PositiveFloat | None = None  # [N m/rad] simulation PD stiffness
+    armature: Annotated[float, Field(ge=0.0)] | None = None  # [kg m^2] reflected rotor inertia
+
+
+class Execution(_Part):
+    acceleration: PositiveFloat  # [rad/s^2] for joints their group and own settings leave open
+    finger_velocity: PositiveFloat  # [rad/s] for joints whose URDF velocity limit is 0
+    groups: dict[str, JointSettings] = Field(default_factory=dict)  # group (GROUPS) -> settings
+    joints: dict[Name, JointSettings] = Field(default_factory=dict)
+
+    @field_validator("groups")
+    @classmethod
+    def _known(cls, value: dict[str, JointSettings]) -> dict[str, JointSettings]:
+        return known_keys(value, GROUPS, "group")
+
+    def setting(self, joint: str, group: str | None, key: str) -> float | None:
+        """The joint's own ``key``, else its group's, else None."""
+        own = getattr(self.joints.get(joint, JointSettings()), key)
+        if own is not None or group is None:
+            return own
+        return getattr(self.groups.get(group, JointSettings()), key)
+
+
+class Retarget(_Part):
+    frames: dict[str, Name]  # SMPL joint -> robot frame
+    t_pose: dict[Name, float] = Field(default_factory=dict)  # joint -> [rad]; others zero
+
+    @field_validator("frames")
+    @classmethod
+    def _all_joints(cls, value: dict[str, str]) -> dict[str, str]:
+        return exact_keys(value, RETARGET_JOINTS, "SMPL joint")
+
+
+class Editing(_Part):
+    # who answers head cues: the head joints; the waist (a robot without a head turning its torso
+    # instead); or nobody (reported "not possible on this robot")
+    head_cues: Literal["head", "waist", "none"] = "head"
+
+
+class Collisions(_Part):
+    ignore: tuple[tuple[Name, Name], ...] = ()  # link pairs never checked for self-collision
+
+
+class Expect(_Part):
+    """What the registry test checks about a built-in robot (read from its own spec)."""
+
+    movable_joints: int | None = None
+    mimic_joints: int | None = None
+    groups: dict[str, int] = Field(default_factory=dict)  # group -> joint count
+    head_height: tuple[float, float] | None = None  # [m] head keypoint, standing straight
+
+
+class Grx(_Part):
+    joints: tuple[Name, ...]  # the GRx client's joint order as URDF joint names
+    upper_start: int  # index of the first joint the upper-body control group streams
+
+
+class Adapters(_Part):
+    grx: Grx | None = None
