@@ -30,7 +30,9 @@ def run(
         ),
     ],
     out: Annotated[Path, typer.Option("--out", help="Output folder (replaced whole on success).")],
-    robot: Annotated[str, typer.Option(help="Registered robot name.")] = "gr1t1",
+    robot: Annotated[
+        str, typer.Option(help="Robot: a built-in name (harmon robots) or the path of a robot spec (spec.toml).")
+    ] = "gr1t1",
     format: Annotated[Format, typer.Option("--format", help="Input format; auto detects it.")] = Format.auto,
     sample: Annotated[int, typer.Option(help="Sample index in an MDM results.npy.")] = 0,
     smpl_model: Annotated[
@@ -60,7 +62,7 @@ def run(
         from harmon.batch import BatchOptions
 
         options = BatchOptions(
-            robot=robot,
+            robot=str(Path(robot).resolve()) if Path(robot).is_file() else robot,  # workers may run elsewhere
             format=format.value,
             sample=sample,
             smpl_model=str(smpl_model.resolve()) if smpl_model else None,

@@ -30,7 +30,7 @@ class CollisionQuality:
 
 
 def collision_quality(sample: MotionSample) -> CollisionQuality:
-    checker = collision_checker(sample.motion.robot)
+    checker = collision_checker(sample.robot)
     frames = 0
     deepest = 0.0
     counts: dict[str, int] = {}
