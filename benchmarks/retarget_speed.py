@@ -22,6 +22,18 @@ import numpy as np
 ROOT = Path(__file__).resolve().parents[1]
 BASELINE_TASKS = ("pelvis", "l_elbow", "r_elbow", "l_wrist", "r_wrist", "l_knee", "r_knee", "l_ankle", "r_ankle")
 BASELINE_ITERATIONS = 3
+BASELINE_POSITION_COST = {
+    "pelvis": 1.0,
+    "l_elbow": 0.8,
+    "r_elbow": 0.8,
+    "l_wrist": 1.0,
+    "r_wrist": 1.0,
+    "l_knee": 0.5,
+    "r_knee": 0.5,
+    "l_ankle": 2.0,
+    "r_ankle": 2.0,
+}  # [cost]/[m]
+BASELINE_ORIENTATION_COST = {"pelvis": 1.0, "l_ankle": 0.3, "r_ankle": 0.3}  # [cost]/[rad]
 
 
 def clips(data: Path, which: str) -> list[Path]:
@@ -49,8 +61,13 @@ def pink_baseline(human, robot):
     model = get_retargeter(robot).model
     frames = robot.spec.retarget_frames
     neutral = dict(zip(BASELINE_TASKS, robot.neutral_rotations([frames[n] for n in BASELINE_TASKS]), strict=True))
-    tasks = {
-        n: FrameTask(frames[n], position_cost=1.0, orientation_cost=1.0 if n in targets.rotations else 0.0)
+    tasks = {  # the project's task weights before this retargeter (knees 0.5), no swing-foot rules
+        n: FrameTask(
+            frames[n],
+            position_cost=BASELINE_POSITION_COST[n],
+            orientation_cost=BASELINE_ORIENTATION_COST.get(n, 0.0),
+            lm_damping=1e-6,
+        )
         for n in BASELINE_TASKS
     }
     posture = PostureTask(cost=1e-2)
@@ -59,6 +76,7 @@ def pink_baseline(human, robot):
     dt = 1.0 / targets.fps
     q = pin.neutral(model)
     q[:3] = targets.positions["pelvis"][0]
+    q[3:7] = pin.Quaternion(targets.rotations["pelvis"][0] @ neutral["pelvis"]).coeffs()
     configuration = pink.Configuration(model, model.createData(), q)
     out = np.empty((targets.num_frames, model.nq))
     for t in range(targets.num_frames):

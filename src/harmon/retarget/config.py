@@ -49,7 +49,7 @@ class IkConfig:
     damping: float = 1e-12  # Tikhonov damping on every tangent coordinate
     solver: str = "daqp"
     warmup_iterations: int = 60  # at most, at frame 0, from the standing pose
-    warmup_step: float = 1e-4  # [rad] or [m]: the warm-up stops once no coordinate moves more
+    warmup_step: float = 3e-3  # [rad] or [m]: the warm-up stops once no coordinate moves more
     max_iterations: int = 3  # per later frame; the first alone usually suffices
     tolerance: float = 0.02  # [m] a frame stops iterating once the convergence frames are this close
     convergence_tasks: tuple[str, ...] = ("pelvis", "l_wrist", "r_wrist", "l_ankle", "r_ankle")

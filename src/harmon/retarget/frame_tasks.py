@@ -51,15 +51,8 @@ class FrameTasks:
         self.neutral = neutral  # SMPL joint -> (3, 3) frame rotation at the neutral pose
         self.convergence = np.array([self.position_names.index(n) for n in config.convergence_tasks])
         self.lm_damping = config.lm_damping
-        # rows of the (2F * 3, nv) stack [linear Jacobians ; angular Jacobians] that the tasks use
-        nf = len(kinematics.frames)
-        self._rows = np.concatenate(
-            [
-                (3 * self.position_rows[:, None] + np.arange(3)).ravel(),
-                (3 * (nf + self.orientation_rows[:, None]) + np.arange(3)).ravel(),
-            ]
-        )
-        self._position_weight = np.repeat(self.position_cost, 3)  # (3P,)
+        self._position_weight3 = self.position_cost[:, None, None]  # (P, 1, 1)
+        self._position_weight1 = self.position_cost[:, None]  # (P, 1)
 
     def stack(self, targets: IkTargets) -> StackedTargets:
         """Arrays of ``targets`` in task order; ankles keep their orientation only while their sole stays level."""
@@ -86,23 +79,46 @@ class FrameTasks:
 
     def convergence_error(self, position_errors: np.ndarray) -> float:
         """[m] largest position error among the tasks that decide when a frame has converged."""
-        return float(np.sqrt(np.max(np.sum(position_errors[self.convergence] ** 2, axis=1))))
+        e = position_errors[self.convergence]
+        return float(np.einsum("ki,ki->k", e, e).max()) ** 0.5
 
     def objective(
         self, kinematics: FrameKinematics, targets: StackedTargets, t: int, position_errors: np.ndarray
     ) -> tuple[np.ndarray, np.ndarray]:
         """QP Hessian (nv, nv) and linear term (nv,) of the frame tasks at frame ``t``."""
-        rot_err = matrix_to_axis_angle(
-            targets.rotations[t] @ kinematics.rot[self.orientation_rows].transpose(0, 2, 1)
-        )  # (O, 3) [rad]
-        weight = np.concatenate([self._position_weight, np.repeat(targets.orientation_cost[t], 3)])  # (3P + 3O,)
+        w_rot = targets.orientation_cost[t]  # (O,)
+        rot_err = _rotation_error(
+            np.einsum("kij,klj->kil", targets.rotations[t], kinematics.rot[self.orientation_rows])
+        )
         linear, angular = kinematics.jacobians()
         nv = kinematics.model.nv
-        jac = np.concatenate([linear.reshape(-1, nv), angular.reshape(-1, nv)])[self._rows] * weight[:, None]
-        residual = np.concatenate([position_errors.ravel(), rot_err.ravel()]) * weight
+        jac = np.concatenate(
+            [
+                (linear[self.position_rows] * self._position_weight3).reshape(-1, nv),
+                (angular[self.orientation_rows] * w_rot[:, None, None]).reshape(-1, nv),
+            ]
+        )  # (3P + 3O, nv) weighted
+        residual = np.concatenate(
+            [(position_errors * self._position_weight1).ravel(), (rot_err * w_rot[:, None]).ravel()]
+        )
         hessian = jac.T @ jac
         hessian.flat[:: nv + 1] += self.lm_damping * float(residual @ residual)
         return hessian, -(jac.T @ residual)
+
+
+def _rotation_error(rot: np.ndarray) -> np.ndarray:
+    """(O, 3) [rad] rotation vectors of ``rot`` (O, 3, 3): the skew part's direction, the trace's angle;
+    ``matrix_to_axis_angle`` (through the quaternion) where the angle nears a half turn."""
+    vec = 0.5 * (rot[:, _SKEW_A, _SKEW_B] - rot[:, _SKEW_B, _SKEW_A])  # sin(angle) * axis
+    cos = 0.5 * np.einsum("kii->k", rot) - 0.5
+    if cos.min() < -0.9:
+        return matrix_to_axis_angle(rot)
+    sin = np.sqrt(np.einsum("ki,ki->k", vec, vec))
+    return vec * (np.arctan2(sin, cos) / np.maximum(sin, 1e-12))[:, None]
+
+
+_SKEW_A = np.array([2, 0, 1])  # vee(R - R^T) / 2 = (R21 - R12, R02 - R20, R10 - R01) / 2
+_SKEW_B = np.array([1, 2, 0])
 
 
 __all__ = ["FrameTasks", "StackedTargets"]

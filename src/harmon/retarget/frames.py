@@ -16,6 +16,11 @@ from collections.abc import Sequence
 import numpy as np
 import pinocchio as pin
 
+# (3, 9): p @ _SKEW, reshaped (3, 3), is the cross-product matrix of p: [p]_ik = eps_ijk p_j
+_SKEW = np.zeros((3, 9))
+for _i, _j, _k, _sign in ((0, 1, 2, 1), (0, 2, 1, -1), (1, 2, 0, 1), (1, 0, 2, -1), (2, 0, 1, 1), (2, 1, 0, -1)):
+    _SKEW[_j, 3 * _i + _k] = _sign
+
 
 class FrameKinematics:
     """One configuration of a model and the world placements and Jacobians of a fixed list of frames."""
@@ -32,6 +37,7 @@ class FrameKinematics:
                 jm = model.joints[joint]
                 self.support[k, jm.idx_v : jm.idx_v + jm.nv] = 1.0
                 joint = model.parents[joint]
+        self.support3 = self.support[:, None, :]  # (F, 1, nv)
         self.q = pin.neutral(model)
         self.pos = np.zeros((len(self.ids), 3))  # (F, 3) [m] world positions
         self.rot = np.tile(np.eye(3), (len(self.ids), 1, 1))  # (F, 3, 3) world rotations
@@ -42,7 +48,7 @@ class FrameKinematics:
 
     def update(self, q: np.ndarray) -> None:
         """Forward kinematics and joint Jacobians at ``q`` (nq,)."""
-        self.q = np.array(q, dtype=float)
+        self.q = q.astype(float, copy=True)
         pin.computeJointJacobians(self.model, self.data, self.q)
         pin.updateFramePlacements(self.model, self.data)
         placements = self.data.oMf
@@ -55,18 +61,9 @@ class FrameKinematics:
         """Linear (F, 3, nv) and angular (F, 3, nv) world-aligned Jacobians of every frame."""
         if self._jacobians is None:
             jac = self.data.J
-            v, w = jac[:3], jac[3:]  # (3, nv) each
-            p = self.pos
-            cross = np.stack(  # (F, 3, nv): p x w for every frame
-                [
-                    p[:, 1, None] * w[2] - p[:, 2, None] * w[1],
-                    p[:, 2, None] * w[0] - p[:, 0, None] * w[2],
-                    p[:, 0, None] * w[1] - p[:, 1, None] * w[0],
-                ],
-                axis=1,
-            )
-            mask = self.support[:, None, :]
-            self._jacobians = (mask * (v - cross), mask * w)
+            w = jac[3:]  # (3, nv)
+            skew = (self.pos @ _SKEW).reshape(-1, 3, 3)  # (F, 3, 3): skew @ w = p x w
+            self._jacobians = (self.support3 * (jac[:3] - skew @ w), self.support3 * w)
         return self._jacobians
 
     def integrate(self, dq: np.ndarray) -> np.ndarray:

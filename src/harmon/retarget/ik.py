@@ -116,6 +116,7 @@ class Retargeter:
         self.configuration_limit = ConfigurationLimit(self.model, self.config.configuration_gain)
         self.velocity_limit = FrameVelocityLimit(self.model, self.config.speed_margin)
         self.floor_limit = FloorLimit(self.kinematics, robot, self.config.floor_gain)
+        self._same_indices = np.array_equal(self.configuration_limit.indices, self.velocity_limit.indices)
         held = [self.model.names[1], *robot.spec.groups["legs"]]  # the floating base is joint 1
         self._held_q = np.concatenate([self._q_span(j) for j in held])  # base and legs, configuration
         held_v = np.concatenate([self._v_span(j) for j in held])
@@ -171,13 +172,7 @@ class Retargeter:
         if toward is not None:
             toward.add_to(hessian, linear, kin.q)
         hessian.flat[:: hessian.shape[0] + 1] += self._step_weight
-        lower = np.full(self.model.nv, -np.inf)
-        upper = np.full(self.model.nv, np.inf)
-        limits = [self.configuration_limit, self.velocity_limit] if velocity else [self.configuration_limit]
-        for limit in limits:
-            lo, hi = limit.bounds(kin, start, dt)
-            lower[limit.indices] = np.maximum(lower[limit.indices], lo)
-            upper[limit.indices] = np.minimum(upper[limit.indices], hi)
+        lower, upper = self._bounds(start, dt, velocity)
         try:
             if free is None:  # the whole body: the soles stay above the floor, swinging ones clear it
                 rows, bound = self.floor_limit.compute_qp_inequalities(kin, start, dt, targets.clearance[t])
@@ -192,6 +187,24 @@ class Retargeter:
             q[self._held_q] = kin.q[self._held_q]  # exactly, not renormalised by the integration
         kin.update(q)
         self.steps += 1
+
+    def _bounds(self, start: np.ndarray, dt: float, velocity: bool) -> tuple[np.ndarray, np.ndarray]:
+        """Lower and upper bounds (nv,) on one step from the box limits (infinite where none applies)."""
+        kin = self.kinematics
+        lower = np.full(self.model.nv, -np.inf)
+        upper = np.full(self.model.nv, np.inf)
+        config = self.configuration_limit
+        lo, hi = config.bounds(kin, start, dt)
+        if velocity:
+            vel = self.velocity_limit
+            v_lo, v_hi = vel.bounds(kin, start, dt)
+            if self._same_indices:  # the usual case: every limited joint has both limits
+                lo, hi = np.maximum(lo, v_lo), np.minimum(hi, v_hi)
+            else:
+                lower[vel.indices], upper[vel.indices] = v_lo, v_hi
+        lower[config.indices] = np.maximum(lower[config.indices], lo)
+        upper[config.indices] = np.minimum(upper[config.indices], hi)
+        return lower, upper
 
     def _iterate(
         self,

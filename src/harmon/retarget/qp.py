@@ -23,6 +23,9 @@ EXIT_FLAGS = {
 }
 
 
+_NO_ROWS: dict[int, np.ndarray] = {}  # an empty (0, n) constraint matrix per problem size
+
+
 class QpError(HarmonError):
     """DAQP found no solution; ``flag`` is its exit flag."""
 
@@ -41,18 +44,20 @@ def solve_qp(
 ) -> np.ndarray:
     """(n,) the minimiser; raises ``QpError`` when DAQP reports a failure."""
     n = len(linear)
-    rows = np.zeros((0, n)) if rows is None else rows
-    bound = np.zeros(0) if bound is None else bound
-    upper_all = np.minimum(np.concatenate([upper, bound]), INFINITY)
-    lower_all = np.maximum(np.concatenate([lower, np.full(len(bound), -INFINITY)]), -INFINITY)
-    sense = np.zeros(n + len(bound), dtype=np.intc)
+    m = 0 if bound is None else len(bound)
+    upper_all = np.empty(n + m)
+    lower_all = np.full(n + m, -INFINITY)
+    np.minimum(upper, INFINITY, out=upper_all[:n])
+    np.maximum(lower, -INFINITY, out=lower_all[:n])
+    if m:
+        upper_all[n:] = bound
     x, _, flag, _ = daqp.solve(
         np.ascontiguousarray(hessian),
         np.ascontiguousarray(linear),
-        np.ascontiguousarray(rows),
+        np.ascontiguousarray(rows) if m else _NO_ROWS.setdefault(n, np.zeros((0, n))),
         upper_all,
         lower_all,
-        sense,
+        np.zeros(n + m, dtype=np.intc),
     )
     if flag < 0:
         raise QpError(int(flag))

@@ -1,7 +1,9 @@
 """Joint position limits of the URDF, as bounds on one IK step (pink's ``ConfigurationLimit``).
 
-For every joint with finite limits, ``q_min - q <= dq <= q_max - q`` in the tangent space
-(``pinocchio.difference``, so no joint layout is assumed), of which one step may close ``gain``.
+For every joint with finite limits, ``q_min - q <= dq <= q_max - q`` in the tangent space, of which
+one step may close ``gain``. Only joints whose configuration and tangent spaces coincide (``nq ==
+nv``: revolute, prismatic) are bounded, so the tangent difference of one of their coordinates is
+the plain difference, read through the model's own configuration and tangent indices.
 """
 
 from __future__ import annotations
@@ -18,28 +20,24 @@ class ConfigurationLimit(BoxLimit):
 
     def __init__(self, model: pin.Model, gain: float = 0.5) -> None:
         indices: list[int] = []
-        lower = model.lowerPositionLimit.copy()
-        upper = model.upperPositionLimit.copy()
-        self._free = np.ones(model.nq, dtype=bool)  # configuration coordinates without limits
+        q_indices: list[int] = []
+        lower = model.lowerPositionLimit
+        upper = model.upperPositionLimit
         for joint in model.joints[1:]:
             span = slice(joint.idx_q, joint.idx_q + joint.nq)
             limited = (upper[span] < 1e20) & (lower[span] > -1e20) & (upper[span] > lower[span] + 1e-10)
             if joint.nq == joint.nv and limited.all():  # free flyers and unbounded joints are left out
                 indices.extend(range(joint.idx_v, joint.idx_v + joint.nv))
-                self._free[span] = False
+                q_indices.extend(range(joint.idx_q, joint.idx_q + joint.nq))
         super().__init__(model.nv, np.array(indices, dtype=int))
-        self.model = model
+        self.q_indices = np.array(q_indices, dtype=int)  # (k,) their configuration coordinates
         self.gain = gain
-        self._lower = lower
-        self._upper = upper
+        self.lower = lower[self.q_indices].copy()  # (k,) [rad] or [m]
+        self.upper = upper[self.q_indices].copy()
 
     def distances(self, kinematics: FrameKinematics, start: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        q = kinematics.q  # unlimited coordinates take the current value: their differences are zero
-        lower = np.where(self._free, q, self._lower)
-        upper = np.where(self._free, q, self._upper)
-        to_lower = pin.difference(self.model, q, lower)[self.indices]
-        to_upper = pin.difference(self.model, q, upper)[self.indices]
-        return to_lower, to_upper
+        q = kinematics.q[self.q_indices]
+        return self.lower - q, self.upper - q
 
 
 __all__ = ["ConfigurationLimit"]

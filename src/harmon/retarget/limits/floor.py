@@ -40,19 +40,21 @@ class FloorLimit(Limit):
     def compute_qp_inequalities(
         self, kinematics: FrameKinematics, start: np.ndarray, dt: float, heights: np.ndarray | None = None
     ) -> tuple[np.ndarray, np.ndarray]:
-        arms = self._arms(kinematics)
+        rot = kinematics.rot[self.rows]  # (2, 3, 3)
+        arms = np.einsum("fij,kj->fki", rot, self.corners)  # (2, 4, 3) world-axis corner offsets r
         linear, angular = kinematics.jacobians()
-        linear, angular = linear[self.rows], angular[self.rows]  # (2, 3, nv) each
-        jz = (
-            linear[:, None, 2] + arms[..., 1:2] * angular[:, None, 0] - arms[..., 0:1] * angular[:, None, 1]
-        )  # (2, 4, nv)
-        z = kinematics.pos[self.rows, 2][:, None] + arms[..., 2]  # (2, 4)
-        least = np.zeros((2, 1)) if heights is None else np.asarray(heights, dtype=float)[:, None]
-        gap = z - least
-        # above: close a share of the gap; below the floor: come back up at once; below a clearance
-        # (but above the floor): come up by a share of the gap, never forced through the floor
-        h = np.where(gap > 0, self.gain * gap, np.where(z < 0, z, self.gain * gap))
+        lever = arms[..., _YX] * _SIGN  # (2, 4, 2): (r_y, -r_x)
+        jz = linear[self.rows, 2:3] + lever @ angular[self.rows, :2]  # (2, 4, nv)
+        z = kinematics.pos[self.rows, 2:3] + arms[..., 2]  # (2, 4) [m]
+        gap = z if heights is None else z - np.asarray(heights, dtype=float)[:, None]
+        # above its least height a corner closes a share of the gap; below the floor it comes back
+        # up at once; below a clearance but above the floor it comes up by a share of the gap
+        h = np.where(z < 0, z, self.gain * gap)
         return -jz.reshape(-1, jz.shape[-1]), h.ravel()
+
+
+_YX = np.array([1, 0])
+_SIGN = np.array([1.0, -1.0])
 
 
 __all__ = ["FloorLimit"]

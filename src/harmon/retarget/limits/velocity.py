@@ -4,6 +4,8 @@ pink's ``VelocityLimit`` bounds one step's displacement by ``dt * v_max``. When 
 iterations, this limit bounds their sum instead: the body joints may move at most ``dt * v_max``
 away from the frame's starting configuration ``start`` (the previous frame's solution), whatever
 the iterations before used of it. The start comes in with every call: the limit keeps no state.
+Only joints whose configuration and tangent spaces coincide (``nq == nv``) are limited, read through
+the model's own configuration and tangent indices.
 """
 
 from __future__ import annotations
@@ -20,18 +22,21 @@ class FrameVelocityLimit(BoxLimit):
 
     def __init__(self, model: pin.Model, margin: float = 0.99) -> None:
         indices: list[int] = []
+        q_indices: list[int] = []
         for joint in model.joints[1:]:
             span = range(joint.idx_v, joint.idx_v + joint.nv)
             limit = model.velocityLimit[list(span)]
             if joint.nq == joint.nv and np.all((limit > 0) & (limit < 1e20)):  # no free flyer, no zero limits
                 indices.extend(span)
+                q_indices.extend(range(joint.idx_q, joint.idx_q + joint.nq))
         super().__init__(model.nv, np.array(indices, dtype=int))
-        self.model = model
+        # (k,) configuration coordinates: for nq == nv joints the tangent difference is the plain one
+        self.q_indices = np.array(q_indices, dtype=int)
         # (k,) [rad/s] a hair under the limit, so that the QP's tolerance never exceeds it
         self.speed = model.velocityLimit[self.indices] * margin
 
     def distances(self, kinematics: FrameKinematics, start: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
-        moved = pin.difference(self.model, start, kinematics.q)[self.indices]  # (k,) since the frame's start
+        moved = kinematics.q[self.q_indices] - start[self.q_indices]  # (k,) since the frame's start
         budget = self.speed * dt
         return -budget - moved, budget - moved
 
