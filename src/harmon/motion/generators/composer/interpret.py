@@ -10,7 +10,7 @@ from dataclasses import dataclass, replace
 
 from harmon.motion.generators.composer import lexicon as lx
 from harmon.motion.generators.composer.clauses import Clause, Item
-from harmon.motion.generators.composer.mods import Mods
+from harmon.motion.generators.composer.params import Params
 from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue
 from harmon.motion.generators.composer.resolve import RESOLVERS, generic
 
@@ -58,7 +58,7 @@ def interpret(clauses: list[Clause]) -> list[Interpreted]:
                 item.fixed = {k: v for k, v in item.fixed.items() if k != "show"}
                 if not any(k == "side" for k, _ in item.mods):
                     item.mods += [(k, v) for k, v in arm_items[0].mods if k in ("side", "plural")]
-            for entry in _entries(item, Mods.of(item), last_side):
+            for entry in _entries(item, Params.of(item), last_side):
                 entries.append((entry, item))
                 side = getattr(entry, "side", None)
                 if side in ("left", "right"):
@@ -78,7 +78,7 @@ def _weak_walk_rejected(item: Item, clause: Clause) -> bool:
     """ "moves his arms" is not walking: a weak travel verb needs a direction, distance or steps."""
     if item.kind != "walk":
         return False
-    m = Mods.of(item)
+    m = Params.of(item)
     dirs = m.dirs + [item.fixed.get("direction", "")]
     travel = any(d in TRAVEL_DIRS for d in dirs) or m.steps or m.distance or m.circle
     arms = any(t.lemma in lx.ARM_WORDS for t in clause.tokens)
@@ -104,7 +104,7 @@ def _phrase(item: Item) -> str:
     return " ".join(item.words)
 
 
-def _entries(item: Item, m: Mods, last_side: str | None) -> list[Entry]:
+def _entries(item: Item, m: Params, last_side: str | None) -> list[Entry]:
     kind = item.kind
     phrase = _phrase(item)
     if kind.startswith("head:"):
@@ -130,7 +130,7 @@ def _with_phrase(a: Action, phrase: str) -> Action:
 # --- head and hands -------------------------------------------------------------------------------------
 
 
-def _head(kind: str, item: Item, m: Mods, phrase: str) -> HeadCue:
+def _head(kind: str, item: Item, m: Params, phrase: str) -> HeadCue:
     direction = item.fixed.get("direction")
     if kind == "look":
         d = m.first_dir("left", "right", "up", "down", "around", "backward", "side")
@@ -146,7 +146,7 @@ def _head(kind: str, item: Item, m: Mods, phrase: str) -> HeadCue:
     return HeadCue(kind=kind, direction=direction, count=m.count, phrase=phrase)
 
 
-def _hand(gesture: str, item: Item, m: Mods, phrase: str, last_side: str | None) -> list[Entry]:
+def _hand(gesture: str, item: Item, m: Params, phrase: str, last_side: str | None) -> list[Entry]:
     side = m.side("right", last_side) or "right"
     count = m.count if gesture == "count" else None
     out: list[Entry] = [HandCue(gesture=gesture, side=side, count=count, phrase=phrase)]

@@ -6,7 +6,7 @@ from typing import Any
 
 from harmon.motion.generators.composer import lexicon as lx
 from harmon.motion.generators.composer.clauses import Item
-from harmon.motion.generators.composer.mods import Mods
+from harmon.motion.generators.composer.params import Params
 from harmon.motion.generators.composer.plan import Action
 
 INSTRUMENTS = {
@@ -67,7 +67,7 @@ BOTH_BY_DEFAULT = frozenset(
 BOTH_TARGETS = frozenset({"hips", "waist", "face", "eyes", "ear", "head_top", "knees"})
 
 
-def _travel(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
+def _travel(kind: str, item: Item, m: Params, last_side: str | None) -> list[Action]:
     dirs = set(m.dirs) | ({item.fixed["direction"]} if "direction" in item.fixed else set())
     style = item.fixed.get("style") or m.style
     if kind == "walk" and style not in (None, "sneak", "march", "climb"):
@@ -148,7 +148,7 @@ def _travel(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Actio
     return [Action(kind=kind, direction=direction, distance=m.distance, steps=steps, **common)]
 
 
-def _turn(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
+def _turn(kind: str, item: Item, m: Params, last_side: str | None) -> list[Action]:
     dirs = set(m.dirs) | ({item.fixed["direction"]} if "direction" in item.fixed else set())
     right = bool(dirs & {"right", "clockwise"}) and not dirs & {"left", "counterclockwise"}
     if m.angle is not None:
@@ -175,7 +175,7 @@ def _turn(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
     ]
 
 
-def _pushed(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
+def _pushed(kind: str, item: Item, m: Params, last_side: str | None) -> list[Action]:
     opposite = {"forward": "backward", "backward": "forward", "left": "right", "right": "left"}
     if m.source:
         direction = opposite.get(m.source, "backward") if m.source in opposite else "left"
@@ -188,7 +188,7 @@ def _pushed(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Actio
     return [Action(kind=kind, direction=direction, scale=m.scale, distance=m.distance)]
 
 
-def _jump(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
+def _jump(kind: str, item: Item, m: Params, last_side: str | None) -> list[Action]:
     direction = m.first_dir("forward", "backward", "left", "right", "side")
     if direction == "side":
         direction = "left"
@@ -212,7 +212,7 @@ def _jump(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
     ]
 
 
-def _legs(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
+def _legs(kind: str, item: Item, m: Params, last_side: str | None) -> list[Action]:
     side = m.side("right", last_side)
     style = item.fixed.get("style")
     if kind == "kick":
@@ -243,7 +243,7 @@ def _legs(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
     return [Action(kind=kind, side=m.side(None, last_side), count=m.count, speed=m.speed)]
 
 
-def _posture(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
+def _posture(kind: str, item: Item, m: Params, last_side: str | None) -> list[Action]:
     if kind in ("squat", "crouch", "sit", "kneel"):
         return [
             Action(kind=kind, count=m.count, scale=m.scale, hold=m.hold, speed=m.speed, style=item.fixed.get("style"))
@@ -269,12 +269,12 @@ def _posture(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Acti
     return [Action(kind=kind, hold=m.hold, scale=m.scale, speed=m.speed, count=m.count, style=item.fixed.get("style"))]
 
 
-def _dance(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
+def _dance(kind: str, item: Item, m: Params, last_side: str | None) -> list[Action]:
     style = item.fixed.get("style")
     return [Action(kind="dance", style=style, speed=m.speed, scale=m.scale, hold=m.hold)]
 
 
-def _arms(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
+def _arms(kind: str, item: Item, m: Params, last_side: str | None) -> list[Action]:
     default = "both" if kind in BOTH_BY_DEFAULT else "right"
     if "them" in item.matched:
         m.plural = True  # "takes them up": the arms
@@ -365,7 +365,7 @@ def _arms(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]
     return [Action(kind=kind, side=side, **common)]
 
 
-def generic(kind: str, item: Item, m: Mods, last_side: str | None) -> list[Action]:
+def generic(kind: str, item: Item, m: Params, last_side: str | None) -> list[Action]:
     return [Action(kind=kind, side=m.side(None, last_side), count=m.count, speed=m.speed, scale=m.scale, hold=m.hold)]
 
 

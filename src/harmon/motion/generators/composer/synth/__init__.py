@@ -14,25 +14,25 @@ from harmon.motion.generators.composer.synth import (
     activities,
     dance,
     gestures,
+    held_poses,
     jump,
     legs,
     locomotion,
     perturb,
-    poses,
     strikes,
     whole_body,
 )
 from harmon.motion.generators.composer.synth import head as head_cues
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
+from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.compose import compose
 from harmon.motion.generators.composer.synth.gait import apply_rhythm
-from harmon.motion.generators.composer.synth.pose import PoseBuffer
-from harmon.motion.generators.composer.synth.rest import add_idle
+from harmon.motion.generators.composer.synth.idle import add_idle
 
 LAYERS: tuple[dict[str, Behaviour], ...] = (
     {**locomotion.BEHAVIOURS, **jump.BEHAVIOURS, **perturb.BEHAVIOURS, **dance.BEHAVIOURS},
     {**whole_body.BEHAVIOURS, **legs.BEHAVIOURS},
-    {**gestures.BEHAVIOURS, **strikes.BEHAVIOURS, **poses.BEHAVIOURS, **activities.BEHAVIOURS},
+    {**gestures.BEHAVIOURS, **strikes.BEHAVIOURS, **held_poses.BEHAVIOURS, **activities.BEHAVIOURS},
 )
 BEHAVIOURS: dict[str, Behaviour] = {kind: b for layer in LAYERS for kind, b in layer.items()}
 

@@ -8,8 +8,8 @@ import numpy as np
 
 from harmon.geometry import unit
 from harmon.motion.generators.composer.plan import Action
-from harmon.motion.generators.composer.synth.pose import PoseBuffer, sides_of
-from harmon.motion.generators.composer.synth.rest import arm_pose, rest_arm
+from harmon.motion.generators.composer.synth.arm_poses import arm_pose, rest_arm
+from harmon.motion.generators.composer.synth.buffer import PoseBuffer, sides_of
 from harmon.motion.generators.composer.synth.timing import direction_keys, envelope
 
 ArmPose = tuple[np.ndarray, np.ndarray]  # (upper-arm, forearm) unit directions, chest frame

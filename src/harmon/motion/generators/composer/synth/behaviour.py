@@ -8,8 +8,8 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from harmon.motion.generators.composer.plan import Action
+from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.gait import StepWindow
-from harmon.motion.generators.composer.synth.pose import PoseBuffer
 
 LOCOMOTION_KINDS = frozenset({"walk", "jog", "run", "turn", "pushed", "stumble", "jump", "dance"})
 

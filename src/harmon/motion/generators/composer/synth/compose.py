@@ -11,7 +11,7 @@ from harmon.motion.generators.composer.body import (
     apply,
     forward_kinematics,
 )
-from harmon.motion.generators.composer.synth.pose import PoseBuffer
+from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.timing import gaussian_smooth, slerp
 from harmon.skeleton import INDEX
 

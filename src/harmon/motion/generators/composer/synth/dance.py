@@ -10,12 +10,12 @@ import numpy as np
 
 from harmon.geometry import unit
 from harmon.motion.generators.composer.plan import Action
+from harmon.motion.generators.composer.synth.arm_poses import mirror
 from harmon.motion.generators.composer.synth.armkit import gesture, hold_keys, tempo
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
+from harmon.motion.generators.composer.synth.buffer import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.feet import FootMove
 from harmon.motion.generators.composer.synth.gait import GAITS, StepWindow, take_steps
-from harmon.motion.generators.composer.synth.pose import LEFT, RIGHT, PoseBuffer
-from harmon.motion.generators.composer.synth.rest import mirror
 from harmon.motion.generators.composer.synth.timing import envelope, ramp
 
 BEAT = 0.5  # [s]

@@ -12,9 +12,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from harmon.motion.generators.composer.synth.arm_poses import arm_pose, swing_arm
+from harmon.motion.generators.composer.synth.buffer import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.feet import FootMove
-from harmon.motion.generators.composer.synth.pose import LEFT, RIGHT, PoseBuffer
-from harmon.motion.generators.composer.synth.rest import arm_pose, swing_arm
 from harmon.motion.generators.composer.synth.timing import cosine_series, envelope, slerp
 
 TOE_OUT = np.deg2rad(4.0)  # [rad] feet point slightly outward

@@ -8,6 +8,7 @@ import numpy as np
 
 from harmon.geometry import unit
 from harmon.motion.generators.composer.plan import Action
+from harmon.motion.generators.composer.synth.arm_poses import mirror
 from harmon.motion.generators.composer.synth.armkit import (
     fit_count,
     gesture,
@@ -18,9 +19,8 @@ from harmon.motion.generators.composer.synth.armkit import (
     tempo,
 )
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
-from harmon.motion.generators.composer.synth.pose import PoseBuffer
+from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.reach import reach, reach_landmark
-from harmon.motion.generators.composer.synth.rest import mirror
 from harmon.motion.generators.composer.synth.timing import envelope
 
 WAVE_PERIOD = 0.7  # [s] one side-to-side cycle of the hand

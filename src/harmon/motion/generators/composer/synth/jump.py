@@ -11,10 +11,10 @@ import numpy as np
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.armkit import gesture, named
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
+from harmon.motion.generators.composer.synth.buffer import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.feet import FootMove
 from harmon.motion.generators.composer.synth.gait import home
 from harmon.motion.generators.composer.synth.locomotion import HEADING
-from harmon.motion.generators.composer.synth.pose import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.timing import keys, minjerk
 
 GRAVITY = 9.81  # [m/s^2]

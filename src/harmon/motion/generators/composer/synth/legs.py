@@ -10,9 +10,9 @@ import numpy as np
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.armkit import gesture, hold_keys, named, tempo
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
+from harmon.motion.generators.composer.synth.buffer import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.feet import FootMove
 from harmon.motion.generators.composer.synth.gait import GAITS, StepWindow
-from harmon.motion.generators.composer.synth.pose import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.timing import envelope, keys
 
 KICK_TIME = 1.3  # [s] one kick, weight shift to recovery

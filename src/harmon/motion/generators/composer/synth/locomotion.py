@@ -12,8 +12,8 @@ import numpy as np
 
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
+from harmon.motion.generators.composer.synth.buffer import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.gait import GAITS, Gait, StepWindow, step_time, take_steps
-from harmon.motion.generators.composer.synth.pose import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.timing import envelope, ramp
 
 CIRCLE_RADIUS = 0.9  # [m] of a circle walked at normal size

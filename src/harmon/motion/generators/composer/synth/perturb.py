@@ -11,9 +11,9 @@ import numpy as np
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.armkit import gesture, named
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
+from harmon.motion.generators.composer.synth.buffer import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.gait import GAITS, StepWindow, take_steps
 from harmon.motion.generators.composer.synth.locomotion import HEADING, write_path
-from harmon.motion.generators.composer.synth.pose import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.timing import keys
 
 JOLT = {  # (roll, pitch) [deg] of the trunk thrown toward each direction of travel

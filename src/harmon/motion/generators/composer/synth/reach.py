@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from harmon.motion.generators.composer.body import REFERENCE_HEIGHT, Body, two_bone
-from harmon.motion.generators.composer.synth.rest import mirror
+from harmon.motion.generators.composer.synth.arm_poses import mirror
 
 # Landmarks of the LEFT side in the chest (spine3) frame of the reference body [m], relative to
 # the head joint ("head" base) or to the chest joint ("chest" base).

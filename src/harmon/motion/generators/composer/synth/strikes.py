@@ -8,11 +8,11 @@ import numpy as np
 
 from harmon.geometry import unit
 from harmon.motion.generators.composer.plan import Action
+from harmon.motion.generators.composer.synth.arm_poses import mirror
 from harmon.motion.generators.composer.synth.armkit import fit_count, gesture, limbs, tempo
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
-from harmon.motion.generators.composer.synth.pose import PoseBuffer
+from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.reach import reach
-from harmon.motion.generators.composer.synth.rest import mirror
 from harmon.motion.generators.composer.synth.timing import envelope, keys
 
 PUNCH_PERIOD = 0.7  # [s]

@@ -10,7 +10,7 @@ import numpy as np
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.armkit import gesture, hold_keys, named, tempo
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
-from harmon.motion.generators.composer.synth.pose import LEFT, RIGHT, PoseBuffer
+from harmon.motion.generators.composer.synth.buffer import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.timing import envelope, keys
 
 # depth [m], hips back [m], pelvis pitch [deg], trunk pitch [deg], hold [s]

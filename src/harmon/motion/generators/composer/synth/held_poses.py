@@ -7,12 +7,12 @@ import numpy as np
 from harmon.geometry import unit
 from harmon.motion.generators.composer.lexicon import TARGET_ALIASES
 from harmon.motion.generators.composer.plan import Action
+from harmon.motion.generators.composer.synth.arm_poses import mirror
 from harmon.motion.generators.composer.synth.armkit import gesture, hold_keys, limbs, named, tempo
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
+from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.gestures import HOLD
-from harmon.motion.generators.composer.synth.pose import PoseBuffer
 from harmon.motion.generators.composer.synth.reach import LANDMARKS, reach, reach_landmark
-from harmon.motion.generators.composer.synth.rest import mirror
 from harmon.motion.generators.composer.synth.timing import envelope, keys
 
 

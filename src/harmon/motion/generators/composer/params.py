@@ -8,7 +8,7 @@ from harmon.motion.generators.composer.clauses import Item
 
 
 @dataclass
-class Mods:
+class Params:
     """The modifiers of one phrase, gathered."""
 
     sides: list[str] = field(default_factory=list)
@@ -29,7 +29,7 @@ class Mods:
     limb: str | None = None
 
     @classmethod
-    def of(cls, item: Item) -> Mods:
+    def of(cls, item: Item) -> Params:
         m = cls()
         for key, value in item.mods:
             if key == "side":

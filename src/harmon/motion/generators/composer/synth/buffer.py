@@ -7,8 +7,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from harmon.motion.generators.composer.body import Body
+from harmon.motion.generators.composer.synth.arm_poses import rest_arm
 from harmon.motion.generators.composer.synth.feet import FootPlan
-from harmon.motion.generators.composer.synth.rest import rest_arm
 from harmon.motion.generators.composer.synth.timing import slerp
 
 LEFT, RIGHT = 0, 1
