@@ -9,7 +9,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 from harmon.motion.generators.composer import plan_motion
-from harmon.motion.generators.composer.lexicon import PATTERNS
+from harmon.motion.generators.composer.kinds import KINDS
 
 
 def body(text: str):
@@ -152,7 +152,9 @@ def test_natural_length_is_a_few_seconds():
         assert 2.0 <= plan_motion(text).duration <= 8.0, text
 
 
-_WORDS = sorted({w for p, _, _ in PATTERNS for e in p.split() for w in e.split("|") if not w.startswith("@")})
+_WORDS = sorted(
+    {w for k in KINDS.values() for p in k.phrases for e in p.words.split() for w in e.split("|") if not w.startswith("@")}
+)
 _GLUE = [
     "and",
     "then",

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any
 
-from harmon.motion.generators.composer import lexicon as lx
+from harmon.motion.generators.composer.grammar import AGAIN_WORDS, SEQUENCE_WORDS, SIMULTANEOUS_WORDS, STOPWORDS
 from harmon.motion.generators.composer.text import Token
 
 
@@ -13,7 +13,8 @@ from harmon.motion.generators.composer.text import Token
 class Item:
     """One recognised phrase with the modifiers attached to it."""
 
-    kind: str  # body kind, "head:<kind>" or "hand:<gesture>"
+    kind: str  # the record's name: a body kind, "head:<kind>" or "hand:<gesture>"
+    family: str  # the record's family: travel, legs, body, arms, head, hand
     pos: int  # index of its first word in the clause
     words: list[str]
     fixed: dict[str, Any]  # parameters given by the pattern itself
@@ -21,12 +22,6 @@ class Item:
     gerund: bool = False
     negated: bool = False
     mods: list[tuple[str, Any]] = field(default_factory=list)  # (field, value) in text order
-
-    @property
-    def family(self) -> str:
-        if ":" in self.kind:
-            return self.kind.split(":")[0]
-        return lx.FAMILY.get(self.kind, "body")
 
     @property
     def weak(self) -> bool:
@@ -77,12 +72,12 @@ def split(tokens: list[Token]) -> list[Clause]:
             sim_next = False
         elif tok.text == ",":
             close("comma")
-        elif lem == "then" or (lem in lx.SEQUENCE_WORDS and not (lem == "next" and nxt == "to")):
+        elif lem == "then" or (lem in SEQUENCE_WORDS and not (lem == "next" and nxt == "to")):
             close("seq")
         elif lem == "after":
             if not (opening and relation in ("first", "seq")):
                 close("after")
-        elif lem in lx.SIMULTANEOUS_WORDS:
+        elif lem in SIMULTANEOUS_WORDS:
             if _rest_is_empty(tokens, i + 1):
                 relation = "sim" if clauses else relation
             elif opening and relation in ("first", "seq"):
@@ -95,7 +90,7 @@ def split(tokens: list[Token]) -> list[Clause]:
             current.append(tok)
     close("seq")
     for clause in clauses:
-        if any(t.lemma in ("again", "repeat", "repeatedly") for t in clause.tokens):
+        if any(t.lemma in AGAIN_WORDS for t in clause.tokens):
             clause.repeat = True
     return clauses
 
@@ -109,6 +104,6 @@ def _rest_is_empty(tokens: list[Token], start: int) -> bool:
     for tok in tokens[start:]:
         if tok.is_punct or tok.lemma in ("and", "then"):
             return True
-        if tok.lemma not in lx.STOPWORDS:
+        if tok.lemma not in STOPWORDS:
             return False
     return True

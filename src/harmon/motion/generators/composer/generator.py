@@ -13,7 +13,7 @@ from harmon.motion.generators.composer.interpret import interpret
 from harmon.motion.generators.composer.parser import parse
 from harmon.motion.generators.composer.plan import MotionPlan
 from harmon.motion.generators.composer.schedule import schedule
-from harmon.motion.generators.composer.synth import synthesize
+from harmon.motion.generators.composer.synthesis import synthesize
 from harmon.types import HumanMotion
 
 log = logging.getLogger(__name__)

@@ -1,4 +1,8 @@
-"""Modifiers of recognised phrases: sides, directions, counts, distances, angles, speed and size."""
+"""Modifiers of recognised phrases: sides, directions, counts, distances, angles, speed and size.
+
+Each modifier is read from the words (see ``words.py``) and given to the phrase it belongs to: the
+nearest phrase before it whose record takes it (a leg side to a leg action, a source to being pushed).
+"""
 
 from __future__ import annotations
 
@@ -6,37 +10,12 @@ from typing import Any
 
 from harmon.motion.generators.composer import lexicon as lx
 from harmon.motion.generators.composer.clauses import Clause, Item
+from harmon.motion.generators.composer.grammar import DETERMINERS
+from harmon.motion.generators.composer.kinds import kind_of
 from harmon.motion.generators.composer.text import Token
 
-SIDE_FIRST = frozenset(
-    {
-        "wave",
-        "punch",
-        "kick",
-        "salute",
-        "throw",
-        "lift_leg",
-        "stomp",
-        "raise",
-        "show_hand",
-        "high_five",
-        "handshake",
-        "hands_on",
-        "catch",
-        "lunge",
-        "pick_up",
-        "put_down",
-        "drink",
-        "phone",
-        "wipe",
-        "stir",
-        "swing",
-        "clap",
-        "spread",
-        "cross_arms",
-        "reach",
-    }
-)
+Found = tuple[int, list[tuple[str, Any, str | None]]]  # (words used, [(field, value, limb)])
+POSSESSIVES = frozenset({"the", "his", "her"})
 
 
 def attach_modifiers(clause: Clause) -> None:
@@ -50,7 +29,7 @@ def attach_modifiers(clause: Clause) -> None:
         if used[i]:
             i += 1
             continue
-        got = _modifier_at(toks, used, i)
+        got = _modifier_at(toks, i)
         if got is None:
             i += 1
             continue
@@ -79,7 +58,7 @@ def _whole(toks: list[Token]) -> list[str]:
     return [" ".join(t.text for t in words)] if words else []
 
 
-def _modifier_at(toks: list[Token], used: list[bool], i: int) -> tuple[int, list] | None:
+def _modifier_at(toks: list[Token], i: int) -> Found | None:
     t = toks[i]
     lem = t.lemma
     nxt = toks[i + 1] if i + 1 < len(toks) else None
@@ -88,71 +67,76 @@ def _modifier_at(toks: list[Token], used: list[bool], i: int) -> tuple[int, list
         return _number_modifier(t.number, nxt, nxt2)
     if lem in lx.COUNT_WORDS:
         return 1, [("count", lx.COUNT_WORDS[lem], None)]
-    if lem == "quarter":
-        circle = [("circle", True, None)] if nxt is not None and nxt.lemma == "circle" else []
-        return (2 if nxt is not None and nxt.lemma in ("circle", "turn", "rotation") else 1), [
-            ("angle", 90.0, None)
-        ] + circle
-    if lem in ("half", "semicircle") and nxt is not None and nxt.lemma in ("circle", "turn", "rotation", "way", "spin"):
-        circle = [("circle", True, None)] if nxt.lemma == "circle" else []
-        return 2, [("angle", 180.0, None)] + circle
-    if (
-        lem in ("full", "complete", "whole", "entire")
-        and nxt is not None
-        and nxt.lemma in ("circle", "turn", "rotation", "spin", "revolution", "round")
-    ):
-        return 2, [("angle", 360.0, None), ("circle", True, None)]
+    found = _turn_fraction(lem, nxt)
+    if found is not None:
+        return found
     if lem in ("left", "right"):
         return _side_or_direction(toks, i)
-    if lem in ("both", "two", "each", "alternately", "alternating", "alternate", "one", "other") and nxt is not None:
-        limb = _limb(nxt) or (_limb(nxt2) if nxt2 is not None and nxt.lemma in ("of", "the", "his", "her") else None)
+    if lem in lx.SIDE_WORDS and nxt is not None:
+        limb = _limb(nxt) or (_limb(nxt2) if nxt2 is not None and nxt.lemma in {"of"} | POSSESSIVES else None)
         if limb:
             value = {"one": "one", "other": "other"}.get(lem, lx.SIDES.get(lem, "both"))
             width = 2 if _limb(nxt) else 3
             return width, [("side", value, limb)]
-        if lem in ("alternately", "alternating", "alternate"):
+        if lem in lx.ALTERNATING:
             return 1, [("side", "alternate", None)]
-    if lem in ("alternately", "alternating"):
+    if lem in lx.ALTERNATING - {"alternate"}:
         return 1, [("side", "alternate", None)]
-    if lem == "from" and nxt is not None:
-        j = i + 1
-        while j < len(toks) and toks[j].lemma in ("the", "his", "her", "its", "their", "a"):
-            j += 1
-        if j < len(toks) and toks[j].lemma in ("front", "back", "behind", "left", "right", "side", "rear"):
-            src = {"front": "forward", "back": "backward", "behind": "backward", "rear": "backward"}.get(
-                toks[j].lemma, toks[j].lemma
-            )
-            return j - i + 1, [("source", src, None)]
-    if lem in ("in", "at", "on") and nxt is not None:
-        j = i + 1
-        while j < len(toks) and toks[j].lemma in ("the", "his", "her", "its", "their"):
-            j += 1
-        if j > i + 1 and j < len(toks) and toks[j].lemma in ("back", "front", "chest", "rear"):
-            src = "backward" if toks[j].lemma in ("back", "rear") else "forward"
-            return j - i + 1, [("source", src, None)]
-        if (
-            j + 1 < len(toks)
-            and toks[j].lemma in ("left", "right")
-            and toks[j + 1].lemma in ("shoulder", "side", "arm", "hip")
-        ):
-            return j - i + 2, [("source", toks[j].lemma, None)]
-    if lem in ("in", "on") and nxt is not None and nxt.lemma in ("place", "spot"):
+    found = _source(toks, i)
+    if found is not None:
+        return found
+    if lem in ("in", "on") and nxt is not None and nxt.lemma in lx.IN_PLACE:
         return 2, [("in_place", True, None)]
     if lem == "in" and nxt is not None and nxt.lemma == "front":
         return 2, [("direction", "forward", None)]
     if lem in lx.DIRECTIONS:
-        value = lx.DIRECTIONS[lem]
-        if lem in ("back",) and nxt is not None and nxt.lemma in ("to", "into"):
-            return 1, [("direction", "backward", None)]
-        return 1, [("direction", value, None)]
-    if lem in ("horizontally", "horizontal"):
+        return 1, [("direction", lx.DIRECTIONS[lem], None)]
+    if lem in lx.HORIZONTAL:
         return 1, [("direction", "side", None)]
+    return _manner(lem, nxt, t)
+
+
+def _turn_fraction(lem: str, nxt: Token | None) -> Found | None:
+    """ "a quarter turn", "half a circle", "a full rotation"."""
+    after = nxt.lemma if nxt is not None else ""
+    circle = [("circle", True, None)] if after == "circle" else []
+    if lem == lx.QUARTER:
+        return (2 if after in lx.QUARTER_OF else 1), [("angle", 90.0, None)] + circle
+    if lem in lx.HALF and after in lx.HALF_OF:
+        return 2, [("angle", 180.0, None)] + circle
+    if lem in lx.WHOLE and after in lx.WHOLE_OF:
+        return 2, [("angle", 360.0, None), ("circle", True, None)]
+    return None
+
+
+def _source(toks: list[Token], i: int) -> Found | None:
+    """Where a push comes from: "from the left", "in the back", "on the right shoulder"."""
+    lem = toks[i].lemma
+    if i + 1 >= len(toks):
+        return None
+    if lem == "from":
+        j = i + 1
+        while j < len(toks) and toks[j].lemma in DETERMINERS:
+            j += 1
+        if j < len(toks) and toks[j].lemma in lx.SOURCES:
+            return j - i + 1, [("source", lx.SOURCES[toks[j].lemma], None)]
+    if lem in ("in", "at", "on"):
+        j = i + 1
+        while j < len(toks) and toks[j].lemma in DETERMINERS - {"a"}:
+            j += 1
+        if j > i + 1 and j < len(toks) and toks[j].lemma in lx.HIT_PLACES:
+            return j - i + 1, [("source", lx.HIT_PLACES[toks[j].lemma], None)]
+        if j + 1 < len(toks) and toks[j].lemma in ("left", "right") and toks[j + 1].lemma in lx.HIT_PARTS:
+            return j - i + 2, [("source", toks[j].lemma, None)]
+    return None
+
+
+def _manner(lem: str, nxt: Token | None, t: Token) -> Found | None:
+    """Speed, size, limbs, body parts and places, conditions ("tired": slower), climbing."""
     if lem in lx.INTENSIFIERS and nxt is not None and (nxt.lemma in lx.SPEEDS or nxt.lemma in lx.SIZES):
         if nxt.lemma in lx.SPEEDS:
-            v = lx.SPEEDS[nxt.lemma]
-            return 2, [("speed", v**1.4, None)]
-        v = lx.SIZES[nxt.lemma]
-        return 2, [("scale", v**1.4, None)]
+            return 2, [("speed", lx.SPEEDS[nxt.lemma] ** 1.4, None)]
+        return 2, [("scale", lx.SIZES[nxt.lemma] ** 1.4, None)]
     if lem in lx.SPEEDS:
         return 1, [("speed", lx.SPEEDS[lem], None)]
     if lem in lx.SIZES:
@@ -163,16 +147,16 @@ def _modifier_at(toks: list[Token], used: list[bool], i: int) -> tuple[int, list
         )
     if lem in lx.BODY_PARTS:
         return 1, [("target", lem, None)]
-    if lem in ("table", "window", "wall", "desk", "floor", "ground", "shelf", "counter"):
-        return 1, [("target", {"desk": "table", "counter": "table", "shelf": "table"}.get(lem, lem), None)]
-    if lem in ("drunk", "drunken", "intoxicated", "dizzy", "tired", "exhausted", "injured", "hurt", "old"):
-        return 1, [("speed", 0.7, None)]
-    if lem in ("stair", "staircase", "stairs", "hill", "slope", "ramp", "platform", "stool", "step_up"):
+    if lem in lx.PLACES:
+        return 1, [("target", lx.PLACES[lem], None)]
+    if lem in lx.WEARY:
+        return 1, [("speed", lx.WEARY_SPEED, None)]
+    if lem in lx.CLIMBING:
         return 1, [("style", "climb", None)]
     return None
 
 
-def _number_modifier(value: float, nxt: Token | None, nxt2: Token | None) -> tuple[int, list]:
+def _number_modifier(value: float, nxt: Token | None, nxt2: Token | None) -> Found:
     unit = nxt.lemma if nxt is not None else ""
     if unit in lx.STEP_NOUNS:
         return 2, [("steps", int(round(max(value, 1))), None)]
@@ -184,9 +168,9 @@ def _number_modifier(value: float, nxt: Token | None, nxt2: Token | None) -> tup
         return 2, [("hold", value, None)]
     if unit == "time":
         return 2, [("count", int(round(value)), None)]
-    if unit in ("circle", "lap", "round", "rotation", "revolution", "loop"):
+    if unit in lx.ROUNDS:
         return 2, [("angle", 360.0 * value, None), ("circle", True, None)]
-    if unit == "quarter":
+    if unit == lx.QUARTER:
         return 2, [("angle", 90.0 * value, None)]
     if unit in lx.COUNT_NOUNS:
         return 2, [("count", int(round(value)), None)]
@@ -210,7 +194,7 @@ def _limb(tok: Token | None) -> str | None:
     return None
 
 
-def _side_or_direction(toks: list[Token], i: int) -> tuple[int, list]:
+def _side_or_direction(toks: list[Token], i: int) -> Found:
     lem = toks[i].lemma
     for k in (1, 2):
         if i + k < len(toks):
@@ -236,7 +220,7 @@ def _attach(items: list[Item], mods: list[tuple[int, str, Any, str | None]]) -> 
     for pos, fld, value, limb in mods:
         target = _choose(live, pos, fld, limb)
         if fld == "either":
-            fld = "side" if target.kind in SIDE_FIRST or target.family == "hand" else "direction"
+            fld = "side" if kind_of(target.kind).side_words else "direction"
         target.mods.append((fld, value))
         if limb and fld == "side":
             target.mods.append(("limb", limb))
@@ -244,14 +228,12 @@ def _attach(items: list[Item], mods: list[tuple[int, str, Any, str | None]]) -> 
 
 def _choose(items: list[Item], pos: int, fld: str, limb: str | None) -> Item:
     def fits(it: Item) -> bool:
-        if limb == "arm":
-            return it.family in ("arms", "hand") or it.kind in ("jump",)
-        if limb == "leg":
-            return it.family in ("legs", "travel", "body")
+        if limb is not None:
+            return limb in kind_of(it.kind).limb_words
         if fld in ("steps", "distance", "in_place", "circle"):
             return it.family in ("travel", "legs") and not it.weak
         if fld == "source":
-            return it.kind in ("pushed", "stumble")
+            return "source" in kind_of(it.kind).takes
         if fld in ("direction", "either"):
             return it.family != "hand"
         return True

@@ -1,15 +1,17 @@
-"""The modifiers attached to one recognised phrase, gathered into typed fields."""
+"""The parameters one recognised phrase was given: its modifiers and fixed values, gathered into typed fields."""
 
 from __future__ import annotations
 
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
-from harmon.motion.generators.composer.clauses import Item
+if TYPE_CHECKING:
+    from harmon.motion.generators.composer.clauses import Item
 
 
 @dataclass
 class Params:
-    """The modifiers of one phrase, gathered."""
+    """The modifiers of one phrase, gathered (speed and scale include the phrase's fixed factors)."""
 
     sides: list[str] = field(default_factory=list)
     dirs: list[str] = field(default_factory=list)

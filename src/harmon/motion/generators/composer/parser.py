@@ -13,6 +13,8 @@ from harmon.motion.generators.composer.text import tokenize
 
 __all__ = ["Clause", "Item", "parse"]
 
+MODIFIER_NOUNS = frozenset({"again", "time"})  # "... and then again", "three times": no verb of their own
+
 
 def parse(text: str) -> list[Clause]:
     """Clauses of ``text`` with their items; an empty list for an empty description."""
@@ -42,7 +44,14 @@ def parse(text: str) -> list[Clause]:
             # "walks backward and then forward": the verb carries over to a clause of directions
             last = out[-1].items[-1]
             clause.items = [
-                Item(kind=last.kind, pos=0, words=list(last.words), fixed=dict(last.fixed), matched=list(last.matched))
+                Item(
+                    kind=last.kind,
+                    family=last.family,
+                    pos=0,
+                    words=list(last.words),
+                    fixed=dict(last.fixed),
+                    matched=list(last.matched),
+                )
             ]
             clause.used = [False] * len(clause.tokens)
             attach_modifiers(clause)
@@ -62,7 +71,7 @@ def _modifiers_only(clause: Clause) -> bool:
         | lx.ARM_WORDS
         | lx.LEG_WORDS
         | set(lx.COUNT_WORDS)
-        | {"again", "time"}
+        | MODIFIER_NOUNS
     )
     return bool(words) and all(t.lemma in known or t.number is not None for t in words)
 

@@ -1,98 +1,75 @@
-"""Recognising action phrases in a clause: lexicon patterns with gaps, passive voice, negation."""
+"""Recognising action phrases in a clause: the records' phrases with gaps, passive voice, negation."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-from functools import lru_cache
-from typing import Any
+from collections.abc import Iterator
 
 from harmon.motion.generators.composer import lexicon as lx
 from harmon.motion.generators.composer.clauses import Clause, Item
+from harmon.motion.generators.composer.grammar import ARTICLES, NEGATIONS, PASSIVE_FORMS, PASSIVE_MARKERS, RECEIVING
+from harmon.motion.generators.composer.kinds import Kind, Phrase, kind_of, phrases_for
 from harmon.motion.generators.composer.text import Token
-
-PASSIVE_MARKERS = frozenset(
-    {"be", "is", "are", "was", "were", "been", "being", "get", "gets", "got", "getting", "receive"}
-)
-PASSIVE_FORMS = frozenset(
-    {"pushed", "shoved", "bumped", "knocked", "nudged", "jostled", "perturbed", "disturbed", "struck"}
-)
-
-
-@dataclass(frozen=True)
-class _Pattern:
-    elements: tuple[frozenset[str], ...]
-    kind: str
-    fixed: dict[str, Any]
-
-
-@lru_cache(maxsize=1)
-def _patterns() -> tuple[_Pattern, ...]:
-    def element(text: str) -> frozenset[str]:
-        words = set(text.split("|"))
-        if "@part" in words:
-            words = (words - {"@part"}) | set(lx.BODY_PARTS)
-        return frozenset(words)
-
-    pats = [_Pattern(tuple(element(e) for e in p.split()), kind, fixed) for p, kind, fixed in lx.PATTERNS]
-    return tuple(sorted(pats, key=lambda p: -len(p.elements)))
 
 
 def match(clause: Clause) -> None:
-    """Find the action, head and finger phrases of a clause (longest patterns first)."""
+    """Find the action, head and finger phrases of a clause.
+
+    Longer phrases are matched first. Among phrases of one length, a strong phrase before a weak one
+    ("lifts up the feet": "lift foot", not "lift up"), then the match whose words lie closest together
+    ("holds something in the right hand": "hold something", not "hold ... hand"); no two phrases of
+    one length name the same words, so the order of the records does not matter.
+    """
     toks = clause.tokens
     lemmas = [t.lemma for t in toks]
     used = [False] * len(toks)
     items: list[Item] = []
-    for pat in _patterns():
-        start = 0
-        while start < len(toks):
-            found = _find(pat, lemmas, used, start)
-            if found is None:
+    for group in _by_length(phrases_for(set(lemmas))):
+        while True:
+            best: tuple[bool, int, int, int, Kind, Phrase, list[int]] | None = None
+            for order, (kind, phrase) in enumerate(group):
+                for idx in _matches(phrase.elements, lemmas, used):
+                    if not _fits(kind, phrase, toks, lemmas, idx):
+                        continue
+                    key = (bool(phrase.fixed.get("weak")), idx[-1] - idx[0], idx[0], order)
+                    if best is None or key < best[:4]:
+                        best = (*key, kind, phrase, idx)
+            if best is None:
                 break
-            idx = found
-            kind = pat.kind
-            if kind in ("pushed", "push") or (kind == "punch" and lemmas[idx[0]] in ("hit", "strike")):
-                passive = _passive(toks, idx[0])
-                if pat.fixed.get("passive") and not passive:
-                    start = idx[0] + 1
-                    continue
-                if not pat.fixed.get("passive") and passive:
-                    start = idx[0] + 1
-                    continue
-            if kind == "hands_on" and any(
-                lemmas[k] in ("above", "up", "high", "overhead", "toward", "towards") for k in range(idx[0], idx[-1])
-            ):
-                start = idx[0] + 1  # "puts a hand up above the head" raises it, touches nothing
-                continue
-            if (
-                kind == "hands_on"
-                and "over" in lemmas[idx[0] : idx[-1]]
-                and any(w in ("raise", "lift") for w in lemmas[max(0, idx[0] - 3) : idx[0]])
-            ):
-                start = idx[0] + 1  # "raises both hands over the head" raises them
-                continue
+            *_, kind, phrase, idx = best
             for k in idx:
                 used[k] = True
-            neg = any(toks[j].lemma in lx.NEGATIONS for j in range(max(0, idx[0] - 2), idx[0]))
-            items.append(
-                Item(
-                    kind=kind,
-                    pos=idx[0],
-                    words=[toks[k].text for k in idx],
-                    fixed=dict(pat.fixed),
-                    matched=[lemmas[k] for k in idx],
-                    gerund=toks[idx[0]].text.endswith("ing"),
-                    negated=neg,
-                )
-            )
-            start = idx[-1] + 1
+            items.append(_item(kind, phrase, toks, lemmas, idx))
     items = sorted(items, key=lambda it: it.pos)
     items = _step_nouns(items, toks, used)
     clause.items = _merge_travel(items)
     clause.used = used
 
 
-TRAVEL_KINDS = ("walk", "jog", "run")
+def _by_length(pairs: list[tuple[Kind, Phrase]]) -> list[list[tuple[Kind, Phrase]]]:
+    groups: dict[int, list[tuple[Kind, Phrase]]] = {}
+    for kind, phrase in pairs:
+        groups.setdefault(len(phrase.elements), []).append((kind, phrase))
+    return [groups[n] for n in sorted(groups, reverse=True)]
+
+
+def _fits(kind: Kind, phrase: Phrase, toks: list[Token], lemmas: list[str], idx: list[int]) -> bool:
+    if phrase.voice is not None and (phrase.voice == "passive") != _passive(toks, idx[0]):
+        return False
+    return kind.accept is None or kind.accept(lemmas, idx)
+
+
+def _item(kind: Kind, phrase: Phrase, toks: list[Token], lemmas: list[str], idx: list[int]) -> Item:
+    negated = any(toks[j].lemma in NEGATIONS for j in range(max(0, idx[0] - 2), idx[0]))
+    return Item(
+        kind=kind.name,
+        family=kind.family,
+        pos=idx[0],
+        words=[toks[k].text for k in idx],
+        fixed=dict(phrase.fixed),
+        matched=[lemmas[k] for k in idx],
+        gerund=toks[idx[0]].text.endswith("ing"),
+        negated=negated,
+    )
 
 
 def _step_nouns(items: list[Item], toks: list[Token], used: list[bool]) -> list[Item]:
@@ -110,20 +87,24 @@ def _step_nouns(items: list[Item], toks: list[Token], used: list[bool]) -> list[
 
 
 def _merge_travel(items: list[Item]) -> list[Item]:
-    """Travel phrases side by side in one clause describe one path: "walks a right turn", "walks straight back"."""
+    """Phrases of one path side by side describe one path: "walks a right turn", "walks straight back"."""
     out: list[Item] = []
     for it in items:
         prev = out[-1] if out else None
-        if prev is not None and prev.kind in TRAVEL_KINDS and not prev.negated and not it.negated:
-            if it.kind == "turn" and not it.fixed.get("style"):
+        if prev is not None and kind_of(prev.kind).path == "gait" and not prev.negated and not it.negated:
+            path = kind_of(it.kind).path
+            if path == "turn" and not it.fixed.get("style"):
                 prev.fixed.setdefault("curve_from_turn", True)
                 prev.words += it.words
                 continue
-            if it.kind in TRAVEL_KINDS:
+            if path == "gait":
                 for key, value in it.fixed.items():
-                    prev.fixed.setdefault(key, value) if key != "direction" else prev.fixed.__setitem__(key, value)
-                if it.kind != "walk":
-                    prev.kind = it.kind
+                    if key == "direction":
+                        prev.fixed[key] = value
+                    else:
+                        prev.fixed.setdefault(key, value)
+                if not kind_of(it.kind).plain_gait:
+                    prev.kind = it.kind  # "walks ... jogging": the jog
                 prev.words += it.words
                 continue
         out.append(it)
@@ -133,13 +114,14 @@ def _merge_travel(items: list[Item]) -> list[Item]:
 _BODY = lx.ARM_WORDS | lx.LEG_WORDS | lx.BODY_PARTS
 
 
-def _find(pat: _Pattern, lemmas: list[str], used: list[bool], start: int) -> list[int] | None:
-    for i in range(start, len(lemmas)):
-        if used[i] or lemmas[i] not in pat.elements[0]:
+def _matches(elements: tuple[frozenset[str], ...], lemmas: list[str], used: list[bool]) -> Iterator[list[int]]:
+    """Every match of a phrase on unused words: for each word that can start it, the next words are
+    the first fitting ones within ``GAP`` words."""
+    for i in range(len(lemmas)):
+        if used[i] or lemmas[i] not in elements[0]:
             continue
         idx = [i]
-        ok = True
-        for element in pat.elements[1:]:
+        for element in elements[1:]:
             j0 = idx[-1] + 1
             window = range(j0, min(len(lemmas), j0 + lx.GAP + 1))
             if element & _BODY:
@@ -150,12 +132,10 @@ def _find(pat: _Pattern, lemmas: list[str], used: list[bool], start: int) -> lis
             else:
                 hit = next((j for j in window if not used[j] and lemmas[j] in element), None)
             if hit is None:
-                ok = False
                 break
             idx.append(hit)
-        if ok:
-            return idx
-    return None
+        else:
+            yield idx
 
 
 def _passive(toks: list[Token], i: int) -> bool:
@@ -164,4 +144,4 @@ def _passive(toks: list[Token], i: int) -> bool:
     before = {t.text for t in toks[max(0, i - 3) : i]} | {t.lemma for t in toks[max(0, i - 3) : i]}
     if before & PASSIVE_MARKERS:
         return True
-    return i > 1 and toks[i - 1].text in ("a", "the") and toks[i - 2].lemma in ("receive", "get", "take", "feel")
+    return i > 1 and toks[i - 1].text in ARTICLES and toks[i - 2].lemma in RECEIVING

@@ -5,11 +5,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
-from harmon.motion.generators.composer import lexicon as lx
 from harmon.motion.generators.composer.interpret import Entry, Interpreted
+from harmon.motion.generators.composer.kinds import Kind, kind_of
 from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue, MotionPlan
-from harmon.motion.generators.composer.synth import BEHAVIOURS
-from harmon.motion.generators.composer.synth import head as head_timing
+from harmon.motion.generators.composer.synth.behaviour import Behaviour
+from harmon.motion.generators.composer.synth.head import HeadBehaviour
 
 LEAD_IN = 0.35  # [s] standing before the first action (room for anticipation)
 TAIL = 0.5  # [s] settling after the last one
@@ -19,35 +19,7 @@ IDLE_LENGTH = 4.0  # [s] of a motion with nothing understood
 MAX_STRETCH = 4.0  # a repeatable block may grow to this many times its natural length
 MAX_SLOW = 1.3  # other blocks may be slowed by this factor
 MIN_SQUEEZE = 0.6  # or sped up to this factor
-# arm actions a person can do while walking (joined with "and": "walks and waves")
-WALKABLE_ARMS = frozenset(
-    {
-        "wave",
-        "raise",
-        "spread",
-        "cheer",
-        "lower",
-        "point",
-        "show_hand",
-        "high_five",
-        "clap",
-        "salute",
-        "punch",
-        "cross_arms",
-        "hands_on",
-        "shrug",
-        "phone",
-        "drink",
-        "carry",
-        "swing_arms",
-        "flap",
-        "arm_circles",
-        "hug",
-        "play",
-    }
-)
-HELD_POSES = frozenset({"raise", "spread", "point", "reach", "stretch", "cheer", "hands_on", "cross_arms", "show_hand"})
-DOWN_POSES = frozenset({"squat", "sit", "kneel", "crouch"})
+RAISE_KIND = "raise"  # a lone raise just before an action that lifts the arm itself is dropped
 
 
 @dataclass
@@ -74,23 +46,39 @@ class Block:
 
     @property
     def families(self) -> set[str]:
-        return {lx.FAMILY.get(a.kind, "body") for a in self.body}
+        return {kind_of(a.kind).family for a in self.body}
 
     def natural(self) -> float:
-        lengths = [
-            max(BEHAVIOURS[a.kind].natural(a), BEHAVIOURS[a.kind].min_duration)
-            for a in self.body
-            if a.kind in BEHAVIOURS
-        ]
-        lengths += [head_timing.natural(c) for c in self.head]
+        lengths = [natural(a) for a in self.body]
+        lengths += [head_behaviour(c).natural(c) for c in self.head]
         if not self.body:
             lengths += [HAND_HOLD for _ in self.hands]
         return max(lengths, default=1.0)
 
     def flexible(self) -> bool:
-        if not self.body:
-            return True
-        return all(BEHAVIOURS[a.kind].flexible(a) for a in self.body if a.kind in BEHAVIOURS)
+        return all(behaviour(a).flexible(a) for a in self.body)
+
+
+def behaviour(a: Action) -> Behaviour:
+    found = kind_of(a.kind).behaviour
+    assert isinstance(found, Behaviour), a.kind
+    return found
+
+
+def head_behaviour(c: HeadCue) -> HeadBehaviour:
+    found = kind_of(f"head:{c.kind}").behaviour
+    assert isinstance(found, HeadBehaviour), c.kind
+    return found
+
+
+def natural(a: Action) -> float:
+    """[s] natural duration of an action (at least its kind's shortest)."""
+    b = behaviour(a)
+    return max(b.natural(a), b.min_duration)
+
+
+def _kinds(actions: list[Action]) -> list[Kind]:
+    return [kind_of(a.kind) for a in actions]
 
 
 def blocks_of(clauses: list[Interpreted]) -> list[Block]:
@@ -125,8 +113,8 @@ def _within(clause: Interpreted) -> list[Block]:
         if not isinstance(entry, Action) or not cur.body:
             cur.add(entry)
             continue
-        fam = lx.FAMILY.get(entry.kind, "body")
-        if entry.kind == "show_hand" or _compatible(cur.families, fam) or entry.kind in ("stand", "idle"):
+        kind = kind_of(entry.kind)
+        if kind.yields or kind.still or _compatible(cur.families, kind.family):
             cur.add(entry)
         else:
             nxt = Block()
@@ -142,11 +130,11 @@ def _compatible(families: set[str], fam: str) -> bool:
 def _one_path(block: Block) -> list[Block]:
     """A block can move the body along one path only: walking while turning becomes a curve; a second
     travel action of another kind moves to a block of its own."""
-    travel = [a for a in block.body if lx.FAMILY.get(a.kind) == "travel"]
+    travel = [a for a in block.body if kind_of(a.kind).family == "travel"]
     if len(travel) < 2:
         return [block]
-    walks = [a for a in travel if a.kind in ("walk", "jog", "run")]
-    turns = [a for a in travel if a.kind == "turn"]
+    walks = [a for a in travel if kind_of(a.kind).path == "gait"]
+    turns = [a for a in travel if kind_of(a.kind).path == "turn"]
     if walks and turns and walks[0].direction in (None, "forward"):
         curved = replace(walks[0], direction="curve", angle=turns[0].angle)
         block.body = [curved if a is walks[0] else a for a in block.body if a is not turns[0]]
@@ -163,11 +151,12 @@ def _one_path(block: Block) -> list[Block]:
 def _joinable(prev: Block, new: Block) -> bool:
     if not new.body or not prev.body:
         return True
-    if all(a.kind in ("stand", "idle") for a in prev.body):
+    if all(k.still for k in _kinds(prev.body)):
         return True
     fam_prev, fam_new = prev.families, new.families
-    walkable = all(a.kind in WALKABLE_ARMS for a in prev.body + new.body if lx.FAMILY.get(a.kind) == "arms")
-    walking = all(a.kind in ("walk", "jog", "run") for a in prev.body + new.body if lx.FAMILY.get(a.kind) == "travel")
+    both = _kinds(prev.body + new.body)
+    walkable = all(k.with_walking for k in both if k.family == "arms")
+    walking = all(k.path == "gait" for k in both if k.family == "travel")
     crossed = (fam_prev <= {"travel"} and fam_new <= {"arms"}) or (fam_prev <= {"arms"} and fam_new <= {"travel"})
     return crossed and walkable and walking
 
@@ -180,34 +169,42 @@ def _tidy(blocks: list[Block]) -> list[Block]:
     out: list[Block] = []
     for block in split:
         if len(block.body) > 1:
-            block.body = [a for a in block.body if a.kind not in ("stand", "idle")] or block.body[:1]
-            busy = {
-                s for a in block.body if a.kind != "show_hand" and lx.FAMILY.get(a.kind) == "arms" for s in _sides(a)
-            }
-            block.body = [a for a in block.body if a.kind != "show_hand" or not set(_sides(a)) & busy]
+            block.body = [a for a in block.body if not kind_of(a.kind).still] or block.body[:1]
+            busy = {s for a in block.body if _holds_arm(a) for s in _sides(a)}
+            block.body = [a for a in block.body if not kind_of(a.kind).yields or not set(_sides(a)) & busy]
         prev = out[-1] if out else None
         if prev is not None and prev.body:
-            kinds_prev = {a.kind for a in prev.body}
-            if all(a.kind == "lower" for a in block.body) and block.body and kinds_prev & HELD_POSES:
-                block.body = []
-            if all(a.kind == "rise" for a in block.body) and block.body and kinds_prev & DOWN_POSES:
-                block.body = []
-            raised = [a for a in prev.body if a.kind == "raise" and a.direction in (None, "up")]
-            waving = [a for a in block.body if a.kind == "wave"]
-            if raised and waving and len(prev.body) == 1 and raised[0].side == waving[0].side:
-                prev.body = []  # "lifts the left hand and waves": the wave lifts the hand itself
-            turned = [a for a in prev.body if a.kind == "turn" and abs(a.angle or 0.0) >= 135.0]
-            if turned:  # "turns around and walks back": back is where the person came from, now ahead
-                block.body = [
-                    replace(a, direction="forward")
-                    if a.kind in ("walk", "jog", "run") and a.direction == "backward"
-                    else a
-                    for a in block.body
-                ]
+            _drop_redundant(prev, block)
         if block.body or block.head or block.hands:
             out.append(block)
     out = [b for b in out if b.body or b.head or b.hands]
     return out
+
+
+def _holds_arm(a: Action) -> bool:
+    kind = kind_of(a.kind)
+    return kind.family == "arms" and not kind.yields
+
+
+def _drop_redundant(prev: Block, block: Block) -> None:
+    """ "raises the arms and lowers them", "squats and stands up": the return is part of the pose;
+    "lifts the left hand and waves": the wave lifts the hand itself; "turns around and walks back":
+    back is where the person came from, now ahead."""
+    before = _kinds(prev.body)
+    for pose in ("held", "down"):
+        now = _kinds(block.body)
+        if now and all(k.returns_from == pose for k in now) and any(getattr(k, pose) for k in before):
+            block.body = []
+    lifting = [a for a in block.body if kind_of(a.kind).lifts_arm]
+    if lifting and len(prev.body) == 1:
+        raised = prev.body[0]
+        if raised.kind == RAISE_KIND and raised.direction in (None, "up") and raised.side == lifting[0].side:
+            prev.body = []
+    if any(kind_of(a.kind).path == "turn" and abs(a.angle or 0.0) >= 135.0 for a in prev.body):
+        block.body = [
+            replace(a, direction="forward") if kind_of(a.kind).path == "gait" and a.direction == "backward" else a
+            for a in block.body
+        ]
 
 
 def _sides(a: Action) -> tuple[str, ...]:
@@ -242,7 +239,7 @@ def schedule(text: str, clauses: list[Interpreted], duration: float | None) -> M
         heads = [replace(c, end=min(c.end, total)) for c in heads if c.start < total - 0.2]
         hands = [replace(c, end=min(c.end, total)) for c in hands if c.start < total - 0.2]
     notes = ()
-    if not any(a.kind not in ("show_hand",) for a in actions) and (heads or hands):
+    if all(kind_of(a.kind).yields for a in actions) and (heads or hands):
         notes = ("the body stands while the head and hands act",)
     return MotionPlan(
         text=text,
@@ -285,9 +282,7 @@ def _fit(blocks: list[Block], duration: float) -> tuple[float, float, str]:
         return lead, duration - lead - gaps - sum(b.length for b in blocks), fit
     lead, tail = max(0.1, min(LEAD_IN, 0.08 * duration)), max(0.15, min(TAIL, 0.1 * duration))
     room = duration - lead - tail - gaps
-    floor = [
-        max(BEHAVIOURS[a.kind].min_duration for a in b.body if a.kind in BEHAVIOURS) if b.body else 0.6 for b in blocks
-    ]
+    floor = [max(behaviour(a).min_duration for a in b.body) if b.body else 0.6 for b in blocks]
     squeeze = [max(f, MIN_SQUEEZE * n) for f, n in zip(floor, natural, strict=True)]
     if sum(squeeze) <= room:
         k = (room - sum(squeeze)) / max(sum(natural) - sum(squeeze), 1e-9)
@@ -307,25 +302,26 @@ def _place(blocks: list[Block], lead: float) -> tuple[list[Action], list[HeadCue
     for b in blocks:
         windows: dict[str, tuple[float, float]] = {}
         for track, a in enumerate(b.body):
-            beh = BEHAVIOURS.get(a.kind)
-            nat = max(beh.natural(a), beh.min_duration) if beh else b.length
-            if beh is None or beh.flexible(a) or nat >= b.length - 0.05 or len(b.body) == 1:
+            beh = behaviour(a)
+            nat = natural(a)
+            if beh.flexible(a) or nat >= b.length - 0.05 or len(b.body) == 1:
                 start, span = t, b.length
             else:
                 start, span = t + min(0.3, 0.5 * (b.length - nat)), nat
             placed = replace(a, start=round(start, 4), end=round(start + span, 4), track=track)
-            placed = beh.resolve(placed, span) if beh else placed
+            placed = beh.resolve(placed, span)
             actions.append(replace(placed, start=round(placed.start, 4), end=round(placed.end, 4)))
             windows.setdefault(a.phrase, (start, start + span))
         for c in b.head:
-            nat = head_timing.natural(c)
+            hb = head_behaviour(c)
+            nat = hb.natural(c)
             if not b.body:
                 start, end = t, t + b.length
-            elif c.kind in ("look", "tilt"):
+            elif hb.period is None:  # a held look or tilt lasts as long as the block
                 start, end = t + 0.2, t + max(nat, b.length - 0.2)
             else:
                 start, end = t + 0.2, t + 0.2 + min(nat, b.length)
-            heads.append(head_timing.resolve(c, round(start, 4), round(end, 4)))
+            heads.append(hb.resolve(c, round(start, 4), round(end, 4)))
         seen = set()
         for c in b.hands:
             key = (c.gesture, c.side)

@@ -112,7 +112,8 @@ def _instrument(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     _oscillate(a, buf, lead, [(0.18, 0.0, -0.14), (0.2, 0.02, -0.28)], 0.4)
 
 
-def _pick_up(a: Action, buf: PoseBuffer, ctx: Context) -> None:
+def _pick_up(a: Action, buf: PoseBuffer, ctx: Context, put_down: bool) -> None:
+    """Bend down (or reach a table), take an object and hold it; ``put_down`` the other way round."""
     span = a.duration
     down_t = (a.start + 0.2 * span, a.start + 0.55 * span)
     w = envelope(buf.t, a.start, a.start + 0.75 * span, 0.3 * span, 0.28 * span)
@@ -131,18 +132,18 @@ def _pick_up(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         reach_pose = _hand(buf, side, (0.45, 0.12, -0.28)) if not low else _hand(buf, side, (0.3, 0.14, -0.3))
         carry = _hand(buf, side, (0.3, 0.1, -0.08))
         ks = [(down_t[0], reach_pose), (down_t[1], reach_pose), (hold_t, carry)]
-        if a.kind == "put_down":
+        if put_down:
             ks = [(a.start + 0.15 * span, carry), (down_t[1], reach_pose), (hold_t, reach_pose)]
         gesture(buf, side, a.start, a.end, ks)
 
 
-def _to_mouth(a: Action, buf: PoseBuffer, ctx: Context) -> None:
+def _to_face(a: Action, buf: PoseBuffer, ctx: Context, mark: str) -> None:
+    """A hand to the mouth (drinking, the head tips back) or to the ear (a phone)."""
     side = limbs(a)[0]
-    mark = "ear" if a.kind == "phone" else "mouth"
     offset = mirror(np.array([0.02, 0.0, 0.0]), side) if mark == "mouth" else None
     pose = reach_landmark(buf.body, side, mark, offset)
     gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, pose, 0.8, 0.7))
-    if a.kind == "drink":
+    if mark == "mouth":
         buf.neck[:, 1] -= np.deg2rad(12.0) * envelope(buf.t, a.start + 0.6, a.end - 0.5, 0.3)
 
 
@@ -247,20 +248,23 @@ def _free(a: Action) -> bool:
     return a.count is None
 
 
-BEHAVIOURS: dict[str, Behaviour] = {
-    "wipe": Behaviour(_wipe_n, _wipe, _wipe_r, _free, 1.5),
-    "stir": Behaviour(_stir_n, _stir, _stir_r, _free, 1.5),
-    "play": Behaviour(lambda a: 4.0 * tempo(a), _instrument, flexible=lambda a: True, min_duration=1.5),
-    "pick_up": Behaviour(lambda a: 3.2 * tempo(a), _pick_up, min_duration=1.6),
-    "put_down": Behaviour(lambda a: 3.0 * tempo(a), _pick_up, min_duration=1.6),
-    "drink": Behaviour(lambda a: 3.0 * tempo(a), _to_mouth, min_duration=1.5),
-    "phone": Behaviour(lambda a: 3.5 * tempo(a), _to_mouth, flexible=lambda a: True, min_duration=1.5),
-    "arm_circles": Behaviour(_circ_n, _circles, _circ_r, _free, 1.5),
-    "flap": Behaviour(_flap_n, _flap, _flap_r, _free, 1.2),
-    "swim": Behaviour(_swim_n, _swim, _swim_r, _free, 1.5),
-    "row": Behaviour(_row_n, _row, _row_r, _free, 1.5),
-    "juggle": Behaviour(_jug_n, _juggle, _jug_r, _free, 1.5),
-    "carry": Behaviour(lambda a: 3.0, _carry, flexible=lambda a: True, min_duration=1.0),
-    "swing_arms": Behaviour(_arm_n, _swing_arms, _arm_r, _free, 1.2),
-    "rub": Behaviour(_rub_n, _rub, _rub_r, _free, 1.0),
-}
+WIPE = Behaviour(_wipe_n, _wipe, _wipe_r, _free, 1.5)
+STIR = Behaviour(_stir_n, _stir, _stir_r, _free, 1.5)
+PLAY = Behaviour(lambda a: 4.0 * tempo(a), _instrument, flexible=lambda a: True, min_duration=1.5)
+PICK_UP = Behaviour(lambda a: 3.2 * tempo(a), lambda a, buf, ctx: _pick_up(a, buf, ctx, False), min_duration=1.6)
+PUT_DOWN = Behaviour(lambda a: 3.0 * tempo(a), lambda a, buf, ctx: _pick_up(a, buf, ctx, True), min_duration=1.6)
+DRINK = Behaviour(lambda a: 3.0 * tempo(a), lambda a, buf, ctx: _to_face(a, buf, ctx, "mouth"), min_duration=1.5)
+PHONE = Behaviour(
+    lambda a: 3.5 * tempo(a),
+    lambda a, buf, ctx: _to_face(a, buf, ctx, "ear"),
+    flexible=lambda a: True,
+    min_duration=1.5,
+)
+ARM_CIRCLES = Behaviour(_circ_n, _circles, _circ_r, _free, 1.5)
+FLAP = Behaviour(_flap_n, _flap, _flap_r, _free, 1.2)
+SWIM = Behaviour(_swim_n, _swim, _swim_r, _free, 1.5)
+ROW = Behaviour(_row_n, _row, _row_r, _free, 1.5)
+JUGGLE = Behaviour(_jug_n, _juggle, _jug_r, _free, 1.5)
+CARRY = Behaviour(lambda a: 3.0, _carry, flexible=lambda a: True, min_duration=1.0)
+SWING_ARMS = Behaviour(_arm_n, _swing_arms, _arm_r, _free, 1.2)
+RUB = Behaviour(_rub_n, _rub, _rub_r, _free, 1.0)

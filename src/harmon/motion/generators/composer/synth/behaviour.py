@@ -1,4 +1,4 @@
-"""What every action family provides, and the context the synthesiser hands to it."""
+"""How one action kind is timed and drawn, and the context the synthesiser hands to it."""
 
 from __future__ import annotations
 
@@ -10,8 +10,6 @@ import numpy as np
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.gait import StepWindow
-
-LOCOMOTION_KINDS = frozenset({"walk", "jog", "run", "turn", "pushed", "stumble", "jump", "dance"})
 
 
 def _keep(action: Action, duration: float) -> Action:
@@ -35,6 +33,7 @@ class Context:
 
     actions: tuple[Action, ...]
     seed: int
+    travelling: frozenset[str] = frozenset()  # the kinds that move the feet over the floor
     windows: list[StepWindow] = field(default_factory=list)
 
     def rng(self, action: Action) -> np.random.Generator:
@@ -44,7 +43,7 @@ class Context:
 
     def next_locomotion_start(self, action: Action) -> float | None:
         """[s] start of the next action after ``action`` that moves the feet, if any."""
-        later = [a.start for a in self.actions if a.kind in LOCOMOTION_KINDS and a.start > action.start]
+        later = [a.start for a in self.actions if a.kind in self.travelling and a.start > action.start]
         return min(later) if later else None
 
     def jitter(self, action: Action, spread: float = 0.06) -> float:

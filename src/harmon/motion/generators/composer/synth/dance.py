@@ -77,6 +77,4 @@ def _turning(a: Action, buf: PoseBuffer, ctx: Context, style: str) -> None:
         gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, pose, 0.6, 0.6))
 
 
-BEHAVIOURS: dict[str, Behaviour] = {
-    "dance": Behaviour(lambda a: 6.0, _apply, flexible=lambda a: True, min_duration=1.5),
-}
+DANCE = Behaviour(lambda a: 6.0, _apply, flexible=lambda a: True, min_duration=1.5)

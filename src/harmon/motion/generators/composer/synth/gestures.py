@@ -222,16 +222,14 @@ def _fixed(seconds: float):
     return lambda a: seconds * tempo(a)
 
 
-BEHAVIOURS: dict[str, Behaviour] = {
-    "wave": Behaviour(_wave_natural, _wave_apply, _wave_resolve, lambda a: a.count is None, 1.2),
-    "raise": Behaviour(_held, _raise_apply, _resolve_hold, _holdable, 1.0),
-    "spread": Behaviour(_held, _spread_apply, _resolve_hold, _holdable, 1.0),
-    "cheer": Behaviour(lambda a: 3.0 * tempo(a), _cheer_apply, _resolve_hold, _holdable, 1.5),
-    "lower": Behaviour(_fixed(0.8), _lower_apply, min_duration=0.2),
-    "point": Behaviour(_held, _point_apply, _resolve_hold, _holdable, 1.0),
-    "reach": Behaviour(_held, _reach_apply, _resolve_hold, _holdable, 1.0),
-    "show_hand": Behaviour(lambda a: _held(a, 0.7, 0.6) + 0.4, _show_apply, _resolve_hold, _holdable, 1.2),
-    "high_five": Behaviour(_fixed(2.0), _high_five_apply, min_duration=1.0),
-    "clap": Behaviour(_clap_natural, _clap_apply, _clap_resolve, lambda a: a.count is None, 1.2),
-    "salute": Behaviour(lambda a: _held(a, 0.6, 0.6) - 0.3, _salute_apply, _resolve_hold, _holdable, 1.0),
-}
+WAVE = Behaviour(_wave_natural, _wave_apply, _wave_resolve, lambda a: a.count is None, 1.2)
+RAISE = Behaviour(_held, _raise_apply, _resolve_hold, _holdable, 1.0)
+SPREAD = Behaviour(_held, _spread_apply, _resolve_hold, _holdable, 1.0)
+CHEER = Behaviour(lambda a: 3.0 * tempo(a), _cheer_apply, _resolve_hold, _holdable, 1.5)
+LOWER = Behaviour(_fixed(0.8), _lower_apply, min_duration=0.2)
+POINT = Behaviour(_held, _point_apply, _resolve_hold, _holdable, 1.0)
+REACH = Behaviour(_held, _reach_apply, _resolve_hold, _holdable, 1.0)
+SHOW_HAND = Behaviour(lambda a: _held(a, 0.7, 0.6) + 0.4, _show_apply, _resolve_hold, _holdable, 1.2)
+HIGH_FIVE = Behaviour(_fixed(2.0), _high_five_apply, min_duration=1.0)
+CLAP = Behaviour(_clap_natural, _clap_apply, _clap_resolve, lambda a: a.count is None, 1.2)
+SALUTE = Behaviour(lambda a: _held(a, 0.6, 0.6) - 0.3, _salute_apply, _resolve_hold, _holdable, 1.0)

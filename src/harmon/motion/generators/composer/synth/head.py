@@ -6,7 +6,8 @@ toward the right shoulder; they equal the neck channel's (roll, pitch, yaw) sign
 
 from __future__ import annotations
 
-from dataclasses import replace
+from collections.abc import Callable
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -17,81 +18,98 @@ from harmon.motion.generators.composer.synth.timing import envelope, keys
 NOD_PERIOD = 0.55  # [s]
 SHAKE_PERIOD = 0.65  # [s]
 LOOK = {"left": (0.0, 50.0), "right": (0.0, -50.0), "up": (-20.0, 0.0), "down": (25.0, 0.0), "back": (0.0, 65.0)}
+LOOK_AROUND = 50.0  # [deg] yaw to each side
 TILT = 16.0  # [deg]
 
 
-def peak(cue: HeadCue) -> HeadCue:
-    """The cue with its peak angles filled in from its kind and direction."""
-    if cue.kind == "nod":
-        return replace(cue, pitch=15.0, yaw=0.0, roll=0.0)
-    if cue.kind == "shake":
-        return replace(cue, pitch=0.0, yaw=30.0, roll=0.0)
-    if cue.kind == "tilt":
-        return replace(cue, pitch=0.0, yaw=0.0, roll=-TILT if cue.direction == "left" else TILT)
-    if cue.direction == "around":
-        return replace(cue, pitch=0.0, yaw=50.0, roll=0.0)
-    pitch, yaw = LOOK.get(cue.direction or "forward", (0.0, 0.0))
-    return replace(cue, pitch=pitch, yaw=yaw, roll=0.0)
+@dataclass(frozen=True)
+class HeadBehaviour:
+    """How one head cue is timed and shown."""
+
+    natural: Callable[[HeadCue], float]  # [s] natural duration
+    peak: Callable[[HeadCue], tuple[float, float, float]]  # (pitch, yaw, roll) [deg] at its peak
+    apply: Callable[[HeadCue, PoseBuffer], None]  # adds the cue to the neck channel
+    period: float | None = None  # [s] of one repetition; None: a pose held across its block
+
+    def resolve(self, cue: HeadCue, start: float, end: float) -> HeadCue:
+        """The cue placed on [start, end], its repetitions (when unset) and peak angles filled in."""
+        count = cue.count
+        if self.period is not None and count is None:
+            count = int(np.clip((end - start - 0.5) // self.period, 2, 8))
+        pitch, yaw, roll = self.peak(cue)
+        return replace(cue, start=start, end=end, count=count, pitch=pitch, yaw=yaw, roll=roll)
 
 
-def natural(cue: HeadCue) -> float:
-    """[s] natural duration of a cue."""
-    if cue.kind == "nod":
-        return 0.5 + (cue.count or 2) * NOD_PERIOD
-    if cue.kind == "shake":
-        return 0.5 + (cue.count or 2) * SHAKE_PERIOD
-    if cue.kind == "look" and cue.direction == "around":
-        return 3.2
-    return 2.2
+def _angles(cue: HeadCue) -> np.ndarray:
+    return np.deg2rad([cue.roll, cue.pitch, cue.yaw])
 
 
-def resolve(cue: HeadCue, start: float, end: float) -> HeadCue:
-    """The cue placed on [start, end] with its count (for nods and shakes) resolved."""
-    span = end - start
-    count = cue.count
-    if cue.kind in ("nod", "shake") and count is None:
-        period = NOD_PERIOD if cue.kind == "nod" else SHAKE_PERIOD
-        count = int(np.clip((span - 0.5) // period, 2, 8))
-    return peak(replace(cue, start=start, end=end, count=count))
+def _swings(first: tuple[float, float], second: tuple[float, float]) -> Callable[[HeadCue, PoseBuffer], None]:
+    """Repeated swings: each period has two keys, (time, value) as fractions of the period and the peak."""
+    (t_a, v_a), (t_b, v_b) = first, second
 
-
-def apply(cue: HeadCue, buf: PoseBuffer) -> None:
-    """Add one cue to the neck channel (roll, pitch, yaw) [rad]."""
-    t = buf.t
-    span = cue.end - cue.start
-    angles = np.deg2rad([cue.roll, cue.pitch, cue.yaw])
-    if cue.kind in ("nod", "shake"):
+    def apply(cue: HeadCue, buf: PoseBuffer) -> None:
         n = cue.count or 2
+        period = (cue.end - cue.start - 0.4) / n
         times, values = [cue.start], [0.0]
-        period = (span - 0.4) / n
         for j in range(n):
             t0 = cue.start + 0.2 + j * period
-            if cue.kind == "nod":
-                times += [t0 + 0.45 * period, t0 + period]
-                values += [1.0, -0.15]
-            else:
-                times += [t0 + 0.25 * period, t0 + 0.75 * period]
-                values += [1.0, -1.0]
+            times += [t0 + t_a * period, t0 + t_b * period]
+            values += [v_a, v_b]
         times.append(cue.end)
         values.append(0.0)
-        buf.neck += keys(t, times, values)[:, None] * angles[None]
-        return
-    if cue.kind == "look" and cue.direction == "around":
-        w = keys(
-            t,
-            [
-                cue.start,
-                cue.start + 0.3 * span,
-                cue.start + 0.45 * span,
-                cue.start + 0.75 * span,
-                cue.start + 0.85 * span,
-                cue.end,
-            ],
-            [0, 1, 1, -1, -1, 0],
-        )
-        buf.neck[:, 2] += w * angles[2]
-        return
-    w = envelope(t, cue.start, cue.end, min(0.45, 0.3 * span))
-    buf.neck += w[:, None] * angles[None]
-    if cue.kind == "look" and cue.direction == "back":
+        buf.neck += keys(buf.t, times, values)[:, None] * _angles(cue)[None]
+
+    return apply
+
+
+def _hold(cue: HeadCue, buf: PoseBuffer) -> None:
+    span = cue.end - cue.start
+    w = envelope(buf.t, cue.start, cue.end, min(0.45, 0.3 * span))
+    buf.neck += w[:, None] * _angles(cue)[None]
+    if cue.direction == "back":
         buf.spine[:, 2] += w * np.deg2rad(30.0)
+
+
+def _look(cue: HeadCue, buf: PoseBuffer) -> None:
+    if cue.direction != "around":
+        _hold(cue, buf)
+        return
+    span = cue.end - cue.start
+    times = [cue.start] + [cue.start + f * span for f in (0.3, 0.45, 0.75, 0.85)] + [cue.end]
+    buf.neck[:, 2] += keys(buf.t, times, [0, 1, 1, -1, -1, 0]) * _angles(cue)[2]
+
+
+def _look_peak(cue: HeadCue) -> tuple[float, float, float]:
+    if cue.direction == "around":
+        return 0.0, LOOK_AROUND, 0.0
+    pitch, yaw = LOOK.get(cue.direction or "forward", (0.0, 0.0))
+    return pitch, yaw, 0.0
+
+
+def _repeats(period: float) -> Callable[[HeadCue], float]:
+    return lambda cue: 0.5 + (cue.count or 2) * period
+
+
+NOD = HeadBehaviour(
+    natural=_repeats(NOD_PERIOD),
+    peak=lambda cue: (15.0, 0.0, 0.0),
+    apply=_swings((0.45, 1.0), (1.0, -0.15)),
+    period=NOD_PERIOD,
+)
+SHAKE = HeadBehaviour(
+    natural=_repeats(SHAKE_PERIOD),
+    peak=lambda cue: (0.0, 30.0, 0.0),
+    apply=_swings((0.25, 1.0), (0.75, -1.0)),
+    period=SHAKE_PERIOD,
+)
+LOOK_TO = HeadBehaviour(
+    natural=lambda cue: 3.2 if cue.direction == "around" else 2.2,
+    peak=_look_peak,
+    apply=_look,
+)
+TILT_TO = HeadBehaviour(
+    natural=lambda cue: 2.2,
+    peak=lambda cue: (0.0, 0.0, -TILT if cue.direction == "left" else TILT),
+    apply=_hold,
+)

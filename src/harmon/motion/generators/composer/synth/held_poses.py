@@ -5,7 +5,6 @@ from __future__ import annotations
 import numpy as np
 
 from harmon.geometry import unit
-from harmon.motion.generators.composer.lexicon import TARGET_ALIASES
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.arm_poses import mirror
 from harmon.motion.generators.composer.synth.armkit import gesture, hold_keys, limbs, named, tempo
@@ -14,6 +13,7 @@ from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.gestures import HOLD
 from harmon.motion.generators.composer.synth.reach import LANDMARKS, reach, reach_landmark
 from harmon.motion.generators.composer.synth.timing import envelope, keys
+from harmon.motion.generators.composer.words import BOTH_HANDS_TARGETS, TARGET_ALIASES
 
 
 def _held(a: Action, rise: float = 0.8, fall: float = 0.75) -> float:
@@ -37,7 +37,7 @@ def _hands_on_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     k = tempo(a)
     name = TARGET_ALIASES.get(a.target or "hips", a.target or "hips")
     name = name if name in LANDMARKS else "hips"
-    default = "both" if name in ("hips", "waist", "face", "ear", "head_top", "knees") else "right"
+    default = "both" if name in BOTH_HANDS_TARGETS else "right"
     arms = limbs(a, default)
     w = envelope(buf.t, a.start, a.end, 0.8 * k, 0.7 * k)
     if name == "knees":
@@ -108,11 +108,9 @@ def _handshake_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     gesture(buf, side, a.start, a.end, ks)
 
 
-BEHAVIOURS: dict[str, Behaviour] = {
-    "cross_arms": Behaviour(_held, _cross_apply, flexible=_holdable, min_duration=1.0),
-    "hands_on": Behaviour(_held, _hands_on_apply, flexible=_holdable, min_duration=1.0),
-    "shrug": Behaviour(lambda a: 1.6 * tempo(a), _shrug_apply, min_duration=0.8),
-    "stretch": Behaviour(lambda a: _held(a, 1.0, 0.9), _stretch_apply, flexible=_holdable, min_duration=1.2),
-    "hug": Behaviour(_held, _hug_apply, flexible=_holdable, min_duration=1.0),
-    "handshake": Behaviour(lambda a: 2.6 * tempo(a), _handshake_apply, min_duration=1.2),
-}
+CROSS_ARMS = Behaviour(_held, _cross_apply, flexible=_holdable, min_duration=1.0)
+HANDS_ON = Behaviour(_held, _hands_on_apply, flexible=_holdable, min_duration=1.0)
+SHRUG = Behaviour(lambda a: 1.6 * tempo(a), _shrug_apply, min_duration=0.8)
+STRETCH = Behaviour(lambda a: _held(a, 1.0, 0.9), _stretch_apply, flexible=_holdable, min_duration=1.2)
+HUG = Behaviour(_held, _hug_apply, flexible=_holdable, min_duration=1.0)
+HANDSHAKE = Behaviour(lambda a: 2.6 * tempo(a), _handshake_apply, min_duration=1.2)

@@ -131,6 +131,4 @@ def _feet(
         plan.add(move)
 
 
-BEHAVIOURS: dict[str, Behaviour] = {
-    "jump": Behaviour(_natural, _apply, _resolve, lambda a: a.count is None and a.style == "jack", 0.9),
-}
+JUMP = Behaviour(_natural, _apply, _resolve, lambda a: a.count is None and a.style == "jack", 0.9)

@@ -205,10 +205,8 @@ def _stomp_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         buf.pelvis_dz -= 0.05 * w
 
 
-BEHAVIOURS: dict[str, Behaviour] = {
-    "kick": Behaviour(_kick_natural, _kick_apply, _kick_resolve, min_duration=0.9),
-    "lift_leg": Behaviour(_lift_natural, _lift_apply, flexible=lambda a: a.hold is None, min_duration=1.2),
-    "lunge": Behaviour(lambda a: 2.8 * tempo(a), _lunge_apply, min_duration=1.4),
-    "step_in_place": Behaviour(_in_place_natural, _in_place_apply, _in_place_resolve, lambda a: a.count is None, 1.0),
-    "stomp": Behaviour(lambda a: (a.count or 1) * 1.0 + 0.2, _stomp_apply, min_duration=0.8),
-}
+KICK = Behaviour(_kick_natural, _kick_apply, _kick_resolve, min_duration=0.9)
+LIFT_LEG = Behaviour(_lift_natural, _lift_apply, flexible=lambda a: a.hold is None, min_duration=1.2)
+LUNGE = Behaviour(lambda a: 2.8 * tempo(a), _lunge_apply, min_duration=1.4)
+STEP_IN_PLACE = Behaviour(_in_place_natural, _in_place_apply, _in_place_resolve, lambda a: a.count is None, 1.0)
+STOMP = Behaviour(lambda a: (a.count or 1) * 1.0 + 0.2, _stomp_apply, min_duration=0.8)

@@ -46,8 +46,7 @@ def curved(a: Action) -> bool:
 
 
 def gait_of(a: Action) -> Gait:
-    if a.kind in ("jog", "run"):
-        return GAITS[a.kind]
+    """The gait of a walk: its style ("sneak", "march", ...), else its direction, else walking."""
     if a.style in GAITS:
         return GAITS[a.style]
     if not curved(a) and a.direction:
@@ -69,9 +68,8 @@ def arc_angle(a: Action) -> float:
     return 0.0
 
 
-def travel(a: Action) -> float:
-    """[m] path length the action covers."""
-    g = gait_of(a)
+def travel(a: Action, g: Gait) -> float:
+    """[m] path length the action covers in gait ``g``."""
     if a.distance is not None:
         return float(a.distance)
     if a.direction in ("circle", "around"):
@@ -81,21 +79,19 @@ def travel(a: Action) -> float:
     return DEFAULT_DISTANCE[g.name] * float(np.clip(a.scale, 0.4, 2.5))
 
 
-def _natural(a: Action) -> float:
-    g = gait_of(a)
-    return travel(a) / (g.speed * float(np.clip(a.speed, 0.3, 2.5))) + g.ramp
+def _natural(a: Action, g: Gait) -> float:
+    return travel(a, g) / (g.speed * float(np.clip(a.speed, 0.3, 2.5))) + g.ramp
 
 
 def _flexible(a: Action) -> bool:
     return a.distance is None and a.steps is None and a.direction not in ("circle", "around")
 
 
-def _resolve(a: Action, duration: float) -> Action:
-    g = gait_of(a)
+def _resolve(a: Action, duration: float, g: Gait) -> Action:
     if _flexible(a):
         distance = g.speed * float(np.clip(a.speed, 0.3, 2.5)) * max(duration - g.ramp, 0.2)
     else:
-        distance = travel(a)
+        distance = travel(a, g)
     angle = arc_angle(a) if curved(a) else a.angle
     return replace(a, end=a.start + duration, distance=round(float(distance), 3), angle=angle)
 
@@ -140,9 +136,8 @@ def write_path(
     return distance / max(span - rt, 1e-3)
 
 
-def _walk_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
-    g = gait_of(a)
-    distance = travel(a)
+def _walk_apply(a: Action, buf: PoseBuffer, ctx: Context, g: Gait) -> None:
+    distance = travel(a, g)
     heading = 0.0 if curved(a) else HEADING.get(a.direction or "forward", 0.0)
     turn = np.deg2rad(arc_angle(a)) if curved(a) else 0.0
     speed = write_path(buf, a.start, a.end, distance, heading, turn, g.ramp)
@@ -188,9 +183,22 @@ def _turn_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     buf.neck[:, 2] += look * envelope(t, a.start - 0.15, a.start + 0.6 * (a.end - a.start), 0.3)
 
 
-BEHAVIOURS: dict[str, Behaviour] = {
-    "walk": Behaviour(_natural, _walk_apply, _resolve, _flexible, 0.8),
-    "jog": Behaviour(_natural, _walk_apply, _resolve, _flexible, 0.8),
-    "run": Behaviour(_natural, _walk_apply, _resolve, _flexible, 0.8),
-    "turn": Behaviour(_turn_natural, _turn_apply, _turn_resolve, min_duration=0.6),
-}
+def walking(gait: str | None = None) -> Behaviour:
+    """Locomotion along a path in ``gait`` ("jog", "run"); ``None``: the walk's style and direction choose."""
+
+    def chosen(a: Action) -> Gait:
+        return GAITS[gait] if gait is not None else gait_of(a)
+
+    return Behaviour(
+        natural=lambda a: _natural(a, chosen(a)),
+        apply=lambda a, buf, ctx: _walk_apply(a, buf, ctx, chosen(a)),
+        resolve=lambda a, duration: _resolve(a, duration, chosen(a)),
+        flexible=_flexible,
+        min_duration=0.8,
+    )
+
+
+WALK = walking()
+JOG = walking("jog")
+RUN = walking("run")
+TURN = Behaviour(_turn_natural, _turn_apply, _turn_resolve, min_duration=0.6)

@@ -24,9 +24,9 @@ JOLT = {  # (roll, pitch) [deg] of the trunk thrown toward each direction of tra
 }
 
 
-def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
+def _apply(a: Action, buf: PoseBuffer, ctx: Context, stumble: bool) -> None:
+    """``stumble``: the body trips by itself, else it is pushed."""
     span = a.duration
-    stumble = a.kind == "stumble"
     direction = a.direction if a.direction in JOLT else ("forward" if stumble else "backward")
     hit = a.start + min(0.35, 0.2 * span)
     size = float(np.clip(a.scale, 0.5, 1.5)) * ctx.jitter(a, 0.08)
@@ -57,8 +57,6 @@ def _dodge(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     buf.add_trunk(w, roll=-15.0 * side, pitch=15.0)
 
 
-BEHAVIOURS: dict[str, Behaviour] = {
-    "pushed": Behaviour(lambda a: 2.2, _apply, min_duration=1.2),
-    "stumble": Behaviour(lambda a: 2.4, _apply, min_duration=1.2),
-    "dodge": Behaviour(lambda a: 1.6, _dodge, min_duration=0.8),
-}
+PUSHED = Behaviour(lambda a: 2.2, lambda a, buf, ctx: _apply(a, buf, ctx, stumble=False), min_duration=1.2)
+STUMBLE = Behaviour(lambda a: 2.4, lambda a, buf, ctx: _apply(a, buf, ctx, stumble=True), min_duration=1.2)
+DODGE = Behaviour(lambda a: 1.6, _dodge, min_duration=0.8)

@@ -82,24 +82,26 @@ def _punch_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
 # --- push / pull / catch -------------------------------------------------------------------------
 
 
-def _push_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
+def _push_apply(a: Action, buf: PoseBuffer, ctx: Context, pull: bool) -> None:
+    """Both hands push away from the chest, or (``pull``) reach out and draw back."""
+    push = not pull
     span = a.duration
     near = {
         s: reach(buf.body, s, _pt(buf, s, (0.17, 0.16, 0.0)), mirror(np.array([-0.2, 0.6, -1.0]), s)) for s in (0, 1)
     }
     far = {s: (mirror(unit((1.0, 0.1, -0.06)), s),) * 2 for s in (0, 1)}
-    first, second = (far, near) if a.kind == "pull" else (near, far)
+    first, second = (far, near) if pull else (near, far)
     t1, t2, t3 = a.start + 0.25 * span, a.start + 0.5 * span, a.start + 0.72 * span
     for side in limbs(a, "both"):
         gesture(buf, side, a.start, a.end, [(t1, first[side]), (t2, second[side]), (t3, second[side])])
-    lean = 12.0 if a.kind == "push" else -8.0
+    lean = 12.0 if push else -8.0
     w = keys(
         buf.t,
         [a.start, t1, t2, t3, a.end],
-        [0.0, 0.0 if a.kind == "push" else 1.0, 1.0 if a.kind == "push" else 0.0, 0.5, 0.0],
+        [0.0, 0.0 if push else 1.0, 1.0 if push else 0.0, 0.5, 0.0],
     )
     buf.add_trunk(w, pitch=lean)
-    buf.add_pelvis(w, dx=0.05 if a.kind == "push" else -0.04)
+    buf.add_pelvis(w, dx=0.05 if push else -0.04)
 
 
 def _catch_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
@@ -188,13 +190,9 @@ def _span(seconds: float):
     return lambda a: seconds * tempo(a)
 
 
-BEHAVIOURS: dict[str, Behaviour] = {
-    "punch": Behaviour(
-        _punch_natural, _punch_apply, _punch_resolve, lambda a: a.count is None and a.style == "boxing", 0.8
-    ),
-    "push": Behaviour(_span(2.2), _push_apply, min_duration=1.0),
-    "pull": Behaviour(_span(2.2), _push_apply, min_duration=1.0),
-    "catch": Behaviour(_span(2.0), _catch_apply, min_duration=1.0),
-    "throw": Behaviour(_span(2.2), _throw_apply, min_duration=1.0),
-    "swing": Behaviour(_span(2.8), _swing_apply, min_duration=1.2),
-}
+PUNCH = Behaviour(_punch_natural, _punch_apply, _punch_resolve, lambda a: a.count is None and a.style == "boxing", 0.8)
+PUSH = Behaviour(_span(2.2), lambda a, buf, ctx: _push_apply(a, buf, ctx, pull=False), min_duration=1.0)
+PULL = Behaviour(_span(2.2), lambda a, buf, ctx: _push_apply(a, buf, ctx, pull=True), min_duration=1.0)
+CATCH = Behaviour(_span(2.0), _catch_apply, min_duration=1.0)
+THROW = Behaviour(_span(2.2), _throw_apply, min_duration=1.0)
+SWING = Behaviour(_span(2.8), _swing_apply, min_duration=1.2)

@@ -13,24 +13,22 @@ from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
 from harmon.motion.generators.composer.synth.buffer import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.timing import envelope, keys
 
-# depth [m], hips back [m], pelvis pitch [deg], trunk pitch [deg], hold [s]
+# depth [m], hips back [m], pelvis pitch [deg], trunk pitch [deg], hold [s], arms forward
 SQUATS = {
-    "squat": (0.36, 0.12, 25.0, -2.0, 0.35),
-    "crouch": (0.4, 0.1, 30.0, 15.0, 1.0),
-    "sit": (0.45, 0.24, 28.0, -8.0, 1.6),
-    "kneel": (0.5, 0.05, 10.0, -8.0, 1.6),
+    "squat": (0.36, 0.12, 25.0, -2.0, 0.35, True),
+    "crouch": (0.4, 0.1, 30.0, 15.0, 1.0, True),
+    "sit": (0.45, 0.24, 28.0, -8.0, 1.6, False),
+    "kneel": (0.5, 0.05, 10.0, -8.0, 1.6, False),
 }
 DOWN = 0.9  # [s] going down (and up again)
 
 
-def _squat_style(a: Action) -> str:
-    if a.kind == "squat":
-        return a.style if a.style in SQUATS else "squat"
-    return a.kind if a.kind in SQUATS else "squat"
+def _shape(a: Action, shape: str) -> str:
+    return a.style if a.style in SQUATS else shape
 
 
-def _squat_natural(a: Action) -> float:
-    _depth, _, _, _, hold = SQUATS[_squat_style(a)]
+def _squat_natural(a: Action, shape: str) -> float:
+    _depth, _, _, _, hold, _ = SQUATS[_shape(a, shape)]
     hold = a.hold if a.hold is not None else hold
     return (a.count or 1) * (2 * DOWN * tempo(a) + hold) + 0.2 * ((a.count or 1) - 1)
 
@@ -39,8 +37,8 @@ def _squat_resolve(a: Action, duration: float) -> Action:
     return replace(a, end=a.start + duration, count=a.count or 1)
 
 
-def _squat_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
-    depth, back, pelvis_pitch, trunk_pitch, _ = SQUATS[_squat_style(a)]
+def _squat_apply(a: Action, buf: PoseBuffer, ctx: Context, shape: str) -> None:
+    depth, back, pelvis_pitch, trunk_pitch, _, arms_forward = SQUATS[_shape(a, shape)]
     n = a.count or 1
     period = a.duration / n
     down = min(DOWN * tempo(a), 0.4 * period)
@@ -53,7 +51,7 @@ def _squat_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     w = keys(buf.t, times, values)
     buf.add_pelvis(w, dz=-depth * size, dx=-back * size, pitch=pelvis_pitch * size)
     buf.add_trunk(w, pitch=trunk_pitch)
-    if _squat_style(a) in ("squat", "crouch"):
+    if arms_forward:
         arms = named("forward", LEFT), named("forward", RIGHT)
         for side in (LEFT, RIGHT):
             buf.blend_arm(side, 0.75 * w, *arms[side])
@@ -61,7 +59,7 @@ def _squat_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
 
 def _rise_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     """Stand up from a squat, a seat or the knees: the body is down from the start of the motion."""
-    depth, back, pelvis_pitch, trunk_pitch, _ = SQUATS[a.style if a.style in SQUATS else "sit"]
+    depth, back, pelvis_pitch, trunk_pitch, _, _ = SQUATS[_shape(a, "sit")]
     rise_t = a.start + 0.25 * a.duration
     w = 1.0 - keys(buf.t, [rise_t, a.end - 0.1], [0.0, 1.0])
     w[buf.t > a.end] = 0.0
@@ -149,20 +147,29 @@ def _span(seconds: float, hold: float = 0.0):
     return lambda a: seconds * tempo(a) + (a.hold if a.hold is not None else hold)
 
 
-BEHAVIOURS: dict[str, Behaviour] = {
-    "squat": Behaviour(_squat_natural, _squat_apply, _squat_resolve, min_duration=1.0),
-    "sit": Behaviour(_squat_natural, _squat_apply, _squat_resolve, lambda a: a.hold is None, 1.2),
-    "kneel": Behaviour(_squat_natural, _squat_apply, _squat_resolve, lambda a: a.hold is None, 1.2),
-    "crouch": Behaviour(_squat_natural, _squat_apply, _squat_resolve, lambda a: a.hold is None, 1.0),
-    "rise": Behaviour(lambda a: 2.2 * tempo(a), _rise_apply, min_duration=1.0),
-    "bow": Behaviour(_span(1.8, 0.7), _bow_apply, flexible=lambda a: a.hold is None, min_duration=1.0),
-    "bend": Behaviour(_span(1.8, 0.8), _bend_apply, flexible=lambda a: a.hold is None, min_duration=1.0),
-    "lean": Behaviour(_span(1.4, 1.0), _lean_apply, flexible=lambda a: a.hold is None, min_duration=0.8),
-    "twist": Behaviour(lambda a: (a.count or 2) * 1.0 * tempo(a) + 0.6, _twist_apply, min_duration=0.8),
-    "sway": Behaviour(lambda a: 4.0 * tempo(a), _sway_apply, flexible=lambda a: True, min_duration=1.0),
-    "stand": Behaviour(
-        lambda a: a.hold if a.hold is not None else 2.0, _stand_apply, flexible=lambda a: True, min_duration=0.3
-    ),
-    "idle": Behaviour(lambda a: 4.0, _stand_apply, flexible=lambda a: True, min_duration=0.3),
-    "balance": Behaviour(_span(0.0, 3.0), _balance_apply, flexible=lambda a: True, min_duration=1.0),
-}
+def going_down(shape: str, flexible: bool = True, min_duration: float = 1.2) -> Behaviour:
+    """Going down into a squat, a seat, the knees or a crouch (``shape``, a key of ``SQUATS``) and up again."""
+    return Behaviour(
+        natural=lambda a: _squat_natural(a, shape),
+        apply=lambda a, buf, ctx: _squat_apply(a, buf, ctx, shape),
+        resolve=_squat_resolve,
+        flexible=(lambda a: a.hold is None) if flexible else (lambda a: False),
+        min_duration=min_duration,
+    )
+
+
+SQUAT = going_down("squat", flexible=False, min_duration=1.0)
+SIT = going_down("sit")
+KNEEL = going_down("kneel")
+CROUCH = going_down("crouch", min_duration=1.0)
+RISE = Behaviour(lambda a: 2.2 * tempo(a), _rise_apply, min_duration=1.0)
+BOW = Behaviour(_span(1.8, 0.7), _bow_apply, flexible=lambda a: a.hold is None, min_duration=1.0)
+BEND = Behaviour(_span(1.8, 0.8), _bend_apply, flexible=lambda a: a.hold is None, min_duration=1.0)
+LEAN = Behaviour(_span(1.4, 1.0), _lean_apply, flexible=lambda a: a.hold is None, min_duration=0.8)
+TWIST = Behaviour(lambda a: (a.count or 2) * 1.0 * tempo(a) + 0.6, _twist_apply, min_duration=0.8)
+SWAY = Behaviour(lambda a: 4.0 * tempo(a), _sway_apply, flexible=lambda a: True, min_duration=1.0)
+STAND = Behaviour(
+    lambda a: a.hold if a.hold is not None else 2.0, _stand_apply, flexible=lambda a: True, min_duration=0.3
+)
+IDLE = Behaviour(lambda a: 4.0, _stand_apply, flexible=lambda a: True, min_duration=0.3)
+BALANCE = Behaviour(_span(0.0, 3.0), _balance_apply, flexible=lambda a: True, min_duration=1.0)

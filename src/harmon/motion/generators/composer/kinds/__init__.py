@@ -1,0 +1,57 @@
+"""Every kind the composer knows, one record each (see ``record.py``), and the phrases in matching order."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+from harmon.errors import UnknownNameError
+from harmon.motion.generators.composer.kinds import activities, body, cues, gestures, travel
+from harmon.motion.generators.composer.kinds.record import Family, Kind, Phrase
+
+__all__ = ["KINDS", "Family", "Kind", "Phrase", "kind_of", "phrases_for", "phrases_in_order"]
+
+
+def _index(*groups: tuple[Kind, ...]) -> dict[str, Kind]:
+    out: dict[str, Kind] = {}
+    for group in groups:
+        for kind in group:
+            if kind.name in out:
+                raise ValueError(f"two records for the kind {kind.name!r}")
+            out[kind.name] = kind
+    return out
+
+
+KINDS: dict[str, Kind] = _index(
+    cues.KINDS, travel.KINDS, body.KINDS, travel.LEG_KINDS, gestures.KINDS, activities.KINDS, cues.HAND_ONLY
+)
+
+
+def kind_of(name: str) -> Kind:
+    """The record of ``name`` ("walk", "head:nod", "hand:fist")."""
+    try:
+        return KINDS[name]
+    except KeyError:
+        raise UnknownNameError("motion kind", name, KINDS) from None
+
+
+@lru_cache(maxsize=1)
+def phrases_in_order() -> tuple[tuple[Kind, Phrase], ...]:
+    """Every phrase with its kind, longest first (a longer phrase is tried first), then in record order."""
+    pairs = [(kind, phrase) for kind in KINDS.values() for phrase in kind.phrases]
+    return tuple(sorted(pairs, key=lambda pair: -len(pair[1].elements)))
+
+
+@lru_cache(maxsize=1)
+def _first_words() -> dict[str, tuple[int, ...]]:
+    index: dict[str, list[int]] = {}
+    for n, (_, phrase) in enumerate(phrases_in_order()):
+        for word in phrase.elements[0]:
+            index.setdefault(word, []).append(n)
+    return {word: tuple(found) for word, found in index.items()}
+
+
+def phrases_for(lemmas: set[str]) -> list[tuple[Kind, Phrase]]:
+    """The phrases all of whose words occur among ``lemmas``, in matching order."""
+    pairs = phrases_in_order()
+    found = sorted({n for word in lemmas for n in _first_words().get(word, ())})
+    return [pairs[n] for n in found if all(element & lemmas for element in pairs[n][1].elements)]
