@@ -153,7 +153,14 @@ def test_natural_length_is_a_few_seconds():
 
 
 _WORDS = sorted(
-    {w for k in KINDS.values() for p in k.phrases for e in p.words.split() for w in e.split("|") if not w.startswith("@")}
+    {
+        w
+        for k in KINDS.values()
+        for p in k.phrases
+        for e in p.words.split()
+        for w in e.split("|")
+        if not w.startswith("@")
+    }
 )
 _GLUE = [
     "and",
@@ -199,3 +206,34 @@ def test_a_clause_of_modifiers_reuses_the_previous_verb():
     assert [(a.kind, a.direction) for a in walks] == [("walk", "forward"), ("walk", "backward")]
     both = one("a person waves with the left and the right hand")
     assert (both.kind, both.side) == ("wave", "both")
+
+
+def test_phrases_that_an_earlier_phrase_used_to_shadow_now_fire():
+    side = one("a person sidesteps")
+    assert (side.kind, side.direction) == ("walk", "left")  # sideways, not two steps forward
+    assert one("a man totters").kind == "stumble"
+    assert one("a person paces").kind == "walk"
+    lift = one("a person stands on one leg")  # "one" is read as the number 1
+    assert (lift.kind, lift.style) == ("lift_leg", "one_leg")
+
+
+def test_plural_words_keep_their_stem():
+    from harmon.motion.generators.composer.text import tokenize
+
+    assert [t.lemma for t in tokenize("toes bites ones touches boxes")] == ["toe", "bite", "one", "touch", "box"]
+    bend = one("a person touches his toes")
+    assert (bend.kind, bend.scale) == ("bend", pytest.approx(1.25))
+    assert plan_motion("a person touches his toes").unparsed == ()
+    assert one("someone bites an apple").kind == "drink"
+
+
+def test_a_phrase_scale_is_applied_once():
+    assert one("someone touches the toe").scale == pytest.approx(1.25)  # not 1.25 ** 2
+    assert one("someone touches the toe slightly").scale == pytest.approx(1.25 * 0.65)
+
+
+@pytest.mark.parametrize("text", ["a person touches", "a person", "someone does it", "qwerty", "the robot is there"])
+def test_a_description_with_nothing_understood_says_what_was_not_understood(text):
+    plan = plan_motion(text)
+    assert plan.idle and plan.unparsed, plan
+    assert " ".join(plan.unparsed) in text

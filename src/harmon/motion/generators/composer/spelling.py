@@ -48,7 +48,7 @@ TYPOS: dict[str, str] = {
         "subect:subject somesone:someone persond:person peron:person thean:then hight:height spining:spinning "
         "ist:is tu:to denn:then backwords:backwards bakwards:backwards bak:back okay:ok hes:he shes:she "
         "theyre:they thier:their teh:the adn:and wiht:with lef:left leftside:left rightside:right rightt:right "
-        "handed:hand armed:arm legged:leg footed:foot "
+        "handed:hand armed:arm footed:foot "
     ),
     "lefthand": "left hand",
     "righthand": "right hand",

@@ -142,10 +142,10 @@ def _candidates(w: str) -> list[str]:
     out = []
     if w.endswith("ies") and len(w) > 4:
         out.append(w[:-3] + "y")
-    if w.endswith("es") and len(w) > 3:
-        out += [w[:-2], w[:-1]]
     if w.endswith("s") and len(w) > 3:
-        out.append(w[:-1])
+        out.append(w[:-1])  # "toes" -> "toe", "bites" -> "bite" before "touches" -> "touch"
+    if w.endswith("es") and len(w) > 3:
+        out.append(w[:-2])
     for suffix in ("ing", "ed", "er"):
         if w.endswith(suffix) and len(w) > len(suffix) + 2:
             stem = w[: -len(suffix)]

@@ -147,7 +147,7 @@ LIFT_LEG = legs(
         said("knee up", style="knee"),
         said("raise|lift|extend|swing leg", style="leg"),
         said("raise|lift foot", style="one_leg"),
-        said("stand|balance|stay|remain on one leg|foot", style="one_leg", stance=True),
+        said("stand|balance|stay|remain on 1 leg|foot", style="one_leg", stance=True),  # "one" is read as 1
         said("stand|balance|stay|remain on left|right leg|foot", style="one_leg", stance=True),
         said("one_legged", style="one_leg"),
         said("flamingo", style="one_leg"),
