@@ -2,7 +2,8 @@
 
     python benchmarks/kitml_coverage.py [TEXTS.tsv] [--no-synth] [--top 20]
 
-Parses every caption (id, duration in s, text), synthesises it with the caption's duration, checks
+Parses every caption (id, duration in s, text), synthesises it with the caption's duration (at most
+the 60 s a generator makes, ``harmon.motion.generators.base.MAX_DURATION``), checks
 that each motion is a valid human motion (finite, 22 joints, the requested length, feet on the
 floor), and prints the share of captions with at least one understood action, the most common
 unparsed phrases, the captions understood not at all, and parse / synthesis timings.
@@ -18,6 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
+from harmon.motion.generators.base import MAX_DURATION
 from harmon.motion.generators.composer import ComposerGenerator, plan_motion
 from harmon.skeleton import FOOT_JOINTS
 
@@ -28,7 +30,7 @@ DEFAULT = ROOT.parent / "shared" / "data" / "kitml" / "test_texts.tsv"
 def read_captions(path: Path) -> list[tuple[str, float, str]]:
     with open(path, newline="", encoding="utf-8") as f:
         rows = list(csv.reader(f, delimiter="\t"))
-    return [(r[0], float(r[1]), r[2]) for r in rows[1:] if len(r) >= 3]
+    return [(r[0], min(float(r[1]), MAX_DURATION), r[2]) for r in rows[1:] if len(r) >= 3]
 
 
 def main() -> None:

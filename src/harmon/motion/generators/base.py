@@ -7,6 +7,8 @@ from typing import Any, Protocol
 
 from harmon.types import HumanMotion
 
+MAX_DURATION = 60.0  # [s] the longest motion a generator makes, from a description or a requested duration
+
 
 @dataclass(frozen=True)
 class GeneratedMotion:

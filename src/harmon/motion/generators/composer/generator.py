@@ -7,9 +7,10 @@ import math
 from typing import Any
 
 from harmon.errors import InputError
-from harmon.motion.generators.base import GeneratedMotion
+from harmon.motion.generators.base import MAX_DURATION, GeneratedMotion
 from harmon.motion.generators.composer.body import Body
 from harmon.motion.generators.composer.interpret import interpret
+from harmon.motion.generators.composer.limits import Caps
 from harmon.motion.generators.composer.parser import parse
 from harmon.motion.generators.composer.plan import MotionPlan
 from harmon.motion.generators.composer.schedule import schedule
@@ -18,13 +19,12 @@ from harmon.types import HumanMotion
 
 log = logging.getLogger(__name__)
 
-MAX_DURATION = 600.0  # [s]
-MAX_TEXT = 5000  # characters read from a description
-
 
 def plan_motion(text: str, duration: float | None = None) -> MotionPlan:
-    """The timed plan of a description (``duration`` [s] or its natural length)."""
-    return schedule(text, interpret(parse(text[:MAX_TEXT])), duration)
+    """The timed plan of a description (``duration`` [s] or its natural length, within the limits of
+    ``limits.py``; each cap is said in the plan's notes)."""
+    caps = Caps()
+    return schedule(text, interpret(parse(caps.text(text))), duration, caps)
 
 
 class ComposerGenerator:
@@ -57,7 +57,7 @@ class ComposerGenerator:
         if plan.idle:
             log.info("composer understood nothing in %r; idle motion", text[:80])
         human = HumanMotion(joints=joints, fps=self.fps, text=text, source="composer")
-        return GeneratedMotion(human=human, plan=plan.to_dict(), unparsed=plan.unparsed)
+        return GeneratedMotion(human=human, plan=plan.to_dict(), unparsed=plan.unparsed, notes=plan.notes)
 
 
 def _check_text(text: Any) -> str:

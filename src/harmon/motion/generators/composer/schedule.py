@@ -1,233 +1,37 @@
-"""Timing: which entries run together (blocks), how long each block takes, and fitting the whole
-timeline to a requested duration (extending repeatable actions, slowing, idle padding, or trimming)."""
+"""Timing: how long each block takes, and fitting the whole timeline to a requested duration
+(extending repeatable actions, slowing, idle padding, or trimming) or to the limits (``limits.py``)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
+from harmon.motion.generators.composer.blocks import Block, blocks_of, natural
+from harmon.motion.generators.composer.clauses import Item
 from harmon.motion.generators.composer.interpret import Entry, Interpreted
-from harmon.motion.generators.composer.kinds import Kind, kind_of
+from harmon.motion.generators.composer.kinds import behaviour, head_behaviour, kind_of
+from harmon.motion.generators.composer.limits import MAX_DURATION, MAX_IN_A_ROW, Caps
 from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue, MotionPlan
-from harmon.motion.generators.composer.synth.behaviour import Behaviour
-from harmon.motion.generators.composer.synth.head import HeadBehaviour
 
 LEAD_IN = 0.35  # [s] standing before the first action (room for anticipation)
 TAIL = 0.5  # [s] settling after the last one
 GAP = 0.1  # [s] between consecutive blocks
-HAND_HOLD = 2.2  # [s] natural length of a finger gesture on its own
 IDLE_LENGTH = 4.0  # [s] of a motion with nothing understood
 MAX_STRETCH = 4.0  # a repeatable block may grow to this many times its natural length
 MAX_SLOW = 1.3  # other blocks may be slowed by this factor
 MIN_SQUEEZE = 0.6  # or sped up to this factor
-RAISE_KIND = "raise"  # a lone raise just before an action that lifts the arm itself is dropped
 
 
-@dataclass
-class Block:
-    """Entries that start together."""
-
-    body: list[Action] = field(default_factory=list)
-    head: list[HeadCue] = field(default_factory=list)
-    hands: list[HandCue] = field(default_factory=list)
-    length: float = 0.0  # [s]
-
-    def add(self, entry: Entry) -> None:
-        if isinstance(entry, Action):
-            self.body.append(entry)
-        elif isinstance(entry, HeadCue):
-            self.head.append(entry)
-        else:
-            self.hands.append(entry)
-
-    def merge(self, other: Block) -> None:
-        self.body += other.body
-        self.head += other.head
-        self.hands += other.hands
-
-    @property
-    def families(self) -> set[str]:
-        return {kind_of(a.kind).family for a in self.body}
-
-    def natural(self) -> float:
-        lengths = [natural(a) for a in self.body]
-        lengths += [head_behaviour(c).natural(c) for c in self.head]
-        if not self.body:
-            lengths += [HAND_HOLD for _ in self.hands]
-        return max(lengths, default=1.0)
-
-    def flexible(self) -> bool:
-        return all(behaviour(a).flexible(a) for a in self.body)
-
-
-def behaviour(a: Action) -> Behaviour:
-    found = kind_of(a.kind).behaviour
-    assert isinstance(found, Behaviour), a.kind
-    return found
-
-
-def head_behaviour(c: HeadCue) -> HeadBehaviour:
-    found = kind_of(f"head:{c.kind}").behaviour
-    assert isinstance(found, HeadBehaviour), c.kind
-    return found
-
-
-def natural(a: Action) -> float:
-    """[s] natural duration of an action (at least its kind's shortest)."""
-    b = behaviour(a)
-    return max(b.natural(a), b.min_duration)
-
-
-def _kinds(actions: list[Action]) -> list[Kind]:
-    return [kind_of(a.kind) for a in actions]
-
-
-def blocks_of(clauses: list[Interpreted]) -> list[Block]:
-    """Group interpreted clauses into blocks on one sequential timeline."""
-    blocks: list[Block] = []
-    for clause in clauses:
-        if not clause.entries:
-            if clause.repeat and blocks and blocks[-1].body:
-                again = Block()
-                again.merge(blocks[-1])
-                blocks.append(again)
-            continue
-        sub = _within(clause)
-        first, rest = sub[0], sub[1:]
-        if (blocks and clause.relation == "sim") or (
-            blocks and clause.relation in ("and", "comma") and _joinable(blocks[-1], first)
-        ):
-            blocks[-1].merge(first)
-        elif blocks and clause.relation == "after":
-            blocks[-1:-1] = sub
-            continue
-        else:
-            blocks.append(first)
-        blocks += rest
-    return _tidy(blocks)
-
-
-def _within(clause: Interpreted) -> list[Block]:
-    out = [Block()]
-    for entry, _item in clause.entries:
-        cur = out[-1]
-        if not isinstance(entry, Action) or not cur.body:
-            cur.add(entry)
-            continue
-        kind = kind_of(entry.kind)
-        if kind.yields or kind.still or _compatible(cur.families, kind.family):
-            cur.add(entry)
-        else:
-            nxt = Block()
-            nxt.add(entry)
-            out.append(nxt)
-    return out
-
-
-def _compatible(families: set[str], fam: str) -> bool:
-    return (families <= {"travel"} and fam == "arms") or (families <= {"arms"} and fam == "travel")
-
-
-def _one_path(block: Block) -> list[Block]:
-    """A block can move the body along one path only: walking while turning becomes a curve; a second
-    travel action of another kind moves to a block of its own."""
-    travel = [a for a in block.body if kind_of(a.kind).family == "travel"]
-    if len(travel) < 2:
-        return [block]
-    walks = [a for a in travel if kind_of(a.kind).path == "gait"]
-    turns = [a for a in travel if kind_of(a.kind).path == "turn"]
-    if walks and turns and walks[0].direction in (None, "forward"):
-        curved = replace(walks[0], direction="curve", angle=turns[0].angle)
-        block.body = [curved if a is walks[0] else a for a in block.body if a is not turns[0]]
-        return _one_path(block)
-    keep = travel[0]
-    same = [a for a in travel if a.kind == keep.kind]
-    keep = max(same, key=lambda a: sum(v is not None for v in (a.direction, a.angle, a.distance, a.steps, a.count)))
-    move = [a for a in travel if a is not keep]
-    block.body = [a for a in block.body if a not in move]
-    rest = Block(body=[a for a in move if a not in same])
-    return [block] + ([rest] if rest.body else [])
-
-
-def _joinable(prev: Block, new: Block) -> bool:
-    if not new.body or not prev.body:
-        return True
-    if all(k.still for k in _kinds(prev.body)):
-        return True
-    fam_prev, fam_new = prev.families, new.families
-    both = _kinds(prev.body + new.body)
-    walkable = all(k.with_walking for k in both if k.family == "arms")
-    walking = all(k.path == "gait" for k in both if k.family == "travel")
-    crossed = (fam_prev <= {"travel"} and fam_new <= {"arms"}) or (fam_prev <= {"arms"} and fam_new <= {"travel"})
-    return crossed and walkable and walking
-
-
-def _tidy(blocks: list[Block]) -> list[Block]:
-    """Drop redundant entries: "stand" beside real actions, "lower" after a held raise, "stand up" after a squat."""
-    split: list[Block] = []
-    for block in blocks:
-        split += _one_path(block)
-    out: list[Block] = []
-    for block in split:
-        if len(block.body) > 1:
-            block.body = [a for a in block.body if not kind_of(a.kind).still] or block.body[:1]
-            busy = {s for a in block.body if _holds_arm(a) for s in _sides(a)}
-            block.body = [a for a in block.body if not kind_of(a.kind).yields or not set(_sides(a)) & busy]
-        prev = out[-1] if out else None
-        if prev is not None and prev.body:
-            _drop_redundant(prev, block)
-        if block.body or block.head or block.hands:
-            out.append(block)
-    out = [b for b in out if b.body or b.head or b.hands]
-    return out
-
-
-def _holds_arm(a: Action) -> bool:
-    kind = kind_of(a.kind)
-    return kind.family == "arms" and not kind.yields
-
-
-def _drop_redundant(prev: Block, block: Block) -> None:
-    """ "raises the arms and lowers them", "squats and stands up": the return is part of the pose;
-    "lifts the left hand and waves": the wave lifts the hand itself; "turns around and walks back":
-    back is where the person came from, now ahead."""
-    before = _kinds(prev.body)
-    for pose in ("held", "down"):
-        now = _kinds(block.body)
-        if now and all(k.returns_from == pose for k in now) and any(getattr(k, pose) for k in before):
-            block.body = []
-    lifting = [a for a in block.body if kind_of(a.kind).lifts_arm]
-    if lifting and len(prev.body) == 1:
-        raised = prev.body[0]
-        if raised.kind == RAISE_KIND and raised.direction in (None, "up") and raised.side == lifting[0].side:
-            prev.body = []
-    if any(kind_of(a.kind).path == "turn" and abs(a.angle or 0.0) >= 135.0 for a in prev.body):
-        block.body = [
-            replace(a, direction="forward") if kind_of(a.kind).path == "gait" and a.direction == "backward" else a
-            for a in block.body
-        ]
-
-
-def _sides(a: Action) -> tuple[str, ...]:
-    return ("left", "right") if a.side in (None, "both") else (a.side,)
-
-
-def schedule(text: str, clauses: list[Interpreted], duration: float | None) -> MotionPlan:
-    """The timed plan: natural length, or fitted to ``duration`` [s]."""
+def schedule(text: str, clauses: list[Interpreted], duration: float | None, caps: Caps | None = None) -> MotionPlan:
+    """The timed plan: natural length (at most ``MAX_DURATION``), or fitted to ``duration`` [s]."""
+    caps = caps if caps is not None else Caps()
     unparsed = tuple(p for c in clauses for p in c.unparsed)
-    blocks = blocks_of(clauses)
+    blocks = _repeated(blocks_of([_capped(c, caps) for c in clauses]), caps)
     if not blocks:
-        length = duration if duration is not None else IDLE_LENGTH
-        note = "nothing in the description was understood; the motion is a natural idle stance"
-        return MotionPlan(
-            text=text,
-            duration=length,
-            actions=(Action(kind="idle", start=0.0, end=length, phrase=""),),
-            unparsed=unparsed,
-            idle=True,
-            notes=(note,),
-        )
+        return _idle(text, duration, unparsed, caps)
     for b in blocks:
         b.length = b.natural()
+    if duration is None:
+        blocks, duration = _within_length(blocks, caps)
     lead, tail, fit = LEAD_IN, TAIL, "natural"
     if duration is not None:
         lead, tail, fit = _fit(blocks, duration)
@@ -238,9 +42,8 @@ def schedule(text: str, clauses: list[Interpreted], duration: float | None) -> M
         actions = [replace(a, end=min(a.end, total)) for a in actions if a.start < total - 0.2]
         heads = [replace(c, end=min(c.end, total)) for c in heads if c.start < total - 0.2]
         hands = [replace(c, end=min(c.end, total)) for c in hands if c.start < total - 0.2]
-    notes = ()
     if all(kind_of(a.kind).yields for a in actions) and (heads or hands):
-        notes = ("the body stands while the head and hands act",)
+        caps.note("the body stands while the head and hands act")
     return MotionPlan(
         text=text,
         duration=float(total) if duration is not None else round(float(total), 4),
@@ -249,8 +52,77 @@ def schedule(text: str, clauses: list[Interpreted], duration: float | None) -> M
         hands=tuple(hands),
         unparsed=unparsed,
         fit=fit,
-        notes=notes,
+        notes=tuple(caps.notes),
     )
+
+
+def _idle(text: str, duration: float | None, unparsed: tuple[str, ...], caps: Caps) -> MotionPlan:
+    """Nothing understood: a natural idle stance, and the words not understood (all of them if no
+    clause pointed at any)."""
+    length = duration if duration is not None else IDLE_LENGTH
+    if not unparsed and text.strip():
+        unparsed = (" ".join(text.split()),)
+    caps.note("nothing in the description was understood; the motion is a natural idle stance")
+    return MotionPlan(
+        text=text,
+        duration=length,
+        actions=(Action(kind="idle", start=0.0, end=length, phrase=""),),
+        unparsed=unparsed,
+        idle=True,
+        notes=tuple(caps.notes),
+    )
+
+
+def _capped(clause: Interpreted, caps: Caps) -> Interpreted:
+    """The clause with every entry within the limits of one action."""
+    entries: list[tuple[Entry, Item]] = []
+    for entry, item in clause.entries:
+        capped: Entry = (
+            caps.action(entry, turning=kind_of(entry.kind).family == "travel")
+            if isinstance(entry, Action)
+            else caps.cue(entry)
+        )
+        entries.append((capped, item))
+    return replace(clause, entries=entries)
+
+
+def _repeated(blocks: list[Block], caps: Caps) -> list[Block]:
+    """At most ``MAX_IN_A_ROW`` of the same block in a row ("waves and then waves and then ...")."""
+    out: list[Block] = []
+    run = 0
+    for k, block in enumerate(blocks):
+        same = bool(out) and _same(block, blocks[k - 1])
+        run = run + 1 if same else 1
+        if run <= MAX_IN_A_ROW:
+            out.append(block)
+        if run > MAX_IN_A_ROW and (k + 1 == len(blocks) or not _same(blocks[k + 1], block)):
+            caps.in_a_row(run, _what(block))
+    return out
+
+
+def _same(a: Block, b: Block) -> bool:
+    return (a.body, a.head, a.hands) == (b.body, b.head, b.hands)
+
+
+def _what(block: Block) -> str:
+    phrases = [e.phrase for e in (*block.body, *block.head, *block.hands) if e.phrase]
+    return f'"{phrases[0]}"' if phrases else "an action"
+
+
+def _within_length(blocks: list[Block], caps: Caps) -> tuple[list[Block], float | None]:
+    """The leading blocks that fit in ``MAX_DURATION`` at their natural length (at least one, then
+    fitted to it); ``None`` for the duration when everything fits."""
+    natural = LEAD_IN + sum(b.length for b in blocks) + GAP * (len(blocks) - 1) + TAIL
+    if natural <= MAX_DURATION:
+        return blocks, None
+    kept, used = 0, LEAD_IN + TAIL
+    while kept < len(blocks) and used + blocks[kept].length + (GAP if kept else 0.0) <= MAX_DURATION:
+        used += blocks[kept].length + (GAP if kept else 0.0)
+        kept += 1
+    caps.length(natural, max(kept, 1), len(blocks))
+    if kept == 0:
+        return blocks[:1], MAX_DURATION
+    return blocks[:kept], None
 
 
 def _fit(blocks: list[Block], duration: float) -> tuple[float, float, str]:

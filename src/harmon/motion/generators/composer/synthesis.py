@@ -10,9 +10,8 @@ from __future__ import annotations
 import numpy as np
 
 from harmon.motion.generators.composer.body import Body
-from harmon.motion.generators.composer.kinds import KINDS, kind_of
+from harmon.motion.generators.composer.kinds import KINDS, behaviour, head_behaviour, kind_of
 from harmon.motion.generators.composer.plan import MotionPlan
-from harmon.motion.generators.composer.schedule import behaviour, head_behaviour
 from harmon.motion.generators.composer.synth.behaviour import Context
 from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.compose import compose

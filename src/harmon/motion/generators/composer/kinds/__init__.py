@@ -7,8 +7,21 @@ from functools import lru_cache
 from harmon.errors import UnknownNameError
 from harmon.motion.generators.composer.kinds import activities, body, cues, gestures, travel
 from harmon.motion.generators.composer.kinds.record import Family, Kind, Phrase
+from harmon.motion.generators.composer.plan import Action, HeadCue
+from harmon.motion.generators.composer.synth.behaviour import Behaviour
+from harmon.motion.generators.composer.synth.head import HeadBehaviour
 
-__all__ = ["KINDS", "Family", "Kind", "Phrase", "kind_of", "phrases_for", "phrases_in_order"]
+__all__ = [
+    "KINDS",
+    "Family",
+    "Kind",
+    "Phrase",
+    "behaviour",
+    "head_behaviour",
+    "kind_of",
+    "phrases_for",
+    "phrases_in_order",
+]
 
 
 def _index(*groups: tuple[Kind, ...]) -> dict[str, Kind]:
@@ -32,6 +45,24 @@ def kind_of(name: str) -> Kind:
         return KINDS[name]
     except KeyError:
         raise UnknownNameError("motion kind", name, KINDS) from None
+
+
+def behaviour(a: Action) -> Behaviour:
+    """How an action is timed and drawn: its kind's behaviour."""
+    found = kind_of(a.kind).behaviour
+    if not isinstance(found, Behaviour):
+        raise UnknownNameError(
+            "action kind", a.kind, [n for n, k in KINDS.items() if isinstance(k.behaviour, Behaviour)]
+        )
+    return found
+
+
+def head_behaviour(c: HeadCue) -> HeadBehaviour:
+    """How a head cue is timed and shown."""
+    found = kind_of(f"head:{c.kind}").behaviour
+    if not isinstance(found, HeadBehaviour):
+        raise UnknownNameError("head cue", c.kind, [k.cue for k in KINDS.values() if k.family == "head"])
+    return found
 
 
 @lru_cache(maxsize=1)
