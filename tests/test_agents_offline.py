@@ -155,3 +155,44 @@ def test_judge_measures_and_adjust_chooses_primitives_that_close_the_gap(robot, 
     moved = obs.world["right_hand"][1] + chain_offset(chain, "right", obs, 1)
     before = np.linalg.norm(obs.world["right_hand"][1] - obs.world["head"][1])
     assert before - np.linalg.norm(moved - obs.world["head"][1]) > 0.3  # 30+ cm closer to the head
+
+
+def test_with_the_generators_cues_split_head_and_fingers_answer_from_them():
+    from harmon.agents.cued import CuedBackend
+    from harmon.agents.offline.fingers import FIST, THUMBS_UP, counting_pose
+    from harmon.cues import HandCue, HeadCue, MotionCues
+
+    cues = MotionCues(
+        duration=6.0,
+        head=(HeadCue(kind="look", start=3.0, end=5.5, direction="right", yaw=-50.0, phrase="looks"),),
+        hands=(
+            HandCue(gesture="thumbs_up", side="left", start=0.2, end=2.8, phrase="thumbs_up"),
+            HandCue(gesture="fingers", side="right", start=3.2, end=5.8, count=3, phrase="show finger"),
+        ),
+    )
+    cued = CuedBackend(OFFLINE, cues)
+    text = "a person looks about, then raises a fist"  # the words say otherwise: the cues win
+    parts = split(cued, text)
+    assert parts.head_motion == "a person looks right from 3.0 s to 5.5 s"
+    assert parts.hand_motion.startswith("a person shows thumbs up with the left hand from 0.2 s to 2.8 s")
+    assert parts.body_motion == split(OFFLINE, text).body_motion
+    keys = head(cued, parts.head_motion, num_frames=181, fps=30.0)
+    yaw = _series(keys, 181)["yaw"]
+    assert np.abs(yaw[:85]).max() < 1.0  # still before the cue (3.0 s)
+    assert yaw[105:150].max() < -45.0  # looking right during it (after easing in)
+    poses = fingers(cued, parts.hand_motion, num_frames=181, num_sampled=3, grid=None)
+    first, second = poses
+    assert first.left_index == THUMBS_UP.bends[1] and first.right_index == 0.0
+    assert (second.right_index, second.right_ring) == (counting_pose(3).bends[1], counting_pose(3).bends[3])
+    assert second.left_index == 0.0 and FIST.bends[1] not in (first.right_index, second.left_index)
+
+
+def test_without_cues_nothing_changes_and_no_cue_means_nothing_to_do():
+    from harmon.agents.cued import CuedBackend
+    from harmon.cues import MotionCues
+
+    text = "a person nods twice while giving a thumbs up"
+    quiet = CuedBackend(OFFLINE, MotionCues(duration=4.0))
+    assert split(quiet, text).head_motion == "a person does nothing"
+    assert split(quiet, text).hand_motion == "a person does nothing"
+    assert split(OFFLINE, text).head_motion.startswith("a person nods twice")

@@ -49,6 +49,16 @@ def test_every_head_cue_has_a_behaviour(kind: Kind) -> None:
     assert cue.kind == kind.cue and cue.end > cue.start
 
 
+def test_every_finger_gesture_is_one_the_editing_stage_poses() -> None:
+    from harmon.agents.offline.fingers import GESTURE_POSES
+    from harmon.cues import GESTURES, HEAD_CUES
+
+    assert {k.cue for k in HANDS} == set(GESTURES) == set(GESTURE_POSES)
+    assert {k.cue for k in HEAD} == set(HEAD_CUES)
+    cues = {p.fixed["cue"] for k in KINDS.values() for p in k.phrases if "cue" in p.fixed}
+    assert cues <= {k.cue for k in HANDS}
+
+
 @pytest.mark.parametrize("kind", [k for k in KINDS.values() if k.phrases], ids=lambda k: k.name)
 def test_each_phrase_said_alone_gives_its_kind(kind: Kind) -> None:
     for phrase in kind.phrases:

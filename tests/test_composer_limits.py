@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import json
+
 import pytest
 
 from harmon.errors import InputError
@@ -100,3 +102,15 @@ def test_the_generator_reports_the_notes_and_refuses_a_longer_duration():
 def test_descriptions_within_the_limits_have_no_notes():
     for text in ("a person walks 30 meters", "a person turns 1440 degrees", "someone claps 10 times", "a man waves"):
         assert plan_motion(text).notes == (), text
+
+
+def test_plan_json_says_what_was_capped(tmp_path):
+    from harmon.pipeline import EditOptions, generate
+
+    generate(
+        "walk forward -5 meters then turn 99999 degrees", tmp_path / "out", render=False, edit=EditOptions(mode="none")
+    )
+    written = json.loads((tmp_path / "out" / "plan.json").read_text())
+    assert written["notes"] == ['turn capped at 1440 degrees (99999 asked): "turn"']
+    assert written["plan"]["notes"] == written["notes"]
+    assert written["plan"]["duration"] < 25.0

@@ -15,6 +15,7 @@ from typing import Any
 
 import numpy as np
 
+from harmon.cues import MotionCues
 from harmon.io.atomic import atomic_output_dir
 from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
@@ -140,7 +141,13 @@ class ExecuteOptions:
 
 
 def _edit_stage(
-    tmp: Path, result: RetargetResult, text: str, edit: EditOptions, report: Report, progress: Progress | None
+    tmp: Path,
+    result: RetargetResult,
+    text: str,
+    edit: EditOptions,
+    report: Report,
+    progress: Progress | None,
+    cues: MotionCues | None = None,
 ) -> RobotMotion:
     if edit.mode == "none":
         report.set("edit", {"mode": "none"})
@@ -158,6 +165,7 @@ def _edit_stage(
             primitives=edit.primitives,
             retarget=result,
             progress=_stage_progress(progress, "edit"),
+            cues=cues,
         )
     report.set("edit", edited.report)
     return edited.motion
@@ -211,9 +219,15 @@ def generate(
     report.set("robot", robot)
     with atomic_output_dir(out) as tmp:
         result = _retarget_stage(human, robot, report, progress)
-        motion = _edit_stage(tmp, result, text, edit, report, progress)
+        motion = _edit_stage(tmp, result, text, edit, report, progress, generated.cues)
         files = _write_core(tmp, motion, human)
-        plan = {"text": text, "generator": generator, "plan": generated.plan, "unparsed": list(generated.unparsed)}
+        plan = {
+            "text": text,
+            "generator": generator,
+            "plan": generated.plan,
+            "unparsed": list(generated.unparsed),
+            "notes": list(generated.notes),  # what was capped, which fallback was taken
+        }
         (tmp / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
         files["plan"] = tmp / "plan.json"
         if render:

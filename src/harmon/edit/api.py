@@ -26,9 +26,11 @@ from typing import Any
 from harmon.agents.ask import Recorder
 from harmon.agents.backend import Image, LlmOptions, backend_kind, make_backend
 from harmon.agents.commands import PRIMITIVE_MODES
+from harmon.agents.cued import CuedBackend
 from harmon.agents.observation import sample_frames
 from harmon.agents.roles import classify, fingers, head, split
 from harmon.agents.schemas import NOTHING, ClassifyAnswer, FingerInterval, HeadKeyframe, SplitAnswer
+from harmon.cues import MotionCues
 from harmon.edit.capabilities import can_move_fingers, can_move_head, finger_report, hands_phrase, head_report
 from harmon.edit.compose import compose, t_pose_start
 from harmon.edit.fingers import FingerTrajectory, finger_trajectory
@@ -103,6 +105,7 @@ def edit_motion(
     max_rounds: int = MAX_ROUNDS,
     robot: RobotModel | None = None,
     progress: Callable[[int, int], None] | None = None,
+    cues: MotionCues | None = None,
 ) -> EditResult:
     """Add head and finger motion to ``motion`` and adjust its arms to match ``text``.
 
@@ -110,6 +113,7 @@ def edit_motion(
     it the arms are left as they are. ``renderer`` a ``harmon.render.scene.MotionRenderer`` to
     reuse; one is made (and closed) when a real model needs pictures and none is given.
     ``progress(done, total)`` is called after each agent step (total: the most steps there can be).
+    ``cues``: the head and hand cues the generator read from ``text`` (the offline agents use them).
     """
     started = time.perf_counter()
     spec = get_mode(mode)
@@ -125,6 +129,8 @@ def edit_motion(
     kind, _ = backend_kind(llm)
     backend = make_backend(LlmOptions(llm=llm, base_url=base_url, timeout=llm_timeout))
     label = getattr(backend, "label", kind)
+    if cues is not None:
+        backend = CuedBackend(backend, cues)
     recorder = Recorder(out_dir / AGENTS_DIR, backend=label)
     own_renderer = None
     if renderer is None and kind == "openai":

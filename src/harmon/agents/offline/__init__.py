@@ -1,8 +1,9 @@
 """Offline agents: the six roles answered by deterministic rules, so editing runs without a model.
 
 They read the typed facts in a request's ``context`` (the words, the motion length, the
-keypoints at the sampled frames) instead of its pictures, and answer with the same JSON a model
-would give, which then goes through the same validation.
+keypoints at the sampled frames, the generator's head and hand cues when it gave them) instead of
+its pictures, and answer with the same JSON a model would give, which then goes through the same
+validation.
 """
 
 from __future__ import annotations
@@ -20,9 +21,9 @@ from harmon.agents.offline.judge import adjust_answer, judge_answer
 from harmon.agents.offline.split import split_answer
 
 _RULES: dict[str, Callable[[dict[str, Any]], Any]] = {
-    "split": lambda c: split_answer(c["text"]),
-    "head": lambda c: head_answer(c["text"], c["num_frames"], c["fps"]),
-    "fingers": lambda c: fingers_answer(c["text"], c["num_frames"], c["num_sampled"]),
+    "split": lambda c: split_answer(c["text"], c.get("cues")),
+    "head": lambda c: head_answer(c["text"], c["num_frames"], c["fps"], c.get("cues")),
+    "fingers": lambda c: fingers_answer(c["text"], c["num_frames"], c["num_sampled"], c.get("cues")),
     "classify": lambda c: classify_answer(c["text"]),
     "judge": lambda c: judge_answer(c["text"], c["observation"]),
     "adjust": lambda c: adjust_answer(c["text"], c["observation"], c.get("primitives", "fixed")),

@@ -1,9 +1,10 @@
-"""Offline head: keyframes from head words (nod, shake, look left/right/up/down/around, tilt).
+"""Offline head: keyframes from the generator's head cues when it gave them, else from head words
+(nod, shake, look left/right/up/down/around, tilt).
 
 Angles follow the head role's convention (degrees): pitch + down / - up, yaw + left, roll + right.
-Each action fills the time window of its clause: a held pose (look, tilt) eases in, holds and eases
-back to neutral at the window's end (or holds to the end of a short motion); a repeated one (nod,
-shake) swings ``count`` times, centred in its window.
+Each action fills its time window (the cue's, or its clause's): a held pose (look, tilt) eases in,
+holds and eases back to neutral at the window's end (or holds to the end of a short motion); a
+repeated one (nod, shake) swings ``count`` times, centred in its window.
 """
 
 from __future__ import annotations
@@ -11,13 +12,15 @@ from __future__ import annotations
 import re
 from dataclasses import dataclass
 
-from harmon.agents.offline.words import Clause, clauses, count_in, has, speed_in
+from harmon.agents.offline.words import clauses, count_in, has, speed_in
+from harmon.cues import HeadCue, MotionCues
 
 NOD_PITCH = 15.0  # [deg] down
 SHAKE_YAW = 45.0  # [deg]
 LOOK_YAW = 50.0  # [deg]
 LOOK_PITCH = 20.0  # [deg]
 TILT_ROLL = 15.0  # [deg]
+RANGE = {"pitch": 20.0, "yaw": 70.0, "roll": 20.0}  # [deg] the head role's ranges
 NOD_PERIOD = 0.8  # [s] one nod, down and back up
 SHAKE_PERIOD = 0.8  # [s] one shake, left and right
 EASE = 0.4  # [s] to reach or leave a held pose
@@ -64,22 +67,23 @@ def _pose(text: str) -> tuple[float, float, float] | None:
     return pitch, yaw, roll
 
 
-def _held(c: Clause, t0: float, t1: float, pose: tuple[float, float, float]) -> list[Key]:
+def _held(what: str, t0: float, t1: float, pose: tuple[float, float, float], slow: float = 1.0) -> list[Key]:
     """Ease into the pose, hold it, and ease back to neutral by the window's end if there is time."""
     pitch, yaw, roll = pose
-    ease = min(EASE * speed_in(c.text), 0.3 * (t1 - t0))
+    ease = min(EASE * slow, 0.3 * (t1 - t0))
     keys = [Key(t0, 0.0, 0.0, 0.0, "neutral before")] if t0 > 0 else []
-    keys.append(Key(t0 + ease, pitch, yaw, roll, f"{c.text}: reach the pose"))
+    keys.append(Key(t0 + ease, pitch, yaw, roll, f"{what}: reach the pose"))
     if (t1 - t0) >= MIN_HOLD_TO_RETURN:
         keys.append(Key(t1 - ease, pitch, yaw, roll, "hold"))
         keys.append(Key(t1, 0.0, 0.0, 0.0, "back to neutral"))
     return keys
 
 
-def _swings(c: Clause, t0: float, t1: float, kind: str) -> list[Key]:
-    default = 2
-    count = count_in(c.text, default)
-    period = (NOD_PERIOD if kind == "nod" else SHAKE_PERIOD) * speed_in(c.text)
+def _swings(t0: float, t1: float, kind: str, count: int, slow: float = 1.0, peak: float | None = None) -> list[Key]:
+    """``count`` nods (down by ``peak`` [deg]) or shakes (``peak`` to each side) centred in [t0, t1]."""
+    period = (NOD_PERIOD if kind == "nod" else SHAKE_PERIOD) * slow
+    nod = NOD_PITCH if peak is None else peak
+    shake = SHAKE_YAW if peak is None else peak
     span = t1 - t0
     period = min(period, span / count) if count * period > span else period
     start = t0 + 0.5 * (span - count * period)
@@ -89,47 +93,84 @@ def _swings(c: Clause, t0: float, t1: float, kind: str) -> list[Key]:
         if kind == "nod":
             keys += [
                 Key(base, 0.0, 0.0, 0.0, "nod: start"),
-                Key(base + 0.5 * period, NOD_PITCH, 0.0, 0.0, f"nod {i + 1} down"),
+                Key(base + 0.5 * period, nod, 0.0, 0.0, f"nod {i + 1} down"),
                 Key(base + period, 0.0, 0.0, 0.0, "nod: up"),
             ]
         else:
             keys += [
                 Key(base, 0.0, 0.0, 0.0, "shake: centre"),
-                Key(base + 0.25 * period, 0.0, SHAKE_YAW, 0.0, f"shake {i + 1}: left"),
-                Key(base + 0.75 * period, 0.0, -SHAKE_YAW, 0.0, f"shake {i + 1}: right"),
+                Key(base + 0.25 * period, 0.0, shake, 0.0, f"shake {i + 1}: left"),
+                Key(base + 0.75 * period, 0.0, -shake, 0.0, f"shake {i + 1}: right"),
                 Key(base + period, 0.0, 0.0, 0.0, "shake: centre"),
             ]
     return keys
 
 
-def _look_around(c: Clause, t0: float, t1: float) -> list[Key]:
+def _look_around(t0: float, t1: float, yaw: float = LOOK_YAW) -> list[Key]:
     span = t1 - t0
     return [
         Key(t0, 0.0, 0.0, 0.0, "look around: start"),
-        Key(t0 + 0.25 * span, 0.0, LOOK_YAW, 0.0, "look around: left"),
-        Key(t0 + 0.65 * span, 0.0, -LOOK_YAW, 0.0, "look around: right"),
+        Key(t0 + 0.25 * span, 0.0, yaw, 0.0, "look around: left"),
+        Key(t0 + 0.65 * span, 0.0, -yaw, 0.0, "look around: right"),
         Key(t1, 0.0, 0.0, 0.0, "look around: back to the front"),
     ]
 
 
-def head_answer(text: str, num_frames: int, fps: float) -> list[dict]:
-    """The head role's JSON for the head-motion description ``text``."""
-    duration = max((num_frames - 1) / fps, 1e-6)
-    keys: list[Key] = [Key(0.0, 0.0, 0.0, 0.0, "neutral start")]
+def _from_words(text: str, duration: float, fps: float) -> list[Key]:
+    keys: list[Key] = []
     for c in clauses(text):
         t0, t1 = c.start * duration, c.end * duration
         if t1 - t0 < 1.0 / fps:
             continue
+        slow = speed_in(c.text)
         if re.search(r"\bnod", c.text):
-            keys += _swings(c, t0, t1, "nod")
+            keys += _swings(t0, t1, "nod", count_in(c.text, 2), slow)
         elif re.search(r"\bshak\w*\b", c.text) and "hand" not in c.text:
-            keys += _swings(c, t0, t1, "shake")
+            keys += _swings(t0, t1, "shake", count_in(c.text, 2), slow)
         elif re.search(r"\b(look|glanc|gaz|turn|scan|peer)\w*\s+around\b|\blooks? about\b", c.text):
-            keys += _look_around(c, t0, t1)
+            keys += _look_around(t0, t1)
         else:
             pose = _pose(c.text)
             if pose is not None:
-                keys += _held(c, t0, t1, pose)
+                keys += _held(c.text, t0, t1, pose, slow)
+    return keys
+
+
+def _clamped(value: float, axis: str) -> float:
+    return max(-RANGE[axis], min(RANGE[axis], value))
+
+
+def _from_cues(cues: tuple[HeadCue, ...], duration: float) -> list[Key]:
+    """Keyframes of the head cues, each in its own window at its peak angles; held poses of the same
+    window ("tilts the head to the left and looks up") are one pose."""
+    keys: list[Key] = []
+    held: dict[tuple[float, float], list[HeadCue]] = {}
+    for cue in cues:
+        t0, t1 = max(cue.start, 0.0), min(cue.end, duration)
+        if t1 <= t0:
+            continue
+        if cue.kind in ("nod", "shake"):
+            peak = _clamped(cue.pitch, "pitch") if cue.kind == "nod" else _clamped(cue.yaw, "yaw")
+            keys += _swings(t0, t1, cue.kind, cue.count or 2, peak=peak)
+        elif cue.kind == "look" and cue.direction == "around":
+            keys += _look_around(t0, t1, _clamped(cue.yaw, "yaw"))
+        else:
+            held.setdefault((t0, t1), []).append(cue)
+    for (t0, t1), same in held.items():
+        pose = tuple(_clamped(sum(getattr(c, axis) for c in same), axis) for axis in ("pitch", "yaw", "roll"))
+        keys += _held(", ".join(c.phrase or c.kind for c in same), t0, t1, (pose[0], pose[1], pose[2]))
+    return keys
+
+
+def head_answer(text: str, num_frames: int, fps: float, cues: MotionCues | None = None) -> list[dict]:
+    """The head role's JSON: from the generator's head ``cues`` when given, else from the words of
+    the head-motion description ``text``."""
+    duration = max((num_frames - 1) / fps, 1e-6)
+    keys: list[Key] = [Key(0.0, 0.0, 0.0, 0.0, "neutral start")]
+    if cues is not None:
+        keys += _from_cues(cues.head, duration)
+    else:
+        keys += _from_words(text, duration, fps)
     out: dict[int, dict] = {}
     for k in sorted(keys, key=lambda k: k.time):
         frame = int(round(min(max(k.time, 0.0), duration) * fps))

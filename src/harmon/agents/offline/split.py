@@ -1,4 +1,8 @@
-"""Offline split: head clauses, finger-gesture clauses and the rest, each as "a person ..."."""
+"""Offline split: head clauses, finger-gesture clauses and the rest, each as "a person ...".
+
+With the generator's cues, the head and hand parts are those cues in words (with their times): the
+editing agents then read what the generator read, and nothing is parsed twice.
+"""
 
 from __future__ import annotations
 
@@ -7,6 +11,7 @@ import re
 
 from harmon.agents.offline.words import Clause, clauses, explicit_timing, timing_phrase
 from harmon.agents.schemas import NOTHING
+from harmon.cues import HandCue, HeadCue, MotionCues
 
 _SUBJECT = re.compile(
     r"^(?:(?:a|the|this|that)\s+)?(?:person|man|woman|human|robot|humanoid|figure|guy|lady|boy|girl|"
@@ -63,8 +68,32 @@ def is_gesture_clause(text: str) -> bool:
     return GESTURE.search(text) is not None
 
 
-def split_answer(text: str) -> dict[str, str]:
-    """The split role's JSON for ``text``."""
+HEAD_VERBS = {"nod": "nods", "shake": "shakes the head", "look": "looks", "tilt": "tilts the head"}
+
+
+def _said(cue: HeadCue | HandCue) -> str:
+    """One cue in words: "looks left from 2.6 s to 4.8 s", "shows thumbs up with the left hand ..."."""
+    if isinstance(cue, HeadCue):
+        what = HEAD_VERBS.get(cue.kind, cue.kind) + (f" {cue.direction}" if cue.direction else "")
+        what += f" {cue.count} times" if cue.count else ""
+    else:
+        hand = "both hands" if cue.side == "both" else f"the {cue.side} hand"
+        if cue.gesture == "count":
+            what = "counts on the fingers" + (f" to {cue.count}" if cue.count else "")
+        elif cue.gesture == "fingers":
+            what = f"shows {cue.count or 1} fingers"
+        else:
+            what = f"shows {cue.gesture.replace('_', ' ')}"
+        what += f" with {hand}"
+    return f"{what} from {cue.start:.1f} s to {cue.end:.1f} s"
+
+
+def _cued(cues: tuple[HeadCue, ...] | tuple[HandCue, ...]) -> str:
+    return "a person " + ", ".join(_said(c) for c in cues) if cues else NOTHING
+
+
+def split_answer(text: str, cues: MotionCues | None = None) -> dict[str, str]:
+    """The split role's JSON for ``text``; the head and hand parts from ``cues`` when given."""
     parts = clauses(text)
     head, hand, body = [], [], []
     for c in parts:
@@ -75,4 +104,6 @@ def split_answer(text: str) -> dict[str, str]:
         if is_gesture_clause(c.text):
             hand.append((c, _sentence(c, add_timing=True)))
         body.append((c, _sentence(c, add_timing=False)))
+    if cues is not None:
+        return {"head_motion": _cued(cues.head), "hand_motion": _cued(cues.hands), "body_motion": _join(body)}
     return {"head_motion": _join(head), "hand_motion": _join(hand), "body_motion": _join(body)}

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
+from harmon.cues import MotionCues
 from harmon.types import HumanMotion
 
 MAX_DURATION = 60.0  # [s] the longest motion a generator makes, from a description or a requested duration
@@ -18,6 +19,7 @@ class GeneratedMotion:
     plan: dict[str, Any] = field(default_factory=dict)  # written to plan.json
     unparsed: tuple[str, ...] = ()  # phrases of the text the generator did not use
     notes: tuple[str, ...] = ()  # one line each: what was capped or which fallback was taken
+    cues: MotionCues | None = None  # the head and hand cues it read, for the editing stage (None: none read)
 
 
 class MotionGenerator(Protocol):

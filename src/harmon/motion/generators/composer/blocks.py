@@ -6,9 +6,10 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
+from harmon.cues import HandCue, HeadCue
 from harmon.motion.generators.composer.interpret import Entry, Interpreted
 from harmon.motion.generators.composer.kinds import Kind, behaviour, head_behaviour, kind_of
-from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue
+from harmon.motion.generators.composer.plan import Action
 
 HAND_HOLD = 2.2  # [s] natural length of a finger gesture on its own
 RAISE_KIND = "raise"  # a lone raise just before an action that lifts the arm itself is dropped

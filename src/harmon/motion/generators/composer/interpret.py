@@ -8,11 +8,12 @@ from __future__ import annotations
 
 from dataclasses import dataclass, replace
 
+from harmon.cues import HandCue, HeadCue
 from harmon.motion.generators.composer import lexicon as lx
 from harmon.motion.generators.composer.clauses import Clause, Item
 from harmon.motion.generators.composer.kinds import kind_of
 from harmon.motion.generators.composer.params import Params
-from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue
+from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.words import CLOCKWISE, PATH_DIRECTIONS
 
 Entry = Action | HeadCue | HandCue

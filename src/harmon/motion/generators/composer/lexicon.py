@@ -25,6 +25,7 @@ from harmon.motion.generators.composer.words import (  # noqa: F401
     COUNT_NOUNS,
     DIRECTIONS,
     DISTANCE_UNITS,
+    FINGER_WORDS,
     HALF,
     HALF_OF,
     HIT_PARTS,

@@ -11,8 +11,9 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field, replace
 
+from harmon.cues import HandCue, HeadCue
 from harmon.motion.generators.base import MAX_DURATION
-from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue
+from harmon.motion.generators.composer.plan import Action
 
 MAX_TEXT = 1000  # characters of a description read
 MAX_DISTANCE = 30.0  # [m] travelled by one action

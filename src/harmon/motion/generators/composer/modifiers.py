@@ -40,7 +40,7 @@ def attach_modifiers(clause: Clause) -> None:
         i += width
     for item in clause.items:
         for word in item.matched:
-            if word in lx.ARM_WORDS | lx.LEG_WORDS:
+            if word in (lx.ARM_WORDS | lx.LEG_WORDS) - lx.FINGER_WORDS:  # the fingers are those of one hand
                 tok = next((t for t in toks if t.lemma == word), None)
                 if tok is not None and tok.plural:
                     item.mods.append(("plural", True))
@@ -143,7 +143,7 @@ def _manner(lem: str, nxt: Token | None, t: Token) -> Found | None:
         return 1, [("scale", lx.SIZES[lem], None)]
     if lem in lx.ARM_WORDS or lem in lx.LEG_WORDS:
         return 1, [("limb", "arm" if lem in lx.ARM_WORDS else "leg", None)] + (
-            [("plural", True, _limb(t))] if t.plural else []
+            [("plural", True, _limb(t))] if t.plural and lem not in lx.FINGER_WORDS else []
         )
     if lem in lx.BODY_PARTS:
         return 1, [("target", lem, None)]
@@ -172,7 +172,7 @@ def _number_modifier(value: float, nxt: Token | None, nxt2: Token | None) -> Fou
         return 2, [("angle", 360.0 * value, None), ("circle", True, None)]
     if unit == lx.QUARTER:
         return 2, [("angle", 90.0 * value, None)]
-    if unit in lx.COUNT_NOUNS:
+    if unit in lx.COUNT_NOUNS or unit in lx.FINGER_WORDS:  # "three jumps", "two fingers"
         return 2, [("count", int(round(value)), None)]
     if unit in lx.ARM_WORDS or unit in lx.LEG_WORDS:
         side = "both" if value >= 2 else "one"

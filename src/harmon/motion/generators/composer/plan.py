@@ -5,8 +5,9 @@ A plan is built by the parser (what to do) and the scheduler (when), and read by
 
 Conventions: times in seconds from the first frame; ``angle`` in degrees, positive to the left
 (counter-clockwise seen from above); ``distance`` in metres; ``speed`` and ``scale`` are factors
-around 1 (normal tempo, normal size). Head cue angles follow the head agent's convention
-(pitch: + looks down, yaw: + looks left, roll: + tilts toward the right shoulder).
+around 1 (normal tempo, normal size). Head and hand cues are ``harmon.cues`` values (head angles in
+the head agent's convention: pitch + looks down, yaw + looks left, roll + tilts toward the right
+shoulder); the editing stage receives them.
 """
 
 from __future__ import annotations
@@ -15,7 +16,10 @@ import numbers
 from dataclasses import asdict, dataclass, field, fields
 from typing import Any
 
+from harmon.cues import HandCue, HeadCue, MotionCues
 from harmon.errors import InputError
+
+__all__ = ["SCHEMA", "Action", "HandCue", "HeadCue", "MotionPlan"]
 
 SCHEMA = "harmon.motion_plan/1"
 SIDES = ("left", "right", "both")
@@ -25,7 +29,7 @@ SIDES = ("left", "right", "both")
 class Action:
     """One body action on the timeline."""
 
-    kind: str  # e.g. "walk", "wave", "squat" (see lexicon.BODY_KINDS)
+    kind: str  # e.g. "walk", "wave", "squat": a record of kinds/
     start: float = 0.0  # [s]
     end: float = 0.0  # [s]
     track: int = 0  # 0: main timeline; 1, 2, ...: actions running at the same time as track 0
@@ -45,33 +49,6 @@ class Action:
     @property
     def duration(self) -> float:
         return self.end - self.start
-
-
-@dataclass(frozen=True)
-class HeadCue:
-    """A head motion kept for the editing stage (and shown by the composer's neck)."""
-
-    kind: str  # "nod" | "shake" | "look" | "tilt"
-    start: float = 0.0  # [s]
-    end: float = 0.0  # [s]
-    direction: str | None = None  # look: left/right/up/down/around/back; tilt: left/right
-    count: int | None = None  # nods or shakes
-    pitch: float = 0.0  # [deg] peak, + looks down
-    yaw: float = 0.0  # [deg] peak, + looks left
-    roll: float = 0.0  # [deg] peak, + tilts toward the right shoulder
-    phrase: str = ""
-
-
-@dataclass(frozen=True)
-class HandCue:
-    """A finger gesture kept for the editing stage."""
-
-    gesture: str  # "thumbs_up" | "thumbs_down" | "fist" | "v_sign" | "point" | "ok" | "open" | "grab" | "count" | "handshake"
-    side: str = "right"  # "left" | "right" | "both"
-    start: float = 0.0  # [s]
-    end: float = 0.0  # [s]
-    count: int | None = None  # fingers shown, for "count"
-    phrase: str = ""
 
 
 @dataclass(frozen=True)
@@ -123,6 +100,10 @@ class MotionPlan:
             )
         except (KeyError, TypeError, ValueError) as exc:
             raise InputError("motion plan", f"malformed: {exc}") from None
+
+    def cues(self) -> MotionCues:
+        """The head and hand cues, for the editing stage."""
+        return MotionCues(duration=self.duration, head=self.head, hands=self.hands)
 
     def kinds(self) -> tuple[str, ...]:
         """The action kinds on the timeline, in order."""

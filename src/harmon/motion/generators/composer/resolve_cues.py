@@ -5,9 +5,10 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+from harmon.cues import HandCue, HeadCue
 from harmon.motion.generators.composer.kinds.record import Kind
 from harmon.motion.generators.composer.params import Params
-from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue
+from harmon.motion.generators.composer.plan import Action
 
 if TYPE_CHECKING:
     from harmon.motion.generators.composer.clauses import Item

@@ -5,12 +5,13 @@ from __future__ import annotations
 
 from dataclasses import replace
 
+from harmon.cues import HandCue, HeadCue
 from harmon.motion.generators.composer.blocks import Block, blocks_of, natural
 from harmon.motion.generators.composer.clauses import Item
 from harmon.motion.generators.composer.interpret import Entry, Interpreted
 from harmon.motion.generators.composer.kinds import behaviour, head_behaviour, kind_of
 from harmon.motion.generators.composer.limits import MAX_DURATION, MAX_IN_A_ROW, Caps
-from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue, MotionPlan
+from harmon.motion.generators.composer.plan import Action, MotionPlan
 
 LEAD_IN = 0.35  # [s] standing before the first action (room for anticipation)
 TAIL = 0.5  # [s] settling after the last one

@@ -18,6 +18,7 @@ def _factors(text: str) -> dict[str, float]:
 # words that name an arm or a leg (for side modifiers) and other nouns that take a plural
 ARM_WORDS = frozenset("hand arm fist elbow palm finger wrist thumb".split())
 LEG_WORDS = frozenset("leg foot knee toe heel ankle thigh".split())
+FINGER_WORDS = frozenset({"finger"})  # "two fingers" are counted, not hands
 BODY_PARTS = frozenset(
     (
         "head face hip waist chest belly stomach mouth ear eye forehead chin neck shoulder knee hair nose "

@@ -4,10 +4,11 @@ from __future__ import annotations
 
 from functools import lru_cache
 
+from harmon.cues import HeadCue
 from harmon.errors import UnknownNameError
 from harmon.motion.generators.composer.kinds import activities, body, cues, gestures, travel
 from harmon.motion.generators.composer.kinds.record import Family, Kind, Phrase
-from harmon.motion.generators.composer.plan import Action, HeadCue
+from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.behaviour import Behaviour
 from harmon.motion.generators.composer.synth.head import HeadBehaviour
 

@@ -48,12 +48,33 @@ OPEN = hand(
 GRAB = hand(name="grab", phrases=(said("grab|grasp|grip|clutch|seize"),), resolve=finger_cue)
 COUNT = hand(
     name="count",
-    phrases=(said("count finger", show=True), said("count", show=True), said("show finger", show=True)),
+    phrases=(said("count finger", show=True), said("count", show=True)),
     resolve=finger_cue,
     takes=frozenset({"count"}),
-)
+)  # counting up on the fingers (to ``count``)
+FINGERS = hand(
+    name="fingers",
+    phrases=(said("show finger", show=True), said("hold|raise|lift|stick up finger", show=True)),
+    resolve=finger_cue,
+    takes=frozenset({"count"}),
+)  # ``count`` fingers held up
 POINT = hand(name="point", phrases=(said("index finger"),), resolve=finger_cue)
 HANDSHAKE = hand(name="handshake", resolve=finger_cue)  # the hand of a handshake (a cue of the arm action)
 
-KINDS: tuple[Kind, ...] = (NOD, SHAKE, LOOK, TILT, THUMBS_UP, THUMBS_DOWN, FIST, V_SIGN, OK, OPEN, GRAB, COUNT, POINT)
+KINDS: tuple[Kind, ...] = (
+    NOD,
+    SHAKE,
+    LOOK,
+    TILT,
+    THUMBS_UP,
+    THUMBS_DOWN,
+    FIST,
+    V_SIGN,
+    OK,
+    OPEN,
+    GRAB,
+    COUNT,
+    FINGERS,
+    POINT,
+)
 HAND_ONLY: tuple[Kind, ...] = (HANDSHAKE,)

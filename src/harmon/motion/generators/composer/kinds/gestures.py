@@ -202,6 +202,7 @@ HANDSHAKE = arms(
     phrases=(said("shake hand", cue="handshake"), said("handshake", cue="handshake")),
     behaviour=held_poses.HANDSHAKE,
     resolve=plain,
+    limbs=1,  # "shakes hands with someone": one hand, the right unless named
     side_words=True,
 )
 

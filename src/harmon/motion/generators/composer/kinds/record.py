@@ -17,9 +17,10 @@ from typing import TYPE_CHECKING, Any, Literal
 from harmon.motion.generators.composer.words import BODY_PARTS
 
 if TYPE_CHECKING:
+    from harmon.cues import HandCue, HeadCue
     from harmon.motion.generators.composer.clauses import Item
     from harmon.motion.generators.composer.params import Params
-    from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue
+    from harmon.motion.generators.composer.plan import Action
     from harmon.motion.generators.composer.synth.behaviour import Behaviour
     from harmon.motion.generators.composer.synth.head import HeadBehaviour
 

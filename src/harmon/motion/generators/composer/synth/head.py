@@ -11,7 +11,7 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from harmon.motion.generators.composer.plan import HeadCue
+from harmon.cues import HeadCue
 from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.timing import envelope, keys
 
