@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from functools import lru_cache
+from types import ModuleType
 
 from harmon.cues import HeadCue
 from harmon.errors import UnknownNameError
@@ -25,19 +26,20 @@ __all__ = [
 ]
 
 
-def _index(*groups: tuple[Kind, ...]) -> dict[str, Kind]:
+def _index(*modules: ModuleType) -> dict[str, Kind]:
+    """Every record written in ``modules`` (in the order written): writing a record is registering it."""
     out: dict[str, Kind] = {}
-    for group in groups:
-        for kind in group:
+    for module in modules:
+        for kind in vars(module).values():
+            if not isinstance(kind, Kind):
+                continue
             if kind.name in out:
                 raise ValueError(f"two records for the kind {kind.name!r}")
             out[kind.name] = kind
     return out
 
 
-KINDS: dict[str, Kind] = _index(
-    cues.KINDS, travel.KINDS, body.KINDS, travel.LEG_KINDS, gestures.KINDS, activities.KINDS, cues.HAND_ONLY
-)
+KINDS: dict[str, Kind] = _index(cues, travel, body, gestures, activities)
 
 
 def kind_of(name: str) -> Kind:

@@ -3,7 +3,7 @@ objects, and rhythmic arm movements."""
 
 from __future__ import annotations
 
-from harmon.motion.generators.composer.kinds.record import ARM_COMMON, Kind, arms, said
+from harmon.motion.generators.composer.kinds.record import ARM_COMMON, arms, said
 from harmon.motion.generators.composer.resolve import plain
 from harmon.motion.generators.composer.synth import activities, strikes
 from harmon.motion.generators.composer.words import BOXING, INSTRUMENTS, SPORTS
@@ -225,28 +225,4 @@ RUB = arms(
     behaviour=activities.RUB,
     resolve=plain,
     side="both",
-)
-
-KINDS: tuple[Kind, ...] = (
-    PICK_UP,
-    PUT_DOWN,
-    CARRY,
-    WIPE,
-    ARM_CIRCLES,
-    SWING_ARMS,
-    PUNCH,
-    PUSH,
-    PULL,
-    CATCH,
-    THROW,
-    SWING,
-    STIR,
-    PLAY,
-    DRINK,
-    PHONE,
-    FLAP,
-    SWIM,
-    ROW,
-    JUGGLE,
-    RUB,
 )

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from harmon.motion.generators.composer.kinds.record import Kind, body, said
+from harmon.motion.generators.composer.kinds.record import body, said
 from harmon.motion.generators.composer.resolve import plain
 from harmon.motion.generators.composer.synth import perturb, whole_body
 
@@ -136,5 +136,3 @@ BALANCE = body(
     resolve=plain,
     takes=POSTURE,
 )
-
-KINDS: tuple[Kind, ...] = (SQUAT, SIT, KNEEL, CROUCH, RISE, BOW, BEND, LEAN, TWIST, DODGE, SWAY, STAND, IDLE, BALANCE)

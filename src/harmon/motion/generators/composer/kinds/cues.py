@@ -6,7 +6,7 @@ body: the editing stage poses the robot's fingers from them (``harmon.agents.off
 
 from __future__ import annotations
 
-from harmon.motion.generators.composer.kinds.record import Kind, hand, head, said
+from harmon.motion.generators.composer.kinds.record import hand, head, said
 from harmon.motion.generators.composer.resolve_cues import finger_cue, head_cue, look, tilt
 from harmon.motion.generators.composer.synth import head as neck
 
@@ -60,21 +60,3 @@ FINGERS = hand(
 )  # ``count`` fingers held up
 POINT = hand(name="point", phrases=(said("index finger"),), resolve=finger_cue)
 HANDSHAKE = hand(name="handshake", resolve=finger_cue)  # the hand of a handshake (a cue of the arm action)
-
-KINDS: tuple[Kind, ...] = (
-    NOD,
-    SHAKE,
-    LOOK,
-    TILT,
-    THUMBS_UP,
-    THUMBS_DOWN,
-    FIST,
-    V_SIGN,
-    OK,
-    OPEN,
-    GRAB,
-    COUNT,
-    FINGERS,
-    POINT,
-)
-HAND_ONLY: tuple[Kind, ...] = (HANDSHAKE,)

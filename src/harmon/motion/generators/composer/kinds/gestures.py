@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from harmon.motion.generators.composer.kinds.record import ARM_COMMON, Kind, arms, said
+from harmon.motion.generators.composer.kinds.record import ARM_COMMON, arms, said
 from harmon.motion.generators.composer.resolve import plain
 from harmon.motion.generators.composer.resolve_limbs import hands_on, raise_arms, spread_or_raise
 from harmon.motion.generators.composer.synth import gestures, held_poses
@@ -204,24 +204,4 @@ HANDSHAKE = arms(
     resolve=plain,
     limbs=1,  # "shakes hands with someone": one hand, the right unless named
     side_words=True,
-)
-
-KINDS: tuple[Kind, ...] = (
-    HANDSHAKE,
-    WAVE,
-    RAISE,
-    SPREAD,
-    CHEER,
-    LOWER,
-    POINT,
-    REACH,
-    SHOW_HAND,
-    HIGH_FIVE,
-    CLAP,
-    SALUTE,
-    CROSS_ARMS,
-    HANDS_ON,
-    SHRUG,
-    STRETCH,
-    HUG,
 )

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from harmon.motion.generators.composer.kinds.record import Kind, legs, said, travel
+from harmon.motion.generators.composer.kinds.record import legs, said, travel
 from harmon.motion.generators.composer.resolve import plain
 from harmon.motion.generators.composer.resolve_limbs import in_place, kick, lift_leg
 from harmon.motion.generators.composer.resolve_travel import gait_path, jump, thrown, turn_on_spot
@@ -167,6 +167,3 @@ LUNGE = legs(
     directions=("forward", "backward", "left", "right", "side"),
     direction="forward",
 )
-
-KINDS: tuple[Kind, ...] = (WALK, JOG, RUN, STEP_IN_PLACE, TURN, PUSHED, STUMBLE, JUMP, DANCE)
-LEG_KINDS: tuple[Kind, ...] = (KICK, STOMP, LIFT_LEG, LUNGE)
