@@ -3,6 +3,8 @@
 from __future__ import annotations
 
 import json
+import re
+from pathlib import Path
 
 import pytest
 
@@ -21,16 +23,11 @@ from harmon.motion.generators.composer.limits import (
 
 
 def test_the_limits_a_user_reads_in_the_readme():
-    assert (MAX_DURATION, MAX_TEXT, MAX_DISTANCE, MAX_STEPS, MAX_TURN, MAX_REPEATS, MAX_IN_A_ROW, MAX_HOLD) == (
-        60.0,
-        1000,
-        30.0,
-        50,
-        1440.0,
-        10,
-        5,
-        60.0,
-    )
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    section = readme.split("### Limits", 1)[1].split("\n\n", 3)[2]
+    values = [re.match(r"\| [^|]+ \| ([\d.]+)", row).group(1) for row in section.splitlines()[2:]]
+    expected = (MAX_DURATION, MAX_TEXT, MAX_DISTANCE, MAX_STEPS, MAX_TURN, MAX_REPEATS, MAX_IN_A_ROW, MAX_HOLD)
+    assert [float(v) for v in values] == [float(v) for v in expected]
 
 
 @pytest.mark.parametrize(

@@ -8,9 +8,10 @@ frame's x axis projected on the floor, positive counter-clockwise seen from abov
 from __future__ import annotations
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 
-def unit(v: np.ndarray, eps: float = 1e-12) -> np.ndarray:
+def unit(v: ArrayLike, eps: float = 1e-12) -> np.ndarray:
     """(..., N) vectors scaled to length 1 along the last axis; a vector shorter than ``eps`` stays ~0."""
     v = np.asarray(v, dtype=np.float64)
     return v / np.maximum(np.linalg.norm(v, axis=-1, keepdims=True), eps)

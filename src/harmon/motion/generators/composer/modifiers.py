@@ -14,7 +14,8 @@ from harmon.motion.generators.composer.grammar import DETERMINERS
 from harmon.motion.generators.composer.kinds import kind_of
 from harmon.motion.generators.composer.text import Token
 
-Found = tuple[int, list[tuple[str, Any, str | None]]]  # (words used, [(field, value, limb)])
+Mod = tuple[str, Any, str | None]  # (field, value, limb)
+Found = tuple[int, list[Mod]]  # (words used, the modifiers read)
 POSSESSIVES = frozenset({"the", "his", "her"})
 
 
@@ -99,11 +100,11 @@ def _modifier_at(toks: list[Token], i: int) -> Found | None:
 def _turn_fraction(lem: str, nxt: Token | None) -> Found | None:
     """ "a quarter turn", "half a circle", "a full rotation"."""
     after = nxt.lemma if nxt is not None else ""
-    circle = [("circle", True, None)] if after == "circle" else []
+    circle: list[Mod] = [("circle", True, None)] if after == "circle" else []
     if lem == lx.QUARTER:
-        return (2 if after in lx.QUARTER_OF else 1), [("angle", 90.0, None)] + circle
+        return (2 if after in lx.QUARTER_OF else 1), [("angle", 90.0, None), *circle]
     if lem in lx.HALF and after in lx.HALF_OF:
-        return 2, [("angle", 180.0, None)] + circle
+        return 2, [("angle", 180.0, None), *circle]
     if lem in lx.WHOLE and after in lx.WHOLE_OF:
         return 2, [("angle", 360.0, None), ("circle", True, None)]
     return None
@@ -142,9 +143,10 @@ def _manner(lem: str, nxt: Token | None, t: Token) -> Found | None:
     if lem in lx.SIZES:
         return 1, [("scale", lx.SIZES[lem], None)]
     if lem in lx.ARM_WORDS or lem in lx.LEG_WORDS:
-        return 1, [("limb", "arm" if lem in lx.ARM_WORDS else "leg", None)] + (
-            [("plural", True, _limb(t))] if t.plural and lem not in lx.FINGER_WORDS else []
-        )
+        limb: list[Mod] = [("limb", "arm" if lem in lx.ARM_WORDS else "leg", None)]
+        if t.plural and lem not in lx.FINGER_WORDS:
+            limb.append(("plural", True, _limb(t)))
+        return 1, limb
     if lem in lx.BODY_PARTS:
         return 1, [("target", lem, None)]
     if lem in lx.PLACES:

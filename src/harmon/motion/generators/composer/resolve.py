@@ -38,7 +38,7 @@ def side_of(kind: Kind, item: Item, p: Params, previous: str | None, default: st
 def direction_of(kind: Kind, item: Item, p: Params) -> tuple[str | None, float]:
     """The direction named (or fixed by the phrase, or the record's default) and a size factor."""
     direction = p.first_dir(*kind.directions) or item.fixed.get("direction") or kind.direction
-    if direction in kind.aliases:
+    if direction is not None and direction in kind.aliases:
         return kind.aliases[direction]
     return direction, 1.0
 

@@ -125,6 +125,7 @@ def turn_on_spot(kind: Kind, item: Item, p: Params, previous: str | None) -> lis
 
 def thrown(kind: Kind, item: Item, p: Params, previous: str | None) -> list[Action]:
     """Pushed or stumbling: the body goes away from where the push came from, or the way named."""
+    direction: str | None
     if p.source:
         direction = OPPOSITE.get(p.source, "backward") if p.source in OPPOSITE else "left"
     else:

@@ -106,7 +106,8 @@ def _same(a: Block, b: Block) -> bool:
 
 
 def _what(block: Block) -> str:
-    phrases = [e.phrase for e in (*block.body, *block.head, *block.hands) if e.phrase]
+    entries: list[Action | HeadCue | HandCue] = [*block.body, *block.head, *block.hands]
+    phrases = [e.phrase for e in entries if e.phrase]
     return f'"{phrases[0]}"' if phrases else "an action"
 
 
@@ -158,9 +159,9 @@ def _fit(blocks: list[Block], duration: float) -> tuple[float, float, str]:
     floor = [max(behaviour(a).min_duration for a in b.body) if b.body else 0.6 for b in blocks]
     squeeze = [max(f, MIN_SQUEEZE * n) for f, n in zip(floor, natural, strict=True)]
     if sum(squeeze) <= room:
-        k = (room - sum(squeeze)) / max(sum(natural) - sum(squeeze), 1e-9)
+        share = (room - sum(squeeze)) / max(sum(natural) - sum(squeeze), 1e-9)
         for b, s, n in zip(blocks, squeeze, natural, strict=True):
-            b.length = s + k * (n - s)
+            b.length = s + share * (n - s)
         return lead, duration - lead - gaps - sum(b.length for b in blocks), "compressed"
     for b, s in zip(blocks, squeeze, strict=True):
         b.length = s
@@ -196,12 +197,12 @@ def _place(blocks: list[Block], lead: float) -> tuple[list[Action], list[HeadCue
                 start, end = t + 0.2, t + 0.2 + min(nat, b.length)
             heads.append(hb.resolve(c, round(start, 4), round(end, 4)))
         seen = set()
-        for c in b.hands:
-            key = (c.gesture, c.side)
+        for h in b.hands:
+            key = (h.gesture, h.side)
             if key in seen:
                 continue
             seen.add(key)
-            start, end = windows.get(c.phrase, (t, t + b.length))
-            hands.append(replace(c, start=round(start + 0.25, 4), end=round(max(start + 0.5, end - 0.25), 4)))
+            start, end = windows.get(h.phrase, (t, t + b.length))
+            hands.append(replace(h, start=round(start + 0.25, 4), end=round(max(start + 0.5, end - 0.25), 4)))
         t += b.length + GAP
     return actions, heads, hands

@@ -8,7 +8,7 @@ is one record in the module of its family plus its behaviour in ``synth/``.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from types import MappingProxyType
@@ -26,7 +26,7 @@ if TYPE_CHECKING:
 
 Family = Literal["travel", "legs", "body", "arms", "head", "hand"]
 Voice = Literal["active", "passive"]
-Resolver = Callable[["Kind", "Item", "Params", "str | None"], "list[Action | HeadCue | HandCue]"]
+Resolver = Callable[["Kind", "Item", "Params", "str | None"], "Sequence[Action | HeadCue | HandCue]"]
 Accept = Callable[[list[str], list[int]], bool]  # (clause lemmas, matched positions) -> keep the match
 VALUE_FIELDS = frozenset({"count", "steps", "distance", "angle", "speed", "scale", "hold", "target"})
 TAKES = VALUE_FIELDS | {"style", "source"}
