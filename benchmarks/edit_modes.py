@@ -42,8 +42,8 @@ def main() -> None:
     print(f"{'id':5s} {'text':52s} " + " ".join(f"{m[:14]:>14s}" for m in modes))
     with tempfile.TemporaryDirectory() as tmp:
         for prompt in prompts:
-            human = generator.generate(prompt.text, seed=args.seed).human
-            result = retarget(human, robot)
+            generated = generator.generate(prompt.text, seed=args.seed)
+            result = retarget(generated.human, robot)
             cells = []
             for mode in modes:
                 start = time.perf_counter()
@@ -59,6 +59,7 @@ def main() -> None:
                         mode=mode,
                         primitives=args.primitives,
                         retarget=result,
+                        cues=generated.cues,  # as harmon generate hands them over
                     ).motion
                 seconds[mode] += time.perf_counter() - start
                 preds, contract = evaluate_motion(prompt, motion)
