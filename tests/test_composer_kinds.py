@@ -19,10 +19,7 @@ from harmon.motion.generators.composer.synthesis import synthesize
 BODY = [k for k in KINDS.values() if k.family in ("travel", "legs", "body", "arms")]
 HEAD = [k for k in KINDS.values() if k.family == "head"]
 HANDS = [k for k in KINDS.values() if k.family == "hand"]
-FIXED = {
-    "weak", "direction", "style", "scale", "speed", "cue", "show", "target", "stepping", "lateral", "stance",
-    "angle_abs",
-}  # fmt: skip
+FIXED = frozenset("weak direction style scale speed cue show target stepping lateral stance angle_abs".split())
 
 
 def _said(phrase: Phrase) -> str:
