@@ -1,236 +1,38 @@
-"""Timing: which entries run together (blocks), how long each block takes, and fitting the whole
-timeline to a requested duration (extending repeatable actions, slowing, idle padding, or trimming)."""
+"""Timing: how long each block takes, and fitting the whole timeline to a requested duration
+(extending repeatable actions, slowing, idle padding, or trimming) or to the limits (``limits.py``)."""
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import replace
 
-from harmon.motion.generators.composer import lexicon as lx
+from harmon.cues import HandCue, HeadCue
+from harmon.motion.generators.composer.blocks import Block, blocks_of, natural
+from harmon.motion.generators.composer.clauses import Item
 from harmon.motion.generators.composer.interpret import Entry, Interpreted
-from harmon.motion.generators.composer.plan import Action, HandCue, HeadCue, MotionPlan
-from harmon.motion.generators.composer.synth import BEHAVIOURS
-from harmon.motion.generators.composer.synth import head as head_timing
+from harmon.motion.generators.composer.kinds import behaviour, head_behaviour, kind_of
+from harmon.motion.generators.composer.limits import MAX_DURATION, MAX_IN_A_ROW, Caps
+from harmon.motion.generators.composer.plan import Action, MotionPlan
 
 LEAD_IN = 0.35  # [s] standing before the first action (room for anticipation)
 TAIL = 0.5  # [s] settling after the last one
 GAP = 0.1  # [s] between consecutive blocks
-HAND_HOLD = 2.2  # [s] natural length of a finger gesture on its own
 IDLE_LENGTH = 4.0  # [s] of a motion with nothing understood
 MAX_STRETCH = 4.0  # a repeatable block may grow to this many times its natural length
 MAX_SLOW = 1.3  # other blocks may be slowed by this factor
 MIN_SQUEEZE = 0.6  # or sped up to this factor
-# arm actions a person can do while walking (joined with "and": "walks and waves")
-WALKABLE_ARMS = frozenset(
-    {
-        "wave",
-        "raise",
-        "spread",
-        "cheer",
-        "lower",
-        "point",
-        "show_hand",
-        "high_five",
-        "clap",
-        "salute",
-        "punch",
-        "cross_arms",
-        "hands_on",
-        "shrug",
-        "phone",
-        "drink",
-        "carry",
-        "swing_arms",
-        "flap",
-        "arm_circles",
-        "hug",
-        "play",
-    }
-)
-HELD_POSES = frozenset({"raise", "spread", "point", "reach", "stretch", "cheer", "hands_on", "cross_arms", "show_hand"})
-DOWN_POSES = frozenset({"squat", "sit", "kneel", "crouch"})
 
 
-@dataclass
-class Block:
-    """Entries that start together."""
-
-    body: list[Action] = field(default_factory=list)
-    head: list[HeadCue] = field(default_factory=list)
-    hands: list[HandCue] = field(default_factory=list)
-    length: float = 0.0  # [s]
-
-    def add(self, entry: Entry) -> None:
-        if isinstance(entry, Action):
-            self.body.append(entry)
-        elif isinstance(entry, HeadCue):
-            self.head.append(entry)
-        else:
-            self.hands.append(entry)
-
-    def merge(self, other: Block) -> None:
-        self.body += other.body
-        self.head += other.head
-        self.hands += other.hands
-
-    @property
-    def families(self) -> set[str]:
-        return {lx.FAMILY.get(a.kind, "body") for a in self.body}
-
-    def natural(self) -> float:
-        lengths = [
-            max(BEHAVIOURS[a.kind].natural(a), BEHAVIOURS[a.kind].min_duration)
-            for a in self.body
-            if a.kind in BEHAVIOURS
-        ]
-        lengths += [head_timing.natural(c) for c in self.head]
-        if not self.body:
-            lengths += [HAND_HOLD for _ in self.hands]
-        return max(lengths, default=1.0)
-
-    def flexible(self) -> bool:
-        if not self.body:
-            return True
-        return all(BEHAVIOURS[a.kind].flexible(a) for a in self.body if a.kind in BEHAVIOURS)
-
-
-def blocks_of(clauses: list[Interpreted]) -> list[Block]:
-    """Group interpreted clauses into blocks on one sequential timeline."""
-    blocks: list[Block] = []
-    for clause in clauses:
-        if not clause.entries:
-            if clause.repeat and blocks and blocks[-1].body:
-                again = Block()
-                again.merge(blocks[-1])
-                blocks.append(again)
-            continue
-        sub = _within(clause)
-        first, rest = sub[0], sub[1:]
-        if (blocks and clause.relation == "sim") or (
-            blocks and clause.relation in ("and", "comma") and _joinable(blocks[-1], first)
-        ):
-            blocks[-1].merge(first)
-        elif blocks and clause.relation == "after":
-            blocks[-1:-1] = sub
-            continue
-        else:
-            blocks.append(first)
-        blocks += rest
-    return _tidy(blocks)
-
-
-def _within(clause: Interpreted) -> list[Block]:
-    out = [Block()]
-    for entry, _item in clause.entries:
-        cur = out[-1]
-        if not isinstance(entry, Action) or not cur.body:
-            cur.add(entry)
-            continue
-        fam = lx.FAMILY.get(entry.kind, "body")
-        if entry.kind == "show_hand" or _compatible(cur.families, fam) or entry.kind in ("stand", "idle"):
-            cur.add(entry)
-        else:
-            nxt = Block()
-            nxt.add(entry)
-            out.append(nxt)
-    return out
-
-
-def _compatible(families: set[str], fam: str) -> bool:
-    return (families <= {"travel"} and fam == "arms") or (families <= {"arms"} and fam == "travel")
-
-
-def _one_path(block: Block) -> list[Block]:
-    """A block can move the body along one path only: walking while turning becomes a curve; a second
-    travel action of another kind moves to a block of its own."""
-    travel = [a for a in block.body if lx.FAMILY.get(a.kind) == "travel"]
-    if len(travel) < 2:
-        return [block]
-    walks = [a for a in travel if a.kind in ("walk", "jog", "run")]
-    turns = [a for a in travel if a.kind == "turn"]
-    if walks and turns and walks[0].direction in (None, "forward"):
-        curved = replace(walks[0], direction="curve", angle=turns[0].angle)
-        block.body = [curved if a is walks[0] else a for a in block.body if a is not turns[0]]
-        return _one_path(block)
-    keep = travel[0]
-    same = [a for a in travel if a.kind == keep.kind]
-    keep = max(same, key=lambda a: sum(v is not None for v in (a.direction, a.angle, a.distance, a.steps, a.count)))
-    move = [a for a in travel if a is not keep]
-    block.body = [a for a in block.body if a not in move]
-    rest = Block(body=[a for a in move if a not in same])
-    return [block] + ([rest] if rest.body else [])
-
-
-def _joinable(prev: Block, new: Block) -> bool:
-    if not new.body or not prev.body:
-        return True
-    if all(a.kind in ("stand", "idle") for a in prev.body):
-        return True
-    fam_prev, fam_new = prev.families, new.families
-    walkable = all(a.kind in WALKABLE_ARMS for a in prev.body + new.body if lx.FAMILY.get(a.kind) == "arms")
-    walking = all(a.kind in ("walk", "jog", "run") for a in prev.body + new.body if lx.FAMILY.get(a.kind) == "travel")
-    crossed = (fam_prev <= {"travel"} and fam_new <= {"arms"}) or (fam_prev <= {"arms"} and fam_new <= {"travel"})
-    return crossed and walkable and walking
-
-
-def _tidy(blocks: list[Block]) -> list[Block]:
-    """Drop redundant entries: "stand" beside real actions, "lower" after a held raise, "stand up" after a squat."""
-    split: list[Block] = []
-    for block in blocks:
-        split += _one_path(block)
-    out: list[Block] = []
-    for block in split:
-        if len(block.body) > 1:
-            block.body = [a for a in block.body if a.kind not in ("stand", "idle")] or block.body[:1]
-            busy = {
-                s for a in block.body if a.kind != "show_hand" and lx.FAMILY.get(a.kind) == "arms" for s in _sides(a)
-            }
-            block.body = [a for a in block.body if a.kind != "show_hand" or not set(_sides(a)) & busy]
-        prev = out[-1] if out else None
-        if prev is not None and prev.body:
-            kinds_prev = {a.kind for a in prev.body}
-            if all(a.kind == "lower" for a in block.body) and block.body and kinds_prev & HELD_POSES:
-                block.body = []
-            if all(a.kind == "rise" for a in block.body) and block.body and kinds_prev & DOWN_POSES:
-                block.body = []
-            raised = [a for a in prev.body if a.kind == "raise" and a.direction in (None, "up")]
-            waving = [a for a in block.body if a.kind == "wave"]
-            if raised and waving and len(prev.body) == 1 and raised[0].side == waving[0].side:
-                prev.body = []  # "lifts the left hand and waves": the wave lifts the hand itself
-            turned = [a for a in prev.body if a.kind == "turn" and abs(a.angle or 0.0) >= 135.0]
-            if turned:  # "turns around and walks back": back is where the person came from, now ahead
-                block.body = [
-                    replace(a, direction="forward")
-                    if a.kind in ("walk", "jog", "run") and a.direction == "backward"
-                    else a
-                    for a in block.body
-                ]
-        if block.body or block.head or block.hands:
-            out.append(block)
-    out = [b for b in out if b.body or b.head or b.hands]
-    return out
-
-
-def _sides(a: Action) -> tuple[str, ...]:
-    return ("left", "right") if a.side in (None, "both") else (a.side,)
-
-
-def schedule(text: str, clauses: list[Interpreted], duration: float | None) -> MotionPlan:
-    """The timed plan: natural length, or fitted to ``duration`` [s]."""
+def schedule(text: str, clauses: list[Interpreted], duration: float | None, caps: Caps | None = None) -> MotionPlan:
+    """The timed plan: natural length (at most ``MAX_DURATION``), or fitted to ``duration`` [s]."""
+    caps = caps if caps is not None else Caps()
     unparsed = tuple(p for c in clauses for p in c.unparsed)
-    blocks = blocks_of(clauses)
+    blocks = _repeated(blocks_of([_capped(c, caps) for c in clauses]), caps)
     if not blocks:
-        length = duration if duration is not None else IDLE_LENGTH
-        note = "nothing in the description was understood; the motion is a natural idle stance"
-        return MotionPlan(
-            text=text,
-            duration=length,
-            actions=(Action(kind="idle", start=0.0, end=length, phrase=""),),
-            unparsed=unparsed,
-            idle=True,
-            notes=(note,),
-        )
+        return _idle(text, duration, unparsed, caps)
     for b in blocks:
         b.length = b.natural()
+    if duration is None:
+        blocks, duration = _within_length(blocks, caps)
     lead, tail, fit = LEAD_IN, TAIL, "natural"
     if duration is not None:
         lead, tail, fit = _fit(blocks, duration)
@@ -241,9 +43,8 @@ def schedule(text: str, clauses: list[Interpreted], duration: float | None) -> M
         actions = [replace(a, end=min(a.end, total)) for a in actions if a.start < total - 0.2]
         heads = [replace(c, end=min(c.end, total)) for c in heads if c.start < total - 0.2]
         hands = [replace(c, end=min(c.end, total)) for c in hands if c.start < total - 0.2]
-    notes = ()
-    if not any(a.kind not in ("show_hand",) for a in actions) and (heads or hands):
-        notes = ("the body stands while the head and hands act",)
+    if all(kind_of(a.kind).yields for a in actions) and (heads or hands):
+        caps.note("the body stands while the head and hands act")
     return MotionPlan(
         text=text,
         duration=float(total) if duration is not None else round(float(total), 4),
@@ -252,8 +53,78 @@ def schedule(text: str, clauses: list[Interpreted], duration: float | None) -> M
         hands=tuple(hands),
         unparsed=unparsed,
         fit=fit,
-        notes=notes,
+        notes=tuple(caps.notes),
     )
+
+
+def _idle(text: str, duration: float | None, unparsed: tuple[str, ...], caps: Caps) -> MotionPlan:
+    """Nothing understood: a natural idle stance, and the words not understood (all of them if no
+    clause pointed at any)."""
+    length = duration if duration is not None else IDLE_LENGTH
+    if not unparsed and text.strip():
+        unparsed = (" ".join(text.split()),)
+    caps.note("nothing in the description was understood; the motion is a natural idle stance")
+    return MotionPlan(
+        text=text,
+        duration=length,
+        actions=(Action(kind="idle", start=0.0, end=length, phrase=""),),
+        unparsed=unparsed,
+        idle=True,
+        notes=tuple(caps.notes),
+    )
+
+
+def _capped(clause: Interpreted, caps: Caps) -> Interpreted:
+    """The clause with every entry within the limits of one action."""
+    entries: list[tuple[Entry, Item]] = []
+    for entry, item in clause.entries:
+        capped: Entry = (
+            caps.action(entry, turning=kind_of(entry.kind).family == "travel")
+            if isinstance(entry, Action)
+            else caps.cue(entry)
+        )
+        entries.append((capped, item))
+    return replace(clause, entries=entries)
+
+
+def _repeated(blocks: list[Block], caps: Caps) -> list[Block]:
+    """At most ``MAX_IN_A_ROW`` of the same block in a row ("waves and then waves and then ...")."""
+    out: list[Block] = []
+    run = 0
+    for k, block in enumerate(blocks):
+        same = bool(out) and _same(block, blocks[k - 1])
+        run = run + 1 if same else 1
+        if run <= MAX_IN_A_ROW:
+            out.append(block)
+        if run > MAX_IN_A_ROW and (k + 1 == len(blocks) or not _same(blocks[k + 1], block)):
+            caps.in_a_row(run, _what(block))
+    return out
+
+
+def _same(a: Block, b: Block) -> bool:
+    return (a.body, a.head, a.hands) == (b.body, b.head, b.hands)
+
+
+def _what(block: Block) -> str:
+    entries: list[Action | HeadCue | HandCue] = [*block.body, *block.head, *block.hands]
+    phrases = [e.phrase for e in entries if e.phrase]
+    return f'"{phrases[0]}"' if phrases else "an action"
+
+
+def _within_length(blocks: list[Block], caps: Caps) -> tuple[list[Block], float | None]:
+    """The leading blocks that fit in ``MAX_DURATION`` at their natural length (at least one, then
+    fitted to it); ``None`` for the duration when everything fits."""
+    natural = LEAD_IN + sum(b.length for b in blocks) + GAP * (len(blocks) - 1) + TAIL
+    if natural <= MAX_DURATION:
+        return blocks, None
+    kept, used = 0, LEAD_IN + TAIL
+    while kept < len(blocks) and used + blocks[kept].length + (GAP if kept else 0.0) <= MAX_DURATION:
+        used += blocks[kept].length + (GAP if kept else 0.0)
+        kept += 1
+    caps.length(natural, max(kept, 1), len(blocks))
+    if kept == 0:
+        return blocks[:1], MAX_DURATION
+    return blocks[:kept], None
 
 
 def _fit(blocks: list[Block], duration: float) -> tuple[float, float, str]:
@@ -285,14 +156,12 @@ def _fit(blocks: list[Block], duration: float) -> tuple[float, float, str]:
         return lead, duration - lead - gaps - sum(b.length for b in blocks), fit
     lead, tail = max(0.1, min(LEAD_IN, 0.08 * duration)), max(0.15, min(TAIL, 0.1 * duration))
     room = duration - lead - tail - gaps
-    floor = [
-        max(BEHAVIOURS[a.kind].min_duration for a in b.body if a.kind in BEHAVIOURS) if b.body else 0.6 for b in blocks
-    ]
+    floor = [max(behaviour(a).min_duration for a in b.body) if b.body else 0.6 for b in blocks]
     squeeze = [max(f, MIN_SQUEEZE * n) for f, n in zip(floor, natural, strict=True)]
     if sum(squeeze) <= room:
-        k = (room - sum(squeeze)) / max(sum(natural) - sum(squeeze), 1e-9)
+        share = (room - sum(squeeze)) / max(sum(natural) - sum(squeeze), 1e-9)
         for b, s, n in zip(blocks, squeeze, natural, strict=True):
-            b.length = s + k * (n - s)
+            b.length = s + share * (n - s)
         return lead, duration - lead - gaps - sum(b.length for b in blocks), "compressed"
     for b, s in zip(blocks, squeeze, strict=True):
         b.length = s
@@ -307,32 +176,33 @@ def _place(blocks: list[Block], lead: float) -> tuple[list[Action], list[HeadCue
     for b in blocks:
         windows: dict[str, tuple[float, float]] = {}
         for track, a in enumerate(b.body):
-            beh = BEHAVIOURS.get(a.kind)
-            nat = max(beh.natural(a), beh.min_duration) if beh else b.length
-            if beh is None or beh.flexible(a) or nat >= b.length - 0.05 or len(b.body) == 1:
+            beh = behaviour(a)
+            nat = natural(a)
+            if beh.flexible(a) or nat >= b.length - 0.05 or len(b.body) == 1:
                 start, span = t, b.length
             else:
                 start, span = t + min(0.3, 0.5 * (b.length - nat)), nat
             placed = replace(a, start=round(start, 4), end=round(start + span, 4), track=track)
-            placed = beh.resolve(placed, span) if beh else placed
+            placed = beh.resolve(placed, span)
             actions.append(replace(placed, start=round(placed.start, 4), end=round(placed.end, 4)))
             windows.setdefault(a.phrase, (start, start + span))
         for c in b.head:
-            nat = head_timing.natural(c)
+            hb = head_behaviour(c)
+            nat = hb.natural(c)
             if not b.body:
                 start, end = t, t + b.length
-            elif c.kind in ("look", "tilt"):
+            elif hb.period is None:  # a held look or tilt lasts as long as the block
                 start, end = t + 0.2, t + max(nat, b.length - 0.2)
             else:
                 start, end = t + 0.2, t + 0.2 + min(nat, b.length)
-            heads.append(head_timing.resolve(c, round(start, 4), round(end, 4)))
+            heads.append(hb.resolve(c, round(start, 4), round(end, 4)))
         seen = set()
-        for c in b.hands:
-            key = (c.gesture, c.side)
+        for h in b.hands:
+            key = (h.gesture, h.side)
             if key in seen:
                 continue
             seen.add(key)
-            start, end = windows.get(c.phrase, (t, t + b.length))
-            hands.append(replace(c, start=round(start + 0.25, 4), end=round(max(start + 0.5, end - 0.25), 4)))
+            start, end = windows.get(h.phrase, (t, t + b.length))
+            hands.append(replace(h, start=round(start + 0.25, 4), end=round(max(start + 0.5, end - 0.25), 4)))
         t += b.length + GAP
     return actions, heads, hands
