@@ -92,7 +92,7 @@ def test_ray_tasks_give_the_motions_of_a_serial_run_on_every_bandai_clip(shared_
     ray = pytest.importorskip("ray")
     spec = str(shared_data / "bandai" / "*.bvh")
     serial = run_batch(spec, tmp_path / "serial")
-    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    ray.init(address="local", num_cpus=2, include_dashboard=False, log_to_driver=False)
     try:
         distributed = run_batch(spec, tmp_path / "ray", ray_address="local")
     finally:

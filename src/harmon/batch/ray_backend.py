@@ -22,7 +22,7 @@ def ray_records(tasks: list[Task], address: str) -> Iterator[Record]:
     except ImportError:
         raise MissingDependencyError("--ray", 'Ray: pip install "harmon[ray]"') from None
     if not ray.is_initialized():
-        ray.init(address=None if address == "local" else address, log_to_driver=False)
+        ray.init(address=address, log_to_driver=False)  # "local" starts a new runtime here
     remote = ray.remote(num_cpus=1)(retarget_one)
     pending = [remote.remote(t) for t in tasks]
     while pending:
