@@ -47,9 +47,9 @@ def axis_rotation(axis: str, angle: np.ndarray) -> np.ndarray:
     return np.stack([np.stack(row, axis=-1) for row in rows], axis=-2)
 
 
-def rot_z(yaw: np.ndarray) -> np.ndarray:
+def rot_z(yaw: np.ndarray | float) -> np.ndarray:
     """(..., 3, 3) rotations by ``yaw`` (...,) [rad] about z (a float gives one (3, 3) matrix)."""
-    return axis_rotation("z", yaw)
+    return axis_rotation("z", np.asarray(yaw, dtype=np.float64))
 
 
 def rpy_to_matrix(angles: np.ndarray) -> np.ndarray:
@@ -211,7 +211,7 @@ def quat_to_matrix(q: np.ndarray) -> np.ndarray:
     )
 
 
-def yaw_quat(yaw: np.ndarray) -> np.ndarray:
+def yaw_quat(yaw: np.ndarray | float) -> np.ndarray:
     """(..., 4) wxyz quaternions of rotations by ``yaw`` (...,) [rad] about z."""
     half = 0.5 * np.asarray(yaw, dtype=np.float64)
     zero = np.zeros_like(half)

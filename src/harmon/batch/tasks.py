@@ -11,6 +11,7 @@ import json
 import time
 from dataclasses import asdict, dataclass
 from pathlib import Path
+from typing import Any
 
 from harmon.batch.index import Record
 
@@ -54,7 +55,18 @@ def retarget_one(task: Task) -> Record:
 
     start = time.perf_counter()
     o = task.options
-    base = {"input": task.input, "output": task.output, "sha256": task.sha256, "options": o.digest()}
+
+    def record(status: str, **fields: Any) -> Record:
+        return Record(
+            input=task.input,
+            output=task.output,
+            status=status,
+            sha256=task.sha256,
+            options=o.digest(),
+            seconds=time.perf_counter() - start,
+            **fields,
+        )
+
     try:
         result = retarget_file(
             Path(task.input),
@@ -67,18 +79,10 @@ def retarget_one(task: Task) -> Record:
             fps=o.fps,
         )
     except HarmonError as exc:
-        return Record(**base, status="failed", seconds=time.perf_counter() - start, error=str(exc))
+        return record("failed", error=str(exc))
     except Exception as exc:  # a bug or a broken file the importers did not foresee: this input only
-        return Record(
-            **base, status="failed", seconds=time.perf_counter() - start, error=f"{type(exc).__name__}: {exc}"
-        )
-    return Record(
-        **base,
-        status="done",
-        frames=result.motion.num_frames,
-        seconds=time.perf_counter() - start,
-        metrics=_metrics(result.report),
-    )
+        return record("failed", error=f"{type(exc).__name__}: {exc}")
+    return record("done", frames=result.motion.num_frames, metrics=_metrics(result.report))
 
 
 __all__ = ["BatchOptions", "Task", "retarget_one"]

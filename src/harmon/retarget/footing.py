@@ -55,7 +55,8 @@ def approach(ankle: np.ndarray, mask: np.ndarray, sole: float) -> None:
     if not runs:
         return
     n = len(mask)
-    bounds = [(0, runs[0][0], None, runs[0][0])]  # (start, end, plant before, plant after)
+    # (start, end, plant before, plant after) of every swing
+    bounds: list[tuple[int, int, int | None, int | None]] = [(0, runs[0][0], None, runs[0][0])]
     bounds += [(a[1], b[0], a[1] - 1, b[0]) for a, b in itertools.pairwise(runs)]
     bounds.append((runs[-1][1], n, runs[-1][1] - 1, None))
     for start, end, before, after in bounds:

@@ -1,9 +1,10 @@
 """Per-frame inverse kinematics in the shape of pink, warm-started from the previous frame.
 
 The finger joints, and any joint in no body group, are locked (the hands are the editing stage's
-business), so the QP has the floating base plus the body joints (32 on the GR1). Each step minimises the frame tasks and a posture task under
-the configuration limits, a per-frame velocity budget and the floor (``limits/``), with all frame
-Jacobians from one kinematics pass (``FrameKinematics``) and the QP assembled in one go (``qp``).
+business), so the QP has the floating base plus the body joints (32 on the GR1). Each step
+minimises the frame tasks and a posture task under the configuration limits, a per-frame velocity
+budget and the floor (``limits/``), with all frame Jacobians from one kinematics pass
+(``FrameKinematics``) and the QP assembled in one go (``qp``).
 
 Three ways to use it, one method each: ``solve`` (every frame), ``resolve`` (only the frames whose
 targets changed, each run continued until it rejoins an earlier solution) and ``solve_upper_body``
@@ -14,80 +15,23 @@ from __future__ import annotations
 
 import logging
 from collections.abc import Callable
-from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
 
-from harmon.errors import HarmonError
 from harmon.retarget.config import IkConfig
 from harmon.retarget.frame_tasks import FrameTasks, StackedTargets
 from harmon.retarget.frames import FrameKinematics
 from harmon.retarget.limits import ConfigurationLimit, FloorLimit, FrameVelocityLimit
 from harmon.retarget.posture_task import PostureTask
 from harmon.retarget.qp import QpError, solve_qp
+from harmon.retarget.solution import IkFailure, IkSolution, Output
 from harmon.retarget.targets import IkTargets
 from harmon.robots.model import RobotModel
 
 log = logging.getLogger(__name__)
 
 Progress = Callable[[int, int], None]  # (frames done, frames in all)
-
-
-class IkFailure(HarmonError):
-    """The QP had no solution at a frame."""
-
-    def __init__(self, frame: int, reason: str) -> None:
-        self.frame = frame
-        self.reason = reason
-        super().__init__(f"IK failed at frame {frame}: {reason}")
-
-
-@dataclass(frozen=True)
-class IkSolution:
-    q: np.ndarray  # (T, nq) reduced-model configurations (free flyer xyz + quaternion xyzw, body joints)
-    joint_names: tuple[str, ...]  # body joints of the reduced model, in q order
-    frames: tuple[str, ...]  # the IK's frames, the order of ``positions`` and ``rotations``
-    positions: np.ndarray  # (T, F, 3) [m] world positions of those frames at the solution
-    rotations: np.ndarray  # (T, F, 3, 3) their world rotations
-    steps: int = 0  # QP steps taken
-    ideal: np.ndarray | None = None  # (T, nq) the ideal chain (no velocity limit), ``q`` where within it
-
-
-@dataclass
-class _Output:
-    """The arrays a sweep fills, frame by frame."""
-
-    q: np.ndarray  # (T, nq)
-    ideal: np.ndarray  # (T, nq)
-    positions: np.ndarray  # (T, F, 3)
-    rotations: np.ndarray  # (T, F, 3, 3)
-
-    def __init__(self, n: int, nq: int, frames: int) -> None:
-        self.q = np.empty((n, nq))
-        self.ideal = np.empty((n, nq))
-        self.positions = np.empty((n, frames, 3))
-        self.rotations = np.empty((n, frames, 3, 3))
-
-    @classmethod
-    def of(cls, reference: IkSolution) -> _Output:
-        out = cls.__new__(cls)
-        out.q = reference.q.copy()
-        out.ideal = (reference.q if reference.ideal is None else reference.ideal).copy()
-        out.positions = reference.positions.copy()
-        out.rotations = reference.rotations.copy()
-        return out
-
-    def rejoins(self, t: int, q: np.ndarray, ideal: np.ndarray, config: IkConfig) -> bool:
-        """Whether a re-solve at frame ``t`` is back on the reference it started from."""
-        tol = config.rejoin_tolerance
-        return bool(np.max(np.abs(q - self.q[t])) < tol and np.max(np.abs(ideal - self.ideal[t])) < tol)
-
-    def set(self, t: int, kin: FrameKinematics, ideal: np.ndarray) -> None:
-        self.q[t], self.ideal[t], self.positions[t], self.rotations[t] = kin.q, ideal, kin.pos, kin.rot
-
-    def solution(self, joint_names: tuple[str, ...], frames: tuple[str, ...], steps: int) -> IkSolution:
-        return IkSolution(self.q, joint_names, frames, self.positions, self.rotations, steps, self.ideal)
 
 
 class Retargeter:
@@ -281,41 +225,62 @@ class Retargeter:
         the solution rejoins the reference; with ``hold`` (T, nq) base and legs follow it."""
         stacked = self.tasks.stack(targets)
         n, dt, kin = stacked.num_frames, 1.0 / targets.fps, self.kinematics
-        free = None if hold is None else self._upper_v
         todo = np.ones(n, dtype=bool) if changed is None else np.asarray(changed, dtype=bool)
-        out = _Output(n, self.model.nq, len(kin.frames)) if reference is None else _Output.of(reference)
+        out = Output(n, self.model.nq, len(kin.frames)) if reference is None else Output.of(reference)
+        first = self.initial_q(targets) if start is None else start  # frame 0's warm start
         self.steps = 0
         t = 0
         while t < n:
-            if not todo[t]:
-                t += 1
-                continue
-            if t > 0:
-                kin.update(out.q[t - 1])
-                ideal = out.ideal[t - 1]
+            if todo[t]:
+                t = self._run(stacked, t, dt, first, start is None, out, todo, reference is not None, hold, progress)
             else:
-                kin.update(self.initial_q(targets) if start is None else start)
-                ideal = kin.q
-            while t < n:
-                if hold is not None:
-                    q = kin.q.copy()
-                    q[self._held_q] = hold[t, self._held_q]
-                    ideal = ideal.copy()
-                    ideal[self._held_q] = hold[t, self._held_q]
-                    kin.update(q)
-                if t == 0 and start is None:
-                    self._warm_up(stacked, dt, free)
-                    ideal = kin.q
-                else:
-                    ideal = self._frame(stacked, t, dt, ideal, free)
-                rejoined = reference is not None and not todo[t] and out.rejoins(t, kin.q, ideal, self.config)
-                out.set(t, kin, ideal)
-                if progress is not None:
-                    progress(t + 1, n)
                 t += 1
-                if rejoined:
-                    break
         return out.solution(self.joint_names, kin.frames, self.steps)
+
+    def _run(
+        self,
+        stacked: StackedTargets,
+        t: int,
+        dt: float,
+        first: np.ndarray,
+        warm_up: bool,
+        out: Output,
+        todo: np.ndarray,
+        partial: bool,
+        hold: np.ndarray | None,
+        progress: Progress | None,
+    ) -> int:
+        """Frames from ``t`` on, until the end or (``partial``) until the solution rejoins ``out`` after
+        the frames in ``todo``; returns the frame after the last one solved. Frame 0 starts from
+        ``first`` and, with ``warm_up``, converges there without the velocity limit."""
+        kin, n = self.kinematics, stacked.num_frames
+        free = None if hold is None else self._upper_v
+        if t > 0:
+            kin.update(out.q[t - 1])
+            ideal = out.ideal[t - 1]
+        else:
+            kin.update(first)
+            ideal = kin.q
+        while t < n:
+            if hold is not None:
+                q = kin.q.copy()
+                q[self._held_q] = hold[t, self._held_q]
+                ideal = ideal.copy()
+                ideal[self._held_q] = hold[t, self._held_q]
+                kin.update(q)
+            if t == 0 and warm_up:
+                self._warm_up(stacked, dt, free)
+                ideal = kin.q
+            else:
+                ideal = self._frame(stacked, t, dt, ideal, free)
+            rejoined = partial and not todo[t] and out.rejoins(t, kin.q, ideal, self.config)
+            out.set(t, kin, ideal)
+            if progress is not None:
+                progress(t + 1, n)
+            t += 1
+            if rejoined:
+                break
+        return t
 
     def placements(self, q: np.ndarray) -> IkSolution:
         """The configurations ``q`` (T, nq) as a solution, with their frame placements."""
