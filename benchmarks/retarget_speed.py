@@ -2,7 +2,7 @@
 
     python benchmarks/retarget_speed.py [--data ../shared/data] [--robot gr1t1] [--clips bandai|all]
 
-For every clip: this retargeter (``harmon.retarget.retarget``) and a plain per-frame pink IK on the
+For every clip (the fastest of ``--repeat`` runs): this retargeter (``harmon.retarget.retarget``) and a plain per-frame pink IK on the
 same fitted targets (9 frame tasks: pelvis, elbows, wrists, knees, ankles; configuration and
 velocity limits; 3 iterations per frame, warm-started from the previous frame). Prints frames/s
 (CPU time of this process, shape fitting included for both), mean keypoint error [cm], mean limb
@@ -105,17 +105,19 @@ def pink_baseline(human, robot):
     return motion, targets
 
 
-def measure(human, robot, method: str) -> dict:
+def measure(human, robot, method: str, repeat: int = 1) -> dict:
     from harmon.quality import assess
     from harmon.retarget import retarget
 
-    cpu = time.process_time()
-    if method == "harmon":
-        result = retarget(human, robot)
-        motion, targets = result.motion, result.targets
-    else:
-        motion, targets = pink_baseline(human, robot)
-    seconds = time.process_time() - cpu
+    seconds = np.inf
+    for _ in range(repeat):  # the fastest of ``repeat`` runs: other work on the machine only slows
+        cpu = time.process_time()
+        if method == "harmon":
+            result = retarget(human, robot)
+            motion, targets = result.motion, result.targets
+        else:
+            motion, targets = pink_baseline(human, robot)
+        seconds = min(seconds, time.process_time() - cpu)
     quality = assess(motion, human, targets=targets, robot=robot, collisions=False).metrics
     return {
         "frames": motion.num_frames,
@@ -132,6 +134,7 @@ def main() -> int:
     parser.add_argument("--data", type=Path, default=ROOT.parent / "shared" / "data")
     parser.add_argument("--robot", default="gr1t1")
     parser.add_argument("--clips", choices=["bandai", "all"], default="bandai")
+    parser.add_argument("--repeat", type=int, default=3, help="timed runs per clip and method; the fastest counts")
     args = parser.parse_args()
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
@@ -151,7 +154,7 @@ def main() -> int:
         f"{'clip':40s} {'frames':>6s} | {'harmon f/s':>10s} {'cm':>5s} {'deg':>5s} | {'pink f/s':>8s} {'cm':>5s} {'deg':>5s}"
     )
     for path, human in zip(paths, humans, strict=True):
-        row = {m: measure(human, robot, m) for m in ("harmon", "pink")}
+        row = {m: measure(human, robot, m, args.repeat) for m in ("harmon", "pink")}
         for m, r in row.items():
             t = totals[m]
             t["frames"] += r["frames"]
