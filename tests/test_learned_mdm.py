@@ -18,9 +18,6 @@ from harmon.motion.generators.learned.mdm import MdmGenerator, parse_args, stats
 from tests.learned_cases import CLIP, HUMANML3D, MDM, MDM_MODEL, need_fixtures
 
 ARGS = json.loads((MDM / "args.json").read_text()) if (MDM / "args.json").is_file() else {}
-# random weights give random motion: a body that may float for seconds, which the contract's
-# grounding checks flag; every other check (format, limits, speeds, mimic joints, start pose) must hold
-RANDOM_MOTION_CHECKS = {"floating"}
 
 
 def _options(**extra):
@@ -128,7 +125,7 @@ def test_harmon_generate_with_mdm_writes_a_contract_motion_and_repeats_with_the_
     assert plan["generator"] == "mdm" and plan["plan"]["steps"] == 10 and plan["plan"]["seed"] == 4
     assert plan["plan"]["checkpoint"] == str(MDM_MODEL) and plan["plan"]["timing"]["sample_s"] > 0
     contract = check_contract(a)
-    assert set(contract.checks_failed()) <= RANDOM_MOTION_CHECKS, contract.summary()
+    assert contract.passed, contract.summary()  # random weights float; the retargeter keeps them grounded
 
 
 @pytest.mark.parametrize(

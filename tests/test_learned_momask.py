@@ -16,8 +16,6 @@ from harmon.motion.generators import get_generator
 from harmon.motion.generators.learned.momask import MomaskGenerator
 from tests.learned_cases import CHECKPOINTS, CLIP, MODEL_NAME, RES_NAME, VQ_NAME, need_fixtures
 
-RANDOM_MOTION_CHECKS = {"floating"}  # random weights: the body may float; see test_learned_mdm.py
-
 
 def _options(**extra):
     return {"checkpoints": CHECKPOINTS, "model_name": MODEL_NAME, "res_name": RES_NAME, "clip": CLIP, **extra}
@@ -102,7 +100,7 @@ def test_harmon_generate_with_momask_writes_a_contract_motion(tmp_path, capsys):
     plan = json.loads((out / "plan.json").read_text())
     assert plan["generator"] == "momask" and plan["plan"]["tokens"] == 15 and plan["plan"]["seed"] == 2
     contract = check_contract(motion)
-    assert set(contract.checks_failed()) <= RANDOM_MOTION_CHECKS, contract.summary()
+    assert contract.passed, contract.summary()  # random weights float; the retargeter keeps them grounded
 
 
 @pytest.mark.parametrize(

@@ -23,7 +23,8 @@ def hml_result(shared_data):
 
 def _soles(robot, motion):
     pos, rot = robot.motion_frames(motion, list(robot.spec.foot_frames))
-    return lowest_sole(robot, pos[:, 0], rot[:, 0]), lowest_sole(robot, pos[:, 1], rot[:, 1])
+    left, right = robot.spec.foot_frames
+    return lowest_sole(robot, left, pos[:, 0], rot[:, 0]), lowest_sole(robot, right, pos[:, 1], rot[:, 1])
 
 
 def test_keypoints_follow_the_human_within_4cm_on_average(hml_result):

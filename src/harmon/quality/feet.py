@@ -1,8 +1,8 @@
 """Foot contact quality: soles sliding while they touch the floor, and soles below it.
 
-A sole is in contact while its lowest corner is within ``CONTACT_HEIGHT`` of the floor; it slides
+A sole is in contact while its lowest point is within ``CONTACT_HEIGHT`` of the floor; it slides
 when its centre then moves horizontally faster than ``SLIDE_SPEED`` (central differences). It
-penetrates when its lowest corner is more than ``PENETRATION_TOLERANCE`` below z = 0.
+penetrates when its lowest point is more than ``PENETRATION_TOLERANCE`` below z = 0.
 """
 
 from __future__ import annotations

@@ -7,12 +7,12 @@ the corners of both soles (the sole rectangle of the robot spec, as the IK's flo
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import cached_property
 
 import numpy as np
 
 from harmon.retarget.floor import sole_corners
 from harmon.robots.model import RobotModel
+from harmon.robots.soles import lowest_point
 from harmon.types import HumanMotion, RobotMotion
 
 
@@ -27,6 +27,7 @@ class MotionSample:
     names: tuple[str, ...]  # SMPL joints with a robot frame, the order of ``frame_pos``
     frame_pos: np.ndarray  # (T, K, 3) [m] world positions of the retargeting frames
     corners: np.ndarray  # (T, 2, 4, 3) [m] world corners of the left and right soles
+    sole_height: np.ndarray  # (T, 2) [m] height of the lowest point of the left and right foot
 
     @classmethod
     def of(cls, motion: RobotMotion, robot: RobotModel, human: HumanMotion | None = None) -> MotionSample:
@@ -37,7 +38,8 @@ class MotionSample:
         pos, rot = robot.frame_placements(q, [*frames, *feet])
         k = len(frames)
         corners = np.stack([sole_corners(robot, pos[:, k + i], rot[:, k + i]) for i in range(2)], axis=1)
-        return cls(motion, robot, human, q, names, pos[:, :k], corners)
+        low = np.stack([lowest_point(robot, feet[i], pos[:, k + i], rot[:, k + i]) for i in range(2)], axis=1)
+        return cls(motion, robot, human, q, names, pos[:, :k], corners, low)
 
     @property
     def fps(self) -> float:
@@ -50,11 +52,6 @@ class MotionSample:
     def position(self, joint: str) -> np.ndarray:
         """(T, 3) [m] world position of the robot frame of SMPL joint ``joint``."""
         return self.frame_pos[:, self.names.index(joint)]
-
-    @cached_property
-    def sole_height(self) -> np.ndarray:
-        """(T, 2) [m] height of the lowest corner of the left and right sole."""
-        return self.corners[..., 2].min(axis=2)
 
 
 __all__ = ["MotionSample"]

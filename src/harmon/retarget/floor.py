@@ -5,6 +5,7 @@ from __future__ import annotations
 import numpy as np
 
 from harmon.robots.model import RobotModel
+from harmon.robots.soles import lowest_point
 
 
 def sole_corner_offsets(robot: RobotModel) -> np.ndarray:
@@ -18,24 +19,30 @@ def sole_corners(robot: RobotModel, foot_pos: np.ndarray, foot_rot: np.ndarray) 
     return foot_pos[:, None, :] + np.einsum("tij,kj->tki", foot_rot, local)
 
 
-def lowest_sole(robot: RobotModel, foot_pos: np.ndarray, foot_rot: np.ndarray) -> np.ndarray:
-    """(T,) [m] height of the lowest sole corner above the floor."""
-    return sole_corners(robot, foot_pos, foot_rot)[..., 2].min(axis=1)
+def lowest_sole(robot: RobotModel, link: str, foot_pos: np.ndarray, foot_rot: np.ndarray) -> np.ndarray:
+    """(T,) [m] height above the floor of the lowest point of the foot ``link`` (its collision shapes)."""
+    return lowest_point(robot, link, foot_pos, foot_rot)
 
 
 def contact_offsets(
-    sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[str, np.ndarray], fps: float
+    sole_left: np.ndarray,
+    sole_right: np.ndarray,
+    stance: dict[str, np.ndarray],
+    fps: float,
+    grounded: np.ndarray | None = None,
 ) -> np.ndarray:
     """(T,) [m] height to subtract from the root so the soles in contact touch the floor.
 
-    Frames with a foot in contact bring its lowest corner to z = 0; frames in flight only remove
+    Frames with a foot in contact bring its lowest corner to z = 0, and so do the ``grounded`` (T,)
+    frames (where a floating human was lowered: the lower foot stands); frames in flight only remove
     penetration. Smoothed over 0.1 s.
     """
     both = np.stack([sole_left, sole_right], axis=1)  # (T, 2)
     contact = np.stack([stance["left"], stance["right"]], axis=1)
     lowest = both.min(axis=1)
     in_contact = np.where(contact, both, np.inf).min(axis=1)
-    offset = np.where(contact.any(axis=1), in_contact, np.minimum(lowest, 0.0))
+    flight = np.minimum(lowest, 0.0) if grounded is None else np.where(grounded, lowest, np.minimum(lowest, 0.0))
+    offset = np.where(contact.any(axis=1), in_contact, flight)
     width = max(1, int(round(0.1 * fps)))
     if width > 1 and len(offset) > width:
         kernel = np.ones(width) / width
@@ -50,9 +57,13 @@ def swing_penetration(sole: np.ndarray, offset: np.ndarray, stance: np.ndarray) 
 
 
 def floor_offsets(
-    sole_left: np.ndarray, sole_right: np.ndarray, stance: dict[str, np.ndarray], fps: float
+    sole_left: np.ndarray,
+    sole_right: np.ndarray,
+    stance: dict[str, np.ndarray],
+    fps: float,
+    grounded: np.ndarray | None = None,
 ) -> np.ndarray:
     """(T,) [m] contact offsets, then any remaining penetration removed exactly."""
-    offset = contact_offsets(sole_left, sole_right, stance, fps)
+    offset = contact_offsets(sole_left, sole_right, stance, fps, grounded)
     lowest = np.minimum(sole_left, sole_right)
     return offset + np.minimum(lowest - offset, 0.0)

@@ -50,7 +50,7 @@ def sole_heights(retargeter: Retargeter, solution: IkSolution) -> dict[str, np.n
     out = {}
     for side, frame in zip(("left", "right"), robot.spec.foot_frames, strict=True):
         k = solution.frames.index(frame)
-        out[side] = lowest_sole(robot, solution.positions[:, k], solution.rotations[:, k])
+        out[side] = lowest_sole(robot, frame, solution.positions[:, k], solution.rotations[:, k])
     return out
 
 
@@ -86,7 +86,7 @@ def solve_on_floor(
     passes = 0
     for _ in range(config.swing_passes):
         soles = sole_heights(retargeter, solution)
-        contact = contact_offsets(soles["left"], soles["right"], targets.stance, targets.fps)
+        contact = contact_offsets(soles["left"], soles["right"], targets.stance, targets.fps, targets.grounded)
         raised = raise_swing_feet(targets, soles, contact, config.swing_tolerance)
         if raised is None:
             break
@@ -100,7 +100,7 @@ def solve_on_floor(
 def place(retargeter: Retargeter, targets: IkTargets, solution: IkSolution) -> Placed:
     """Lower the motion so the soles in contact touch the floor, then move frame 0 to the origin."""
     soles = sole_heights(retargeter, solution)
-    offset = floor_offsets(soles["left"], soles["right"], targets.stance, targets.fps)  # (T,)
+    offset = floor_offsets(soles["left"], soles["right"], targets.stance, targets.fps, targets.grounded)  # (T,)
     down = np.outer(offset, [0.0, 0.0, 1.0])
     root_pos = solution.q[:, :3] - down
     root_quat = xyzw_to_wxyz(solution.q[:, 3:7])

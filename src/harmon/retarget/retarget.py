@@ -10,6 +10,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from harmon.retarget import grounding
 from harmon.retarget.config import IkConfig
 from harmon.retarget.ik import IkSolution, Retargeter
 from harmon.retarget.placement import align, place, solve_on_floor
@@ -107,6 +108,13 @@ def retarget(
         "keypoint_error": errors,
         "stance_share": {k: float(v.mean()) for k, v in placed.targets.stance.items()},
     }
+    lowered = targets.lowered if targets.lowered is not None else np.zeros(motion.num_frames)
+    report["floating"] = grounding.summary(lowered, motion.fps)
+    if lowered.any():
+        f = report["floating"]
+        note = f"the human motion floated: its body was lowered by up to {f['max_cm']:.1f} cm over {f['seconds']:.1f} s"
+        log.info(note)
+        report["notes"] = [note]
     return RetargetResult(
         motion=motion,
         targets=placed.targets,

@@ -9,6 +9,7 @@ import numpy as np
 from harmon.geometry import unit
 from harmon.retarget.config import POSITION_COSTS
 from harmon.retarget.footing import approach, plant, stance_mask, swing_clearance
+from harmon.retarget.grounding import floating_correction
 from harmon.robots.model import RobotModel
 from harmon.skeleton import INDEX, LEFT_FOOT, RIGHT_FOOT
 from harmon.types import HumanMotion
@@ -43,6 +44,8 @@ class IkTargets:
     stance: dict[str, np.ndarray]  # "left" / "right" -> (T,) bool foot contact
     # "left" / "right" -> (T,) [m] height the lowest sole corner of a swinging foot should keep
     clearance: dict[str, np.ndarray] = field(default_factory=dict)
+    # (T,) [m] how far the body was lowered where the human floated (``grounding``)
+    lowered: np.ndarray | None = None
 
     level_sole_joints = ("l_ankle", "r_ankle")  # joints whose sole ``level_sole`` keeps flat
 
@@ -55,6 +58,11 @@ class IkTargets:
         side = {"l_ankle": "left", "r_ankle": "right"}[ankle]
         z = self.positions[ankle][:, 2]
         return self.stance[side] | (z < z.min() + LEVEL_HEIGHT)
+
+    @property
+    def grounded(self) -> np.ndarray | None:
+        """(T,) bool: frames where a floating human was lowered (its lower foot stands), or None."""
+        return None if self.lowered is None or not self.lowered.any() else self.lowered > 0.0
 
     def __post_init__(self) -> None:
         for side in ("left", "right"):
@@ -93,6 +101,13 @@ def build_targets(human: HumanMotion, robot: RobotModel) -> IkTargets:
     shift = sole - float(np.median(np.concatenate(lows)))
     for name in positions:
         positions[name][:, 2] += shift
+    lowest = np.minimum(positions["l_ankle"][:, 2], positions["r_ankle"][:, 2])  # (T,) [m]
+    lowered = floating_correction(lowest - sole, human.fps)
+    if lowered.any():  # the human floated: lower the body, then find the contacts again
+        for name in positions:
+            positions[name][:, 2] -= lowered
+        for side in ("left", "right"):
+            stance[side] = stance_mask(positions[f"{side[0]}_ankle"], human.fps)
     for side, (ankle_i, foot_i) in (("left", LEFT_FOOT), ("right", RIGHT_FOOT)):
         name = f"{side[0]}_ankle"
         ankle = positions[name]
@@ -101,4 +116,6 @@ def build_targets(human: HumanMotion, robot: RobotModel) -> IkTargets:
         plant(ankle, rotations[name], stance[side], sole)
         approach(ankle, stance[side], sole)
         clearance[side] = swing_clearance(ankle, sole)
-    return IkTargets(fps=human.fps, positions=positions, rotations=rotations, stance=stance, clearance=clearance)
+    return IkTargets(
+        fps=human.fps, positions=positions, rotations=rotations, stance=stance, clearance=clearance, lowered=lowered
+    )
