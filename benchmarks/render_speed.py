@@ -5,13 +5,16 @@
 A synthetic motion (walking forward while turning, waving the right arm, curling the left
 fingers) is rendered twice:
 
-1. frames only: ``MotionRenderer.render_frame`` over every video frame (the model is built once,
-   before timing); reports frames/s (best and median of ``--repeats`` passes);
-2. end to end: ``render_motion`` into a temporary folder (model build, 4 labelled frames,
-   frames.png, H.264 video.mp4 at ``--fps``); reports seconds, with the build shown apart.
+1. frames only: ``MotionRenderer.render_frame`` over every video frame in one thread (the model is
+   built once, before timing); reports frames/s (best and median of ``--repeats`` passes);
+2. end to end: ``render_motion`` into a temporary folder (4 labelled frames, frames.png, H.264
+   video.mp4 at ``--fps``), drawn by the process-wide pool of render threads; the first pass
+   builds the pool's renderers (shown as "cold"), later passes reuse them; reports seconds;
+3. ``--compare``: the same end-to-end render with one renderer in the calling thread
+   (``workers=1``, a new renderer each time: the way every render was made before the pool).
 
-Targets at 480x480 on a CPU: >= 20 frames/s, and a 6 s motion at 30 fps in under 10 s.
-Prints which OpenGL backend and renderer drew the frames.
+Target at 480x480 on the 2-core CPU machine: a 6 s motion at 30 fps in <= 3 s.
+Prints which OpenGL backend and renderer drew the frames, the render threads and the load.
 """
 
 from __future__ import annotations
@@ -61,9 +64,11 @@ def main() -> int:
     parser.add_argument("--fps", type=float, default=30.0)
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--robot", default="gr1t1")
+    parser.add_argument("--compare", action="store_true", help="also time one renderer in the calling thread")
     args = parser.parse_args()
 
     from harmon.render import MotionRenderer, render_motion
+    from harmon.render.pool import default_workers
     from harmon.robots import load_robot
 
     robot = load_robot(args.robot)
@@ -76,7 +81,11 @@ def main() -> int:
     triangles = int(renderer.model.mesh_facenum.sum())
     track = renderer.camera_track(motion)
     renderer.render_frame(motion, 0, track=track)  # warm-up
-    print(f"MUJOCO_GL={os.environ.get('MUJOCO_GL')}  GL renderer: {gl_renderer_name()}  cores: {os.cpu_count()}")
+    load = ", ".join(f"{x:.2f}" for x in os.getloadavg())
+    print(
+        f"MUJOCO_GL={os.environ.get('MUJOCO_GL')}  GL renderer: {gl_renderer_name()}  cores: {os.cpu_count()}  "
+        f"render threads: {default_workers()}  load average: {load}"
+    )
     print(f"model build {build:.2f} s, {triangles} visual triangles, {args.size}x{args.size} px, {n} frames")
     rates = []
     for _ in range(args.repeats):
@@ -87,18 +96,24 @@ def main() -> int:
     renderer.close()
     print(f"frames only: {max(rates):.1f} frames/s best, {statistics.median(rates):.1f} median (target >= 20)")
 
-    totals = []
-    for _ in range(args.repeats):
-        with tempfile.TemporaryDirectory() as tmp:
-            result = render_motion(motion, Path(tmp), size=args.size, fps=args.fps)
-        totals.append(result.seconds)
-    best = min(totals, key=lambda s: s["total"])
-    parts = ", ".join(f"{k} {v:.2f} s" for k, v in best.items())
-    print(
-        f"render_motion of a {args.seconds:g} s motion at {args.fps:g} fps ({result.video_frames} video frames): "
-        f"{best['total']:.2f} s best, {statistics.median(s['total'] for s in totals):.2f} s median "
-        f"(target < 10 s); best run: {parts}"
-    )
+    def end_to_end(label: str, repeats: int, **options) -> None:
+        totals = []
+        for _ in range(repeats):
+            with tempfile.TemporaryDirectory() as tmp:
+                result = render_motion(motion, Path(tmp), size=args.size, fps=args.fps, **options)
+            totals.append(result.seconds)
+        best = min(totals, key=lambda s: s["total"])
+        parts = ", ".join(f"{k} {v:.2f} s" for k, v in best.items())
+        print(
+            f"{label}: render_motion of a {args.seconds:g} s motion at {args.fps:g} fps "
+            f"({result.video_frames} video frames): {best['total']:.2f} s best, "
+            f"{statistics.median(s['total'] for s in totals):.2f} s median (target <= 3 s); best run: {parts}"
+        )
+
+    end_to_end("cold pool", 1)
+    end_to_end("pool", args.repeats)
+    if args.compare:
+        end_to_end("one renderer, this thread", args.repeats, workers=1)
     return 0
 
 

@@ -11,7 +11,7 @@ from PIL import Image
 
 from harmon.errors import InputError, UnknownNameError
 from harmon.io.motion_file import save_robot_motion
-from harmon.render.grid import GAP, grid_layout, tile_origin
+from harmon.render.grid import GAP, caption_height, grid_layout, tile_origin
 from harmon.render.outputs import render_motion, render_to_folder
 from harmon.render.scene import MotionRenderer
 
@@ -43,14 +43,24 @@ def test_render_files_frames_grid_and_video(robot, renderer, tmp_path):
     motion = _wave(robot)  # 25 frames at 20 fps: 1.2 s
     done = []
     result = render_motion(
-        motion, tmp_path, frames=4, size=SIZE, fps=30.0, renderer=renderer, progress=lambda d, n: done.append((d, n))
+        motion,
+        tmp_path,
+        frames=4,
+        size=SIZE,
+        fps=30.0,
+        renderer=renderer,
+        progress=lambda d, n: done.append((d, n)),
+        sampling="equal",
     )
     assert result.frame_indices == (0, 8, 16, 24)
     assert [p.name for p in result.frames] == ["frame_00.png", "frame_01.png", "frame_02.png", "frame_03.png"]
     assert all(p.parent == tmp_path / "frames" and p.is_file() for p in result.frames)
     rows, cols = grid_layout(4)
     grid = np.asarray(Image.open(result.grid).convert("RGB"))
-    assert grid.shape == (rows * SIZE + (rows - 1) * GAP, cols * SIZE + (cols - 1) * GAP, 3)
+    band = caption_height(SIZE)
+    assert grid.shape == (rows * SIZE + (rows - 1) * GAP + band, cols * SIZE + (cols - 1) * GAP, 3)
+    caption = grid[-band:].astype(int).sum(axis=2)
+    assert (caption < 300).sum() > 20  # dark caption text under the tiles
     for k in range(4):
         top, left = tile_origin(k, 4, (SIZE, SIZE))
         corner = _red(grid[top : top + SIZE // 4, left + SIZE // 2 : left + SIZE])
@@ -64,11 +74,12 @@ def test_render_files_frames_grid_and_video(robot, renderer, tmp_path):
     reader.close()
     assert len(decoded) == 37 and decoded[0].shape == (SIZE, SIZE, 3)
     assert decoded[0].std() > 10
-    assert done[-1] == (4 + 37, 4 + 37)
+    assert done[-1] == (37, 37)  # the sampled frames fall on video frames: drawn once
     info = json.loads((tmp_path / "render.json").read_text())
     assert [f["motion_frame"] for f in info["frames"]] == [0, 8, 16, 24]
     assert info["frames"][3]["time"] == pytest.approx(1.2)
-    assert info["video_frames"] == 37 and info["view"] == "front"
+    assert info["video_frames"] == 37 and info["view"] == "front" and info["camera"] == "fixed"
+    assert info["sampling"] == "equal" and info["frames"][0]["reason"] == "even spacing"
     assert set(result.seconds) >= {"build", "frames", "video", "total"}
 
 
@@ -76,7 +87,7 @@ def test_without_video_only_the_frames(robot, renderer, tmp_path):
     result = render_motion(_wave(robot, frames=5), tmp_path, frames=1, size=SIZE, video=False, renderer=renderer)
     assert result.video is None and result.video_frames == 0
     assert not (tmp_path / "video.mp4").exists()
-    assert result.frame_indices == (0,)
+    assert result.frame_indices == (4,)  # one frame where the action is: the arm highest, at the end
 
 
 @pytest.mark.parametrize(

@@ -121,3 +121,21 @@ def test_renders_offscreen_even_when_mujoco_was_imported_first_without_mujoco_gl
     done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert float(done.stdout.strip().splitlines()[-1]) > 10
+
+
+def test_follow_heading_keeps_the_front_view_after_a_quarter_turn(robot, renderer):
+    frames = 60  # turning 90° to the left over 2 s
+    yaw = np.linspace(0.0, np.pi / 2, frames)
+    quat = np.column_stack([np.cos(yaw / 2), np.zeros(frames), np.zeros(frames), np.sin(yaw / 2)])
+    motion = _motion(robot, frames=frames)
+    motion = type(motion)(**{**motion.__dict__, "root_quat": quat})
+    fixed = renderer.camera_track(motion)
+    turning = renderer.camera_track(motion, camera="follow-heading")
+    assert np.cos(np.radians(fixed.at(2.0).azimuth - 180.0)) == pytest.approx(1.0)
+    assert np.cos(np.radians(turning.at(0.0).azimuth - 180.0)) > np.cos(np.radians(2.0))
+    assert turning.azimuths[-1] - turning.azimuths[0] == pytest.approx(90.0, abs=15.0)  # smoothed at the ends
+    image = renderer.render_frame(motion, frames - 1, track=turning)
+    r, g = red(image), green(image)
+    assert r[:, SIZE // 2 :].sum() > 0.9 * r.sum() and g[:, : SIZE // 2].sum() > 0.9 * g.sum()
+    side_on = renderer.render_frame(motion, frames - 1, track=fixed)  # the fixed camera sees its right side
+    assert green(side_on).sum() > 2 * red(side_on).sum()

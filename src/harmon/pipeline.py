@@ -73,11 +73,13 @@ def _retarget_stage(
     return result
 
 
-def _render_stage(tmp: Path, motion: RobotMotion, report: Report, progress: Progress | None) -> dict[str, Path]:
+def _render_stage(
+    tmp: Path, motion: RobotMotion, report: Report, progress: Progress | None, plan: dict[str, Any] | None = None
+) -> dict[str, Path]:
     from harmon.render import render_motion
 
-    with report.stage("render"):
-        rendered = render_motion(motion, tmp, progress=_stage_progress(progress, "render"))
+    with report.stage("render"):  # the sampled frames go to the plan's actions
+        rendered = render_motion(motion, tmp, progress=_stage_progress(progress, "render"), plan=plan)
     report.set("render", rendered.summary())
     return {"video": tmp / "video.mp4", "frames": tmp / "frames.png"}
 
@@ -217,7 +219,7 @@ def generate(
         (tmp / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
         files["plan"] = tmp / "plan.json"
         if render:
-            files.update(_render_stage(tmp, motion, report, progress))
+            files.update(_render_stage(tmp, motion, report, progress, plan=generated.plan))
         if execute is not None:
             _execute_stage(tmp, motion, execute, report, progress)
             files["execute"] = tmp / "execute"

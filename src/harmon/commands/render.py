@@ -11,11 +11,22 @@ import typer
 from harmon.errors import InputError
 
 HUMAN_FILE = "human_motion.npy"
+PLAN_FILE = "plan.json"
 
 
 class View(str, Enum):
     front = "front"
     side = "side"
+
+
+class Camera(str, Enum):
+    fixed = "fixed"
+    follow_heading = "follow-heading"
+
+
+class Sampling(str, Enum):
+    action = "action"
+    equal = "equal"
 
 
 def run(
@@ -25,9 +36,13 @@ def run(
     out: Annotated[
         Path, typer.Option("--out", help="Output folder; may be the input folder (only the render files are replaced).")
     ],
-    frames: Annotated[
-        int, typer.Option(help="Equally spaced frames in frames.png and frames/ (first and last included).")
-    ] = 4,
+    frames: Annotated[int, typer.Option(help="Sampled frames in frames.png and frames/ (see --sampling).")] = 4,
+    sampling: Annotated[
+        Sampling,
+        typer.Option(
+            help=f"action: at the actions of {PLAN_FILE} beside the motion (else at peaks of joint motion); equal: equally spaced, first and last included."
+        ),
+    ] = Sampling.action,
     size: Annotated[int, typer.Option(help="Image side in pixels (square images).")] = 480,
     view: Annotated[
         View,
@@ -35,6 +50,10 @@ def run(
             help="front: facing the robot (its red left arm on the image's right); side: from the robot's left."
         ),
     ] = View.front,
+    camera: Annotated[
+        Camera,
+        typer.Option(help="fixed: the camera keeps the start heading; follow-heading: it turns with the robot."),
+    ] = Camera.fixed,
     fps: Annotated[float, typer.Option(help="Video frame rate; the motion is resampled to it.")] = 30.0,
     with_human: Annotated[
         bool,
@@ -74,10 +93,22 @@ def run(
         if not human.is_file():
             raise InputError(str(human), "--with-human needs the human joints beside the motion (or give --human PATH)")
     people = load_human_joints(human, motion.fps) if human is not None else None
+    plan = _read_plan(path.parent / PLAN_FILE) if sampling is Sampling.action else None
     with stage_progress() as progress:
         report = (lambda done, total: progress("render", done, total)) if progress else None
         result = render_to_folder(
-            motion, out, frames=frames, size=size, view=view.value, fps=fps, human=people, video=video, progress=report
+            motion,
+            out,
+            frames=frames,
+            size=size,
+            view=view.value,
+            camera=camera.value,
+            fps=fps,
+            human=people,
+            video=video,
+            progress=report,
+            sampling=sampling.value,
+            plan=plan,
         )
     console = Console()
     seconds = ", ".join(f"{k} {v:.2f}s" for k, v in result.seconds.items())
@@ -89,3 +120,16 @@ def run(
         console.print(f"  video: {result.video.name} ({result.video_frames} frames at {result.fps:g} fps)")
     console.print(f"  grid: {result.grid.name}")
     console.print(f"  frames: {', '.join(f'frames/{p.name}' for p in result.frames)}")
+
+
+def _read_plan(path: Path) -> dict | None:
+    """The motion plan beside a motion, or None when there is none (or it cannot be read)."""
+    import json
+
+    if not path.is_file():
+        return None
+    try:
+        plan = json.loads(path.read_text())
+    except (OSError, ValueError) as exc:
+        raise InputError(str(path), f"cannot read the motion plan ({exc}); use --sampling equal to ignore it") from None
+    return plan if isinstance(plan, dict) else None

@@ -77,7 +77,13 @@ class _Frames:
 
         folder = self.out_dir / FRAMES_DIR / name
         result = render_motion(
-            motion, folder, frames=self.frames, size=self.renderer.size, video=False, renderer=self.renderer
+            motion,
+            folder,
+            frames=self.frames,
+            size=self.renderer.size,
+            video=False,
+            renderer=self.renderer,
+            sampling="equal",  # the agents see equal intervals, as in the paper
         )
         rel = lambda p: str(Path(p).relative_to(self.out_dir))  # noqa: E731
         images = [Image(png=Path(p).read_bytes(), label=rel(p)) for p in result.frames]

@@ -1,6 +1,7 @@
 """Frame selection and the labelled frame grid shown to the vision-language model.
 
-Each frame carries its motion frame index as a red number in its upper-right corner.
+Each frame carries its motion frame index as a red number in its upper-right corner; the grid may
+carry a one-line caption (the camera, how the frames were chosen) in a band under the tiles.
 """
 
 from __future__ import annotations
@@ -19,6 +20,8 @@ OUTLINE_RGB = (255, 255, 255)
 GAP_RGB = (255, 255, 255)
 GAP = 4  # [px] white line between tiles
 LABEL_HEIGHT = 0.12  # label cap height as a fraction of the tile side
+CAPTION_HEIGHT = 0.06  # caption band height as a fraction of the tile side
+CAPTION_RGB = (60, 60, 60)
 
 
 def sample_frame_indices(num_frames: int, n: int) -> list[int]:
@@ -73,8 +76,11 @@ def label_frame(image: np.ndarray, text: str) -> np.ndarray:
     return np.asarray(tile)
 
 
-def make_grid(images: list[np.ndarray], labels: list[str] | None = None, gap: int = GAP) -> np.ndarray:
-    """Tiles ``images`` (each (H, W, 3) uint8, same size) row by row, labelling each with ``labels``."""
+def make_grid(
+    images: list[np.ndarray], labels: list[str] | None = None, gap: int = GAP, caption: str | None = None
+) -> np.ndarray:
+    """Tiles ``images`` (each (H, W, 3) uint8, same size) row by row, labelling each with ``labels``;
+    a ``caption`` goes in a white band under the tiles."""
     if not images:
         raise InputError("frames", "no images to put in a grid")
     h, w = images[0].shape[:2]
@@ -89,7 +95,29 @@ def make_grid(images: list[np.ndarray], labels: list[str] | None = None, gap: in
         r, c = divmod(k, cols)
         tile = label_frame(im, labels[k]) if labels is not None else im[..., :3]
         grid[r * (h + gap) : r * (h + gap) + h, c * (w + gap) : c * (w + gap) + w] = tile
-    return grid
+    return add_caption(grid, caption, min(h, w)) if caption else grid
+
+
+def caption_height(tile_side: int) -> int:
+    """[px] height of the caption band under a grid of tiles of side ``tile_side``."""
+    return max(12, round(tile_side * CAPTION_HEIGHT))
+
+
+def add_caption(grid: np.ndarray, text: str, tile_side: int) -> np.ndarray:
+    """``grid`` (H, W, 3) with a white band below holding ``text`` in dark grey, shrunk to fit."""
+    band = caption_height(tile_side)
+    out = np.empty((grid.shape[0] + band, grid.shape[1], 3), np.uint8)
+    out[:] = GAP_RGB
+    out[: grid.shape[0]] = grid
+    image = Image.fromarray(out)
+    draw = ImageDraw.Draw(image)
+    px = max(8, round(band * 0.72))
+    while px > 8 and _font(px).getlength(text) > grid.shape[1] - 2 * GAP:
+        px -= 1
+    font = _font(px)
+    top = font.getbbox(text)[1]
+    draw.text((GAP, grid.shape[0] + (band - px) // 2 - top // 2), text, fill=CAPTION_RGB, font=font)
+    return np.asarray(image)
 
 
 def tile_origin(k: int, n: int, tile: tuple[int, int], gap: int = GAP) -> tuple[int, int]:

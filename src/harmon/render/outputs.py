@@ -3,10 +3,11 @@
 Files written into ``out_dir`` (anything else there is left alone):
 
 - ``video.mp4``: the motion at ``fps`` (H.264, yuv420p, plays in a browser);
-- ``frames.png``: ``frames`` equally spaced frames in one grid, each labelled in red, upper right,
-  with its motion frame index;
+- ``frames.png``: ``frames`` sampled frames in one grid (where the action is, or equally spaced:
+  ``harmon.render.keyframes``), each labelled in red, upper right, with its motion frame index,
+  and a caption naming the camera and how the frames were chosen;
 - ``frames/frame_XX.png``: the same frames one by one (XX = 00, 01, ... sample number), labelled too;
-- ``render.json``: the motion frame index and time of each frame, the settings and the timings.
+- ``render.json``: the motion frame index, time and reason of each frame, the settings and the timings.
 """
 
 from __future__ import annotations
@@ -16,17 +17,20 @@ import logging
 import shutil
 import tempfile
 import time
-from collections.abc import Callable, Iterator
+from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from harmon.errors import InputError
 from harmon.io.atomic import atomic_output_dir
-from harmon.render.camera import CameraTrack, check_view
-from harmon.render.grid import label_frame, make_grid, sample_frame_indices, save_png
+from harmon.render.camera import CameraTrack, check_camera, check_view, describe
+from harmon.render.grid import label_frame, make_grid, save_png
 from harmon.render.human import human_joints_at, human_offset
+from harmon.render.keyframes import Keyframes, check_sampling, select_frames
+from harmon.render.pool import RenderPool, shared_pool
 from harmon.render.scene import MotionRenderer, check_size
 from harmon.render.video import check_fps, resample_motion, video_times, write_video
 from harmon.types import HumanMotion, RobotMotion
@@ -72,16 +76,53 @@ def frame_name(k: int) -> str:
     return f"frame_{k:02d}.png"
 
 
-def _video_frames(
-    renderer: MotionRenderer, motion: RobotMotion, fps: float, human: HumanMotion | None, track: CameraTrack
-) -> Iterator[np.ndarray]:
-    video = resample_motion(motion, fps)
-    qpos = renderer.qpos(video, np.arange(video.num_frames))
-    offset = human_offset(track.azimuth)
-    for k, q in enumerate(qpos):
-        t = k / fps
-        joints = human_joints_at(human, t) + offset if human is not None else None
-        yield renderer.render_qpos(q, track.at(t), joints)
+class _Direct:
+    """Frames drawn by one renderer in the calling thread (the interface of ``RenderPool``)."""
+
+    def __init__(self, renderer: MotionRenderer) -> None:
+        self.renderer = renderer
+
+    def call(self, job: Callable[[MotionRenderer], Any]) -> Any:
+        return job(self.renderer)
+
+    def map(self, jobs: Iterable[Callable[[MotionRenderer], Any]]) -> Iterator[Any]:
+        return (job(self.renderer) for job in jobs)
+
+
+def _drawer(
+    motion: RobotMotion, size: int, renderer: MotionRenderer | None, workers: int | None
+) -> _Direct | RenderPool:
+    if renderer is not None:
+        return _Direct(renderer)
+    if workers == 1:
+        return _Direct(MotionRenderer(motion.robot, size=size))
+    if workers is None:
+        return shared_pool(motion.robot, size)
+    return RenderPool(motion.robot, size, workers)
+
+
+def _frame_job(qpos: np.ndarray, pose: Any, joints: np.ndarray | None) -> Callable[[MotionRenderer], np.ndarray]:
+    return lambda r: r.render_qpos(qpos, pose, joints)
+
+
+def _jobs(
+    draw: _Direct | RenderPool, motion: RobotMotion, frames: np.ndarray, human: HumanMotion | None, track: CameraTrack
+) -> list[Callable[[MotionRenderer], np.ndarray]]:
+    """One drawing job per frame index of ``motion`` (times ``frames / motion.fps``)."""
+    qpos = draw.call(lambda r: r.qpos(motion, frames))
+    jobs = []
+    for q, k in zip(qpos, frames, strict=True):
+        t = float(k) / motion.fps
+        joints = human_joints_at(human, t) + human_offset(track.azimuth_at(t)) if human is not None else None
+        jobs.append(_frame_job(q, track.at(t), joints))
+    return jobs
+
+
+def _same_time_video_frame(index: int, motion_fps: float, fps: float, n_video: int) -> int | None:
+    """The video frame shown at the time of motion frame ``index``, when one falls exactly on it."""
+    j = index * fps / motion_fps
+    k = int(round(j))
+    return k if abs(j - k) < 1e-6 and k < n_video else None
 
 
 def render_motion(
@@ -91,21 +132,32 @@ def render_motion(
     frames: int = 4,
     size: int = 480,
     view: str = "front",
+    camera: str = "fixed",
     fps: float = 30.0,
     human: HumanMotion | None = None,
     video: bool = True,
     renderer: MotionRenderer | None = None,
     progress: Progress | None = None,
+    sampling: str = "action",
+    plan: dict[str, Any] | None = None,
+    workers: int | None = None,
 ) -> RenderResult:
     """Render ``motion`` into ``out_dir`` (created if needed); see the module docstring for the files.
 
-    Pass a ``renderer`` of the same ``size`` to reuse its model and GL context across calls;
+    ``sampling`` "action" puts the ``frames`` sampled frames where the motion happens (the times of
+    ``plan``'s actions, else the peaks of joint motion), "equal" at equal intervals. ``camera``
+    "fixed" or "follow-heading" (turns with the robot). Frames are drawn by the process-wide pool
+    of render threads (``workers`` threads of a private pool when given; 1: one renderer here);
+    pass a ``renderer`` of the same ``size`` to draw in this thread with it instead.
     ``progress(done, total)`` is called after each rendered frame.
     """
     check_view(view)
+    check_camera(camera)
     check_size(size)
+    check_sampling(sampling)
     fps = check_fps(fps) if video else float(fps)
-    indices = sample_frame_indices(motion.num_frames, frames)
+    keys = select_frames(motion, frames, sampling=sampling, plan=plan)
+    indices = list(keys.indices)
     if renderer is not None and renderer.size != size:
         raise InputError("renderer", f"renders {renderer.size} px images, {size} px were asked for")
     out_dir = Path(out_dir)
@@ -114,32 +166,33 @@ def render_motion(
         stale.unlink()
     seconds: dict[str, float] = {}
     start = time.perf_counter()
-    own = renderer is None
-    renderer = renderer or MotionRenderer(motion.robot, size=size)
-    seconds["build"] = time.perf_counter() - start
-    n_video = len(video_times(motion.duration, fps)) if video else 0
-    total, done = len(indices) + n_video, 0
+    draw = _drawer(motion, size, renderer, workers)
     try:
-        stamp = time.perf_counter()
-        track = renderer.camera_track(motion, view=view, human=human)
-        images, paths = [], []
-        for k, index in enumerate(indices):
-            image = label_frame(renderer.render_frame(motion, index, human=human, track=track), str(index))
-            images.append(image)
-            paths.append(save_png(image, out_dir / FRAMES_DIR / frame_name(k)))
-            done += 1
-            if progress:
-                progress(done, total)
-        grid = save_png(make_grid(images), out_dir / GRID_FILE)
-        seconds["frames"] = time.perf_counter() - stamp
+        track = draw.call(lambda r: r.camera_track(motion, view=view, human=human, camera=camera))
+        seconds["build"] = time.perf_counter() - start
+        n_video = len(video_times(motion.duration, fps)) if video else 0
+        shared = (
+            {k: _same_time_video_frame(i, motion.fps, fps, n_video) for k, i in enumerate(indices)} if video else {}
+        )
+        grab: dict[int, list[int]] = {}
+        for k, j in shared.items():
+            if j is not None:
+                grab.setdefault(j, []).append(k)
+        rest = [k for k in range(len(indices)) if shared.get(k) is None]
+        total, done = len(rest) + n_video, 0
+        images: dict[int, np.ndarray] = {}
         video_path, written = None, 0
         if video:
             stamp = time.perf_counter()
             video_path = out_dir / VIDEO_FILE
+            resampled = resample_motion(motion, fps)
+            jobs = _jobs(draw, resampled, np.arange(resampled.num_frames), human, track)
 
             def counted() -> Iterator[np.ndarray]:
                 nonlocal done
-                for image in _video_frames(renderer, motion, fps, human, track):
+                for j, image in enumerate(draw.map(jobs)):
+                    for k in grab.get(j, ()):
+                        images[k] = image
                     yield image
                     done += 1
                     if progress:
@@ -147,21 +200,50 @@ def render_motion(
 
             written = write_video(video_path, counted(), fps, (size, size))
             seconds["video"] = time.perf_counter() - stamp
+        stamp = time.perf_counter()
+        if rest:
+            jobs = _jobs(draw, motion, np.array([indices[k] for k in rest]), human, track)
+            for k, image in zip(rest, draw.map(jobs), strict=True):
+                images[k] = image
+                done += 1
+                if progress:
+                    progress(done, total)
+        labelled = [label_frame(images[k], str(i)) for k, i in enumerate(indices)]
+        paths = [save_png(im, out_dir / FRAMES_DIR / frame_name(k)) for k, im in enumerate(labelled)]
+        caption = f"{describe(view, camera)}; frames: {SOURCE_TEXT[keys.source]}"
+        grid = save_png(make_grid(labelled, caption=caption), out_dir / GRID_FILE)
+        seconds["frames"] = time.perf_counter() - stamp
     finally:
-        if own:
-            renderer.close()
+        if isinstance(draw, _Direct) and draw.renderer is not renderer:
+            draw.renderer.close()
+        elif isinstance(draw, RenderPool) and workers is not None:
+            draw.close()
     seconds["total"] = time.perf_counter() - start
     result = RenderResult(out_dir, grid, tuple(paths), tuple(indices), video_path, written, fps, seconds)
-    _write_info(result, motion, size, view, human is not None)
+    _write_info(result, motion, size, view, camera, keys, human is not None)
     log.info("rendered %d frames and %d video frames in %.2f s", len(indices), written, seconds["total"])
     return result
 
 
-def _write_info(result: RenderResult, motion: RobotMotion, size: int, view: str, with_human: bool) -> None:
-    info = {"robot": motion.robot, "view": view, "size": size, "with_human": with_human, **result.summary()}
+SOURCE_TEXT = {"plan": "at the plan's actions", "joint-peaks": "at peaks of joint motion", "equal": "equally spaced"}
+
+
+def _write_info(
+    result: RenderResult, motion: RobotMotion, size: int, view: str, camera: str, keys: Keyframes, with_human: bool
+) -> None:
+    info = {
+        "robot": motion.robot,
+        "view": view,
+        "camera": camera,
+        "size": size,
+        "with_human": with_human,
+        "sampling": keys.sampling,
+        "frame_source": keys.source,
+        **result.summary(),
+    }
     info["frames"] = [
-        {"file": f"{FRAMES_DIR}/{p.name}", "motion_frame": i, "time": round(i / motion.fps, 6)}
-        for p, i in zip(result.frames, result.frame_indices, strict=True)
+        {"file": f"{FRAMES_DIR}/{p.name}", "motion_frame": i, "time": round(i / motion.fps, 6), "reason": why}
+        for p, i, why in zip(result.frames, result.frame_indices, keys.reasons, strict=True)
     ]
     (result.out_dir / INFO_FILE).write_text(json.dumps(info, indent=2) + "\n")
 

@@ -11,7 +11,17 @@ import logging
 import numpy as np
 
 from harmon.errors import InputError, MissingDependencyError
-from harmon.render.camera import CameraPose, CameraTrack, camera_track, check_view, heading, view_azimuth
+from harmon.geometry import quat_heading
+from harmon.render.camera import (
+    CameraPose,
+    CameraTrack,
+    camera_track,
+    check_camera,
+    check_view,
+    follow_azimuths,
+    heading,
+    view_azimuth,
+)
 from harmon.render.human import draw_human, human_joints_at, human_offset
 from harmon.robots.model import RobotModel, load_robot
 from harmon.robots.mujoco_model import (
@@ -92,16 +102,25 @@ class MotionRenderer:
 
     # ---- camera ------------------------------------------------------------------------------
     def camera_track(
-        self, motion: RobotMotion, *, view: str = "front", human: HumanMotion | None = None
+        self,
+        motion: RobotMotion,
+        *,
+        view: str = "front",
+        human: HumanMotion | None = None,
+        camera: str = "fixed",
     ) -> CameraTrack:
-        """Camera placements for every frame of ``motion`` (and the human figure, if drawn)."""
+        """Camera placements for every frame of ``motion`` (and the human figure, if drawn);
+        ``camera`` fixed (azimuth of the frame-0 heading) or follow-heading (turns with the robot)."""
         check_view(view)
+        check_camera(camera)
         n = motion.num_frames
         sample = np.unique(np.linspace(0, n - 1, min(n, FRAMING_SAMPLES)).round().astype(int))
         yaw0 = heading(motion.root_quat[0])
-        shift = human_offset(view_azimuth(view, yaw0))
+        headings = np.asarray(quat_heading(motion.root_quat)) if camera == "follow-heading" else None
+        azimuths = follow_azimuths(view, headings, motion.fps) if headings is not None else None
         pts = []
         for t, q in zip(sample, self.qpos(motion, sample), strict=True):
+            shift = human_offset(view_azimuth(view, yaw0) if azimuths is None else azimuths[t])
             self._pose(q)
             g = self._framing_geoms
             world = np.einsum("gij,gkj->gki", self.data.geom_xmat[g].reshape(-1, 3, 3), self._box)
@@ -113,7 +132,15 @@ class MotionRenderer:
         times = np.arange(n) / motion.fps
         fovy = float(self.model.vis.global_.fovy)
         return camera_track(
-            times, motion.root_pos[:, :2], np.stack(pts), sample, yaw0=yaw0, view=view, fovy=fovy, fps=motion.fps
+            times,
+            motion.root_pos[:, :2],
+            np.stack(pts),
+            sample,
+            yaw0=yaw0,
+            view=view,
+            fovy=fovy,
+            fps=motion.fps,
+            headings=headings,
         )
 
     # ---- drawing ----------------------------------------------------------------------------
@@ -143,7 +170,7 @@ class MotionRenderer:
         t = frame / motion.fps
         joints = None
         if human is not None:
-            joints = human_joints_at(human, t) + human_offset(track.azimuth)
+            joints = human_joints_at(human, t) + human_offset(track.azimuth_at(t))
         return self.render_qpos(self.qpos(motion, frame), track.at(t), joints)
 
     def close(self) -> None:
