@@ -28,6 +28,7 @@ COMMANDS: dict[str, str] = {
     "eval": "eval",
     "execute": "execute",
     "render": "render",
+    "view": "view",
 }
 
 
