@@ -21,7 +21,7 @@ app = typer.Typer(
     pretty_exceptions_enable=False,
 )
 
-# command name -> module in harmon.commands defining ``run``
+# command name -> module in harmon.commands defining ``run`` (a command) or ``app`` (a group of commands)
 COMMANDS: dict[str, str] = {
     "retarget": "retarget",
     "generate": "generate",
@@ -29,13 +29,17 @@ COMMANDS: dict[str, str] = {
     "execute": "execute",
     "render": "render",
     "view": "view",
+    "study": "study",
 }
 
 
 def _register() -> None:
     for name, module in COMMANDS.items():
         mod = importlib.import_module(f"harmon.commands.{module}")
-        app.command(name, help=mod.run.__doc__)(mod.run)
+        if hasattr(mod, "app"):
+            app.add_typer(mod.app, name=name)
+        else:
+            app.command(name, help=mod.run.__doc__)(mod.run)
 
 
 _register()

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import logging
 import threading
 from pathlib import Path
 from typing import Annotated
@@ -33,6 +34,9 @@ def run(
     from harmon.view.app import Viewer, export_html
     from harmon.view.runs import load_runs
 
+    # A malformed request to the viewer is refused and the viewer goes on; the websocket library would
+    # also log each one with a traceback, which is not an error of the viewer.
+    logging.getLogger("websockets").setLevel(logging.CRITICAL)
     if not 1 <= port <= 65535:
         raise InputError("--port", f"must be between 1 and 65535, got {port}")
     runs = load_runs(dirs)
