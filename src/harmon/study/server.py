@@ -16,6 +16,7 @@ Routes (everything else is 404; the answers and mode names are never served):
 
 from __future__ import annotations
 
+import contextlib
 import json
 import logging
 import random
@@ -174,10 +175,8 @@ class StudyHandler(BaseHTTPRequestHandler):
     def send_error(self, code: int, message: str | None = None, explain: str | None = None) -> None:
         # malformed request lines and headers end here too: a JSON error, then close
         self.close_connection = True
-        try:
+        with contextlib.suppress(OSError):  # the client went away
             self._error(HTTPStatus(code), message or HTTPStatus(code).phrase)
-        except Exception:  # the client went away
-            pass
 
     # ---- routes -------------------------------------------------------------------------------
     def _route(self) -> None:
