@@ -18,7 +18,8 @@ from tests.browser import browser_page, free_port, harmon_process, red_green, re
 pytestmark = [pytest.mark.slow, pytest.mark.browser]
 
 TEXT = "a person waves with the right hand and nods <b>twice</b>"
-SCENE = {"x": 0, "y": 60, "width": 900, "height": 780}  # the 3D view left of the side panel
+SCENE = {"x": 0, "y": 40, "width": 560, "height": 600}  # the 3D view left of the side panel
+VIEWPORT = (1000, 680)  # small: the page draws with software WebGL
 
 
 @pytest.fixture(scope="module")
@@ -54,8 +55,21 @@ def _wait_for_robots(page, timeout=90.0):
         red, green = red_green(image)
         if red > 150 and green > 150:
             return image
-        time.sleep(1.0)
+        time.sleep(0.5)
     raise AssertionError(f"no red and green robot pixels in the 3D view (red {red}, green {green})")
+
+
+def _settled(page, timeout=30.0):
+    """A screenshot of the 3D view once two in a row agree (the scene has caught up)."""
+    last = screenshot(page, SCENE)
+    deadline = time.monotonic() + timeout
+    while time.monotonic() < deadline:
+        time.sleep(0.3)
+        image = screenshot(page, SCENE)
+        if np.abs(image.astype(int) - last.astype(int)).max() < 10:
+            return image
+        last = image
+    return last
 
 
 def _raw(port: int, data: bytes) -> bytes:
@@ -80,9 +94,12 @@ def test_viewer_page_draws_both_runs_and_scrubbing_moves_them(runs, tmp_path):
         except urllib.error.HTTPError:
             body = b""
         assert b"root:" not in body
-        with browser_page(tmp_path / "profile") as (page, errors):
+        with browser_page(tmp_path / "profile", *VIEWPORT) as (page, errors):
             page.goto(f"http://127.0.0.1:{port}/")
             page.wait_for_selector(".harmon-readout", timeout=60_000)
+            assert "frame" in page.locator(".harmon-readout").inner_text()
+            page.get_by_role("button", name="Pause").click()  # software WebGL draws slowly while playing
+            page.wait_for_selector("text=Play")
             first = _wait_for_robots(page)
             red, green = red_green(first)
             assert red > 150 and green > 150
@@ -90,20 +107,15 @@ def test_viewer_page_draws_both_runs_and_scrubbing_moves_them(runs, tmp_path):
             texts = page.locator(".harmon-text").all_inner_texts()
             assert TEXT in texts and page.locator(".harmon-text b").count() == 0
             assert page.locator(".harmon-action").count() >= 2  # wave and nod on the timeline
-            assert "frame" in page.locator(".harmon-readout").inner_text()
-            page.get_by_role("button", name="Pause").click()
-            page.wait_for_selector("text=Play")
             frame = page.locator("input[inputmode=decimal]").first
             frame.fill("0")
             frame.press("Enter")
             page.wait_for_selector(".harmon-readout:has-text('frame 0 /')", timeout=20_000)
-            time.sleep(2.0)
-            still = screenshot(page, SCENE)
+            still = _settled(page)
             frame.fill("60")
             frame.press("Enter")
             page.wait_for_selector(".harmon-readout:has-text('frame 60 /')", timeout=20_000)
-            time.sleep(2.0)
-            moved = screenshot(page, SCENE)
+            moved = _settled(page)
             assert np.abs(moved.astype(int) - still.astype(int)).max(axis=2).__gt__(40).sum() > 200
             page.screenshot(path=str(tmp_path / "viewer.png"))
             assert not errors, errors
@@ -123,7 +135,7 @@ def test_export_page_plays_offline(runs, tmp_path):
     )
     assert done.returncode == 0, done.stderr
     assert page_file.stat().st_size > 100_000 and not list(page_file.parent.glob(".*tmp"))
-    with browser_page(tmp_path / "profile") as (page, errors):
+    with browser_page(tmp_path / "profile", *VIEWPORT) as (page, errors):
         page.goto(page_file.as_uri())
         image = _wait_for_robots(page)
         assert min(red_green(image)) > 150

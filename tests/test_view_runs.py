@@ -27,14 +27,21 @@ def _folder(robot, path, text="a person <b>waves</b>"):
 def test_a_folder_with_plan_agents_and_human(robot, tmp_path):
     folder = _folder(robot, tmp_path / "run")
     np.save(folder / "human_motion.npy", np.zeros((31, 22, 3), np.float32))
-    plan = {"plan": {"actions": [{"kind": "wave", "side": "right", "start": 0.2, "end": 0.9}], "head": [{"kind": "nod", "start": 0.1, "end": 0.5}]}}
+    plan = {
+        "plan": {
+            "actions": [{"kind": "wave", "side": "right", "start": 0.2, "end": 0.9}],
+            "head": [{"kind": "nod", "start": 0.1, "end": 0.5}],
+        }
+    }
     (folder / "plan.json").write_text(json.dumps(plan))
     (folder / "agents").mkdir()
     judge = {"result": {"robot_motion": "the <i>right</i> hand is low", "success": False, "suggestion": "raise it"}}
     (folder / "agents" / "judge_round0.json").write_text(json.dumps(judge))
     adjust = {"result": [{"frame": 1, "movement": {"left_wrist": "no_change", "right_wrist": "move_up"}}]}
     (folder / "agents" / "adjust_round1.json").write_text(json.dumps(adjust))
-    (folder / "agents" / "judge_round1.json").write_text(json.dumps({"result": {"success": True, "suggestion": "No suggestion"}}))
+    (folder / "agents" / "judge_round1.json").write_text(
+        json.dumps({"result": {"success": True, "suggestion": "No suggestion"}})
+    )
     (folder / "report.json").write_text(json.dumps({"edit": {"mode": "harmon"}}))
     run = load_run(folder)
     assert run.human is not None and run.mode == "harmon" and run.text == "a person <b>waves</b>"
@@ -68,6 +75,8 @@ def test_folders_without_a_motion_are_refused_and_names_stay_unique(robot, tmp_p
 
 
 def test_the_command_refuses_a_folder_without_a_motion_in_one_line(tmp_path):
-    done = subprocess.run([sys.executable, "-m", "harmon", "view", str(tmp_path)], capture_output=True, text=True, timeout=120)
+    done = subprocess.run(
+        [sys.executable, "-m", "harmon", "view", str(tmp_path)], capture_output=True, text=True, timeout=120
+    )
     assert done.returncode == 2 and "motion.npz" in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1 and "Traceback" not in done.stderr

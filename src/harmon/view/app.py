@@ -30,6 +30,7 @@ log = logging.getLogger(__name__)
 SPEEDS = ("0.25", "0.5", "1", "2")
 SCALES: dict[str, Any] = {"x": {"time": False}}  # seconds on the x axis, not dates
 TICK = 1.0 / 30.0  # [s] playback update period
+TIMELINE_PERIOD = 0.25  # [s] the timeline cursor moves at most this often while playing
 CAMERA_OFFSET = np.array([3.2, 0.0, 0.7])  # [m] initial camera from the look-at point: in front, a bit above
 
 
@@ -69,6 +70,7 @@ class Viewer:
         self._stop = threading.Event()
         self._last_pelvis = self.scene.pelvis(0.0)
         self._t = 0.0  # [s] playback clock
+        self._timeline_shown = 0.0  # [s] monotonic time of the last timeline update
         self._gui()
         self._thread = threading.Thread(target=self._play_loop, name="harmon-view-playback", daemon=True)
         self._thread.start()
@@ -139,11 +141,15 @@ class Viewer:
 
     def _show(self, frame: int) -> None:
         t = frame / self.fps
-        if abs(t - self._t) >= 1.0 / self.fps:  # moved by hand: playback goes on from here
+        by_hand = abs(t - self._t) >= 1.0 / self.fps
+        if by_hand:  # moved by hand: playback goes on from here
             self._t = t
         self.scene.show(t)
         self.readout.content = self._readout(frame)
-        self.timeline.content = self._timeline(t)
+        now = time.monotonic()
+        if by_hand or not self._playing.is_set() or now - self._timeline_shown >= TIMELINE_PERIOD:
+            self.timeline.content = self._timeline(t)
+            self._timeline_shown = now
         if self.follow.value:
             pelvis = self.scene.pelvis(t)
             delta = (pelvis - self._last_pelvis) * [1.0, 1.0, 0.0]

@@ -85,6 +85,8 @@ class ViewerScene:
                 faces=mesh.faces,
                 color=mesh.rgb,
                 flat_shading=False,
+                cast_shadow=False,
+                receive_shadow=False,
             )
             for mesh in bodies.meshes
         ]
