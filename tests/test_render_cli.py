@@ -62,3 +62,26 @@ def test_bad_options_give_one_line_and_exit_2(run_dir, tmp_path, capsys, args, m
 def test_missing_motion_gives_one_line_and_exit_2(tmp_path, capsys):
     assert main(["render", str(tmp_path / "nothing"), "--out", str(tmp_path / "out")]) == 2
     assert "no such motion file" in capsys.readouterr().err
+
+
+def test_plan_times_choose_the_frames_and_the_camera_is_recorded(run_dir, tmp_path):
+    import json
+
+    plan = {"plan": {"actions": [{"kind": "raise", "side": "left", "start": 0.1, "end": 0.2}]}}
+    (run_dir / "plan.json").write_text(json.dumps(plan))
+    out = tmp_path / "turning"
+    args = ["render", str(run_dir), "--out", str(out), "--frames", "2", "--size", "64", "--no-video"]
+    assert main([*args, "--camera", "follow-heading"]) == 0
+    info = json.loads((out / "render.json").read_text())
+    assert info["camera"] == "follow-heading" and info["frame_source"] == "plan"
+    assert "raise" in [f["reason"] for f in info["frames"]]
+    assert main([*args, "--sampling", "equal"]) == 0
+    assert json.loads((out / "render.json").read_text())["frame_source"] == "equal"
+
+
+def test_a_broken_plan_is_one_line_and_exit_2(run_dir, tmp_path, capsys):
+    (run_dir / "plan.json").write_text("{broken")
+    assert main(["render", str(run_dir), "--out", str(tmp_path / "x"), "--size", "64", "--no-video"]) == 2
+    err = capsys.readouterr().err
+    assert "plan.json" in err and len(err.strip().splitlines()) == 1
+    assert main(["render", str(run_dir), "--out", str(tmp_path / "x"), "--camera", "spin"]) == 2

@@ -75,6 +75,7 @@ def run(
 
     from harmon.commands.progress import stage_progress
     from harmon.io.motion_file import load_robot_motion, resolve_motion_path
+    from harmon.io.plan_file import read_plan
     from harmon.render.human import load_human_joints
     from harmon.render.outputs import render_to_folder
     from harmon.render.scene import MAX_SIZE, MIN_SIZE
@@ -93,7 +94,7 @@ def run(
         if not human.is_file():
             raise InputError(str(human), "--with-human needs the human joints beside the motion (or give --human PATH)")
     people = load_human_joints(human, motion.fps) if human is not None else None
-    plan = _read_plan(path.parent / PLAN_FILE) if sampling is Sampling.action else None
+    plan = read_plan(path.parent / PLAN_FILE) if sampling is Sampling.action else None
     with stage_progress() as progress:
         report = (lambda done, total: progress("render", done, total)) if progress else None
         result = render_to_folder(
@@ -120,16 +121,3 @@ def run(
         console.print(f"  video: {result.video.name} ({result.video_frames} frames at {result.fps:g} fps)")
     console.print(f"  grid: {result.grid.name}")
     console.print(f"  frames: {', '.join(f'frames/{p.name}' for p in result.frames)}")
-
-
-def _read_plan(path: Path) -> dict | None:
-    """The motion plan beside a motion, or None when there is none (or it cannot be read)."""
-    import json
-
-    if not path.is_file():
-        return None
-    try:
-        plan = json.loads(path.read_text())
-    except (OSError, ValueError) as exc:
-        raise InputError(str(path), f"cannot read the motion plan ({exc}); use --sampling equal to ignore it") from None
-    return plan if isinstance(plan, dict) else None

@@ -23,6 +23,7 @@ import numpy as np
 from scipy.signal import find_peaks
 
 from harmon.errors import UnknownNameError
+from harmon.io.plan_file import plan_entries
 from harmon.render.grid import sample_frame_indices
 from harmon.robots.model import RobotModel
 from harmon.types import RobotMotion
@@ -58,26 +59,6 @@ def group_deviation(motion: RobotMotion, robot: RobotModel, joints: tuple[str, .
     return np.linalg.norm(q - q[0], axis=1)
 
 
-def _plan_entries(plan: dict[str, Any]) -> list[tuple[str, float, float, str]]:
-    """(label, start [s], end [s], part) of every timed entry of a motion plan."""
-    plan = plan.get("plan", plan)  # plan.json wraps the plan with the text and generator
-    out = []
-    for key, part in (("actions", "body"), ("head", "head"), ("hands", "hands")):
-        for entry in plan.get(key) or []:
-            if not isinstance(entry, dict):
-                continue
-            try:
-                start, end = float(entry["start"]), float(entry["end"])
-            except (KeyError, TypeError, ValueError):
-                continue
-            side = entry.get("side")
-            label = str(entry.get("kind", key))
-            if part == "hands" and side in ("left", "right"):
-                part = f"{side}_hand"
-            out.append((label, start, end, part))
-    return out
-
-
 def _part_groups(robot: RobotModel, part: str) -> tuple[str, ...]:
     groups = robot.spec.groups
     if part == "head":
@@ -95,11 +76,12 @@ def _joints(robot: RobotModel, groups: tuple[str, ...]) -> tuple[str, ...]:
 
 def _plan_candidates(motion: RobotMotion, robot: RobotModel, plan: dict[str, Any]) -> list[tuple[int, str]]:
     out = []
-    for label, start, end, part in sorted(_plan_entries(plan), key=lambda e: e[1]):
-        lo = int(np.clip(round(start * motion.fps), 0, motion.num_frames - 1))
-        hi = int(np.clip(round(end * motion.fps), lo, motion.num_frames - 1))
+    for entry in plan_entries(plan):
+        part = f"{entry.side}_hand" if entry.lane == "hands" and entry.side in ("left", "right") else entry.lane
+        lo = int(np.clip(round(entry.start * motion.fps), 0, motion.num_frames - 1))
+        hi = int(np.clip(round(entry.end * motion.fps), lo, motion.num_frames - 1))
         signal = group_deviation(motion, robot, _joints(robot, _part_groups(robot, part)))
-        out.append((lo + int(np.argmax(signal[lo : hi + 1])), label))
+        out.append((lo + int(np.argmax(signal[lo : hi + 1])), entry.kind))
     return out
 
 

@@ -14,6 +14,7 @@ from typing import Any
 
 from harmon.errors import InputError
 from harmon.io.motion_file import FILE_NAME, load_robot_motion
+from harmon.io.plan_file import plan_entries
 from harmon.render.human import load_human_joints
 from harmon.types import HumanMotion, RobotMotion
 
@@ -81,27 +82,7 @@ def _read_json(path: Path) -> Any:
 
 def timeline_from_plan(plan: Any) -> tuple[TimelineEntry, ...]:
     """Timed entries of a ``plan.json`` (the composer's ``harmon.motion_plan/1``), in start order."""
-    if not isinstance(plan, dict):
-        return ()
-    body = plan.get("plan", plan)
-    if not isinstance(body, dict):
-        return ()
-    out = []
-    for key, lane in (("actions", "body"), ("head", "head"), ("hands", "hands")):
-        entries = body.get(key)
-        for entry in entries if isinstance(entries, list) else []:
-            if not isinstance(entry, dict):
-                continue
-            try:
-                start, end = float(entry["start"]), float(entry["end"])
-            except (KeyError, TypeError, ValueError):
-                continue
-            label = str(entry.get("kind", key))
-            detail = entry.get("side") or entry.get("direction")
-            if isinstance(detail, str) and detail:
-                label += f" ({detail})"
-            out.append(TimelineEntry(label, lane, start, max(start, end)))
-    return tuple(sorted(out, key=lambda e: (e.start, e.lane)))
+    return tuple(TimelineEntry(e.label, e.lane, e.start, e.end) for e in plan_entries(plan))
 
 
 def _commands(adjust: Any) -> tuple[tuple[int, str, str], ...]:
