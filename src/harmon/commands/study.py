@@ -73,7 +73,7 @@ def serve(
     if not 0 <= port <= 65535:
         raise InputError("--port", f"must be between 0 and 65535, got {port}")
     server = make_server(study, host=host, port=port)
-    bound_host, bound_port = server.server_address[:2]
+    bound_host, bound_port = str(server.server_address[0]), int(server.server_address[1])
     shown = "127.0.0.1" if bound_host in ("0.0.0.0", "::") else bound_host
     console = Console()
     console.print(

@@ -86,14 +86,16 @@ def timeline_from_plan(plan: Any) -> tuple[TimelineEntry, ...]:
 
 
 def _commands(adjust: Any) -> tuple[tuple[int, str, str], ...]:
-    out = []
+    out: list[tuple[int, str, str]] = []
     for entry in adjust if isinstance(adjust, list) else []:
         if not isinstance(entry, dict) or not isinstance(entry.get("movement"), dict):
             continue
         move = entry["movement"]
-        out.append(
-            (int(entry.get("frame", len(out))), str(move.get("left_wrist", "")), str(move.get("right_wrist", "")))
-        )
+        try:
+            frame = int(entry.get("frame", len(out)))
+        except (TypeError, ValueError):
+            continue
+        out.append((frame, str(move.get("left_wrist", "")), str(move.get("right_wrist", ""))))
     return tuple(out)
 
 
@@ -113,10 +115,11 @@ def rounds_from_agents(agents: Path, report: Any) -> tuple[EditRound, ...]:
     if out:
         return tuple(out)
     edit = report.get("edit") if isinstance(report, dict) else None
-    for k, record in enumerate(edit.get("rounds") or [] if isinstance(edit, dict) else []):
+    records = edit.get("rounds") if isinstance(edit, dict) else None
+    for k, record in enumerate(records if isinstance(records, list) else []):
         if isinstance(record, dict):
-            verdict = record.get("judge") if isinstance(record.get("judge"), dict) else {}
-            out.append(_round(k, verdict, _commands(record.get("commands"))))
+            judge = record.get("judge")
+            out.append(_round(k, judge if isinstance(judge, dict) else {}, _commands(record.get("commands"))))
     return tuple(out)
 
 
@@ -146,9 +149,9 @@ def load_run(folder: Path | str, name: str | None = None) -> Run:
         except InputError as exc:
             log.warning("%s; the human skeleton is not shown", exc)
     report = _read_json(folder / REPORT_FILE)
-    edit = report.get("edit") if isinstance(report, dict) else None
-    edit = edit if isinstance(edit, dict) else {}
-    classify = edit.get("classify") if isinstance(edit.get("classify"), dict) else {}
+    found = report.get("edit") if isinstance(report, dict) else None
+    edit: dict[str, Any] = found if isinstance(found, dict) else {}
+    classify = edit["classify"] if isinstance(edit.get("classify"), dict) else {}
     return Run(
         folder=folder,
         name=name or folder.resolve().name,

@@ -119,7 +119,7 @@ class ViewerScene:
                 for b, link in enumerate(node.links):
                     link.position = tuple(node.poses.position[index, b])
                     link.wxyz = tuple(node.poses.wxyz[index, b])
-                if node.bones is not None and node.run.human is not None:
+                if node.bones is not None and node.head is not None and node.run.human is not None:
                     joints = human_joints_at(node.run.human, t) + [0.0, -HUMAN_OFFSET, 0.0]
                     node.bones.points = np.array([[joints[p], joints[c]] for p, c in BONES], dtype=np.float32)
                     node.head.position = tuple(joints[HEAD] + [0.0, 0.0, HEAD_LIFT])
