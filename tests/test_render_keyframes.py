@@ -45,8 +45,9 @@ def test_with_a_plan_each_action_gets_its_moment(robot):
     }
     keys = select_frames(_nod_and_wave(robot), 3, plan=plan)
     assert keys.source == "plan"
-    assert keys.indices[1:] == (48, 100) and keys.reasons[1:] == ("nod", "raise")
-    assert keys.reasons[0] == "even spacing"
+    assert keys.indices == (48, 72, 100) and keys.reasons == ("nod", "peak of head motion", "raise")
+    keys = select_frames(_nod_and_wave(robot), 4, plan=plan)  # no peak left: equal spacing fills in
+    assert "even spacing" in keys.reasons and {48, 72, 100} <= set(keys.indices)
 
 
 def test_short_motions_and_bad_names(robot):

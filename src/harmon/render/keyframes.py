@@ -6,11 +6,11 @@ see them. ``action`` (the default of the render files) puts them where the motio
 - with a motion plan (``plan.json`` of the composer: body actions, head cues, hand cues, each with
   a start and end time [s]), each action gets the frame of its interval where its body part is
   furthest from its pose at frame 0: a nod at the deepest nod, a wave with the arm up;
-- without a plan, the peaks of joint motion: for each joint group of the robot (head, arms, hands,
-  legs, waist) that moves more than ``MIN_MOTION``, the frames where it is furthest from frame 0,
-  taken in turn from the group that moves most.
+- then (and without a plan, first) the peaks of joint motion: for each joint group of the robot
+  (head, arms, hands, legs, waist) that moves more than ``MIN_MOTION``, the frames where it is
+  furthest from frame 0, taken in turn from the group that moves most.
 
-Frames closer than ``min_gap`` are merged; slots left over are filled at equal intervals in the
+Frames closer than ``min_gap`` are merged; slots still left are filled at equal intervals in the
 largest gaps. Each frame carries a short reason ("wave", "peak of head motion", "even spacing").
 """
 
@@ -140,17 +140,16 @@ def select_frames(
 
         robot = load_robot(motion.robot)
     min_gap = max(1, motion.num_frames // (3 * n))
-    candidates = _plan_candidates(motion, robot, plan) if plan else []
-    source = "plan" if candidates else "joint-peaks"
-    if not candidates:
-        candidates = _peak_candidates(motion, robot, min_gap)
+    planned = _plan_candidates(motion, robot, plan) if plan else []
+    source = "plan" if planned else "joint-peaks"
+    candidates = planned + _peak_candidates(motion, robot, min_gap)  # the plan first, then joint peaks
     chosen: dict[int, str] = {}
     for index, reason in candidates:
         if len(chosen) >= n:
             break
         near = [c for c in chosen if abs(c - index) < min_gap]
-        if near:
-            if reason not in chosen[near[0]].split(", "):
+        if near:  # two planned actions at one moment share the frame; a joint peak adds nothing
+            if not reason.startswith("peak of") and reason not in chosen[near[0]].split(", "):
                 chosen[near[0]] += f", {reason}"
             continue
         chosen[index] = reason
