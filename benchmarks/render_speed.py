@@ -13,7 +13,9 @@ fingers) is rendered twice:
 3. ``--compare``: the same end-to-end render with one renderer in the calling thread
    (``workers=1``, a new renderer each time: the way every render was made before the pool).
 
-Target at 480x480 on the 2-core CPU machine: a 6 s motion at 30 fps in <= 3 s.
+Target at 480x480 on the 2-core CPU machine: a 6 s motion at 30 fps in <= 3 s. Wall times
+depend on what else runs: each end-to-end line also gives the CPU seconds spent (all threads and
+the encoder), which do not; on an idle machine the wall time is at least CPU / cores.
 Prints which OpenGL backend and renderer drew the frames, the render threads and the load.
 """
 
@@ -46,6 +48,14 @@ def demo_motion(robot, seconds: float, fps: float):
     quat = np.column_stack([np.cos(yaw / 2), 0 * t, 0 * t, np.sin(yaw / 2)])
     root = np.column_stack([0.3 * t, 0 * t, np.full(len(t), 0.923)])
     return robot.make_motion(fps, q, root, quat, text="benchmark", source="benchmarks/render_speed.py")
+
+
+def _children_cpu() -> float:
+    """[s] CPU time of finished child processes (the video encoder)."""
+    import resource
+
+    usage = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return usage.ru_utime + usage.ru_stime
 
 
 def gl_renderer_name() -> str:
@@ -97,17 +107,20 @@ def main() -> int:
     print(f"frames only: {max(rates):.1f} frames/s best, {statistics.median(rates):.1f} median (target >= 20)")
 
     def end_to_end(label: str, repeats: int, **options) -> None:
-        totals = []
+        totals, cpus = [], []
         for _ in range(repeats):
+            cpu0 = time.process_time() + _children_cpu()
             with tempfile.TemporaryDirectory() as tmp:
                 result = render_motion(motion, Path(tmp), size=args.size, fps=args.fps, **options)
+            cpus.append(time.process_time() + _children_cpu() - cpu0)
             totals.append(result.seconds)
         best = min(totals, key=lambda s: s["total"])
         parts = ", ".join(f"{k} {v:.2f} s" for k, v in best.items())
         print(
             f"{label}: render_motion of a {args.seconds:g} s motion at {args.fps:g} fps "
             f"({result.video_frames} video frames): {best['total']:.2f} s best, "
-            f"{statistics.median(s['total'] for s in totals):.2f} s median (target <= 3 s); best run: {parts}"
+            f"{statistics.median(s['total'] for s in totals):.2f} s median (target <= 3 s); "
+            f"CPU {min(cpus):.2f} s (all threads and the encoder); best run: {parts}"
         )
 
     end_to_end("cold pool", 1)
