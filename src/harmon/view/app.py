@@ -183,9 +183,16 @@ class Viewer:
         return tuple(j for j in robot.actuated_names if j in run.motion.joint_names)
 
     def _busiest_joint(self, run: Run) -> str:
+        """The arm joint that moves most (else any joint): the plot shown first."""
         joints = self._joint_choices(run)
-        q = np.stack([run.motion.column(j) for j in joints], axis=1)
-        return joints[int(np.argmax(np.ptp(q, axis=0)))]
+        groups = load_robot(run.motion.robot).spec.groups
+        arms = [j for j in joints if j in (*groups.get("left_arm", ()), *groups.get("right_arm", ()))]
+        for pool in (arms, list(joints)):
+            if pool:
+                q = np.stack([run.motion.column(j) for j in pool], axis=1)
+                if np.ptp(q, axis=0).max() > np.radians(1.0) or pool is not arms:
+                    return pool[int(np.argmax(np.ptp(q, axis=0)))]
+        return joints[0]
 
     def _plot_run_changed(self) -> None:
         run = self._selected_run()
