@@ -44,7 +44,7 @@ def test_runs_share_one_clock_and_the_plots_show_the_limits(robot, folders):
         shown = [node.shown for node in viewer.scene.nodes]
         assert shown == [30, 45]  # the shorter run holds its last frame
         assert viewer.plot_joint.value == "right_elbow_pitch_joint"  # the arm joint that moves
-        t, q, lower, upper = viewer.position_plot.data
+        _, q, lower, upper = viewer.position_plot.data
         k = robot.index("right_elbow_pitch_joint")
         assert q[-1] == pytest.approx(np.degrees(-1.0)) and lower[0] == pytest.approx(np.degrees(robot.lower[k]))
         assert upper[0] == pytest.approx(np.degrees(robot.upper[k]))
