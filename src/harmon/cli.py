@@ -15,31 +15,32 @@ from harmon.errors import HarmonError
 
 app = typer.Typer(
     name="harmon",
-    help="Language to whole-body humanoid motion for the Fourier GR1.",
+    help="Language to whole-body humanoid motion for the Fourier GR1 and other humanoids.",
     no_args_is_help=True,
     add_completion=False,
     pretty_exceptions_enable=False,
 )
 
-# command name -> module in harmon.commands defining ``run`` (a command) or ``app`` (a group of commands)
+# command name -> module in harmon.commands defining ``run``
 COMMANDS: dict[str, str] = {
     "retarget": "retarget",
     "generate": "generate",
     "eval": "eval",
     "execute": "execute",
     "render": "render",
+    "robots": "robots",
     "view": "view",
-    "study": "study",
 }
+# command group name -> module in harmon.commands defining a typer ``app``
+GROUPS: dict[str, str] = {"robot": "robot", "study": "study"}
 
 
 def _register() -> None:
     for name, module in COMMANDS.items():
         mod = importlib.import_module(f"harmon.commands.{module}")
-        if hasattr(mod, "app"):
-            app.add_typer(mod.app, name=name)
-        else:
-            app.command(name, help=mod.run.__doc__)(mod.run)
+        app.command(name, help=mod.run.__doc__)(mod.run)
+    for name, module in GROUPS.items():
+        app.add_typer(importlib.import_module(f"harmon.commands.{module}").app, name=name)
 
 
 _register()

@@ -16,6 +16,7 @@ from harmon.errors import InputError
 from harmon.io.motion_file import FILE_NAME, load_robot_motion
 from harmon.io.plan_file import plan_entries
 from harmon.render.human import load_human_joints
+from harmon.robots.registry import recall_robot
 from harmon.types import HumanMotion, RobotMotion
 
 log = logging.getLogger(__name__)
@@ -142,6 +143,7 @@ def load_run(folder: Path | str, name: str | None = None) -> Run:
     if not (folder / FILE_NAME).is_file():
         raise InputError(str(folder), f"has no {FILE_NAME} (expected a harmon generate or retarget output folder)")
     motion = load_robot_motion(folder / FILE_NAME)
+    recall_robot(motion.robot, folder)  # a robot of the user's own: the spec its report.json names
     human = None
     if (folder / HUMAN_FILE).is_file():
         try:
