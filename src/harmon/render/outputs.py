@@ -88,6 +88,9 @@ class _Direct:
     def map(self, jobs: Iterable[Callable[[MotionRenderer], Any]]) -> Iterator[Any]:
         return (job(self.renderer) for job in jobs)
 
+    def warm(self) -> None:
+        return None
+
 
 def _drawer(
     motion: RobotMotion, size: int, renderer: MotionRenderer | None, workers: int | None
@@ -168,6 +171,7 @@ def render_motion(
     start = time.perf_counter()
     draw = _drawer(motion, size, renderer, workers)
     try:
+        draw.warm()  # every render thread sets up its renderer at once (kept for later renders)
         track = draw.call(lambda r: r.camera_track(motion, view=view, human=human, camera=camera))
         seconds["build"] = time.perf_counter() - start
         n_video = len(video_times(motion.duration, fps)) if video else 0

@@ -21,6 +21,7 @@ from typing import Any, TypeVar
 
 from harmon.render.scene import MotionRenderer
 from harmon.robots.model import RobotModel, load_robot
+from harmon.robots.mujoco_model import build_model, mujoco
 
 log = logging.getLogger(__name__)
 
@@ -43,10 +44,9 @@ def default_workers() -> int:
 
 
 class _Worker(threading.Thread):
-    def __init__(self, robot: RobotModel, size: int, name: str) -> None:
+    def __init__(self, pool: RenderPool, name: str) -> None:
         super().__init__(name=name, daemon=True)
-        self.robot = robot
-        self.size = size
+        self.pool = pool
         self.jobs: queue.SimpleQueue[tuple[Job, Future] | None] = queue.SimpleQueue()
 
     def run(self) -> None:
@@ -61,7 +61,7 @@ class _Worker(threading.Thread):
                     continue
                 try:
                     if renderer is None:
-                        renderer = MotionRenderer(self.robot, size=self.size)
+                        renderer = MotionRenderer(self.pool.robot, size=self.pool.size, model=self.pool.model())
                     future.set_result(job(renderer))
                 except BaseException as exc:  # handed to the caller through the future
                     future.set_exception(exc)
@@ -80,12 +80,26 @@ class RenderPool:
         self._threads: list[_Worker] = []
         self._next = 0
         self._lock = threading.Lock()
+        self._model_lock = threading.Lock()
+        self._model: mujoco.MjModel | None = None
+
+    def model(self) -> mujoco.MjModel:
+        """The render model, built once (meshes reduced once) and shared by every worker."""
+        with self._model_lock:
+            if self._model is None:
+                self._model = build_model(self.robot)
+            return self._model
 
     def _start(self) -> None:
         if not self._threads:
-            self._threads = [_Worker(self.robot, self.size, f"harmon-render-{k}") for k in range(self.workers)]
+            self._threads = [_Worker(self, f"harmon-render-{k}") for k in range(self.workers)]
             for thread in self._threads:
                 thread.start()
+
+    def warm(self) -> None:
+        """Have every worker make its renderer now, all at once (it is kept for later jobs)."""
+        for future in [self.submit(lambda r: None, worker=k) for k in range(self.workers)]:
+            future.result()
 
     def submit(self, job: Job, worker: int | None = None) -> Future:
         """Run ``job(renderer)`` on a worker (round robin unless ``worker`` is given)."""

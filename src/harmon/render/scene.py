@@ -53,10 +53,18 @@ class MotionRenderer:
     Reuse one instance for many frames and motions; ``close()`` frees the GL context.
     """
 
-    def __init__(self, robot: RobotModel | str = "gr1t1", *, size: int = 480, triangles: int | None = RENDER_TRIANGLES):
+    def __init__(
+        self,
+        robot: RobotModel | str = "gr1t1",
+        *,
+        size: int = 480,
+        triangles: int | None = RENDER_TRIANGLES,
+        model: mujoco.MjModel | None = None,
+    ):
         self.robot = load_robot(robot) if isinstance(robot, str) else robot
         self.size = check_size(size)
-        self.model = build_model(self.robot, triangles=triangles)
+        # ``model``: a render model of this robot built before (renderers of a pool share one)
+        self.model = model if model is not None else build_model(self.robot, triangles=triangles)
         self.model.vis.global_.offwidth = max(self.size, self.model.vis.global_.offwidth)
         self.model.vis.global_.offheight = max(self.size, self.model.vis.global_.offheight)
         self.data = mujoco.MjData(self.model)
