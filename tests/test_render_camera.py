@@ -12,6 +12,7 @@ from harmon.render.camera import (
     camera_axes,
     camera_track,
     fit_distance,
+    follow_azimuths,
     heading,
     project,
     smooth_xy,
@@ -94,3 +95,24 @@ def test_track_follows_the_pelvis_at_a_fixed_height_and_distance():
     middle = track.at(45.5 / fps)
     assert middle.lookat[0] == pytest.approx(0.5 * (track.lookat[45, 0] + track.lookat[46, 0]))
     assert middle.distance == track.distance
+
+
+def test_a_turning_camera_follows_the_heading_smoothly_and_keeps_everything_in_view():
+    fps = 30.0
+    n = 120
+    times = np.arange(n) / fps
+    headings = np.where(times < 2.0, 0.0, np.pi / 2)  # a sudden quarter turn at 2 s
+    azimuths = follow_azimuths("front", headings, fps)
+    assert azimuths[0] == pytest.approx(180.0, abs=0.5) and azimuths[-1] == pytest.approx(270.0, abs=0.5)
+    assert np.abs(np.diff(azimuths)).max() < 5.0  # [deg] per frame: no jump
+    body = np.array([[0.0, 0.0, 0.0], [0.0, 0.0, 1.9], [0.0, 0.6, 1.2], [0.0, -0.6, 1.2]])
+    frames = np.arange(0, n, 10)
+    points = np.stack([body for _ in frames])
+    track = camera_track(
+        times, np.zeros((n, 2)), points, frames, yaw0=0.0, view="front", fovy=45.0, fps=fps, headings=headings
+    )
+    assert track.camera == "follow-heading" and track.at(3.9).azimuth == pytest.approx(azimuths[-3], abs=1.0)
+    for k in frames:
+        pose = track.at(k / fps)
+        x, y = project(body - pose.lookat, pose.azimuth, ELEVATION, pose.distance, 45.0)
+        assert np.all(np.abs(x) <= 1.0) and np.all(np.abs(y) <= 1.0)

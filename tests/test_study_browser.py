@@ -21,31 +21,30 @@ PROMPTS = [
 ]
 
 
+def _harmon(*args: str, timeout: int = 120, env: dict | None = None) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "harmon", *args], capture_output=True, text=True, timeout=timeout, env=env
+    )
+
+
 @pytest.fixture(scope="module")
 def study(tmp_path_factory):
     root = tmp_path_factory.mktemp("study")
     prompts = root / "prompts.jsonl"
     prompts.write_text("".join(json.dumps(p) + "\n" for p in PROMPTS))
     out = root / "STUDY"
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "harmon",
-            "study",
-            "make",
-            str(prompts),
-            "--modes",
-            "harmon,none",
-            "--out",
-            str(out),
-            "--size",
-            "96",
-            "--duration",
-            "2",
-        ],
-        capture_output=True,
-        text=True,
+    done = _harmon(
+        "study",
+        "make",
+        str(prompts),
+        "--modes",
+        "harmon,none",
+        "--out",
+        str(out),
+        "--size",
+        "96",
+        "--duration",
+        "2",
         timeout=600,
     )
     assert done.returncode == 0, done.stderr
@@ -68,27 +67,11 @@ def test_make_writes_every_item_and_mode_with_hidden_names(study):
 
 def test_bad_study_folders_and_modes_fail_in_one_line(tmp_path):
     for args in (["study", "serve", str(tmp_path)], ["study", "score", str(tmp_path)]):
-        done = subprocess.run([sys.executable, "-m", "harmon", *args], capture_output=True, text=True, timeout=120)
+        done = _harmon(*args, timeout=120)
         assert done.returncode == 2 and "study.json" in done.stderr and len(done.stderr.strip().splitlines()) == 1
     prompts = tmp_path / "p.jsonl"
     prompts.write_text(json.dumps(PROMPTS[0]) + "\n")
-    done = subprocess.run(
-        [
-            sys.executable,
-            "-m",
-            "harmon",
-            "study",
-            "make",
-            str(prompts),
-            "--modes",
-            "harmon,magic",
-            "--out",
-            str(tmp_path / "s"),
-        ],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    done = _harmon("study", "make", str(prompts), "--modes", "harmon,magic", "--out", str(tmp_path / "s"), timeout=120)
     assert done.returncode == 2 and "magic" in done.stderr and not (tmp_path / "s").exists()
 
 
@@ -133,12 +116,7 @@ def test_a_scripted_rater_answers_every_item_and_the_score_matches(study, tmp_pa
         assert proc.returncode == 0
     lines = (study / "answers.jsonl").read_text().splitlines()
     assert len(lines) == 2
-    done = subprocess.run(
-        [sys.executable, "-m", "harmon", "study", "score", str(study), "--json"],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
+    done = _harmon("study", "score", str(study), "--json", timeout=120)
     assert done.returncode == 0, done.stderr
     result = json.loads(done.stdout)
     rows = {m["mode"]: m for m in result["modes"]}
@@ -147,13 +125,7 @@ def test_a_scripted_rater_answers_every_item_and_the_score_matches(study, tmp_pa
     assert rows["harmon"]["favoured"] == 100.0 and rows["none"]["favoured"] == 0.0
     assert rows["none"]["aspects"] == {"head_fingers": 0.0, "arms": 0.0, "body": 100.0}
     env = {**os.environ, "COLUMNS": "200"}
-    table = subprocess.run(
-        [sys.executable, "-m", "harmon", "study", "score", str(study)],
-        capture_output=True,
-        text=True,
-        timeout=120,
-        env=env,
-    )
+    table = _harmon("study", "score", str(study), timeout=120, env=env)
     assert "normalized score %" in table.stdout and "raters 1, items 2 of 2" in table.stdout
     row = next(line for line in table.stdout.splitlines() if "│ none" in line)
     assert "33.3" in row
