@@ -163,6 +163,17 @@ def shared_pool(robot: RobotModel | str, size: int) -> RenderPool:
         return pool
 
 
+def _forget_pools_in_child() -> None:
+    """A forked process has none of the parent's threads: its shared pools start anew."""
+    global _pools_lock
+    _pools.clear()
+    _pools_lock = threading.Lock()
+
+
+if hasattr(os, "register_at_fork"):
+    os.register_at_fork(after_in_child=_forget_pools_in_child)
+
+
 @atexit.register
 def close_shared_pools() -> None:
     with _pools_lock:
