@@ -57,8 +57,8 @@ def test_render_files_frames_grid_and_video(robot, renderer, tmp_path):
     assert all(p.parent == tmp_path / "frames" and p.is_file() for p in result.frames)
     rows, cols = grid_layout(4)
     grid = np.asarray(Image.open(result.grid).convert("RGB"))
-    band = caption_height(SIZE)
-    assert grid.shape == (rows * SIZE + (rows - 1) * GAP + band, cols * SIZE + (cols - 1) * GAP, 3)
+    band = grid.shape[0] - (rows * SIZE + (rows - 1) * GAP)  # the caption, wrapped on a small grid
+    assert grid.shape[1] == cols * SIZE + (cols - 1) * GAP and band % caption_height(SIZE) == 0 and band > 0
     caption = grid[-band:].astype(int).sum(axis=2)
     assert (caption < 300).sum() > 20  # dark caption text under the tiles
     for k in range(4):

@@ -83,8 +83,8 @@ def check_camera(camera: str) -> str:
 
 def describe(view: str, camera: str) -> str:
     """Short caption of a camera, e.g. "front camera, turning with the robot"."""
-    turning = "turning with the robot" if camera == "follow-heading" else "fixed on the start heading"
-    return f"{view} camera, {turning}, following the pelvis"
+    turning = "turning with the robot" if camera == "follow-heading" else "fixed at the start heading"
+    return f"{view} camera, {turning}"
 
 
 def heading(quat_wxyz: np.ndarray) -> float:

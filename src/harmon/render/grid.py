@@ -98,25 +98,39 @@ def make_grid(
     return add_caption(grid, caption, min(h, w)) if caption else grid
 
 
-def caption_height(tile_side: int) -> int:
-    """[px] height of the caption band under a grid of tiles of side ``tile_side``."""
-    return max(12, round(tile_side * CAPTION_HEIGHT))
+def caption_height(tile_side: int, lines: int = 1) -> int:
+    """[px] height of a caption band of ``lines`` lines under a grid of tiles of side ``tile_side``."""
+    return lines * max(12, round(tile_side * CAPTION_HEIGHT))
+
+
+def _caption_lines(text: str, width: int, line: int) -> tuple[ImageFont.ImageFont | ImageFont.FreeTypeFont, list[str]]:
+    """The font and the lines of ``text`` that fit ``width`` [px]: shrunk down to 9 px, then wrapped."""
+    px = max(9, round(line * 0.72))
+    while px > 9 and _font(px).getlength(text) > width:
+        px -= 1
+    font = _font(px)
+    lines: list[str] = []
+    for word in text.split():
+        if lines and font.getlength(f"{lines[-1]} {word}") <= width:
+            lines[-1] += f" {word}"
+        else:
+            lines.append(word)
+    return font, lines or [""]
 
 
 def add_caption(grid: np.ndarray, text: str, tile_side: int) -> np.ndarray:
-    """``grid`` (H, W, 3) with a white band below holding ``text`` in dark grey, shrunk to fit."""
-    band = caption_height(tile_side)
-    out = np.empty((grid.shape[0] + band, grid.shape[1], 3), np.uint8)
+    """``grid`` (H, W, 3) with a white band below holding ``text`` in dark grey (wrapped to fit)."""
+    line = caption_height(tile_side)
+    font, lines = _caption_lines(text, grid.shape[1] - 2 * GAP, line)
+    out = np.empty((grid.shape[0] + line * len(lines), grid.shape[1], 3), np.uint8)
     out[:] = GAP_RGB
     out[: grid.shape[0]] = grid
     image = Image.fromarray(out)
     draw = ImageDraw.Draw(image)
-    px = max(8, round(band * 0.72))
-    while px > 8 and _font(px).getlength(text) > grid.shape[1] - 2 * GAP:
-        px -= 1
-    font = _font(px)
-    top = font.getbbox(text)[1]
-    draw.text((GAP, grid.shape[0] + (band - px) // 2 - top // 2), text, fill=CAPTION_RGB, font=font)
+    for k, words in enumerate(lines):
+        top = font.getbbox(words)[1]
+        size = font.size if isinstance(font, ImageFont.FreeTypeFont) else line // 2
+        draw.text((GAP, grid.shape[0] + k * line + (line - size) // 2 - top // 2), words, fill=CAPTION_RGB, font=font)
     return np.asarray(image)
 
 

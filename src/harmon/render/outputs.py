@@ -214,7 +214,7 @@ def render_motion(
                     progress(done, total)
         labelled = [label_frame(images[k], str(i)) for k, i in enumerate(indices)]
         paths = [save_png(im, out_dir / FRAMES_DIR / frame_name(k)) for k, im in enumerate(labelled)]
-        caption = f"{describe(view, camera)}; frames: {SOURCE_TEXT[keys.source]}"
+        caption = f"{describe(view, camera)}; frames {SOURCE_TEXT[keys.source]}"
         grid = save_png(make_grid(labelled, caption=caption), out_dir / GRID_FILE)
         seconds["frames"] = time.perf_counter() - stamp
     finally:
