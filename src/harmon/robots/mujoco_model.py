@@ -139,17 +139,25 @@ def simplified_mesh(path: str, triangles: int) -> tuple[np.ndarray, np.ndarray] 
 
 
 def _simplify_meshes(spec: mujoco.MjSpec, budget: int) -> None:
-    """Replace the spec's mesh files by in-memory meshes with about ``budget`` triangles in all."""
+    """Replace the spec's mesh files by in-memory meshes with about ``budget`` triangles in all
+    (reduced once, then read from the disk cache: ``harmon.robots.mesh_cache``)."""
+    from harmon.robots import mesh_cache
+
     meshes = [m for m in spec.meshes if m.file.lower().endswith(".stl")]
-    stats = [_mesh(m.file) for m in meshes]
-    targets = triangle_targets(np.array([len(f) for _, f, _ in stats]), np.array([a for *_, a in stats]), budget)
-    for mesh, target in zip(meshes, targets, strict=True):
-        simple = simplified_mesh(mesh.file, int(target))
-        if simple is None:
+    key = mesh_cache.mesh_key([m.file for m in meshes], (budget, MIN_TRIANGLES, SIMPLIFY_AGGRESSION))
+    reduced = mesh_cache.load_meshes(key, len(meshes))
+    if reduced is None:
+        stats = [_mesh(m.file) for m in meshes]
+        targets = triangle_targets(np.array([len(f) for _, f, _ in stats]), np.array([a for *_, a in stats]), budget)
+        simple = [simplified_mesh(m.file, int(t)) for m, t in zip(meshes, targets, strict=True)]
+        if any(s is None for s in simple):
             return
+        reduced = [s for s in simple if s is not None]
+        mesh_cache.save_meshes(key, reduced)
+    for mesh, (vert, face) in zip(meshes, reduced, strict=True):
         mesh.file = ""
-        mesh.uservert = simple[0].ravel()
-        mesh.userface = simple[1].ravel()
+        mesh.uservert = np.asarray(vert, np.float32).ravel()
+        mesh.userface = np.asarray(face, np.int32).ravel()
 
 
 def arm_bodies(spec: mujoco.MjSpec, robot: RobotModel) -> dict[str, str]:
