@@ -23,7 +23,11 @@ class Format(str, Enum):
 
 def run(
     input: Annotated[
-        Path, typer.Argument(help="Motion file: BVH, HumanML3D .npy (joints or 263-dim), MDM results.npy, AMASS .npz.")
+        Path,
+        typer.Argument(
+            help="Motion file: BVH, HumanML3D .npy (joints or 263-dim), MDM results.npy, AMASS .npz; or a folder or"
+            " a quoted glob of them (a batch: one folder per input in OUT, OUT/index.jsonl, resumable)."
+        ),
     ],
     out: Annotated[Path, typer.Option("--out", help="Output folder (replaced whole on success).")],
     robot: Annotated[
@@ -44,9 +48,29 @@ def run(
     fps: Annotated[
         float | None, typer.Option(help="Frame rate, for formats that do not store it (HumanML3D: 20).")
     ] = None,
+    jobs: Annotated[int, typer.Option(min=1, help="Batch: local worker processes.")] = 1,
+    ray: Annotated[
+        str | None,
+        typer.Option(help="Batch: run on Ray; a head address (HOST:6379), auto (this machine's cluster) or local."),
+    ] = None,
 ) -> None:
     """Retarget a human motion file onto the robot: writes DIR/motion.npz and DIR/report.json."""
+    from harmon.commands.batch import is_batch, run_batch_command
     from harmon.pipeline import retarget_file
+
+    if is_batch(input):
+        from harmon.batch import BatchOptions
+
+        options = BatchOptions(
+            robot=str(Path(robot).resolve()) if Path(robot).is_file() else robot,  # workers may run elsewhere
+            format=format.value,
+            sample=sample,
+            smpl_model=str(smpl_model.resolve()) if smpl_model else None,
+            bvh_map=str(bvh_map.resolve()) if bvh_map else None,
+            fps=fps,
+        )
+        run_batch_command(input, out, options, jobs, ray)
+        return
 
     with stage_progress() as progress:
         result = retarget_file(
