@@ -30,9 +30,10 @@ COMMANDS: dict[str, str] = {
     "render": "render",
     "check": "check",
     "robots": "robots",
+    "view": "view",
 }
 # command group name -> module in harmon.commands defining a typer ``app``
-GROUPS: dict[str, str] = {"robot": "robot"}
+GROUPS: dict[str, str] = {"robot": "robot", "study": "study"}
 
 
 def _register() -> None:
