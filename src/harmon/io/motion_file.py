@@ -12,15 +12,28 @@ from pathlib import Path
 import numpy as np
 
 from harmon.errors import InputError
+from harmon.io.sniff import KINDS, sniff
 from harmon.types import RobotMotion
 
 KEYS = ("fps", "joint_names", "joint_pos", "root_pos", "root_quat", "robot", "text", "source")
 FILE_NAME = "motion.npz"
+ZIP_TIME = (1980, 1, 1, 0, 0, 0)  # every member's time stamp: the same motion gives the same bytes
+
+
+def write_npz(path: Path | str, **arrays: np.ndarray) -> Path:
+    """An ``.npz`` like ``np.savez`` writes, without time stamps: equal arrays make equal files."""
+    path = Path(path)
+    with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_STORED) as archive:
+        for key, value in arrays.items():
+            info = zipfile.ZipInfo(f"{key}.npy", date_time=ZIP_TIME)
+            info.external_attr = 0o644 << 16
+            with archive.open(info, "w", force_zip64=True) as member:
+                np.lib.format.write_array(member, np.asanyarray(value), allow_pickle=False)
+    return path
 
 
 def save_robot_motion(motion: RobotMotion, path: Path | str) -> Path:
-    path = Path(path)
-    np.savez(
+    return write_npz(
         path,
         fps=np.float64(motion.fps),
         joint_names=np.array(motion.joint_names, dtype=str),
@@ -31,7 +44,6 @@ def save_robot_motion(motion: RobotMotion, path: Path | str) -> Path:
         text=np.array(motion.text),
         source=np.array(motion.source),
     )
-    return path
 
 
 def resolve_motion_path(path: Path | str) -> Path:
@@ -46,6 +58,10 @@ def resolve_motion_path(path: Path | str) -> Path:
 
 def load_robot_motion(path: Path | str) -> RobotMotion:
     path = resolve_motion_path(path)
+    kind = sniff(path)
+    if kind != "npz":
+        hint = "; retarget it first: harmon retarget FILE --out DIR" if kind in ("bvh", "npy") else ""
+        raise InputError(str(path), f"is {KINDS[kind]}, not a Harmon {FILE_NAME}{hint}")
     try:
         with np.load(path, allow_pickle=False) as data:
             missing = [k for k in KEYS if k not in data.files]

@@ -64,7 +64,7 @@ class Retargeter:
         locked = [full.getJointId(n) for n in robot.joint_names if n in robot.mimic_joints or n in hands]
         self.model: pin.Model = pin.buildReducedModel(full, locked, pin.neutral(full))
         self.joint_names = tuple(self.model.names[i] for i in range(2, self.model.njoints))
-        self.frames = {n: robot.spec.retarget_frames[n] for n in set(POSITION_TASKS) | set(ORIENTATION_TASKS)}
+        self.frames = {n: robot.spec.retarget_frames[n] for n in dict.fromkeys([*POSITION_TASKS, *ORIENTATION_TASKS])}
         self.configuration_limit = ConfigurationLimit(self.model)
         self.floor_limit = FloorLimit(self.model, robot)
         self._neutral_rot = self._neutral_rotations()
