@@ -14,7 +14,6 @@ from __future__ import annotations
 import json
 import logging
 import shutil
-import tempfile
 import time
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
@@ -23,7 +22,8 @@ from pathlib import Path
 import numpy as np
 
 from harmon.errors import InputError
-from harmon.io.atomic import atomic_output_dir
+from harmon.io.atomic import atomic_output_dir, temporary_dir, uninterrupted
+from harmon.io.outdir import clean_stale
 from harmon.render.camera import CameraTrack, check_view
 from harmon.render.grid import label_frame, make_grid, sample_frame_indices, save_png
 from harmon.render.human import human_joints_at, human_offset
@@ -180,17 +180,19 @@ def render_to_folder(motion: RobotMotion, out: Path | str, **options) -> RenderR
         return _moved(result, out)
     if not out.is_dir():
         raise InputError(str(out), "exists and is not a folder")
-    staging = Path(tempfile.mkdtemp(prefix=f".{out.name}.render.", dir=out.parent))
+    clean_stale(out)
+    staging = temporary_dir(out, "render")
     try:
         result = render_motion(motion, staging, **options)
-        for name in OUTPUT_NAMES:
-            new, old = staging / name, out / name
-            if not new.exists():
-                continue
-            if old.exists():
-                trash = staging / f".old-{name}"
-                old.rename(trash)
-            new.rename(old)
+        with uninterrupted():
+            for name in OUTPUT_NAMES:
+                new, old = staging / name, out / name
+                if not new.exists():
+                    continue
+                if old.exists():
+                    trash = staging / f".old-{name}"
+                    old.rename(trash)
+                new.rename(old)
     finally:
         shutil.rmtree(staging, ignore_errors=True)
     return _moved(result, out)
