@@ -57,5 +57,5 @@ def test_missing_model_framerate_and_bad_arrays(tmp_path, model_path):
         with pytest.raises(MotionFormatError, match=message):
             load_amass(bad, smpl_model=model_path)
     np.save(tmp_path / "array.npy", np.zeros(3))
-    with pytest.raises(MotionFormatError, match="not an .npz"):
+    with pytest.raises(MotionFormatError, match="is a NumPy .npy array, not an AMASS .npz"):
         load_amass(tmp_path / "array.npy", smpl_model=model_path)

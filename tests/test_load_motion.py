@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
 import pytest
 
@@ -27,9 +29,10 @@ def files(tmp_path, shared_data):
 def test_auto_detects_every_format(files):
     for name in FORMATS:
         assert detect_format(files[name])[0] == name
-        motion = load_motion(files[name], smpl_model=files["model"])
+        model = {"smpl_model": files["model"]} if name == "amass" else {}
+        motion = load_motion(files[name], **model)
         assert motion.joints.shape[1:] == (22, 3) and motion.num_frames > 10, name
-        assert load_motion(files[name], format=name, smpl_model=files["model"]).num_frames == motion.num_frames
+        assert load_motion(files[name], format=name, **model).num_frames == motion.num_frames
     assert load_motion(files["mdm"], sample=1).text.startswith("a person walks")
     assert load_motion(files["humanml3d"], fps=25).fps == 25.0
     assert load_motion(files["bvh"], bvh_map="bandai").fps == 30.0
@@ -57,7 +60,30 @@ def test_names_and_files_that_cannot_work(files, tmp_path):
     with pytest.raises(MotionFormatError, match="needs SMPL 'poses'"):
         load_motion(tmp_path / "other.npz")
     np.save(tmp_path / "walk.npy", swaying_motion_yup())
-    with pytest.raises(MotionFormatError, match="no MOTION section"):
+    with pytest.raises(MotionFormatError, match="is a NumPy .npy array, not a BVH file"):
         load_motion(tmp_path / "walk.npy", format="bvh")
     with pytest.raises(MotionFormatError, match="holds pickled objects"):
         load_motion(files["mdm"], format="humanml3d")
+
+
+@pytest.mark.parametrize(
+    ("name", "options", "refused"),
+    [
+        ("bvh", {"sample": 3}, "--sample: does not apply to bvh input (only to mdm)"),
+        ("bvh", {"smpl_model": "smpl.npz"}, "--smpl-model: does not apply to bvh input (only to amass)"),
+        ("humanml3d", {"bvh_map": "bandai"}, "--bvh-map: does not apply to humanml3d input (only to bvh)"),
+        ("mdm", {"fps": 0.01}, "--fps: must be between 1 and 1000 Hz"),
+    ],
+)
+def test_options_the_format_does_not_use_are_refused(files, name, options, refused):
+    with pytest.raises(InputError, match=re.escape(refused)):
+        load_motion(files[name], **options)
+
+
+def test_a_wrong_explicit_format_names_what_the_file_is(files):
+    with pytest.raises(MotionFormatError, match="is a BVH motion-capture text file, not a NumPy .npy array"):
+        load_motion(files["bvh"], format="mdm")
+    with pytest.raises(MotionFormatError, match="is a BVH motion-capture text file, not an AMASS .npz"):
+        load_motion(files["bvh"], format="amass")
+    with pytest.raises(MotionFormatError, match="is a zip archive \\(.npz\\), not a BVH file"):
+        load_motion(files["amass"], format="bvh")

@@ -24,7 +24,7 @@ class FileGenerator:
         self,
         motion_file: Path | str | None = None,
         format: str = "auto",
-        sample: int = 0,
+        sample: int | None = None,
         smpl_model: Path | str | None = None,
         bvh_map: Path | str | dict[str, Any] | None = None,
         fps: float | None = None,

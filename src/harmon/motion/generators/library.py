@@ -53,7 +53,7 @@ class LibraryGenerator:
         return [(self.clips[i], scores[i]) for i in order]
 
     def generate(self, text: str, duration: float | None = None, seed: int = 0) -> GeneratedMotion:
-        from harmon.motion.importers import load_motion
+        from harmon.motion.importers import OPTIONS, detect_format, load_motion
 
         words = analyse(text)
         ranking = self.rank(text)
@@ -64,7 +64,9 @@ class LibraryGenerator:
             raise InputError(str(self.root), f"no clip's label shares a word with {text!r} (labels: {labels})")
         vocabulary = self.index.vocabulary
         unparsed = tuple(dict.fromkeys(word for word, term in words if term not in vocabulary))
-        motion = load_motion(best.path, smpl_model=self.smpl_model, bvh_map=self.bvh_map)
+        used = OPTIONS[detect_format(best.path)[0]]
+        given = {"smpl_model": self.smpl_model, "bvh_map": self.bvh_map}
+        motion = load_motion(best.path, **{k: v for k, v in given.items() if k in used})
         motion, fit = fit_duration(motion, duration)
         plan = {
             "generator": self.name,

@@ -9,13 +9,15 @@ from __future__ import annotations
 
 import zipfile
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from harmon.errors import MotionFormatError, UnknownNameError
-from harmon.motion.importers.common import existing_file, load_npy
+from harmon.errors import InputError, MotionFormatError, UnknownNameError
+from harmon.motion.importers.common import ImportOptions, existing_file, load_npy, require_kind
+from harmon.registry import Registry
 from harmon.skeleton import NUM_JOINTS
 from harmon.types import HumanMotion
 
@@ -28,43 +30,38 @@ FORMATS: dict[str, str] = {
 }
 
 
-def _bvh(path: Path, o: dict[str, Any]) -> HumanMotion:
-    from harmon.motion.importers.bvh import load_bvh
-
-    return load_bvh(path, bvh_map=o["bvh_map"], fps=o["fps"])
-
-
-def _humanml3d(path: Path, o: dict[str, Any]) -> HumanMotion:
-    from harmon.motion.importers.humanml3d import load_humanml3d
-
-    return load_humanml3d(path, fps=o["fps"], array=o.get("array"))
-
-
-def _hml263(path: Path, o: dict[str, Any]) -> HumanMotion:
-    from harmon.motion.importers.hml263 import load_hml263
-
-    return load_hml263(path, fps=o["fps"], array=o.get("array"))
-
-
-def _mdm(path: Path, o: dict[str, Any]) -> HumanMotion:
-    from harmon.motion.importers.mdm import load_mdm
-
-    return load_mdm(path, sample=o["sample"], fps=o["fps"])
-
-
-def _amass(path: Path, o: dict[str, Any]) -> HumanMotion:
-    from harmon.motion.importers.amass import load_amass
-
-    return load_amass(path, smpl_model=o["smpl_model"], fps=o["fps"])
-
-
-_LOADERS: dict[str, Callable[[Path, dict[str, Any]], HumanMotion]] = {
-    "bvh": _bvh,
-    "humanml3d": _humanml3d,
-    "hml263": _hml263,
-    "mdm": _mdm,
-    "amass": _amass,
+# format -> "module:read"; every entry is read(path, ImportOptions) -> HumanMotion
+IMPORTERS: Registry[Callable[[Path, ImportOptions], HumanMotion]] = Registry(
+    "motion format",
+    {
+        "bvh": "harmon.motion.importers.bvh:read",
+        "humanml3d": "harmon.motion.importers.humanml3d:read",
+        "hml263": "harmon.motion.importers.hml263:read",
+        "mdm": "harmon.motion.importers.mdm:read",
+        "amass": "harmon.motion.importers.amass:read",
+    },
+)
+# the options each format uses; any other option given is refused
+OPTIONS: dict[str, tuple[str, ...]] = {
+    "bvh": ("bvh_map", "fps"),
+    "humanml3d": ("fps",),
+    "hml263": ("fps",),
+    "mdm": ("sample", "fps"),
+    "amass": ("smpl_model", "fps"),
 }
+MIN_FPS, MAX_FPS = 1.0, 1000.0  # [Hz] frame rates accepted as --fps
+
+
+def check_options(format: str, options: ImportOptions) -> None:
+    """Refuse an option that ``format`` does not use (``--sample`` on a BVH, ...) or an fps out of range."""
+    for name in options.given():
+        if name not in OPTIONS[format]:
+            users = [f for f, used in OPTIONS.items() if name in used]
+            raise InputError(
+                f"--{name.replace('_', '-')}", f"does not apply to {format} input (only to {', '.join(users)})"
+            )
+    if options.fps is not None and not (MIN_FPS <= options.fps <= MAX_FPS):
+        raise InputError("--fps", f"must be between {MIN_FPS:g} and {MAX_FPS:g} Hz, got {options.fps:g}")
 
 
 def detect_format(path: Path | str) -> tuple[str, np.ndarray | None]:
@@ -74,6 +71,7 @@ def detect_format(path: Path | str) -> tuple[str, np.ndarray | None]:
     if suffix == ".bvh":
         return "bvh", None
     if suffix == ".npz":
+        require_kind(path, "npz", "an .npz archive")
         try:
             with np.load(path, allow_pickle=False) as npz:
                 keys = list(npz.files)
@@ -106,24 +104,27 @@ def detect_format(path: Path | str) -> tuple[str, np.ndarray | None]:
 def load_motion(
     path: Path | str,
     format: str = "auto",
-    sample: int = 0,
+    sample: int | None = None,
     smpl_model: Path | str | None = None,
     bvh_map: Path | str | dict[str, Any] | None = None,
     fps: float | None = None,
 ) -> HumanMotion:
     """Import a human motion in any supported format as a canonical :class:`HumanMotion`.
 
-    ``format``: ``"auto"`` or one of :data:`FORMATS`. ``sample``: which MDM sample. ``smpl_model``:
-    SMPL model ``.npz`` (AMASS). ``bvh_map``: a preset name, JSON mapping file or dict (BVH).
-    ``fps`` [Hz] overrides the file's frame rate (or the format's default, 20 for HumanML3D/MDM).
+    ``format``: ``"auto"`` or one of :data:`FORMATS`. ``sample``: which MDM sample (default 0).
+    ``smpl_model``: SMPL model ``.npz`` (AMASS). ``bvh_map``: a preset name, JSON mapping file or
+    dict (BVH). ``fps`` [Hz] overrides the file's frame rate (or the format's default, 20 for
+    HumanML3D/MDM). An option the format does not use is refused (:data:`OPTIONS`).
     """
-    if format != "auto" and format not in _LOADERS:
+    if format != "auto" and format not in IMPORTERS:
         raise UnknownNameError("motion format", format, ["auto", *FORMATS])
     path = existing_file(path)
-    options: dict[str, Any] = {"sample": sample, "smpl_model": smpl_model, "bvh_map": bvh_map, "fps": fps}
+    options = ImportOptions(sample=sample, smpl_model=smpl_model, bvh_map=bvh_map, fps=fps)
+    array = None
     if format == "auto":
-        format, options["array"] = detect_format(path)
-    return _LOADERS[format](path, options)
+        format, array = detect_format(path)
+    check_options(format, options)
+    return IMPORTERS.load(format)(path, replace(options, array=array))
 
 
-__all__ = ["FORMATS", "detect_format", "load_motion"]
+__all__ = ["FORMATS", "IMPORTERS", "OPTIONS", "check_options", "detect_format", "load_motion"]

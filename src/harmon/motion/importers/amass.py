@@ -17,7 +17,7 @@ import numpy as np
 
 from harmon.errors import MissingDependencyError, MotionFormatError
 from harmon.motion.canonical import detect_up_axis, up_axis_rotation
-from harmon.motion.importers.common import check_finite, check_fps, existing_file, finish
+from harmon.motion.importers.common import ImportOptions, check_finite, check_fps, existing_file, finish, require_kind
 from harmon.motion.smpl import SmplModel
 from harmon.skeleton import NUM_JOINTS
 from harmon.types import HumanMotion, SmplParams
@@ -30,8 +30,9 @@ _FPS_KEYS = ("mocap_framerate", "mocap_frame_rate", "fps")
 def read_params(path: Path | str) -> tuple[SmplParams, float | None]:
     """The SMPL parameters of an AMASS file and its frame rate (None when the file has none)."""
     source = str(path)
+    require_kind(existing_file(path), "npz", "an AMASS .npz archive of SMPL parameters")
     try:
-        npz = np.load(existing_file(path), allow_pickle=False)
+        npz = np.load(path, allow_pickle=False)
     except (OSError, ValueError, EOFError, zipfile.BadZipFile) as exc:
         raise MotionFormatError(source, f"cannot be read as an AMASS .npz ({exc})") from None
     if not isinstance(npz, np.lib.npyio.NpzFile):
@@ -79,3 +80,8 @@ def load_amass(
     if up != "z":
         log.info("%s: body stands along %s, not z; turning it z up", source, up)
     return finish(joints @ up_axis_rotation(up).T, check_fps(fps, file_fps, source), source, smpl=params)
+
+
+def read(path: Path, options: ImportOptions) -> HumanMotion:
+    """The AMASS entry of :data:`harmon.motion.importers.IMPORTERS`."""
+    return load_amass(path, smpl_model=options.smpl_model, fps=options.fps)

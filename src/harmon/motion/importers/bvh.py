@@ -19,7 +19,7 @@ from harmon.errors import InputError
 from harmon.motion.canonical import detect_up_axis, up_axis_rotation
 from harmon.motion.importers.bvh_map import BvhMapping, resolve_mapping
 from harmon.motion.importers.bvh_reader import BvhClip, read_bvh
-from harmon.motion.importers.common import check_fps, finish
+from harmon.motion.importers.common import ImportOptions, check_fps, finish
 from harmon.skeleton import INDEX, JOINT_NAMES
 from harmon.types import HumanMotion
 
@@ -84,3 +84,8 @@ def load_bvh(
     if abs(file_fps - round(file_fps)) < 0.01:
         file_fps = float(round(file_fps))  # "Frame Time: 0.0333333" means 30 Hz
     return finish(joints_zup, check_fps(fps, file_fps, clip.source), clip.source)
+
+
+def read(path: Path, options: ImportOptions) -> HumanMotion:
+    """The BVH entry of :data:`harmon.motion.importers.IMPORTERS`."""
+    return load_bvh(path, bvh_map=options.bvh_map, fps=options.fps)

@@ -18,6 +18,7 @@ import numpy as np
 
 from harmon.errors import InputError, MotionFormatError
 from harmon.geometry import euler_to_matrix
+from harmon.io.sniff import KINDS, sniff
 
 _POSITION = {"xposition": 0, "yposition": 1, "zposition": 2}
 _ROTATION = {"xrotation": "x", "yrotation": "y", "zrotation": "z"}
@@ -154,6 +155,9 @@ def read_bvh(path: Path | str) -> BvhClip:
     source = str(path)
     if not path.is_file():
         raise InputError(source, "no such BVH file")
+    kind = sniff(path)
+    if kind not in ("bvh", "text"):
+        raise _fail(source, f"is {KINDS[kind]}, not a BVH file")
     text = path.read_text(encoding="utf-8-sig", errors="replace")
     match = re.search(r"^\s*MOTION\s*$", text, flags=re.MULTILINE)
     if match is None:

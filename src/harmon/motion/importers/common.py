@@ -3,17 +3,36 @@
 from __future__ import annotations
 
 import logging
+import pickle
 import zipfile
+from dataclasses import dataclass, field, fields
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
 from harmon.errors import InputError, MotionFormatError
+from harmon.io.sniff import KINDS, sniff
 from harmon.motion.canonical import canonicalize
 from harmon.skeleton import NUM_JOINTS
 from harmon.types import HumanMotion, SmplParams
 
 log = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True)
+class ImportOptions:
+    """What an importer may be told besides the path (None: not given)."""
+
+    sample: int | None = None  # which MDM sample (default 0)
+    smpl_model: Path | str | None = None  # SMPL model .npz (AMASS)
+    bvh_map: Path | str | dict[str, Any] | None = None  # preset name, JSON file or dict (BVH)
+    fps: float | None = None  # [Hz] overrides the file's frame rate (or the format's default)
+    array: np.ndarray | None = field(default=None, repr=False)  # the file's array, when already read
+
+    def given(self) -> list[str]:
+        """The names of the options that were given (``array`` aside)."""
+        return [f.name for f in fields(self) if f.name != "array" and getattr(self, f.name) is not None]
 
 
 def existing_file(path: Path | str, what: str = "motion file") -> Path:
@@ -23,15 +42,27 @@ def existing_file(path: Path | str, what: str = "motion file") -> Path:
     return path
 
 
+def require_kind(path: Path, kind: str, expected: str) -> None:
+    """A :class:`MotionFormatError` naming what ``path`` is when it is not a file of ``kind``."""
+    found = sniff(path)
+    if found != kind:
+        raise MotionFormatError(str(path), f"is {KINDS[found]}, not {expected}")
+
+
 def load_npy(path: Path, allow_pickle: bool = False):
-    """``np.load`` with every failure turned into a one-line :class:`MotionFormatError`."""
+    """``np.load`` of a ``.npy`` file with every failure turned into a one-line :class:`MotionFormatError`.
+
+    Only a file that begins like a ``.npy`` is read (``allow_pickle`` then allows its object arrays,
+    never a bare pickle).
+    """
+    require_kind(path, "npy", "a NumPy .npy array")
     try:
         return np.load(path, allow_pickle=allow_pickle)
     except ValueError as exc:
         if not allow_pickle and "pickle" in str(exc).lower():
             raise MotionFormatError(str(path), "holds pickled objects, not a plain array") from None
         raise MotionFormatError(str(path), f"cannot be read as a .npy array ({exc})") from None
-    except (OSError, EOFError, zipfile.BadZipFile) as exc:
+    except (OSError, EOFError, zipfile.BadZipFile, pickle.UnpicklingError, AttributeError, ImportError) as exc:
         raise MotionFormatError(str(path), f"cannot be read (truncated or not numpy: {exc})") from None
 
 

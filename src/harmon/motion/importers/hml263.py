@@ -20,7 +20,7 @@ import numpy as np
 from harmon.errors import MotionFormatError
 from harmon.geometry import quat_conjugate, quat_rotate
 from harmon.motion.canonical import yup_to_zup
-from harmon.motion.importers.common import check_finite, check_fps, existing_file, finish, load_npy
+from harmon.motion.importers.common import ImportOptions, check_finite, check_fps, existing_file, finish, load_npy
 from harmon.skeleton import NUM_JOINTS
 from harmon.types import HumanMotion
 
@@ -81,3 +81,8 @@ def load_hml263(
         features = features + np.asarray(mean, dtype=np.float64)
     joints_yup = recover_from_ric(features)
     return finish(yup_to_zup(joints_yup), check_fps(fps, DEFAULT_FPS, source), source)
+
+
+def read(path: Path, options: ImportOptions) -> HumanMotion:
+    """The HumanML3D features entry of :data:`harmon.motion.importers.IMPORTERS`."""
+    return load_hml263(path, fps=options.fps, array=options.array)

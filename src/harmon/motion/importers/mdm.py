@@ -13,7 +13,7 @@ import numpy as np
 
 from harmon.errors import InputError, MotionFormatError
 from harmon.motion.canonical import yup_to_zup
-from harmon.motion.importers.common import check_fps, check_joints, existing_file, finish, load_npy
+from harmon.motion.importers.common import ImportOptions, check_fps, check_joints, existing_file, finish, load_npy
 from harmon.skeleton import NUM_JOINTS
 from harmon.types import HumanMotion
 
@@ -56,3 +56,8 @@ def load_mdm(path: Path | str, sample: int = 0, fps: float | None = None) -> Hum
     joints_yup = check_joints(np.moveaxis(motion[sample, :, :, :length], -1, 0), source)  # (T, 22, 3)
     fps = check_fps(fps, DEFAULT_FPS, source)
     return finish(yup_to_zup(joints_yup), fps, f"{source}#{sample}", text=str(texts[sample]))
+
+
+def read(path: Path, options: ImportOptions) -> HumanMotion:
+    """The MDM results entry of :data:`harmon.motion.importers.IMPORTERS`."""
+    return load_mdm(path, sample=options.sample or 0, fps=options.fps)
