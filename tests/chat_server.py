@@ -3,7 +3,9 @@
 ``ChatServer(script)`` serves ``POST /v1/chat/completions``; ``script(role, body, count)``
 returns a ``Reply`` (status, content, delay, headers), where ``role`` is recognised from the
 system prompt, ``body`` is the parsed request and ``count`` how many requests that role had
-before this one. Every request is kept in ``server.requests`` (role, headers, body).
+before this one. Every request is kept in ``server.requests`` (role, headers, body, and the
+``start`` and ``end`` of its answer on the monotonic clock); :meth:`ChatServer.round_trips`
+counts the longest chain of requests each sent after the previous one was answered.
 """
 
 from __future__ import annotations
@@ -71,12 +73,16 @@ class ChatServer:
                 length = int(self.headers.get("content-length", 0))
                 body = json.loads(self.rfile.read(length) or b"{}")
                 role = role_of(body)
+                record = {
+                    "role": role,
+                    "headers": {k.lower(): v for k, v in self.headers.items()},
+                    "body": body,
+                    "start": time.monotonic(),
+                }
                 with server._lock:
                     count = server.counts[role]
                     server.counts[role] += 1
-                    server.requests.append(
-                        {"role": role, "headers": {k.lower(): v for k, v in self.headers.items()}, "body": body}
-                    )
+                    server.requests.append(record)
                     server.in_flight += 1
                     server.max_in_flight = max(server.max_in_flight, server.in_flight)
                 reply = server.script(role, body, count)
@@ -84,6 +90,7 @@ class ChatServer:
                     time.sleep(reply.delay)
                 with server._lock:
                     server.in_flight -= 1
+                    record["end"] = time.monotonic()
                 if reply.raw is not None:
                     payload = reply.raw.encode()
                 elif reply.status == 200:
@@ -112,6 +119,15 @@ class ChatServer:
 
     def roles(self) -> list[str]:
         return [r["role"] for r in self.requests]
+
+    def round_trips(self) -> int:
+        """The longest chain of requests in which each was sent after the one before was answered."""
+        done = sorted((r for r in self.requests if "end" in r), key=lambda r: r["start"])
+        depth: list[int] = []
+        for i, r in enumerate(done):
+            before = [depth[j] for j in range(i) if done[j]["end"] <= r["start"]]
+            depth.append(1 + max(before, default=0))
+        return max(depth, default=0)
 
     def __enter__(self) -> ChatServer:
         self.thread.start()

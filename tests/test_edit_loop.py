@@ -49,7 +49,14 @@ def _adjust(right_at: dict[int, str]) -> str:
     )
 
 
-def script_for(judge_success: list[bool], adjust_cmds: dict[int, str], classify_ok: bool = True, wait: float = 0.0):
+def script_for(
+    judge_success: list[bool],
+    adjust_cmds: dict[int, str],
+    classify_ok: bool = True,
+    wait: float = 0.0,
+    every: float = 0.0,
+):
+    """Scripted answers; ``wait`` [s] delays head, fingers and classify, ``every`` [s] every request."""
     split = {
         "head_motion": "a person looks to the left",
         "hand_motion": "a person gives a thumbs up with the right hand",
@@ -62,6 +69,11 @@ def script_for(judge_success: list[bool], adjust_cmds: dict[int, str], classify_
     fingers = [{"frame": [i, i + 1], "reasoning": "", **_fingers(i < 2)} for i in range(3)]
 
     def script(role, body, n):
+        reply = _answer(role, n)
+        reply.delay = max(reply.delay, every)
+        return reply
+
+    def _answer(role, n):
         if role == "split":
             return Reply("```json\n" + json.dumps(split) + "\n```")
         if role == "head":
@@ -123,7 +135,7 @@ def test_scripted_session_moves_head_fingers_and_raises_the_right_wrist_20cm(rob
         assert motion.column(joint)[t] == pytest.approx(robot.lower[robot.index(joint)], abs=1e-6)
     assert motion.column(robot.spec.fingers["right"]["thumb"])[t] == pytest.approx(0.0, abs=1e-9)
     # the report and the recordings
-    assert server.roles()[0] == "split" and server.roles()[-1] == "judge"
+    assert set(server.roles()[:2]) == {"split", "classify"} and server.roles()[-1] == "judge"
     assert server.roles().count("judge") == 2 and server.roles().count("adjust") == 1
     rounds = result.report["rounds"]
     assert [r["judge"]["success"] for r in rounds] == [False, True]
@@ -171,7 +183,7 @@ def test_loop_stops_after_two_adjustments_and_the_key_is_written_nowhere(robot, 
 
 
 def test_classify_no_skips_the_loop_and_independent_requests_overlap(robot, raised, tmp_path):
-    with ChatServer(script_for([False], {1: "move_up"}, classify_ok=False, wait=0.3)) as server:
+    with ChatServer(script_for([False], {1: "move_up"}, classify_ok=False, every=0.3)) as server:
         result = edit_motion(
             raised.motion, text=TEXT, out_dir=tmp_path, llm="test-vlm", base_url=server.base_url, retarget=raised
         )
@@ -179,7 +191,23 @@ def test_classify_no_skips_the_loop_and_independent_requests_overlap(robot, rais
     arms = robot.indices([*robot.spec.groups["left_arm"], *robot.spec.groups["right_arm"]])
     assert np.allclose(result.motion.joint_pos[:, arms], raised.motion.joint_pos[:, arms])
     assert result.report["rounds"] == [] and "classify" in result.report["adjust_skipped"]
-    assert server.max_in_flight == 3  # head, fingers and classify were asked at the same time
+    assert server.max_in_flight == 2  # classify beside split, then head beside fingers
+    assert server.round_trips() == 2
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("judges", "adjusts", "trips"), [([False, True], {1: "move_up"}, 4), ([False], {1: "move_up"}, 6)]
+)
+def test_one_round_costs_four_round_trips_and_two_rounds_six(robot, raised, tmp_path, judges, adjusts, trips):
+    with ChatServer(script_for(judges, adjusts, every=0.5)) as server:
+        result = edit_motion(
+            raised.motion, text=TEXT, out_dir=tmp_path, llm="test-vlm", base_url=server.base_url, retarget=raised
+        )
+    assert len(server.requests) == 3 + 2 * len(result.report["rounds"])  # split, classify, head, fingers, judge/adjust
+    assert server.round_trips() == trips  # split+classify, head+fingers+judge, then adjust, judge, ...
+    first = json.loads((tmp_path / "agents" / "judge_round0.json").read_text())["messages"][1]["images"]
+    assert first == [f"edit/start/frames/frame_0{k}.png" for k in range(4)]  # the frames the fingers saw
 
 
 def test_flexible_primitives_carry_their_own_distance(robot, raised, tmp_path):

@@ -11,12 +11,14 @@ anything else names a model behind an OpenAI-compatible chat-completions endpoin
 
 from __future__ import annotations
 
+import difflib
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
-from pathlib import Path
-from typing import Any, Literal, Protocol
+from typing import Any, Literal, Protocol, cast
 
-from harmon.errors import UnknownNameError
+from harmon.choices import LlmKind
+from harmon.errors import InputError, UnknownNameError
+from harmon.registry import Registry
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,9 @@ class AgentRequest:
 class ModelBackend(Protocol):
     """Anything that answers an agent request with the text of a reply."""
 
+    label: str  # how the backend is named in recordings and reports (never a key)
+    needs_images: bool  # whether its requests should carry rendered frames
+
     def complete(self, request: AgentRequest) -> str: ...
 
 
@@ -72,50 +77,40 @@ class LlmOptions:
     backoff: float = 1.0  # [s] first wait between tries, doubled each time
 
 
-def _offline(options: LlmOptions, value: str) -> ModelBackend:
-    from harmon.agents.offline import OfflineBackend
-
-    return OfflineBackend()
-
-
-def _replay(options: LlmOptions, value: str) -> ModelBackend:
-    from harmon.agents.replay import ReplayBackend
-
-    return ReplayBackend(Path(value))
-
-
-def _openai(options: LlmOptions, value: str) -> ModelBackend:
-    from harmon.agents.client import OpenAICompatibleBackend
-
-    return OpenAICompatibleBackend(
-        model=value,
-        base_url=options.base_url,
-        timeout=options.timeout,
-        retries=options.retries,
-        backoff=options.backoff,
-    )
+# kind -> "module:factory"; a factory takes (LlmOptions, the value after "kind:") and returns a ModelBackend
+BACKENDS: Registry[Callable[[LlmOptions, str], ModelBackend]] = Registry(
+    "LLM backend",
+    {
+        "offline": "harmon.agents.offline:create",
+        "replay": "harmon.agents.replay:create",
+        "openai": "harmon.agents.client:create",
+    },
+)
+KEYWORDS: tuple[str, ...] = ("offline", "replay")  # --llm words that are not model names
+CHOICES: tuple[str, ...] = ("offline", "replay:DIR", "MODEL", "openai:MODEL")
 
 
-BACKENDS: dict[str, Callable[[LlmOptions, str], ModelBackend]] = {
-    "offline": _offline,
-    "replay": _replay,
-    "openai": _openai,
-}
+def backend_kind(llm: str) -> tuple[LlmKind, str]:
+    """(backend kind, its argument) for an ``--llm`` value; a near-miss of a keyword is refused.
 
-
-def backend_kind(llm: str) -> tuple[str, str]:
-    """(backend name, its argument) for an ``--llm`` value."""
+    ``ofline`` or ``Replay`` is a typo, not a model name: it fails with ``InputError`` (a model
+    really named like that is ``openai:NAME``).
+    """
     text = (llm or "offline").strip()
     kind, sep, value = text.partition(":")
     if sep and kind in BACKENDS:
-        if not value:
-            raise UnknownNameError("LLM", text, ["offline", "replay:DIR", "MODEL", "openai:MODEL"])
-        return kind, value
+        if not value.strip():
+            raise UnknownNameError("LLM", text, CHOICES)
+        return cast(LlmKind, kind), value.strip()
     if text == "offline":
         return "offline", ""
+    near = difflib.get_close_matches(text.lower(), KEYWORDS, n=1, cutoff=0.7)
+    if near:
+        hint = "replay:DIR/agents" if near[0] == "replay" else near[0]
+        raise InputError("--llm", f"{text!r} is not {hint!r}; for a model really named {text!r} write openai:{text}")
     return "openai", text
 
 
 def make_backend(options: LlmOptions) -> ModelBackend:
     kind, value = backend_kind(options.llm)
-    return BACKENDS[kind](options, value)
+    return BACKENDS.create(kind, options, value)

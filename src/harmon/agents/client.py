@@ -18,7 +18,7 @@ import os
 import time
 from typing import Any
 
-from harmon.agents.backend import AgentRequest, Image, Message
+from harmon.agents.backend import AgentRequest, Image, LlmOptions, Message
 from harmon.agents.errors import LlmRequestError
 from harmon.errors import MissingDependencyError
 
@@ -60,6 +60,8 @@ def to_openai_messages(messages: tuple[Message, ...]) -> list[dict[str, Any]]:
 
 class OpenAICompatibleBackend:
     """A model behind an OpenAI-compatible ``/chat/completions`` endpoint."""
+
+    needs_images = True  # a vision-language model looks at the rendered frames
 
     def __init__(
         self,
@@ -135,6 +137,17 @@ class OpenAICompatibleBackend:
             content = choices[0].message.content if choices else None
             return content or ""
         raise AssertionError("unreachable")  # pragma: no cover
+
+
+def create(options: LlmOptions, model: str) -> OpenAICompatibleBackend:
+    """The ``openai`` entry of :data:`harmon.agents.backend.BACKENDS`."""
+    return OpenAICompatibleBackend(
+        model=model,
+        base_url=options.base_url,
+        timeout=options.timeout,
+        retries=options.retries,
+        backoff=options.backoff,
+    )
 
 
 def _describe(exc: Exception, key: str | None) -> str:

@@ -13,10 +13,11 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
-from typing import Literal
+from typing import get_args
 
-Primitives = Literal["fixed", "flexible"]
-PRIMITIVE_MODES: tuple[str, ...] = ("fixed", "flexible")
+from harmon.choices import Primitives
+
+PRIMITIVE_MODES: tuple[str, ...] = get_args(Primitives)
 
 # command -> default distance [m]
 DISTANCES: dict[str, float] = {

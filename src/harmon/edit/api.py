@@ -1,16 +1,18 @@
 """``edit_motion``: the VLM editing stage the pipeline calls (paper Sec. 3.2).
 
-1. ``split`` divides the description into head, hand and body parts.
+1. ``split`` divides the description into head, hand and body parts while ``classify`` decides
+   whether wrist editing can help (it reads the whole description).
 2. At the same time: ``head`` gives head keyframes (from the words, the length and the fps),
    ``fingers`` gives finger poses per interval (from the grid of the starting motion's sampled
-   frames), ``classify`` decides whether wrist editing can help the body part.
-3. If it can, the judge/adjust loop edits the arms (``loop.py``).
+   frames), and the first ``judge`` looks at the starting arms.
+3. If classify said yes, the judge/adjust loop edits the arms (``loop.py``).
 4. Q* = body (edited or as retargeted) + fingers + head.
 
-Files under ``out_dir``: ``agents/*.json`` (every exchange, without images or key) and, when
-frames are rendered, ``edit/roundK/frames.png`` and ``edit/roundK/frames/frame_XX.png`` (what the
-agents were shown). Frames are rendered when a ``renderer`` is passed, and always for a real
-model (which needs pictures); the offline agents read keypoints instead.
+See :mod:`harmon.edit.waves` for why this order. Files under ``out_dir``: ``agents/*.json``
+(every exchange, without images or key) and, when frames are rendered, ``edit/NAME/frames.png``
+and ``edit/NAME/frames/frame_XX.png`` (what the agents were shown: ``start``, ``round1``, ...).
+Frames are rendered when a ``renderer`` is passed, and always for a backend that needs
+pictures (a real model); the offline agents read keypoints instead.
 """
 
 from __future__ import annotations
@@ -18,22 +20,21 @@ from __future__ import annotations
 import logging
 import time
 from collections.abc import Callable
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import Any, cast
 
 from harmon.agents.ask import Recorder
-from harmon.agents.backend import Image, LlmOptions, backend_kind, make_backend
-from harmon.agents.commands import PRIMITIVE_MODES
+from harmon.agents.backend import LlmOptions, make_backend
+from harmon.agents.commands import PRIMITIVE_MODES, Primitives
 from harmon.agents.observation import sample_frames
-from harmon.agents.roles import classify, fingers, head, split
-from harmon.agents.schemas import NOTHING, ClassifyAnswer, FingerInterval, HeadKeyframe, SplitAnswer
+from harmon.agents.schemas import ClassifyAnswer, FingerInterval, HeadKeyframe, SplitAnswer
 from harmon.edit.compose import compose, t_pose_start
-from harmon.edit.fingers import FingerTrajectory, finger_trajectory
-from harmon.edit.head import HeadTrajectory, head_trajectory
-from harmon.edit.loop import MAX_ROUNDS, adjust_loop
+from harmon.edit.fingers import finger_trajectory
+from harmon.edit.head import head_trajectory
+from harmon.edit.loop import MAX_ROUNDS, Dress, LoopResult, adjust_loop
 from harmon.edit.modes import get_mode
+from harmon.edit.waves import FirstWave, Frames, SecondWave, Session, first_wave, is_nothing, second_wave
 from harmon.errors import InputError, UnknownNameError
 from harmon.retarget import RetargetResult
 from harmon.robots import RobotModel, load_robot
@@ -42,7 +43,6 @@ from harmon.types import RobotMotion
 log = logging.getLogger(__name__)
 
 AGENTS_DIR = "agents"
-FRAMES_DIR = "edit"
 
 
 @dataclass(frozen=True)
@@ -56,32 +56,7 @@ class EditResult:
     classify: ClassifyAnswer | None = None
     rounds: tuple[dict[str, Any], ...] = ()
     retarget: RetargetResult | None = field(default=None, repr=False)  # the final body's IK result
-
-
-def _is_nothing(text: str) -> bool:
-    return text.strip().lower().rstrip(".") in (NOTHING, "nothing", "none", "")
-
-
-class _Frames:
-    """Renders the sampled frames of a motion into ``out_dir/edit/NAME`` (or nothing without a renderer)."""
-
-    def __init__(self, out_dir: Path, renderer: Any, frames: int) -> None:
-        self.out_dir = out_dir
-        self.renderer = renderer
-        self.frames = frames
-
-    def __call__(self, motion: RobotMotion, name: str) -> tuple[list[Image], Image | None]:
-        if self.renderer is None:
-            return [], None
-        from harmon.render.outputs import render_motion
-
-        folder = self.out_dir / FRAMES_DIR / name
-        result = render_motion(
-            motion, folder, frames=self.frames, size=self.renderer.size, video=False, renderer=self.renderer
-        )
-        rel = lambda p: str(Path(p).relative_to(self.out_dir))  # noqa: E731
-        images = [Image(png=Path(p).read_bytes(), label=rel(p)) for p in result.frames]
-        return images, Image(png=Path(result.grid).read_bytes(), label=rel(result.grid))
+    notes: tuple[str, ...] = ()  # one line each: a fallback taken (e.g. a replay made for other requests)
 
 
 def edit_motion(
@@ -107,54 +82,43 @@ def edit_motion(
 
     ``retarget`` (the IK result that produced ``motion``) is needed to re-solve the arms; without
     it the arms are left as they are. ``renderer`` a ``harmon.render.scene.MotionRenderer`` to
-    reuse; one is made (and closed) when a real model needs pictures and none is given.
+    reuse; one is made (and closed) when the backend needs pictures and none is given.
     ``progress(done, total)`` is called after each agent step (total: the most steps there can be).
     """
     started = time.perf_counter()
-    spec = get_mode(mode)
+    _check(text, primitives, frames)
+    robot = robot or load_robot(motion.robot)
+    backend = make_backend(LlmOptions(llm=llm, base_url=base_url, timeout=llm_timeout))
+    own = None
+    if renderer is None and backend.needs_images:
+        from harmon.render.scene import MotionRenderer
+
+        renderer = own = MotionRenderer(robot, size=size)
+    try:
+        session = Session(
+            robot=robot,
+            backend=backend,
+            recorder=Recorder(Path(out_dir) / AGENTS_DIR, backend=backend.label),
+            mode=get_mode(mode),
+            primitives=cast(Primitives, primitives),  # checked by _check
+            fps=float(fps or motion.fps),
+            frames=frames,
+            max_rounds=max_rounds,
+            render=Frames(Path(out_dir), renderer, frames),
+        )
+        return _edit(session, motion, text, retarget, _Steps(progress, 2 + 2 * max_rounds), started)
+    finally:
+        if own is not None:
+            own.close()
+
+
+def _check(text: str, primitives: str, frames: int) -> None:
     if primitives not in PRIMITIVE_MODES:
         raise UnknownNameError("primitives", primitives, PRIMITIVE_MODES)
     if not text or not text.strip():
         raise InputError("text", "the motion description is empty")
     if frames < 2:
         raise InputError("frames", f"need at least 2 sampled frames, got {frames}")
-    robot = robot or load_robot(motion.robot)
-    fps = float(fps or motion.fps)
-    out_dir = Path(out_dir)
-    kind, _ = backend_kind(llm)
-    backend = make_backend(LlmOptions(llm=llm, base_url=base_url, timeout=llm_timeout))
-    label = getattr(backend, "label", kind)
-    recorder = Recorder(out_dir / AGENTS_DIR, backend=label)
-    own_renderer = None
-    if renderer is None and kind == "openai":
-        from harmon.render.scene import MotionRenderer
-
-        renderer = own_renderer = MotionRenderer(robot, size=size)
-    try:
-        steps = _Steps(progress, 2 + 2 * max_rounds + 1)
-        result = _edit(
-            motion,
-            text,
-            out_dir,
-            fps,
-            backend,
-            recorder,
-            spec,
-            primitives,
-            retarget,
-            renderer,
-            frames,
-            max_rounds,
-            robot,
-            label,
-            started,
-            steps,
-        )
-        steps.finish()
-        return result
-    finally:
-        if own_renderer is not None:
-            own_renderer.close()
 
 
 class _Steps:
@@ -172,119 +136,126 @@ class _Steps:
             self.progress(self.total, self.total)
 
 
-def _edit(
-    motion,
-    text,
-    out_dir,
-    fps,
-    backend,
-    recorder,
-    spec,
-    primitives,
-    retarget,
-    renderer,
-    frames,
-    max_rounds,
-    robot,
-    label,
-    started,
-    steps,
-) -> EditResult:
-    render = _Frames(out_dir, renderer, frames)
-    start = retarget
-    if spec.t_pose_start:
+def _starting_point(
+    session: Session, motion: RobotMotion, retarget: RetargetResult | None
+) -> tuple[RetargetResult | None, RobotMotion]:
+    """The IK result the arms are re-solved from (if any) and the body the agents start from."""
+    if session.mode.t_pose_start:
         if retarget is None:
             raise InputError("vlm-only mode", "needs the retargeting result (its legs and IK targets)")
-        start = t_pose_start(retarget, robot)
-    elif retarget is not None and retarget.motion is not motion:
+        start = t_pose_start(retarget, session.robot)
+        return start, start.motion
+    if retarget is None:
+        return None, motion
+    if retarget.motion is not motion:
         if retarget.motion.num_frames != motion.num_frames:
             raise InputError("retarget", f"has {retarget.motion.num_frames} frames, the motion {motion.num_frames}")
-        start = replace(retarget, motion=motion)  # edit the motion given; re-solve from its IK targets
-    body0 = start.motion if start is not None else motion
-    sampled = sample_frames(body0.num_frames, frames)
+        retarget = replace(retarget, motion=motion)  # edit the motion given; re-solve from its IK targets
+    return retarget, motion
+
+
+def _dresser(session: Session, second: SecondWave, body: RobotMotion) -> Dress:
+    """body -> body with the head and fingers (Q_b -> Q*)."""
+    n, robot, mode = body.num_frames, session.robot, session.mode
+    sampled = sample_frames(n, session.frames)
+    head = head_trajectory(second.keyframes, n, session.fps, robot) if second.keyframes else None
+    fingers = finger_trajectory(second.intervals, sampled, n, session.fps, robot) if second.intervals else None
+    return lambda motion: compose(motion, robot, head, fingers, zero_head_and_fingers=not mode.head_and_fingers)
+
+
+def _edit(
+    session: Session,
+    motion: RobotMotion,
+    text: str,
+    retarget: RetargetResult | None,
+    steps: _Steps,
+    started: float,
+) -> EditResult:
+    start, body0 = _starting_point(session, motion, retarget)
     seconds: dict[str, float] = {}
-
     stamp = time.perf_counter()
-    parts = split(backend, text, recorder)
-    seconds["split"] = time.perf_counter() - stamp
+    first = first_wave(session, text, body0)
+    seconds["split_classify"], stamp = time.perf_counter() - stamp, time.perf_counter()
     steps.step()
-    want_head = spec.head_and_fingers and not _is_nothing(parts.head_motion)
-    want_fingers = spec.head_and_fingers and not _is_nothing(parts.hand_motion)
-    want_adjust = spec.adjust and not _is_nothing(parts.body_motion)
-    stamp = time.perf_counter()
-    _, grid = render(body0, "start") if want_fingers else ([], None)
-    with ThreadPoolExecutor(max_workers=3) as pool:
-        head_job = pool.submit(head, backend, parts.head_motion, body0.num_frames, fps, recorder) if want_head else None
-        finger_job = (
-            pool.submit(
-                fingers, backend, parts.hand_motion, body0.num_frames, len(sampled), grid, recorder, sampled.tolist()
-            )
-            if want_fingers
-            else None
+    second = second_wave(session, first, body0, can_adjust=start is not None)
+    seconds["head_fingers_judge"], stamp = time.perf_counter() - stamp, time.perf_counter()
+    steps.step()
+    dress = _dresser(session, second, body0)
+    loop = None
+    if second.judged is not None and start is not None:
+        loop = adjust_loop(
+            start,
+            text=first.parts.body_motion,
+            backend=session.backend,
+            robot=session.robot,
+            dress=dress,
+            render=session.render,
+            frames=session.frames,
+            primitives=session.primitives,
+            recorder=session.recorder,
+            max_rounds=session.max_rounds,
+            on_step=steps.step,
+            first=second.judged,
         )
-        classify_job = pool.submit(classify, backend, parts.body_motion, recorder) if want_adjust else None
-        keyframes = head_job.result() if head_job else []
-        intervals = finger_job.result() if finger_job else []
-        verdict = classify_job.result() if classify_job else None
-    seconds["head_fingers_classify"] = time.perf_counter() - stamp
-    steps.step()
+        seconds["adjust_loop"] = time.perf_counter() - stamp
+    steps.finish()
+    final = loop.result if loop is not None and loop.adjusted else start
+    return _result(session, body0, first, second, loop, dress, final, seconds, started)
 
-    head_traj: HeadTrajectory | None = head_trajectory(keyframes, body0.num_frames, fps, robot) if keyframes else None
-    finger_traj: FingerTrajectory | None = (
-        finger_trajectory(intervals, sampled, body0.num_frames, fps, robot) if intervals else None
-    )
-    zero = not spec.head_and_fingers
 
-    def dress(body: RobotMotion) -> RobotMotion:
-        return compose(body, robot, head_traj, finger_traj, zero_head_and_fingers=zero)
-
-    report: dict[str, Any] = {
-        "mode": spec.name,
-        "llm": label,
-        "primitives": primitives,
-        "frames": sampled.tolist(),
-        "split": parts.model_dump(),
-        "head": {"keyframes": [k.model_dump() for k in keyframes]} if keyframes else None,
-        "fingers": {"intervals": [i.model_dump(mode="json") for i in intervals]} if intervals else None,
-        "classify": verdict.model_dump() if verdict else None,
-    }
-    body, final_result, rounds, success, adjusted = body0, start, [], None, False
-    if verdict is not None and verdict.judge:
-        if start is None:
-            report["adjust_skipped"] = "no retargeting result to re-solve the arms with"
-        else:
-            stamp = time.perf_counter()
-            loop = adjust_loop(
-                start,
-                text=parts.body_motion,
-                backend=backend,
-                robot=robot,
-                dress=dress,
-                render=render,
-                frames=frames,
-                primitives=primitives,
-                recorder=recorder,
-                max_rounds=max_rounds,
-                on_step=steps.step,
-            )
-            seconds["adjust_loop"] = time.perf_counter() - stamp
-            rounds, success, adjusted = loop.rounds, loop.success, loop.adjusted
-            if adjusted:
-                body, final_result = loop.result.motion, loop.result
-    elif spec.adjust and verdict is not None:
-        report["adjust_skipped"] = "classify: wrist editing cannot help this description"
-    report.update({"rounds": rounds, "success": success, "adjusted": adjusted})
-    final = dress(body)
+def _result(
+    session: Session,
+    body0: RobotMotion,
+    first: FirstWave,
+    second: SecondWave,
+    loop: LoopResult | None,
+    dress: Dress,
+    final: RetargetResult | None,
+    seconds: dict[str, float],
+    started: float,
+) -> EditResult:
+    adjusted = loop is not None and loop.adjusted
+    body = loop.result.motion if loop is not None and adjusted else body0
+    report = _report(session, body0, first, second, loop)
     seconds["total"] = time.perf_counter() - started
     report["seconds"] = {k: round(v, 3) for k, v in seconds.items()}
+    notes = tuple(getattr(session.backend, "notes", ()))
+    report["notes"] = list(notes)
     return EditResult(
-        motion=final,
+        motion=dress(body),
         body=body,
         report=report,
-        split=parts,
-        head_keyframes=tuple(keyframes),
-        finger_intervals=tuple(intervals),
-        classify=verdict,
-        rounds=tuple(rounds),
-        retarget=final_result,
+        split=first.parts,
+        head_keyframes=tuple(second.keyframes),
+        finger_intervals=tuple(second.intervals),
+        classify=first.verdict,
+        rounds=tuple(loop.rounds if loop else ()),
+        retarget=final,
+        notes=notes,
     )
+
+
+def _report(
+    session: Session, body0: RobotMotion, first: FirstWave, second: SecondWave, loop: LoopResult | None
+) -> dict[str, Any]:
+    verdict = first.verdict
+    report: dict[str, Any] = {
+        "mode": session.mode.name,
+        "llm": session.backend.label,
+        "primitives": session.primitives,
+        "frames": sample_frames(body0.num_frames, session.frames).tolist(),
+        "split": first.parts.model_dump(),
+        "head": {"keyframes": [k.model_dump() for k in second.keyframes]} if second.keyframes else None,
+        "fingers": {"intervals": [i.model_dump(mode="json") for i in second.intervals]} if second.intervals else None,
+        "classify": verdict.model_dump() if verdict else None,
+    }
+    if verdict is not None and not verdict.judge:
+        report["adjust_skipped"] = "classify: wrist editing cannot help this description"
+    elif verdict is not None and is_nothing(first.parts.body_motion):
+        report["adjust_skipped"] = "split: the description has no body motion to adjust"
+    elif verdict is not None and second.judged is None:
+        report["adjust_skipped"] = "no retargeting result to re-solve the arms with"
+    report["rounds"] = list(loop.rounds) if loop else []
+    report["success"] = loop.success if loop else None
+    report["adjusted"] = bool(loop and loop.adjusted)
+    return report

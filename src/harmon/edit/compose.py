@@ -36,7 +36,6 @@ def with_joints(
         root_quat=motion.root_quat,
         text=motion.text,
         source=source if source is not None else motion.source,
-        meta=dict(motion.meta),
     )
 
 

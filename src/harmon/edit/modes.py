@@ -10,8 +10,12 @@
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import get_args
 
+from harmon.choices import EditMode
 from harmon.errors import UnknownNameError
+
+EDIT_MODES: tuple[str, ...] = get_args(EditMode)
 
 
 @dataclass(frozen=True)
@@ -32,5 +36,5 @@ MODES: dict[str, Mode] = {
 
 def get_mode(name: str) -> Mode:
     if name not in MODES:
-        raise UnknownNameError("editing mode", name, MODES)
+        raise UnknownNameError("editing mode", name, [*MODES, "none"])
     return MODES[name]

@@ -76,3 +76,8 @@ def split_answer(text: str) -> dict[str, str]:
             hand.append((c, _sentence(c, add_timing=True)))
         body.append((c, _sentence(c, add_timing=False)))
     return {"head_motion": _join(head), "hand_motion": _join(hand), "body_motion": _join(body)}
+
+
+def body_part(text: str) -> str:
+    """The body description the split role gives for ``text`` (what classify judges)."""
+    return split_answer(text)["body_motion"].strip() or NOTHING

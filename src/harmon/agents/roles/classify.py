@@ -8,11 +8,12 @@ from harmon.agents.prompts import prompt
 from harmon.agents.schemas import ClassifyAnswer
 
 
-def classify(backend: ModelBackend, body_text: str, recorder: Recorder | None = None) -> ClassifyAnswer:
+def classify(backend: ModelBackend, text: str, recorder: Recorder | None = None) -> ClassifyAnswer:
+    """The verdict on the whole description ``text`` (it needs no split, so it is asked beside it)."""
     request = AgentRequest(
         role="classify",
         name="classify",
-        messages=(Message("system", (prompt("classify"),)), Message("user", (f"Human motion: {body_text}",))),
-        context={"text": body_text},
+        messages=(Message("system", (prompt("classify"),)), Message("user", (f"Human motion: {text}",))),
+        context={"text": text},
     )
     return ask(backend, request, ClassifyAnswer, recorder)
