@@ -5,7 +5,7 @@ Conventions everywhere: metres, radians, z up, quaternions wxyz.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -79,7 +79,6 @@ class RobotMotion:
     root_quat: np.ndarray  # (T, 4) wxyz
     text: str = ""
     source: str = ""
-    meta: dict = field(default_factory=dict, compare=False)
 
     def __post_init__(self) -> None:
         joint_pos = np.asarray(self.joint_pos, dtype=np.float64)

@@ -14,16 +14,17 @@ from pathlib import Path
 
 import numpy as np
 
-from harmon.errors import InputError, UnknownNameError
-from harmon.execute.adapters import BACKENDS, DRY_RUN_LOG, make_adapter, stream_plan
+from harmon.errors import InputError
+from harmon.execute.adapters import ADAPTERS, RobotAdapter, make_adapter, stream_plan
 from harmon.execute.balance import balance_report
 from harmon.execute.collisions import CollisionReport, check_self_collisions
 from harmon.execute.exporters import export_plan
 from harmon.execute.plan import ExecutionPlan, PlanConfig, plan_execution
 from harmon.execute.simulate import SimResult, simulate_plan
 from harmon.io.atomic import atomic_output_dir
+from harmon.io.config import CONFIG_FILE, write_config
 from harmon.io.report import Report
-from harmon.robots.model import load_robot
+from harmon.robots.model import RobotModel, load_robot
 from harmon.types import RobotMotion
 
 log = logging.getLogger(__name__)
@@ -31,6 +32,7 @@ log = logging.getLogger(__name__)
 EXECUTE_DIR = "execute"
 REPORT_FILE = "report.json"
 SIM_DIR = "sim"
+MIN_RATE, MAX_RATE = 1.0, 1000.0  # [Hz] control rates accepted
 
 Progress = Callable[[str, int, int], None]  # (stage, done, total)
 
@@ -70,6 +72,13 @@ def _locomotion_summary(plan: ExecutionPlan) -> dict:
     }
 
 
+def check_options(backend: str, rate: float) -> None:
+    """Refuse an unknown robot backend or a control rate out of range, before any work."""
+    ADAPTERS.check(backend)
+    if not (np.isfinite(rate) and MIN_RATE <= rate <= MAX_RATE):
+        raise InputError("--rate", f"control rate must be between {MIN_RATE:g} and {MAX_RATE:g} Hz, got {rate}")
+
+
 def execute_motion(
     motion: RobotMotion,
     out_dir: Path,
@@ -82,78 +91,118 @@ def execute_motion(
     realtime: bool | None = None,
     config: PlanConfig | None = None,
     progress: Progress | None = None,
+    force: bool = False,
 ) -> ExecuteResult:
     """Run the execution stage on ``motion``; writes ``out_dir/execute/`` (see the module docstring).
 
-    ``realtime``: pace the stream on the wall clock (default: only for hardware backends; the
-    dry-run backend then also measures how late each tick was sent).
+    ``realtime``: pace the stream on the wall clock (default: as the backend declares, i.e. for
+    hardware; the dry-run backend paced also measures how late each tick was sent).
     """
-    if backend not in BACKENDS:
-        raise UnknownNameError("robot backend", backend, BACKENDS)
-    if not (np.isfinite(rate) and 1.0 <= rate <= 1000.0):
-        raise InputError("--rate", f"control rate must be between 1 and 1000 Hz, got {rate}")
+    check_options(backend, rate)
+    settings = dict(rate=rate, sim=sim, backend=backend, video=video, backend_options=backend_options or {})
     config = replace(config or PlanConfig(), rate=float(rate))
     robot = load_robot(motion.robot)
+    report = _start_report(robot.spec.name, motion)
+    step = _Steps(progress)
+    plan = _plan(report, motion, robot, config)
+    step()
+    executed = plan.whole_body_motion(text=motion.text, source=motion.source)
+    final = Path(out_dir) / EXECUTE_DIR
+    with atomic_output_dir(final, force=force) as tmp:
+        adapter = make_adapter(backend, plan, log_dir=tmp, **(backend_options or {}))
+        adapter.check_plan(plan)
+        collisions = _checks(report, robot, executed, plan)
+        step()
+        simulation = _simulate(report, plan, robot, tmp, video) if sim else None
+        step()
+        with report.stage("export"):
+            files = export_plan(plan, robot, tmp)
+        step()
+        _stream(report, adapter, plan, adapter.realtime if realtime is None else realtime)
+        step()
+        report.set("exports", _exports_summary(plan, files))
+        report.write(tmp / REPORT_FILE)
+        write_config(tmp, "execute", {"source": motion.source, **settings, "plan": config})
+        written = _written(final, files, adapter, simulation)
+    if simulation is not None and simulation.video is not None:
+        simulation = replace(simulation, video=final / SIM_DIR / simulation.video.name)
+    return ExecuteResult(final, plan, collisions, simulation, written, report.to_dict())
+
+
+class _Steps:
+    """Reports ``execute`` progress after each of the five steps."""
+
+    def __init__(self, progress: Progress | None) -> None:
+        self.progress, self.done = progress, 0
+
+    def __call__(self) -> None:
+        self.done += 1
+        if self.progress:
+            self.progress("execute", self.done, 5)
+
+
+def _start_report(robot: str, motion: RobotMotion) -> Report:
     report = Report()
-    report.set("robot", robot.spec.name)
+    report.set("robot", robot)
     report.set(
         "source_motion",
         {"frames": motion.num_frames, "fps": motion.fps, "duration_s": round(motion.duration, 4), "text": motion.text},
     )
+    return report
 
-    def step(done: int) -> None:
-        if progress:
-            progress("execute", done, 5)
 
+def _plan(report: Report, motion: RobotMotion, robot: RobotModel, config: PlanConfig) -> ExecutionPlan:
     with report.stage("plan"):
         plan = plan_execution(motion, robot, config)
-    step(1)
     report.set("rate_hz", plan.rate)
     report.set("locomotion", _locomotion_summary(plan))
     report.set("safety", plan.safety_report())
-    executed = plan.whole_body_motion(text=motion.text, source=motion.source)
-    final = Path(out_dir) / EXECUTE_DIR
-    with atomic_output_dir(final) as tmp:
-        adapter = make_adapter(backend, plan, log_dir=tmp, **(backend_options or {}))
-        adapter.check_plan(plan)
-        with report.stage("collisions"):
-            collisions = check_self_collisions(executed)
-        report.set("self_collisions", collisions.summary())
-        with report.stage("balance"):
-            report.set("balance", balance_report(robot, executed, plan.locomotion.segments))
-        step(2)
-        simulation = None
-        if sim:
-            with report.stage("simulate"):
-                simulation = simulate_plan(plan, robot, out_dir=tmp / SIM_DIR, video=video)
-            report.set("simulation", simulation.summary())
-        step(3)
-        with report.stage("export"):
-            files = export_plan(plan, robot, tmp)
-        step(4)
-        with report.stage("stream"):
-            with adapter:
-                paced = backend != "dry-run" if realtime is None else realtime
-                stats = stream_plan(adapter, plan, realtime=paced)
-            report.set("backend", {**adapter.summary(), "stream": stats.as_dict()})
-        step(5)
-        report.set(
-            "exports",
-            {
-                "files": {k: p.name for k, p in files.items()},
-                "joint_order": list(plan.joints.joint_names),
-                "upper_body_joints": list(plan.upper_body.joint_names),
-                "motion_csv_fps": plan.rate,
-                "motion_csv_columns": ["x", "y", "z", "qx", "qy", "qz", "qw", *plan.joints.joint_names],
-            },
-        )
-        report.write(tmp / REPORT_FILE)
-        written = {k: final / p.name for k, p in files.items()}
-        written["report"] = final / REPORT_FILE
-        if backend == "dry-run":
-            written["dry_run_log"] = final / DRY_RUN_LOG
-        if sim and simulation is not None and simulation.video is not None:
-            written["sim_video"] = final / SIM_DIR / simulation.video.name
+    return plan
+
+
+def _checks(report: Report, robot: RobotModel, executed: RobotMotion, plan: ExecutionPlan) -> CollisionReport:
+    """Self-collisions and standing balance of the motion as it will be executed."""
+    with report.stage("collisions"):
+        collisions = check_self_collisions(executed)
+    report.set("self_collisions", collisions.summary())
+    with report.stage("balance"):
+        report.set("balance", balance_report(robot, executed, plan.locomotion.segments))
+    return collisions
+
+
+def _simulate(report: Report, plan: ExecutionPlan, robot: RobotModel, tmp: Path, video: bool) -> SimResult:
+    with report.stage("simulate"):
+        simulation = simulate_plan(plan, robot, out_dir=tmp / SIM_DIR, video=video)
+    report.set("simulation", simulation.summary())
+    return simulation
+
+
+def _stream(report: Report, adapter: RobotAdapter, plan: ExecutionPlan, paced: bool) -> None:
+    with report.stage("stream"):
+        with adapter:
+            stats = stream_plan(adapter, plan, realtime=paced)
+        report.set("backend", {**adapter.summary(), "stream": stats.as_dict()})
+
+
+def _exports_summary(plan: ExecutionPlan, files: dict[str, Path]) -> dict:
+    return {
+        "files": {k: p.name for k, p in files.items()},
+        "joint_order": list(plan.joints.joint_names),
+        "upper_body_joints": list(plan.upper_body.joint_names),
+        "motion_csv_fps": plan.rate,
+        "motion_csv_columns": ["x", "y", "z", "qx", "qy", "qz", "qw", *plan.joints.joint_names],
+    }
+
+
+def _written(
+    final: Path, files: dict[str, Path], adapter: RobotAdapter, simulation: SimResult | None
+) -> dict[str, Path]:
+    """Where the files will be once the temporary folder became ``final``."""
+    written = {k: final / p.name for k, p in files.items()}
+    written["report"] = final / REPORT_FILE
+    written["config"] = final / CONFIG_FILE
+    if adapter.log_file:
+        written[f"{adapter.name.replace('-', '_')}_log"] = final / adapter.log_file
     if simulation is not None and simulation.video is not None:
-        simulation = replace(simulation, video=final / SIM_DIR / simulation.video.name)
-    return ExecuteResult(final, plan, collisions, simulation, written, report.to_dict())
+        written["sim_video"] = final / SIM_DIR / simulation.video.name
+    return written

@@ -1,20 +1,36 @@
-"""Robot backends for the execution stage, by name: ``dry-run`` and ``grx`` (optional extra)."""
+"""Robot backends for the execution stage, by name: ``dry-run`` and ``grx`` (optional extra).
+
+Each backend module has a ``create(plan, log_dir, **options)`` factory; a backend declares what
+it does as class attributes (``realtime``: paced on the wall clock by default; ``log_file``: the
+file it writes into ``log_dir``), so the stage never asks for a backend by name.
+"""
 
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
 
-from harmon.errors import UnknownNameError
+from harmon.choices import BackendName
 from harmon.execute.adapters.base import AdapterError, DeviceNotConnectedError, RobotAdapter, UnsupportedCommandError
 from harmon.execute.adapters.player import StreamStats, stream_plan
 from harmon.execute.plan import ExecutionPlan
+from harmon.registry import Registry
 
-BACKENDS: tuple[str, ...] = ("dry-run", "grx")
-DRY_RUN_LOG = "dry_run.jsonl"
+ADAPTERS: Registry[Any] = Registry(
+    "robot backend",
+    {
+        "dry-run": "harmon.execute.adapters.dry_run:create",
+        "grx": "harmon.execute.adapters.grx:create",
+    },
+)
+BACKENDS: tuple[str, ...] = tuple(ADAPTERS)
+DRY_RUN_LOG = "dry_run.jsonl"  # the dry-run backend's log_file
 
 __all__ = [
+    "ADAPTERS",
     "BACKENDS",
     "AdapterError",
+    "BackendName",
     "DeviceNotConnectedError",
     "RobotAdapter",
     "StreamStats",
@@ -24,20 +40,10 @@ __all__ = [
 ]
 
 
-def make_adapter(backend: str, plan: ExecutionPlan, *, log_dir: Path | None = None, **options) -> RobotAdapter:
+def make_adapter(backend: str, plan: ExecutionPlan, *, log_dir: Path | None = None, **options: Any) -> RobotAdapter:
     """The adapter named ``backend`` for ``plan`` (not yet connected).
 
     ``dry-run``: logs into ``log_dir/dry_run.jsonl``. ``grx``: Fourier's GRx client over Zenoh;
     options ``server_ip`` and ``namespace`` (needs the ``grx`` extra).
     """
-    if backend == "dry-run":
-        from harmon.execute.adapters.dry_run import DryRunAdapter
-
-        limits = plan.limits.subset(plan.upper_body.joint_names)
-        log_path = Path(log_dir) / DRY_RUN_LOG if log_dir is not None else None
-        return DryRunAdapter(limits, plan.locomotion.limits, plan.rate, log_path)
-    if backend == "grx":
-        from harmon.execute.adapters.grx import GrxAdapter
-
-        return GrxAdapter(plan.rate, **options)
-    raise UnknownNameError("robot backend", backend, BACKENDS)
+    return ADAPTERS.create(backend, plan, log_dir, **options)

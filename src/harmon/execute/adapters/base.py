@@ -45,6 +45,8 @@ class RobotAdapter(ABC):
 
     name: str = "robot"
     supports_locomotion: bool = True
+    realtime: bool = True  # paced on the wall clock unless asked otherwise (hardware)
+    log_file: str | None = None  # the file this backend writes into its log folder, if any
 
     def __init__(self, joint_names: tuple[str, ...], rate: float) -> None:
         self.joint_names = tuple(joint_names)  # order of the positions passed to send_upper_body

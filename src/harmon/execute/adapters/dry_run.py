@@ -16,6 +16,7 @@ import numpy as np
 
 from harmon.execute.adapters.base import RobotAdapter
 from harmon.execute.locomotion import LocomotionLimits
+from harmon.execute.plan import ExecutionPlan
 from harmon.execute.safety import REL_TOL, JointLimits
 
 log = logging.getLogger(__name__)
@@ -23,8 +24,13 @@ log = logging.getLogger(__name__)
 TIMING_TOL = 1e-6  # [s] allowed deviation of a timestamp step from the control period
 
 
+LOG_FILE = "dry_run.jsonl"
+
+
 class DryRunAdapter(RobotAdapter):
     name = "dry-run"
+    realtime = False  # nothing to keep pace with; ``realtime=True`` measures how late ticks would be
+    log_file = LOG_FILE
 
     def __init__(self, limits: JointLimits, locomotion: LocomotionLimits, rate: float, log_path: Path | None) -> None:
         super().__init__(limits.names, rate)
@@ -133,3 +139,10 @@ class DryRunAdapter(RobotAdapter):
             "stopped": self.stopped,
             "log": self.log_path.name if self.log_path else None,
         }
+
+
+def create(plan: ExecutionPlan, log_dir: Path | None = None) -> DryRunAdapter:
+    """The ``dry-run`` entry of :data:`harmon.execute.adapters.ADAPTERS`: limits from ``plan``."""
+    limits = plan.limits.subset(plan.upper_body.joint_names)
+    log_path = Path(log_dir) / LOG_FILE if log_dir is not None else None
+    return DryRunAdapter(limits, plan.locomotion.limits, plan.rate, log_path)

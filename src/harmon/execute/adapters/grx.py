@@ -23,6 +23,10 @@ What this adapter does:
 from __future__ import annotations
 
 import logging
+import threading
+from collections.abc import Callable
+from pathlib import Path
+from typing import Any, TypeVar
 
 import numpy as np
 
@@ -30,6 +34,7 @@ from harmon.errors import MissingDependencyError
 from harmon.execute.adapters.base import AdapterError, RobotAdapter, UnsupportedCommandError
 
 log = logging.getLogger(__name__)
+T = TypeVar("T")
 
 # GRx joint order (32) as URDF joint names of the GR1T1
 GRX_JOINTS: tuple[str, ...] = (
@@ -69,6 +74,29 @@ GRX_JOINTS: tuple[str, ...] = (
 UPPER_START = 12  # ControlGroup.UPPER_EXTENDED = (12, 20): waist, head, arms
 STREAMED: tuple[str, ...] = GRX_JOINTS[UPPER_START:]
 ZERO = 1e-9  # walking commands below this are "stand"
+CONNECT_S = 15.0  # [s] longest wait for the client to reach the server (it gives up after ~1.5 s itself)
+CLOSE_S = 3.0  # [s] longest wait for the Zenoh session to close
+
+
+def _within(seconds: float, what: str, fn: Callable[[], T]) -> T:
+    """``fn()`` run in a helper thread; an ``AdapterError`` if it takes longer than ``seconds``."""
+    done: list[T] = []
+    failed: list[BaseException] = []
+
+    def run() -> None:
+        try:
+            done.append(fn())
+        except BaseException as exc:
+            failed.append(exc)
+
+    worker = threading.Thread(target=run, name=f"grx {what}", daemon=True)
+    worker.start()
+    worker.join(seconds)
+    if worker.is_alive():
+        raise AdapterError(f"grx: {what} did not finish within {seconds:g} s")
+    if failed:
+        raise failed[0]
+    return done[0]
 
 
 class GrxAdapter(RobotAdapter):
@@ -104,18 +132,22 @@ class GrxAdapter(RobotAdapter):
     def connect(self) -> None:
         try:
             from fourier_grx_client import RobotClient
+            from loguru import logger
         except ImportError as exc:
             raise MissingDependencyError(
                 "the grx robot backend", "pip install 'harmon[grx]' (fourier-grx-client)"
             ) from exc
+        logger.disable("fourier_grx_client")  # it prints its own line; the AdapterError says it once
         try:
-            self._client = RobotClient(namespace=self.namespace, server_ip=self.server_ip)
+            self._client = _within(
+                CONNECT_S, "connecting", lambda: RobotClient(namespace=self.namespace, server_ip=self.server_ip)
+            )
         except Exception as exc:  # the client raises its own ConnectionError subclass
             raise AdapterError(
                 f"grx: no robot server at {self.server_ip} (namespace {self.namespace!r}): {exc}"
             ) from None
         if self._client.joint_positions is None or np.ndim(self._client.joint_positions) == 0:
-            self._client.close()
+            self.disconnect()
             raise AdapterError(f"grx: the server at {self.server_ip} publishes no joint states")
         if self.enable:
             self._client.enable()
@@ -140,10 +172,14 @@ class GrxAdapter(RobotAdapter):
         self._client.abort()
 
     def disconnect(self) -> None:
-        if self._client is not None:
-            self._client.close()
-            self._client = None
-        self._connected = False
+        """Close the client; a Zenoh session that does not close within ``CLOSE_S`` is left behind."""
+        client, self._client, self._connected = self._client, None, False
+        if client is None:
+            return
+        try:
+            _within(CLOSE_S, "closing the session", client.close)
+        except AdapterError as exc:
+            log.warning("%s; going on without it", exc)
 
     def summary(self) -> dict:
         return {
@@ -154,3 +190,8 @@ class GrxAdapter(RobotAdapter):
             "joints": list(self.joint_names),
             "not_sent": "legs (walking controller), hands (separate SDK)",
         }
+
+
+def create(plan: Any, log_dir: Path | None = None, **options: Any) -> GrxAdapter:
+    """The ``grx`` entry of :data:`harmon.execute.adapters.ADAPTERS` (``server_ip``, ``namespace``, ...)."""
+    return GrxAdapter(plan.rate, **options)
