@@ -84,5 +84,5 @@ def test_missing_or_broken_motion_exits_2(tmp_path, capsys):
     np.save(bad / "x.npy", np.zeros(3))
     (bad / "motion.npz").write_bytes(b"not a zip")
     assert main(["execute", str(bad), "--out", str(tmp_path / "o")]) == 2
-    assert "cannot read motion file" in capsys.readouterr().err
+    assert "is a text file, not a Harmon motion.npz" in capsys.readouterr().err
     assert not (tmp_path / "o" / "execute").exists()

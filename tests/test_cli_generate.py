@@ -73,7 +73,7 @@ def test_generate_with_a_model_endpoint_edits_head_and_fingers_and_hides_the_key
     "extra, needle",
     [
         (["--generator", "library"], "--library"),
-        (["--mode", "dreaming"], "editing mode"),
+        (["--mode", "dreaming"], "'dreaming' is not one of 'harmon', 'retarget-only'"),
         (["--duration", "0.1"], "--duration"),
         (["--robot", "gr9"], "gr1t1"),
     ],

@@ -50,7 +50,7 @@ def test_bad_prompt_files_are_one_line_exit_2_and_no_output(tmp_path, capsys, co
         (["--duration", "0.1"], "--duration"),
         (["--generator", "library"], "--library"),
         (["--robot", "nao"], "unknown robot 'nao'"),
-        (["--mode", "vlm"], "unknown editing mode 'vlm'"),
+        (["--mode", "vlm"], "'vlm' is not one of 'harmon', 'retarget-only'"),
     ],
 )
 def test_bad_options_are_one_line_exit_2(tmp_path, capsys, extra, needle):

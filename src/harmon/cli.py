@@ -1,67 +1,80 @@
-"""The ``harmon`` command. Commands live in ``harmon.commands``; this file only wires them.
+"""The ``harmon`` command. Commands live in ``harmon.commands``; this file wires them and ends every run.
 
-Any ``HarmonError`` becomes one line on stderr and exit code 2.
+How a run ends (the same for every command):
+
+- success: exit 0;
+- bad input (any ``HarmonError``, a usage error, a file that cannot be written): one line
+  ``harmon: error: ...`` on stderr, exit 2;
+- a bug: one line ``harmon: internal error: ...``, exit 2;
+- Ctrl-C: one line, exit 130 (SIGTERM: exit 143); the temporary output is removed.
+
+``--debug`` (anywhere on the command line) adds the traceback and the library's debug log.
+Nothing heavy is imported before the handlers are in place, so an early Ctrl-C is handled too.
 """
 
 from __future__ import annotations
 
-import importlib
-import logging
+import signal
 import sys
+from typing import Any
 
-import typer
+from harmon.registry import Registry
 
-from harmon.errors import HarmonError
-
-app = typer.Typer(
-    name="harmon",
-    help="Language to whole-body humanoid motion for the Fourier GR1.",
-    no_args_is_help=True,
-    add_completion=False,
-    pretty_exceptions_enable=False,
+# command name -> "module:attribute": a function (a command) or a typer.Typer (a group of commands)
+COMMANDS: Registry[Any] = Registry(
+    "command",
+    {
+        "generate": "harmon.commands.generate:run",
+        "retarget": "harmon.commands.retarget:run",
+        "render": "harmon.commands.render:run",
+        "execute": "harmon.commands.execute:run",
+        "eval": "harmon.commands.eval:run",
+    },
 )
-
-# command name -> module in harmon.commands defining ``run``
-COMMANDS: dict[str, str] = {
-    "retarget": "retarget",
-    "generate": "generate",
-    "eval": "eval",
-    "execute": "execute",
-    "render": "render",
-}
+DEBUG_FLAG = "--debug"
 
 
-def _register() -> None:
-    for name, module in COMMANDS.items():
-        mod = importlib.import_module(f"harmon.commands.{module}")
-        app.command(name, help=mod.run.__doc__)(mod.run)
+class Terminated(BaseException):
+    """SIGTERM, raised in the main thread so that temporary outputs are removed as for Ctrl-C."""
 
 
-_register()
+def _terminate(signum: int, frame: Any) -> None:
+    raise Terminated()
+
+
+def _split_debug(argv: list[str]) -> tuple[list[str], bool]:
+    """``argv`` without ``--debug`` (before a ``--``), and whether it was there."""
+    end = argv.index("--") if "--" in argv else len(argv)
+    kept = [a for a in argv[:end] if a != DEBUG_FLAG] + argv[end:]
+    return kept, len(kept) != len(argv)
+
+
+def say(kind: str, message: str) -> None:
+    """One line on stderr: ``harmon: KIND: MESSAGE`` (newlines folded)."""
+    print(f"harmon: {kind}: {' '.join(str(message).split())}", file=sys.stderr, flush=True)
 
 
 def main(argv: list[str] | None = None) -> int:
-    logging.basicConfig(level=logging.WARNING, format="%(levelname)s %(name)s: %(message)s")
+    args, debug = _split_debug(list(sys.argv[1:] if argv is None else argv))
+    previous = None
     try:
-        app(args=argv, standalone_mode=False)
-    except HarmonError as exc:
-        print(f"harmon: error: {exc}", file=sys.stderr)
-        return 2
-    except typer.Abort:
-        print("harmon: aborted", file=sys.stderr)
-        return 130
+        if signal.getsignal(signal.SIGTERM) is signal.SIG_DFL:
+            previous = signal.signal(signal.SIGTERM, _terminate)
+    except ValueError:  # not the main thread (a test runner): keep the default
+        pass
+    try:
+        from harmon.commands.app import run_app
+
+        return run_app(args, debug=debug)
     except KeyboardInterrupt:
-        print("harmon: interrupted", file=sys.stderr)
+        say("interrupted", "stopped by Ctrl-C; the unfinished output was removed")
         return 130
-    except Exception as exc:
-        # usage errors of the command-line parser (click's, bundled or not, or typer's Exit)
-        if hasattr(exc, "exit_code") and not hasattr(exc, "format_message"):
-            return int(exc.exit_code or 0)
-        if hasattr(exc, "format_message"):
-            print(f"harmon: error: {exc.format_message()}", file=sys.stderr)
-            return 2
-        raise
-    return 0
+    except Terminated:
+        say("terminated", "stopped by SIGTERM; the unfinished output was removed")
+        return 143
+    finally:
+        if previous is not None:
+            signal.signal(signal.SIGTERM, previous)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -1,7 +1,10 @@
 """The one place Harmon's stages meet: text -> human motion -> robot -> edit -> render -> export.
 
-Commands call these functions; each writes its outputs through a temporary folder that replaces
-``out`` only when everything succeeded.
+Commands call these functions; every option is checked before the first stage runs, and each
+function writes its outputs through a temporary folder that replaces ``out`` only when everything
+succeeded. Besides the outputs: ``report.json`` (what happened, how long, how well, and the notes)
+and ``config.json`` (the resolved options). ``RunResult.notes`` are one line each: what was capped,
+what was not understood, which fallback was taken.
 """
 
 from __future__ import annotations
@@ -15,16 +18,24 @@ from typing import Any
 
 import numpy as np
 
+from harmon.agents.backend import LlmOptions, make_backend
+from harmon.agents.commands import PRIMITIVE_MODES
+from harmon.choices import EditMode, Primitives
+from harmon.edit.modes import EDIT_MODES
+from harmon.errors import UnknownNameError
 from harmon.io.atomic import atomic_output_dir
+from harmon.io.config import write_config
 from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
+from harmon.limits import MAX_DURATION_S
 from harmon.retarget import RetargetResult, retarget
 from harmon.robots import load_robot
-from harmon.types import HumanMotion, RobotMotion
+from harmon.types import HumanMotion, RobotMotion, SmplParams
 
 log = logging.getLogger(__name__)
 
 Progress = Callable[[str, int, int], None]  # (stage, done, total)
+MAX_SHOWN = 6  # phrases listed in the "not understood" note
 
 
 @dataclass(frozen=True)
@@ -36,6 +47,40 @@ class RunResult:
     human: HumanMotion
     report: dict[str, Any]
     files: dict[str, Path] = field(default_factory=dict)
+    notes: tuple[str, ...] = ()  # one line each, also in report.json
+
+
+@dataclass(frozen=True)
+class EditOptions:
+    """The editing stage's options (``mode`` "none" skips it)."""
+
+    mode: EditMode = "harmon"
+    llm: str = "offline"  # offline | replay:DIR/agents | a model name at an OpenAI-compatible endpoint
+    base_url: str | None = None
+    primitives: Primitives = "fixed"
+
+    def check(self) -> None:
+        """Refuse a bad option before any stage runs (the LLM backend is made once to check it)."""
+        if self.mode not in EDIT_MODES:
+            raise UnknownNameError("editing mode", self.mode, EDIT_MODES)
+        if self.primitives not in PRIMITIVE_MODES:
+            raise UnknownNameError("primitives", self.primitives, PRIMITIVE_MODES)
+        if self.mode != "none":
+            make_backend(LlmOptions(llm=self.llm, base_url=self.base_url))
+
+
+@dataclass(frozen=True)
+class ExecuteOptions:
+    """The execution stage's options, for ``harmon generate --execute``."""
+
+    rate: float = 50.0  # [Hz]
+    sim: bool = False
+    backend: str = "dry-run"  # a name in harmon.execute.adapters.ADAPTERS
+
+    def check(self) -> None:
+        from harmon.execute.stage import check_options
+
+        check_options(self.backend, self.rate)
 
 
 def _stage_progress(progress: Progress | None, stage: str) -> Callable[[int, int], None] | None:
@@ -51,9 +96,9 @@ def _write_core(tmp: Path, motion: RobotMotion, human: HumanMotion) -> dict[str,
     return files
 
 
-def _moved(files: dict[str, Path], out: Path) -> dict[str, Path]:
+def _moved(files: dict[str, Path], tmp: Path, out: Path) -> dict[str, Path]:
     """Paths of files written in the temporary folder, once it became ``out``."""
-    return {k: Path(out) / p.name for k, p in files.items()}
+    return {k: Path(out) / p.relative_to(tmp) for k, p in files.items()}
 
 
 def _retarget_stage(
@@ -79,7 +124,18 @@ def _render_stage(tmp: Path, motion: RobotMotion, report: Report, progress: Prog
     with report.stage("render"):
         rendered = render_motion(motion, tmp, progress=_stage_progress(progress, "render"))
     report.set("render", rendered.summary())
-    return {"video": tmp / "video.mp4", "frames": tmp / "frames.png"}
+    files = {"frames": rendered.grid}
+    if rendered.video is not None:
+        files["video"] = rendered.video
+    return files
+
+
+def _finish(tmp: Path, report: Report, command: str, options: dict[str, Any], notes: list[str]) -> dict[str, Path]:
+    """report.json (with the notes) and config.json."""
+    report.set("notes", list(notes))
+    for note in notes:
+        log.info("note: %s", note)
+    return {"report": report.write(tmp / "report.json"), "config": write_config(tmp, command, options)}
 
 
 def retarget_file(
@@ -88,15 +144,17 @@ def retarget_file(
     *,
     robot: str = "gr1t1",
     format: str = "auto",
-    sample: int = 0,
+    sample: int | None = None,
     smpl_model: Path | None = None,
     bvh_map: Path | None = None,
     fps: float | None = None,
     progress: Progress | None = None,
+    force: bool = False,
 ) -> RunResult:
     """Import a human motion file and retarget it onto ``robot``; writes motion.npz, report.json."""
     from harmon.motion import load_motion
 
+    options = dict(source=path, robot=robot, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map)
     report = Report()
     load_robot(robot)  # an unknown robot fails before any work
     with report.stage("import"):
@@ -104,47 +162,45 @@ def retarget_file(
     result = _retarget_stage(human, robot, report, progress, smpl_model=smpl_model)
     report.set("source", str(path))
     report.set("robot", robot)
-    with atomic_output_dir(out) as tmp:
+    with atomic_output_dir(out, force=force) as tmp:
         files = _write_core(tmp, result.motion, human)
-        report.write(tmp / "report.json")
-    return RunResult(
-        out=Path(out), motion=result.motion, human=human, report=report.to_dict(), files=_moved(files, out)
-    )
+        files.update(_finish(tmp, report, "retarget", {**options, "fps": fps}, []))
+    return RunResult(Path(out), result.motion, human, report.to_dict(), _moved(files, tmp, Path(out)))
 
 
-@dataclass(frozen=True)
-class EditOptions:
-    """The editing stage's options (``mode`` "none" skips it)."""
-
-    mode: str = "harmon"  # harmon | retarget-only | vlm-only | no-head-finger | none
-    llm: str = "offline"  # offline | replay:DIR/agents | a model name at an OpenAI-compatible endpoint
-    base_url: str | None = None
-    primitives: str = "fixed"  # fixed | flexible
-
-    def check(self) -> None:
-        from harmon.edit import MODES
-
-        if self.mode != "none" and self.mode not in MODES:
-            from harmon.errors import UnknownNameError
-
-            raise UnknownNameError("editing mode", self.mode, [*MODES, "none"])
+def _trimmed(human: HumanMotion, frames: int) -> HumanMotion:
+    smpl = human.smpl
+    if smpl is not None:
+        smpl = SmplParams(poses=smpl.poses[:frames], trans=smpl.trans[:frames], betas=smpl.betas)
+    return replace(human, joints=human.joints[:frames], smpl=smpl)
 
 
-@dataclass(frozen=True)
-class ExecuteOptions:
-    """The execution stage's options, for ``harmon generate --execute``."""
+def _within_limits(human: HumanMotion, generator: str) -> tuple[HumanMotion, list[str]]:
+    """The motion cut to the longest motion Harmon makes, with a note when it was longer."""
+    if human.duration <= MAX_DURATION_S + 1e-9:
+        return human, []
+    frames = int(np.floor(MAX_DURATION_S * human.fps + 1e-9)) + 1
+    note = f"the {generator} motion lasts {human.duration:.1f} s; it is cut to the {MAX_DURATION_S:g} s maximum"
+    return _trimmed(human, frames), [note]
 
-    rate: float = 50.0  # [Hz]
-    sim: bool = False
-    backend: str = "dry-run"
+
+def _generator_notes(generated: Any) -> list[str]:
+    """The generator's own notes (caps, fallbacks) and what it did not understand."""
+    notes = [str(n) for n in generated.notes]
+    unparsed = [str(p) for p in generated.unparsed]
+    if unparsed:
+        shown = ", ".join(repr(p) for p in unparsed[:MAX_SHOWN])
+        more = f" and {len(unparsed) - MAX_SHOWN} more" if len(unparsed) > MAX_SHOWN else ""
+        notes.append(f"not understood (left out of the motion): {shown}{more}")
+    return notes
 
 
 def _edit_stage(
     tmp: Path, result: RetargetResult, text: str, edit: EditOptions, report: Report, progress: Progress | None
-) -> RobotMotion:
+) -> tuple[RobotMotion, list[str]]:
     if edit.mode == "none":
         report.set("edit", {"mode": "none"})
-        return result.motion
+        return result.motion, []
     from harmon.edit import edit_motion
 
     with report.stage("edit"):
@@ -160,12 +216,12 @@ def _edit_stage(
             progress=_stage_progress(progress, "edit"),
         )
     report.set("edit", edited.report)
-    return edited.motion
+    return edited.motion, list(edited.notes)
 
 
 def _execute_stage(
     tmp: Path, motion: RobotMotion, options: ExecuteOptions, report: Report, progress: Progress | None
-) -> None:
+) -> Path:
     from harmon.execute import execute_motion
 
     with report.stage("execute"):
@@ -178,6 +234,14 @@ def _execute_stage(
             progress=_stage_progress(progress, "execute"),
         )
     report.set("execute", executed.report)
+    return tmp / executed.out_dir.name
+
+
+def _write_plan(tmp: Path, text: str, generator: str, generated: Any) -> Path:
+    plan = {"text": text, "generator": generator, "plan": generated.plan, "unparsed": list(generated.unparsed)}
+    path = tmp / "plan.json"
+    path.write_text(json.dumps(plan, indent=2) + "\n")
+    return path
 
 
 def generate(
@@ -193,33 +257,36 @@ def generate(
     edit: EditOptions | None = None,
     execute: ExecuteOptions | None = None,
     progress: Progress | None = None,
+    force: bool = False,
 ) -> RunResult:
     """Language to robot motion: generate, fit, retarget, edit, (render), (execute); writes ``out``."""
     from harmon.motion.generators import get_generator
 
     edit = edit or EditOptions()
+    options = dict(text=text, generator=generator, generator_options=generator_options or {}, robot=robot)
+    options.update(seed=seed, duration=duration, render=render, edit=edit, execute=execute)
     edit.check()
-    report = Report()
+    if execute is not None:
+        execute.check()
     load_robot(robot)
     backend = get_generator(generator, **(generator_options or {}))
+    report = Report()
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)
-    human = replace(generated.human, text=text, source=generated.human.source or f"generator:{generator}")
+    human, notes = _within_limits(generated.human, generator)
+    human = replace(human, text=text, source=human.source or f"generator:{generator}")
+    notes += _generator_notes(generated)
     report.set("text", text)
     report.set("generator", generator)
     report.set("seed", seed)
     report.set("robot", robot)
-    with atomic_output_dir(out) as tmp:
+    with atomic_output_dir(out, force=force) as tmp:
         result = _retarget_stage(human, robot, report, progress)
-        motion = _edit_stage(tmp, result, text, edit, report, progress)
-        files = _write_core(tmp, motion, human)
-        plan = {"text": text, "generator": generator, "plan": generated.plan, "unparsed": list(generated.unparsed)}
-        (tmp / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
-        files["plan"] = tmp / "plan.json"
+        motion, edit_notes = _edit_stage(tmp, result, text, edit, report, progress)
+        files = {**_write_core(tmp, motion, human), "plan": _write_plan(tmp, text, generator, generated)}
         if render:
             files.update(_render_stage(tmp, motion, report, progress))
         if execute is not None:
-            _execute_stage(tmp, motion, execute, report, progress)
-            files["execute"] = tmp / "execute"
-        report.write(tmp / "report.json")
-    return RunResult(out=Path(out), motion=motion, human=human, report=report.to_dict(), files=_moved(files, out))
+            files["execute"] = _execute_stage(tmp, motion, execute, report, progress)
+        files.update(_finish(tmp, report, "generate", options, notes + edit_notes))
+    return RunResult(Path(out), motion, human, report.to_dict(), _moved(files, tmp, Path(out)), (*notes, *edit_notes))

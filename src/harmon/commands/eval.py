@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import os
 import sys
 from pathlib import Path
 from typing import Annotated
@@ -12,6 +13,7 @@ from rich.markup import escape
 from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
 from rich.table import Table
 
+from harmon.commands.common import ForceOpt, only_with, output_dir
 from harmon.commands.options import (
     DurationOpt,
     Generator,
@@ -29,8 +31,11 @@ from harmon.commands.options import (
 )
 from harmon.errors import InputError
 
+MAX_JOBS = 4 * (os.cpu_count() or 1)
+
 
 def run(
+    ctx: typer.Context,
     prompts: Annotated[Path, typer.Argument(help="JSON-lines prompts file: {id, text, preds} per line.")],
     out: Annotated[Path, typer.Option("--out", help="Output folder: one folder per prompt id and results.json.")],
     generator: GeneratorOpt = Generator.composer,
@@ -46,15 +51,22 @@ def run(
     llm: LlmOpt = "offline",
     llm_base_url: LlmBaseUrlOpt = None,
     primitives: PrimitivesOpt = "fixed",
-    jobs: Annotated[int, typer.Option(help="Prompts generated in parallel processes.")] = 1,
+    jobs: Annotated[int, typer.Option(help=f"Prompts generated in parallel processes, 1 to {MAX_JOBS}.")] = 1,
+    force: ForceOpt = False,
 ) -> None:
     """Generate every prompt, check its predicates and the output contract; print a table, write DIR/results.json."""
+    from harmon.agents.backend import backend_kind
     from harmon.evaluate.runner import EvalOptions, run_eval
     from harmon.pipeline import EditOptions
 
+    only_with(ctx, generator is Generator.library, "with --generator library", "library")
+    only_with(ctx, generator is Generator.file, "with --generator file", "motion_file")
+    only_with(ctx, mode != "none", "when editing (not with --mode none)", "llm", "primitives")
+    only_with(ctx, backend_kind(llm)[0] == "openai", "with a model (--llm MODEL)", "llm_base_url")
     check_duration(duration)
-    if jobs < 1:
-        raise InputError("--jobs", f"must be at least 1, got {jobs}")
+    if not 1 <= jobs <= MAX_JOBS:
+        raise InputError("--jobs", f"must be between 1 and {MAX_JOBS}, got {jobs}")
+    out = output_dir(out, force, inputs=[prompts, library, motion_file])
     options = EvalOptions(
         generator=generator.value,
         robot=robot,
@@ -83,7 +95,7 @@ def run(
                 task, completed=done, total=total, description=f"{result.id} {'pass' if result.passed else 'FAIL'}"
             )
 
-        run_ = run_eval(prompts, out, options, on_result=advance)
+        run_ = run_eval(prompts, out, options, on_result=advance, force=force)
     table = Table(title=f"harmon eval {prompts.name}", show_lines=False)
     for col in ("id", "text", "result", "failing (measured)", "s"):
         table.add_column(col, overflow="fold")

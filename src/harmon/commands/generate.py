@@ -7,7 +7,9 @@ from typing import Annotated
 
 import typer
 
+from harmon.commands.common import ForceOpt, only_with, output_dir, print_notes
 from harmon.commands.options import (
+    BackendOpt,
     DurationOpt,
     Generator,
     GeneratorOpt,
@@ -23,11 +25,14 @@ from harmon.commands.options import (
     generator_options,
 )
 from harmon.commands.progress import stage_progress
-from harmon.commands.summary import print_summary
 
 
 def run(
-    text: Annotated[str, typer.Argument(help='What the robot should do, e.g. "a person waves with the right hand".')],
+    ctx: typer.Context,
+    text: Annotated[
+        str,
+        typer.Argument(help='What the robot should do, e.g. "a person waves with the right hand".', metavar="TEXT"),
+    ],
     out: Annotated[Path, typer.Option("--out", help="Output folder (replaced whole on success).")],
     generator: GeneratorOpt = Generator.composer,
     library: LibraryOpt = None,
@@ -35,7 +40,9 @@ def run(
     robot: RobotOpt = "gr1t1",
     seed: SeedOpt = 0,
     duration: DurationOpt = None,
-    no_render: Annotated[bool, typer.Option("--no-render", help="Skip rendering the video and frames.")] = False,
+    no_render: Annotated[
+        bool, typer.Option("--no-render", help="Skip rendering the video and frames.", metavar="")
+    ] = False,
     mode: ModeOpt = "harmon",
     llm: LlmOpt = "offline",
     llm_base_url: LlmBaseUrlOpt = None,
@@ -45,18 +52,34 @@ def run(
         typer.Option(
             "--execute",
             help="Run the execution stage last: DIR/execute/ (locomotion commands, upper-body targets, exports).",
+            metavar="",
         ),
     ] = False,
-    sim: Annotated[bool, typer.Option("--sim", help="With --execute: check the motion in MuJoCo physics.")] = False,
-    rate: Annotated[float, typer.Option(help="With --execute: control rate in Hz.")] = 50.0,
-    robot_backend: Annotated[str, typer.Option(help="With --execute: robot backend (dry-run).")] = "dry-run",
+    sim: Annotated[
+        bool, typer.Option("--sim", help="With --execute: check the motion in MuJoCo physics.", metavar="")
+    ] = False,
+    rate: Annotated[float, typer.Option(help="With --execute: control rate in Hz.", metavar="HZ")] = 50.0,
+    robot_backend: BackendOpt = "dry-run",
+    force: ForceOpt = False,
 ) -> None:
     """Generate a robot motion from text: DIR/motion.npz, human_motion.npy, plan.json, report.json,
-    video.mp4 and frames (unless --no-render), agents/ (the editing exchanges), execute/ (with --execute)."""
+    config.json, video.mp4 and frames (unless --no-render), agents/ (the editing exchanges), execute/
+    (with --execute). What was capped, not understood or replaced by a fallback is noted on stderr."""
+    from harmon.agents.backend import backend_kind
+    from harmon.commands.summary import print_summary
     from harmon.pipeline import EditOptions, ExecuteOptions, generate
 
+    only_with(ctx, generator is Generator.library, "with --generator library", "library")
+    only_with(ctx, generator is Generator.file, "with --generator file", "motion_file")
+    only_with(ctx, execute, "with --execute", "sim", "rate", "robot_backend")
+    only_with(ctx, mode != "none", "when editing (not with --mode none)", "llm", "primitives")
+    only_with(ctx, mode not in ("none", "retarget-only"), "when the arms are adjusted", "primitives")
+    only_with(ctx, backend_kind(llm)[0] == "openai", "with a model (--llm MODEL)", "llm_base_url")
     check_duration(duration)
     options = generator_options(generator.value, library, motion_file)
+    edit = EditOptions(mode=mode, llm=llm, base_url=llm_base_url, primitives=primitives)
+    executing = ExecuteOptions(rate=rate, sim=sim, backend=robot_backend) if execute else None
+    out = output_dir(out, force, inputs=[library, motion_file])
     with stage_progress() as progress:
         result = generate(
             text,
@@ -68,7 +91,9 @@ def run(
             render=not no_render,
             generator_options=options,
             progress=progress,
-            edit=EditOptions(mode=mode, llm=llm, base_url=llm_base_url, primitives=primitives),
-            execute=ExecuteOptions(rate=rate, sim=sim, backend=robot_backend) if execute else None,
+            edit=edit,
+            execute=executing,
+            force=force,
         )
+    print_notes(result.notes)
     print_summary(result)

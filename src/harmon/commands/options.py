@@ -1,4 +1,8 @@
-"""Command-line options shared by several commands (one definition, one help text)."""
+"""Command-line options shared by several commands (one definition, one help text).
+
+Choices are ``Literal`` types of the library (``--help`` lists them, typer checks them); flags
+show no value. Nothing heavy is imported here, so ``harmon --help`` stays fast.
+"""
 
 from __future__ import annotations
 
@@ -8,7 +12,9 @@ from typing import Annotated
 
 import typer
 
+from harmon.choices import BackendName, EditMode, Primitives
 from harmon.errors import InputError
+from harmon.limits import MAX_DURATION_S, MIN_DURATION_S
 
 
 class Generator(str, Enum):
@@ -23,30 +29,40 @@ LibraryOpt = Annotated[
     typer.Option(help="Motion library folder (BVH or HumanML3D files with labels), for --generator library."),
 ]
 MotionFileOpt = Annotated[Path | None, typer.Option(help="Motion file, for --generator file.")]
-RobotOpt = Annotated[str, typer.Option(help="Registered robot name.")]
-SeedOpt = Annotated[int, typer.Option(help="Random seed; the same seed gives the same motion.")]
-DurationOpt = Annotated[float | None, typer.Option(help="Motion length in seconds (default: the generator's choice).")]
-ModeOpt = Annotated[
-    str,
+RobotOpt = Annotated[str, typer.Option(help="Registered robot name (see the README's Robots).", metavar="NAME")]
+SeedOpt = Annotated[int, typer.Option(help="Random seed; the same seed gives the same motion.npz, byte for byte.")]
+DurationOpt = Annotated[
+    float | None,
     typer.Option(
-        help="Editing: harmon (head, fingers, arm adjustment), or a baseline: retarget-only, vlm-only, no-head-finger, none."
+        help=f"Motion length in seconds, {MIN_DURATION_S:g} to {MAX_DURATION_S:g} (default: the generator's choice).",
+        metavar="SECONDS",
     ),
+]
+ModeOpt = Annotated[
+    EditMode,
+    typer.Option(help="Editing: harmon (head, fingers, arm adjustment), or a baseline of the paper; none skips it."),
 ]
 LlmOpt = Annotated[
     str,
     typer.Option(
-        help="Editing agents: offline (rules, no model), replay:DIR/agents, or a model name at an OpenAI-compatible endpoint (key from HARMON_LLM_API_KEY or OPENAI_API_KEY)."
+        help="Editing agents: offline (rules, no model), replay:DIR/agents, or a model name at an OpenAI-compatible "
+        "endpoint, also written openai:MODEL (key from HARMON_LLM_API_KEY or OPENAI_API_KEY).",
+        metavar="offline|replay:DIR|MODEL",
     ),
 ]
 LlmBaseUrlOpt = Annotated[
     str | None,
-    typer.Option(help="Base URL of the OpenAI-compatible endpoint (OpenAI, Gemini, Azure, vLLM, Ollama, llama.cpp)."),
+    typer.Option(
+        help="Base URL of the OpenAI-compatible endpoint (OpenAI, Gemini, Azure, vLLM, Ollama, llama.cpp), with a model.",
+        metavar="URL",
+    ),
+]
+BackendOpt = Annotated[
+    BackendName, typer.Option(help="Where the stream goes: dry-run checks and logs it, grx sends it to a GR1.")
 ]
 PrimitivesOpt = Annotated[
-    str,
-    typer.Option(
-        help="Wrist primitives: fixed (the paper's distances) or flexible (each command carries its distance)."
-    ),
+    Primitives,
+    typer.Option(help="Wrist primitives: fixed (the paper's distances) or flexible (each command its distance)."),
 ]
 
 
@@ -66,5 +82,7 @@ def generator_options(generator: str, library: Path | None, motion_file: Path | 
 
 
 def check_duration(duration: float | None) -> None:
-    if duration is not None and not (0.5 <= duration <= 60.0):
-        raise InputError("--duration", f"must be between 0.5 and 60 seconds, got {duration}")
+    if duration is not None and not (MIN_DURATION_S <= duration <= MAX_DURATION_S):
+        raise InputError(
+            "--duration", f"must be between {MIN_DURATION_S:g} and {MAX_DURATION_S:g} seconds, got {duration:g}"
+        )

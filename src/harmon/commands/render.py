@@ -2,12 +2,14 @@
 
 from __future__ import annotations
 
+import os
 from enum import Enum
 from pathlib import Path
 from typing import Annotated
 
 import typer
 
+from harmon.commands.common import ForceOpt, only_with, output_dir
 from harmon.errors import InputError
 
 HUMAN_FILE = "human_motion.npy"
@@ -18,7 +20,11 @@ class View(str, Enum):
     side = "side"
 
 
+MAX_FRAMES = 64  # sampled frames in frames.png and frames/ (an 8 x 8 grid)
+
+
 def run(
+    ctx: typer.Context,
     input: Annotated[
         Path, typer.Argument(help="A motion.npz, or a folder holding one (e.g. a `harmon generate` output).")
     ],
@@ -26,7 +32,11 @@ def run(
         Path, typer.Option("--out", help="Output folder; may be the input folder (only the render files are replaced).")
     ],
     frames: Annotated[
-        int, typer.Option(help="Equally spaced frames in frames.png and frames/ (first and last included).")
+        int,
+        typer.Option(
+            help=f"Equally spaced frames in frames.png and frames/ (first and last included), 1 to {MAX_FRAMES} "
+            "and at most the motion's frames."
+        ),
     ] = 4,
     size: Annotated[int, typer.Option(help="Image side in pixels (square images).")] = 480,
     view: Annotated[
@@ -35,11 +45,12 @@ def run(
             help="front: facing the robot (its red left arm on the image's right); side: from the robot's left."
         ),
     ] = View.front,
-    fps: Annotated[float, typer.Option(help="Video frame rate; the motion is resampled to it.")] = 30.0,
+    fps: Annotated[float, typer.Option(help="Video frame rate; the motion is resampled to it.", metavar="HZ")] = 30.0,
     with_human: Annotated[
         bool,
         typer.Option(
             "--with-human",
+            metavar="",
             help=f"Draw the human motion ({HUMAN_FILE} beside the input motion) as a capsule figure 1 m beside the robot, on the image's left.",
         ),
     ] = False,
@@ -50,9 +61,11 @@ def run(
         ),
     ] = None,
     video: Annotated[bool, typer.Option("--video/--no-video", help="Write video.mp4.")] = True,
+    force: ForceOpt = False,
 ) -> None:
     """Render a robot motion: DIR/video.mp4, DIR/frames.png, DIR/frames/frame_XX.png, DIR/render.json."""
     from rich.console import Console
+    from rich.markup import escape
 
     from harmon.commands.progress import stage_progress
     from harmon.io.motion_file import load_robot_motion, resolve_motion_path
@@ -61,14 +74,19 @@ def run(
     from harmon.render.scene import MAX_SIZE, MIN_SIZE
     from harmon.render.video import MAX_FPS, MIN_FPS
 
-    if frames < 1:
-        raise InputError("--frames", f"must be at least 1, got {frames}")
+    only_with(ctx, video, "with a video (not with --no-video)", "fps")
+    if not 1 <= frames <= MAX_FRAMES:
+        raise InputError("--frames", f"must be between 1 and {MAX_FRAMES}, got {frames}")
     if not MIN_SIZE <= size <= MAX_SIZE:
         raise InputError("--size", f"must be between {MIN_SIZE} and {MAX_SIZE} pixels, got {size}")
     if not MIN_FPS <= fps <= MAX_FPS:
         raise InputError("--fps", f"must be between {MIN_FPS:g} and {MAX_FPS:g}, got {fps:g}")
     path = resolve_motion_path(input)
     motion = load_robot_motion(path)
+    if frames > motion.num_frames:
+        raise InputError("--frames", f"{frames} frames asked, the motion has only {motion.num_frames}")
+    beside_input = Path(os.path.abspath(out)).resolve() == path.parent.resolve()
+    out = output_dir(out, force or beside_input, in_place=True)
     if with_human and human is None:
         human = path.parent / HUMAN_FILE
         if not human.is_file():
@@ -82,7 +100,7 @@ def run(
     console = Console()
     seconds = ", ".join(f"{k} {v:.2f}s" for k, v in result.seconds.items())
     console.print(
-        f"[bold]{result.out_dir}[/bold]: {motion.num_frames} motion frames at {motion.fps:g} fps; "
+        f"[bold]{escape(str(result.out_dir))}[/bold]: {motion.num_frames} motion frames at {motion.fps:g} fps; "
         f"frames {list(result.frame_indices)}; {seconds}"
     )
     if result.video:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import logging
+import signal
 import time
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -162,6 +163,7 @@ def run_eval(
     out: Path | str,
     options: EvalOptions | None = None,
     on_result: Callable[[PromptResult, int, int], None] | None = None,
+    force: bool = False,
 ) -> EvalRun:
     """Evaluate every prompt of ``prompts_file``; ``on_result(result, done, total)`` reports progress."""
     options = options or EvalOptions()
@@ -170,7 +172,7 @@ def run_eval(
     prompts = tuple(load_prompts(prompts_file, tuple(robot.spec.keypoints)))
     start = time.perf_counter()
     by_id: dict[str, PromptResult] = {}
-    with atomic_output_dir(out) as tmp:
+    with atomic_output_dir(out, force=force) as tmp:
         for result in _run_all(prompts, tmp, options):
             by_id[result.id] = result
             if on_result is not None:
@@ -190,10 +192,15 @@ def _run_all(prompts: tuple[EvalPrompt, ...], tmp: Path, options: EvalOptions):
             yield run_prompt(prompt, tmp / prompt.id, options)
         return
     jobs = min(options.jobs, len(prompts))
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn")) as pool:
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn"), initializer=_leave_ctrl_c) as pool:
         futures = [pool.submit(run_prompt, p, tmp / p.id, options) for p in prompts]
         for future in as_completed(futures):
             yield future.result()
+
+
+def _leave_ctrl_c() -> None:
+    """In a worker: Ctrl-C is the parent's to handle (it stops the pool and removes the output)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _write_results(path: Path, run: EvalRun, options: EvalOptions) -> None:
