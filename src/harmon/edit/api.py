@@ -29,6 +29,7 @@ from harmon.agents.backend import LlmOptions, make_backend
 from harmon.agents.commands import PRIMITIVE_MODES, Primitives
 from harmon.agents.observation import sample_frames
 from harmon.agents.schemas import ClassifyAnswer, FingerInterval, HeadKeyframe, SplitAnswer
+from harmon.edit.capabilities import finger_report, head_report
 from harmon.edit.compose import compose, t_pose_start
 from harmon.edit.fingers import finger_trajectory
 from harmon.edit.head import head_trajectory
@@ -238,15 +239,21 @@ def _result(
 def _report(
     session: Session, body0: RobotMotion, first: FirstWave, second: SecondWave, loop: LoopResult | None
 ) -> dict[str, Any]:
-    verdict = first.verdict
+    verdict, robot, parts = first.verdict, session.robot, first.parts
     report: dict[str, Any] = {
         "mode": session.mode.name,
         "llm": session.backend.label,
         "primitives": session.primitives,
         "frames": sample_frames(body0.num_frames, session.frames).tolist(),
-        "split": first.parts.model_dump(),
-        "head": {"keyframes": [k.model_dump() for k in second.keyframes]} if second.keyframes else None,
-        "fingers": {"intervals": [i.model_dump(mode="json") for i in second.intervals]} if second.intervals else None,
+        "split": parts.model_dump(),
+        "head": head_report(robot, parts.head_motion, second.keyframes)
+        if second.keyframes or second.asked_head
+        else None,
+        "fingers": (
+            finger_report(robot, parts.hand_motion, second.intervals)
+            if second.intervals or second.asked_fingers
+            else None
+        ),
         "classify": verdict.model_dump() if verdict else None,
     }
     if verdict is not None and not verdict.judge:

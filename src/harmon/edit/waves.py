@@ -24,6 +24,7 @@ from harmon.agents.commands import Primitives
 from harmon.agents.observation import sample_frames
 from harmon.agents.roles import classify, fingers, head, split
 from harmon.agents.schemas import NOTHING, ClassifyAnswer, FingerInterval, HeadKeyframe, SplitAnswer
+from harmon.edit.capabilities import can_move_fingers, can_move_head, hands_phrase
 from harmon.edit.loop import Judged, judge_motion
 from harmon.edit.modes import Mode
 from harmon.robots import RobotModel
@@ -93,6 +94,8 @@ class SecondWave:
     keyframes: list[HeadKeyframe]
     intervals: list[FingerInterval]
     judged: Judged | None  # round 0 of the judge/adjust loop, when it runs
+    asked_head: bool = False  # the description has head motion (asked unless the robot cannot move its head)
+    asked_fingers: bool = False
 
 
 def _maybe(pool: ThreadPoolExecutor, wanted: bool, fn: Callable[..., T], *args: Any) -> Future[T] | None:
@@ -111,8 +114,10 @@ def first_wave(session: Session, text: str, body: RobotMotion) -> FirstWave:
 def second_wave(session: Session, first: FirstWave, body: RobotMotion, can_adjust: bool) -> SecondWave:
     """``head``, ``fingers`` and the first ``judge`` at once (the judge sees the starting arms)."""
     s, parts, count = session, first.parts, body.num_frames
-    want_head = s.mode.head_and_fingers and not is_nothing(parts.head_motion)
-    want_fingers = s.mode.head_and_fingers and not is_nothing(parts.hand_motion)
+    asked_head = s.mode.head_and_fingers and not is_nothing(parts.head_motion)
+    asked_fingers = s.mode.head_and_fingers and not is_nothing(parts.hand_motion)
+    want_head = asked_head and can_move_head(s.robot)  # else reported "not possible on this robot"
+    want_fingers = asked_fingers and can_move_fingers(s.robot)
     want_judge = can_adjust and first.verdict is not None and first.verdict.judge and not is_nothing(parts.body_motion)
     if not (want_fingers or want_judge):
         s.render.discard(START)
@@ -120,6 +125,7 @@ def second_wave(session: Session, first: FirstWave, body: RobotMotion, can_adjus
     with ThreadPoolExecutor(max_workers=3) as pool:
         head_job = _maybe(pool, want_head, head, s.backend, parts.head_motion, count, s.fps, s.recorder)
         finger_args = (s.backend, parts.hand_motion, count, len(sampled), first.grid, s.recorder, sampled)
+        finger_args += (hands_phrase(s.robot),)
         finger_job = _maybe(pool, want_fingers, fingers, *finger_args)
         judge_kw = dict(text=parts.body_motion, backend=s.backend, robot=s.robot, frames=s.frames, recorder=s.recorder)
         judge_job = _maybe(pool, want_judge, _first_judge, body, first.images, judge_kw)
@@ -127,6 +133,8 @@ def second_wave(session: Session, first: FirstWave, body: RobotMotion, can_adjus
             head_job.result() if head_job else [],
             finger_job.result() if finger_job else [],
             judge_job.result() if judge_job else None,
+            asked_head,
+            asked_fingers,
         )
 
 

@@ -43,7 +43,7 @@ __all__ = [
 def make_adapter(backend: str, plan: ExecutionPlan, *, log_dir: Path | None = None, **options: Any) -> RobotAdapter:
     """The adapter named ``backend`` for ``plan`` (not yet connected).
 
-    ``dry-run``: logs into ``log_dir/dry_run.jsonl``. ``grx``: Fourier's GRx client over Zenoh;
-    options ``server_ip`` and ``namespace`` (needs the ``grx`` extra).
+    ``dry-run``: logs into ``log_dir/dry_run.jsonl``. ``grx``: Fourier's GRx client over Zenoh, GR1
+    only; options ``server_ip`` and ``namespace`` (needs the ``grx`` extra).
     """
     return ADAPTERS.create(backend, plan, log_dir, **options)
