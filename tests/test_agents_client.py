@@ -128,3 +128,18 @@ def test_backend_factory_names_and_missing_key(monkeypatch, tmp_path):
     monkeypatch.setenv("OPENAI_API_KEY", "sk-other")
     backend = make_backend(LlmOptions(llm="openai:gpt-4o"))
     assert backend.model == "gpt-4o" and backend.label == "gpt-4o at api.openai.com"
+
+
+def test_whether_a_backend_needs_pictures_is_its_own_property(tmp_path):
+    assert make_backend(LlmOptions()).needs_images is False
+    assert make_backend(LlmOptions(llm=f"replay:{tmp_path}")).needs_images is False
+    assert make_backend(LlmOptions(llm="local-vlm", base_url="http://127.0.0.1:9/v1")).needs_images is True
+
+
+@pytest.mark.parametrize("typo", ["ofline", "Offline", "offlne", "replay", "replai"])
+def test_a_near_miss_of_a_keyword_is_not_taken_for_a_model_name(typo):
+    from harmon.errors import InputError
+
+    with pytest.raises(InputError, match=f"'{typo}' is not"):
+        make_backend(LlmOptions(llm=typo, base_url="http://127.0.0.1:9/v1"))
+    assert make_backend(LlmOptions(llm=f"openai:{typo}", base_url="http://127.0.0.1:9/v1")).model == typo

@@ -3,6 +3,9 @@
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 
 import numpy as np
 import pytest
@@ -37,6 +40,19 @@ def test_generate_writes_the_output_folder_and_same_seed_gives_same_motion(tmp_p
     assert [x["kind"] for x in plan["plan"]["actions"]][:2] == ["walk", "wave"] and plan["unparsed"] == []
     report = json.loads((outs[0] / "report.json").read_text())
     assert {"generate", "retarget", "edit"} <= set(report["stages_s"])
+
+
+@pytest.mark.slow
+def test_same_seed_gives_the_same_bytes_in_fresh_processes(tmp_path):
+    """Two processes with different string hashing (what differed between runs): identical files."""
+    text = "a person waves with the right hand and nods"
+    for name, hashing in (("a", "1"), ("b", "2")):
+        env = {**os.environ, "PYTHONHASHSEED": hashing}
+        args = [sys.executable, "-m", "harmon", "generate", text, "--out", str(tmp_path / name), "--no-render"]
+        done = subprocess.run([*args, "--seed", "5"], env=env, capture_output=True, text=True)
+        assert done.returncode == 0, done.stderr
+    for name in ("motion.npz", "human_motion.npy", "plan.json"):
+        assert (tmp_path / "a" / name).read_bytes() == (tmp_path / "b" / name).read_bytes(), name
 
 
 def test_generate_with_a_model_endpoint_edits_head_and_fingers_and_hides_the_key(tmp_path, capsys, monkeypatch):

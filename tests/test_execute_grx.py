@@ -93,14 +93,40 @@ def server():
     fake = FakeGrxServer()
     time.sleep(0.2)
     yield fake
-    fake.close()
+    _within(10.0, fake.close, fail=False)  # a Zenoh session that does not close is left to the process
+
+
+def _within(seconds: float, fn, fail: bool = True):
+    """``fn()`` in a helper thread; a test failure (not a hang) when it takes longer than ``seconds``."""
+    outcome: dict = {}
+
+    def run() -> None:
+        try:
+            outcome["value"] = fn()
+        except BaseException as exc:
+            outcome["error"] = exc
+
+    worker = threading.Thread(target=run, daemon=True)
+    worker.start()
+    worker.join(seconds)
+    if worker.is_alive():
+        if fail:
+            pytest.fail(f"{getattr(fn, '__name__', fn)} still running after {seconds:g} s")
+        return None
+    if "error" in outcome:
+        raise outcome["error"]
+    return outcome.get("value")
 
 
 def test_upper_body_stream_reaches_the_robot_in_grx_order_and_degrees(server):
     plan = plan_execution(wave(seconds=0.6, frequency=1.0), ROBOT)
     robot = make_adapter("grx", plan, server_ip="127.0.0.1", enable=True, approach_s=0.1)
-    with robot:
-        stats = stream_plan(robot, plan, realtime=True)
+
+    def stream():
+        with robot:
+            return stream_plan(robot, plan, realtime=True)
+
+    stats = _within(30.0, stream)
     time.sleep(0.2)
     assert server.enabled == ["ON"]
     sent = np.array(server.commands)  # (K, 32) [deg]
@@ -130,3 +156,36 @@ def test_no_server_is_a_clear_adapter_error():
     robot = make_adapter("grx", plan, server_ip="127.0.0.1")
     with pytest.raises(AdapterError, match="no robot server at 127.0.0.1"):
         robot.connect()
+
+
+def test_a_session_that_never_closes_does_not_hang_disconnect(monkeypatch, caplog):
+    import harmon.execute.adapters.grx as grx
+
+    class Stuck:
+        def close(self):
+            threading.Event().wait()  # what a Zenoh session sometimes does
+
+    monkeypatch.setattr(grx, "CLOSE_S", 0.3)
+    robot = make_adapter("grx", plan_execution(wave(seconds=0.5), ROBOT), server_ip="127.0.0.1")
+    robot._client, robot._connected = Stuck(), True
+    started = time.monotonic()
+    robot.disconnect()
+    assert time.monotonic() - started < 2.0 and not robot.is_connected
+    assert "closing the session did not finish within 0.3 s" in caplog.text
+
+
+def test_execute_without_a_robot_is_one_line_and_leaves_no_folder(tmp_path, capsys):
+    if not _port_free():
+        pytest.skip(f"port {PORT} is in use on this machine")
+    from harmon.cli import main
+    from harmon.io.motion_file import save_robot_motion
+
+    save_robot_motion(wave(seconds=0.5), tmp_path / "motion.npz")
+    out = tmp_path / "new" / "run"
+    code = main(["execute", str(tmp_path), "--out", str(out), "--robot-backend", "grx", "--grx-server", "127.0.0.1"])
+    err = capsys.readouterr().err
+    assert code == 2 and err.splitlines() == [
+        "harmon: error: grx: no robot server at 127.0.0.1 (namespace 'gr'): Failed to connect to the robot server."
+        " Please make sure the server is running."
+    ]
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["motion.npz"]  # neither new/ nor new/run/

@@ -36,3 +36,31 @@ def test_generators_use_the_registry():
     assert set(BACKENDS) >= {"composer", "file", "library"}
     with pytest.raises(UnknownNameError, match="valid: composer"):
         get_generator("nope")
+
+
+def test_every_registry_entry_loads_and_the_choices_agree():
+    from typing import get_args
+
+    from harmon.agents.backend import BACKENDS as LLM
+    from harmon.agents.commands import PRIMITIVE_MODES
+    from harmon.choices import BackendName, EditModeName, LlmKind, Primitives
+    from harmon.cli import COMMANDS
+    from harmon.edit.modes import MODES
+    from harmon.execute.adapters import ADAPTERS
+    from harmon.motion.generators import BACKENDS as GENERATORS
+    from harmon.motion.importers import IMPORTERS, OPTIONS
+
+    for registry in (COMMANDS, LLM, ADAPTERS, GENERATORS, IMPORTERS):
+        for name in registry:
+            assert callable(registry.load(name)) or hasattr(registry.load(name), "registered_commands"), name
+    assert tuple(MODES) == get_args(EditModeName) and get_args(Primitives) == PRIMITIVE_MODES
+    assert tuple(ADAPTERS) == get_args(BackendName) and tuple(LLM) == get_args(LlmKind)
+    assert set(OPTIONS) == set(IMPORTERS)
+
+
+def test_robot_adapters_declare_what_they_do():
+    from harmon.execute.adapters.dry_run import DryRunAdapter
+    from harmon.execute.adapters.grx import GrxAdapter
+
+    assert (DryRunAdapter.realtime, DryRunAdapter.log_file) == (False, "dry_run.jsonl")
+    assert (GrxAdapter.realtime, GrxAdapter.log_file) == (True, None)

@@ -22,7 +22,7 @@ from harmon.agents.backend import LlmOptions, make_backend
 from harmon.agents.commands import PRIMITIVE_MODES
 from harmon.choices import EditMode, Primitives
 from harmon.edit.modes import EDIT_MODES
-from harmon.errors import UnknownNameError
+from harmon.errors import InputError, UnknownNameError
 from harmon.io.atomic import atomic_output_dir
 from harmon.io.config import write_config
 from harmon.io.motion_file import save_robot_motion
@@ -231,7 +231,7 @@ def _execute_stage(
             rate=options.rate,
             sim=options.sim,
             backend=options.backend,
-            progress=_stage_progress(progress, "execute"),
+            progress=progress,  # execute_motion reports its own stage name
         )
     report.set("execute", executed.report)
     return tmp / executed.out_dir.name
@@ -274,15 +274,17 @@ def generate(
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)
     human, notes = _within_limits(generated.human, generator)
-    human = replace(human, text=text, source=human.source or f"generator:{generator}")
+    human = replace(human, text=text or human.text, source=human.source or f"generator:{generator}")
     notes += _generator_notes(generated)
+    if edit.mode != "none" and not human.text.strip():
+        raise InputError("TEXT", "the description is empty; editing needs one (or pass --mode none)")
     report.set("text", text)
     report.set("generator", generator)
     report.set("seed", seed)
     report.set("robot", robot)
     with atomic_output_dir(out, force=force) as tmp:
         result = _retarget_stage(human, robot, report, progress)
-        motion, edit_notes = _edit_stage(tmp, result, text, edit, report, progress)
+        motion, edit_notes = _edit_stage(tmp, result, human.text, edit, report, progress)
         files = {**_write_core(tmp, motion, human), "plan": _write_plan(tmp, text, generator, generated)}
         if render:
             files.update(_render_stage(tmp, motion, report, progress))

@@ -9,7 +9,7 @@ from typing import Annotated
 
 import typer
 from typer._click.core import Command, Context
-from typer._click.exceptions import ClickException, NoArgsIsHelpError
+from typer._click.exceptions import ClickException, NoArgsIsHelpError, NoSuchOption
 from typer.main import get_command
 
 from harmon import __version__
@@ -98,6 +98,11 @@ def _invoke(app: typer.Typer, args: list[str]) -> int:
     except typer.Abort:
         say("interrupted", "aborted")
         return 130
+    except NoSuchOption as exc:
+        looks_like_text = exc.option_name[1:2].isdigit() or " " in exc.option_name
+        hint = "; a TEXT that begins with '-' goes after '--'" if looks_like_text else ""
+        say("error", exc.format_message() + hint)
+        return 2
     except ClickException as exc:
         say("error", exc.format_message())
         return 2

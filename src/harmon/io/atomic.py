@@ -22,8 +22,9 @@ from harmon.errors import InputError
 from harmon.io.outdir import check_out_dir, clean_stale, mark_owner, release
 
 
-def _made_parents(folder: Path) -> list[Path]:
-    """Create ``folder`` and its missing parents; the ones created, deepest first."""
+def _made_parents(out: Path) -> list[Path]:
+    """Create the folder holding ``out`` and its missing parents; the ones created, deepest first."""
+    folder = out.parent
     missing = []
     for p in (folder, *folder.parents):
         if p.exists():
@@ -32,7 +33,7 @@ def _made_parents(folder: Path) -> list[Path]:
     try:
         folder.mkdir(parents=True, exist_ok=True)
     except OSError as exc:
-        raise InputError(f"--out {folder}", f"cannot create this folder ({exc.strerror or exc})") from None
+        raise InputError(f"--out {out}", f"cannot create {folder} ({exc.strerror or exc})") from None
     return missing
 
 
@@ -94,7 +95,7 @@ def atomic_output_dir(out: Path | str, *, force: bool = False) -> Iterator[Path]
     folder and a non-empty folder that is not a Harmon output are refused unless ``force``.
     """
     out = check_out_dir(out, force=force)
-    made = _made_parents(out.parent)
+    made = _made_parents(out)
     try:
         clean_stale(out)
         tmp = temporary_dir(out)

@@ -1,0 +1,112 @@
+"""How every run of ``harmon`` ends: one line and exit 2, Ctrl-C, --debug, --version, --help."""
+
+from __future__ import annotations
+
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from harmon import __version__
+from harmon.cli import COMMANDS, main
+
+REPO = Path(__file__).resolve().parents[1]
+
+
+def _run(args, capsys):
+    code = main(args)
+    captured = capsys.readouterr()
+    return code, captured.out, captured.err
+
+
+def test_version_and_help_show_choices_and_defaults(capsys, monkeypatch):
+    monkeypatch.setenv("COLUMNS", "200")
+    assert _run(["--version"], capsys)[:2] == (0, f"harmon {__version__}\n")
+    code, out, _ = _run(["generate", "--help"], capsys)
+    assert code == 0
+    flat = " ".join(out.split())
+    for shown in (
+        "<harmon|retarget-only|vlm-only|no-head-finger|none>",
+        "<fixed|flexible>",
+        "<dry-run|grx>",
+        "[default: 0]",
+    ):
+        assert shown in flat, shown
+    assert "<bool>" not in out and "<str>  Registered" not in out  # flags take no value; names say what they are
+    assert _run([], capsys)[0] == 0  # no command: the overview
+
+
+def test_every_registered_command_loads_and_has_help(capsys):
+    for name in COMMANDS:
+        code, out, err = _run([name, "--help"], capsys)
+        assert code == 0 and "--out" in out and err == "", name
+
+
+def test_an_internal_error_is_one_line_and_debug_adds_the_traceback(tmp_path, capsys, monkeypatch):
+    import harmon.pipeline
+
+    def broken(*args, **kwargs):
+        raise ZeroDivisionError("division by zero")
+
+    monkeypatch.setattr(harmon.pipeline, "retarget_file", broken)
+    args = ["retarget", "x.bvh", "--out", str(tmp_path / "o")]
+    code, _, err = _run(args, capsys)
+    assert code == 2 and err.strip().splitlines() == [
+        "harmon: internal error: ZeroDivisionError: division by zero (a bug; run again with --debug for the traceback)"
+    ]
+    code, _, err = _run([*args, "--debug"], capsys)
+    assert (
+        code == 2 and "Traceback (most recent call last)" in err and err.strip().endswith("--debug for the traceback)")
+    )
+
+
+def test_usage_errors_are_one_line(tmp_path, capsys):
+    for args, needle in (
+        (["generate", "a person waves"], "Missing option '--out'"),
+        (["generate", "x", "--out", str(tmp_path / "o"), "--seed", "x"], "Invalid value for '--seed'"),
+        (["dance"], "No such command 'dance'"),
+    ):
+        code, _, err = _run(args, capsys)
+        assert code == 2 and err.count("\n") == 1 and needle in err, err
+
+
+def _interrupted(args: list[str], after: float, sig: int, cwd: Path) -> subprocess.CompletedProcess:
+    env = {**os.environ, "MUJOCO_GL": "egl"}
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "harmon", *args], cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE
+    )
+    time.sleep(after)
+    proc.send_signal(sig)
+    out, err = proc.communicate(timeout=60)
+    return subprocess.CompletedProcess(proc.args, proc.returncode, out.decode(), err.decode())
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize(
+    ("after", "sig", "code"), [(1.0, signal.SIGINT, 130), (4.0, signal.SIGINT, 130), (4.0, signal.SIGTERM, 143)]
+)
+def test_ctrl_c_exits_130_with_one_line_and_leaves_nothing(tmp_path, after, sig, code):
+    """While importing (1 s) and while rendering (4 s): one line, nothing half-written."""
+    args = ["generate", "a person waves with the right hand and walks forward", "--out", "out"]
+    done = _interrupted(args, after, sig, tmp_path)
+    assert done.returncode == code, done.stderr
+    assert done.stderr.count("\n") == 1 and "the unfinished output was removed" in done.stderr
+    assert list(tmp_path.iterdir()) == []  # neither out/ nor a hidden temporary folder
+
+
+@pytest.mark.slow
+def test_the_folder_of_a_killed_run_is_cleaned_by_the_next_run(tmp_path):
+    args = ["generate", "a person waves with the right hand", "--out", "out"]
+    killed = _interrupted(args, 3.0, signal.SIGKILL, tmp_path)
+    assert killed.returncode == -signal.SIGKILL
+    left = [p.name for p in tmp_path.iterdir()]
+    assert len(left) == 1 and left[0].startswith(".out.") and left[0].endswith(".tmp")  # what a kill -9 leaves
+    again = subprocess.run(
+        [sys.executable, "-m", "harmon", *args, "--no-render"], cwd=tmp_path, capture_output=True, text=True
+    )
+    assert again.returncode == 0, again.stderr
+    assert [p.name for p in tmp_path.iterdir()] == ["out"]
