@@ -21,6 +21,7 @@ import logging
 import time
 from collections.abc import Callable
 from dataclasses import dataclass, field, replace
+from functools import partial
 from pathlib import Path
 from typing import Any, cast
 
@@ -90,11 +91,8 @@ def edit_motion(
     _check(text, primitives, frames)
     robot = robot or load_robot(motion.robot)
     backend = make_backend(LlmOptions(llm=llm, base_url=base_url, timeout=llm_timeout))
-    own = None
-    if renderer is None and backend.needs_images:
-        from harmon.render.scene import MotionRenderer
-
-        renderer = own = MotionRenderer(robot, size=size)
+    make = partial(_renderer, robot, size) if backend.needs_images else None
+    render = Frames(Path(out_dir), renderer, frames, make=make)
     try:
         session = Session(
             robot=robot,
@@ -105,12 +103,17 @@ def edit_motion(
             fps=float(fps or motion.fps),
             frames=frames,
             max_rounds=max_rounds,
-            render=Frames(Path(out_dir), renderer, frames),
+            render=render,
         )
         return _edit(session, motion, text, retarget, _Steps(progress, 2 + 2 * max_rounds), started)
     finally:
-        if own is not None:
-            own.close()
+        render.close()
+
+
+def _renderer(robot: RobotModel, size: int) -> Any:
+    from harmon.render.scene import MotionRenderer
+
+    return MotionRenderer(robot, size=size)
 
 
 def _check(text: str, primitives: str, frames: int) -> None:

@@ -40,14 +40,28 @@ def is_nothing(text: str) -> bool:
 
 
 class Frames:
-    """Renders the sampled frames of a motion into ``out_dir/edit/NAME`` (or nothing without a renderer)."""
+    """Renders the sampled frames of a motion into ``out_dir/edit/NAME`` (or nothing without a renderer).
 
-    def __init__(self, out_dir: Path, renderer: Any, frames: int) -> None:
+    ``make`` builds the renderer at the first frames asked for (while the first requests are on
+    their way) and :meth:`close` closes it; a ``renderer`` given is used as it is.
+    """
+
+    def __init__(self, out_dir: Path, renderer: Any, frames: int, make: Callable[[], Any] | None = None) -> None:
         self.out_dir = out_dir
         self.renderer = renderer
         self.frames = frames
+        self._make = make if renderer is None else None
+        self._own: Any = None
+
+    def close(self) -> None:
+        if self._own is not None:
+            self._own.close()
+            self._own = self.renderer = None
 
     def __call__(self, motion: RobotMotion, name: str) -> tuple[list[Image], Image | None]:
+        if self.renderer is None and self._make is not None:
+            self.renderer = self._own = self._make()
+            self._make = None
         if self.renderer is None:
             return [], None
         from harmon.render.outputs import render_motion
