@@ -26,18 +26,26 @@ sys.path.insert(0, str(Path(__file__).resolve().parents[1]))  # the tests' chat 
 
 
 def run_case(judges: list[bool], latency: float, robot, raised) -> dict:
-    from harmon.edit import edit_motion
     from tests.chat_server import ChatServer
     from tests.test_edit_loop import TEXT, script_for
+
+    from harmon.edit import edit_motion
 
     os.environ["HARMON_LLM_API_KEY"] = "sk-benchmark"
     with ChatServer(script_for(judges, {1: "move_up", 2: "move_up"}, every=latency)) as server:
         with tempfile.TemporaryDirectory() as out:
             start = time.perf_counter()
-            edit_motion(raised.motion, text=TEXT, out_dir=out, llm="bench-vlm", base_url=server.base_url, retarget=raised)
+            edit_motion(
+                raised.motion, text=TEXT, out_dir=out, llm="bench-vlm", base_url=server.base_url, retarget=raised
+            )
             seconds = time.perf_counter() - start
     trips = server.round_trips() if hasattr(server, "round_trips") else None
-    return {"requests": len(server.requests), "round_trips": trips, "seconds": seconds, "in_latencies": seconds / latency}
+    return {
+        "requests": len(server.requests),
+        "round_trips": trips,
+        "seconds": seconds,
+        "in_latencies": seconds / latency,
+    }
 
 
 def main() -> None:
@@ -45,9 +53,10 @@ def main() -> None:
     parser.add_argument("--latency", type=float, default=2.0, help="seconds before each answer")
     parser.add_argument("--repeats", type=int, default=1)
     args = parser.parse_args()
+    from tests.edit_humans import arm_raise_human
+
     from harmon.retarget import retarget
     from harmon.robots import load_robot
-    from tests.edit_humans import arm_raise_human
 
     robot = load_robot("gr1t1")
     raised = retarget(arm_raise_human(robot, "r", peak_deg=70.0), robot)

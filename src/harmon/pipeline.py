@@ -237,6 +237,12 @@ def _execute_stage(
     return tmp / executed.out_dir.name
 
 
+def _tell(notify: Callable[[str], None] | None, notes: list[str]) -> None:
+    if notify is not None:
+        for note in notes:
+            notify(note)
+
+
 def _write_plan(tmp: Path, text: str, generator: str, generated: Any) -> Path:
     plan = {"text": text, "generator": generator, "plan": generated.plan, "unparsed": list(generated.unparsed)}
     path = tmp / "plan.json"
@@ -258,13 +264,18 @@ def generate(
     execute: ExecuteOptions | None = None,
     progress: Progress | None = None,
     force: bool = False,
+    notify: Callable[[str], None] | None = None,
 ) -> RunResult:
-    """Language to robot motion: generate, fit, retarget, edit, (render), (execute); writes ``out``."""
+    """Language to robot motion: generate, fit, retarget, edit, (render), (execute); writes ``out``.
+
+    ``notify(note)`` is called with each note as soon as it is known (the notes are also in
+    ``RunResult.notes`` and report.json).
+    """
     from harmon.motion.generators import get_generator
 
     edit = edit or EditOptions()
-    options = dict(text=text, generator=generator, generator_options=generator_options or {}, robot=robot)
-    options.update(seed=seed, duration=duration, render=render, edit=edit, execute=execute)
+    options: dict[str, Any] = dict(text=text, generator=generator, generator_options=generator_options or {})
+    options.update(robot=robot, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
     edit.check()
     if execute is not None:
         execute.check()
@@ -276,6 +287,7 @@ def generate(
     human, notes = _within_limits(generated.human, generator)
     human = replace(human, text=text or human.text, source=human.source or f"generator:{generator}")
     notes += _generator_notes(generated)
+    _tell(notify, notes)
     if edit.mode != "none" and not human.text.strip():
         raise InputError("TEXT", "the description is empty; editing needs one (or pass --mode none)")
     report.set("text", text)
@@ -285,6 +297,7 @@ def generate(
     with atomic_output_dir(out, force=force) as tmp:
         result = _retarget_stage(human, robot, report, progress)
         motion, edit_notes = _edit_stage(tmp, result, human.text, edit, report, progress)
+        _tell(notify, edit_notes)
         files = {**_write_core(tmp, motion, human), "plan": _write_plan(tmp, text, generator, generated)}
         if render:
             files.update(_render_stage(tmp, motion, report, progress))

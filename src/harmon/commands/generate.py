@@ -94,6 +94,6 @@ def run(
             edit=edit,
             execute=executing,
             force=force,
+            notify=lambda note: print_notes([note]),
         )
-    print_notes(result.notes)
     print_summary(result)

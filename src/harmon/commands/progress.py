@@ -54,7 +54,7 @@ def stage_progress(enabled: bool = True) -> Iterator[Progress | None]:
         yield pace.update
         return
     from rich.console import Console
-    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TaskID, TextColumn, TimeElapsedColumn
 
     with Progress(
         TextColumn("{task.description:>10}"),
@@ -64,7 +64,7 @@ def stage_progress(enabled: bool = True) -> Iterator[Progress | None]:
         console=Console(stderr=True),
         transient=True,
     ) as bars:
-        tasks: dict[str, int] = {}
+        tasks: dict[str, TaskID] = {}
 
         def update(stage: str, done: int, total: int) -> None:
             if stage not in tasks:

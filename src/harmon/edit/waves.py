@@ -138,8 +138,8 @@ def second_wave(session: Session, first: FirstWave, body: RobotMotion, can_adjus
     sampled = sample_frames(count, s.frames).tolist()
     with ThreadPoolExecutor(max_workers=3) as pool:
         head_job = _maybe(pool, want_head, head, s.backend, parts.head_motion, count, s.fps, s.recorder)
-        finger_args = (s.backend, parts.hand_motion, count, len(sampled), first.grid, s.recorder, sampled)
-        finger_args += (hands_phrase(s.robot),)
+        hands = hands_phrase(s.robot)
+        finger_args = (s.backend, parts.hand_motion, count, len(sampled), first.grid, s.recorder, sampled, hands)
         finger_job = _maybe(pool, want_fingers, fingers, *finger_args)
         judge_kw = dict(text=parts.body_motion, backend=s.backend, robot=s.robot, frames=s.frames, recorder=s.recorder)
         judge_job = _maybe(pool, want_judge, _first_judge, body, first.images, judge_kw)

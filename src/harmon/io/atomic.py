@@ -49,7 +49,7 @@ def temporary_dir(out: Path, tag: str = "") -> Path:
     try:
         tmp = Path(tempfile.mkdtemp(prefix=prefix, suffix=".tmp", dir=out.parent))
     except OSError as exc:
-        raise InputError(f"--out {out}", f"cannot write beside this folder ({exc.strerror or exc})") from None
+        raise InputError(f"--out {out}", f"cannot write in {out.parent} ({exc.strerror or exc})") from None
     umask = os.umask(0)
     os.umask(umask)
     os.chmod(tmp, 0o777 & ~umask)  # a normal folder once in place, not mkdtemp's private 0700

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import zipfile
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -20,7 +21,7 @@ FILE_NAME = "motion.npz"
 ZIP_TIME = (1980, 1, 1, 0, 0, 0)  # every member's time stamp: the same motion gives the same bytes
 
 
-def write_npz(path: Path | str, **arrays: np.ndarray) -> Path:
+def write_npz(path: Path | str, **arrays: Any) -> Path:
     """An ``.npz`` like ``np.savez`` writes, without time stamps: equal arrays make equal files."""
     path = Path(path)
     with zipfile.ZipFile(path, "w", compression=zipfile.ZIP_STORED) as archive:

@@ -11,6 +11,7 @@ from __future__ import annotations
 import json
 import logging
 from pathlib import Path
+from typing import TextIO
 
 import numpy as np
 
@@ -37,7 +38,7 @@ class DryRunAdapter(RobotAdapter):
         self.limits = limits
         self.locomotion = locomotion
         self.log_path = log_path
-        self._fh = None
+        self._fh: TextIO | None = None
         self._history: list[tuple[float, np.ndarray]] = []
         self._last_cmd_t: float | None = None
         self._pending: dict = {}

@@ -95,7 +95,7 @@ class GrxAdapter(RobotAdapter):
         self.namespace = namespace
         self.enable = enable
         self.approach_s = float(approach_s)
-        self._client = None
+        self._client: Any = None  # a fourier_grx_client.RobotClient once connected
         self._sent = 0
 
     def check_plan(self, plan) -> None:
@@ -109,7 +109,7 @@ class GrxAdapter(RobotAdapter):
 
     def connect(self) -> None:
         try:
-            from fourier_grx_client import RobotClient
+            from fourier_grx_client import RobotClient  # type: ignore[import-untyped]
             from loguru import logger
         except ImportError as exc:
             raise MissingDependencyError(

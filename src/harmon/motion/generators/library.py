@@ -64,9 +64,12 @@ class LibraryGenerator:
             raise InputError(str(self.root), f"no clip's label shares a word with {text!r} (labels: {labels})")
         vocabulary = self.index.vocabulary
         unparsed = tuple(dict.fromkeys(word for word, term in words if term not in vocabulary))
-        used = OPTIONS[detect_format(best.path)[0]]
-        given = {"smpl_model": self.smpl_model, "bvh_map": self.bvh_map}
-        motion = load_motion(best.path, **{k: v for k, v in given.items() if k in used})
+        used = OPTIONS[detect_format(best.path)[0]]  # a clip's format takes only its own options
+        motion = load_motion(
+            best.path,
+            smpl_model=self.smpl_model if "smpl_model" in used else None,
+            bvh_map=self.bvh_map if "bvh_map" in used else None,
+        )
         motion, fit = fit_duration(motion, duration)
         plan = {
             "generator": self.name,

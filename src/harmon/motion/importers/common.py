@@ -86,12 +86,15 @@ def check_joints(array: np.ndarray, source: str) -> np.ndarray:
     return check_finite(array, source, "joint positions")
 
 
-def check_fps(fps: float | None, default: float, source: str) -> float:
-    value = default if fps is None else fps
+def check_fps(fps: float | None, default: float | None, source: str) -> float:
+    """``fps`` [Hz], else ``default`` (a file's rate, None when it has none), checked positive."""
+    given = default if fps is None else fps
+    if given is None:
+        raise InputError(source, "has no frame rate; pass fps")
     try:
-        value = float(value)
+        value = float(given)
     except (TypeError, ValueError):
-        raise InputError(source, f"fps must be a number, got {value!r}") from None
+        raise InputError(source, f"fps must be a number, got {given!r}") from None
     if not (np.isfinite(value) and value > 0):
         raise InputError(source, f"fps must be positive, got {value}")
     return value

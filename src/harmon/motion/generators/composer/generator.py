@@ -57,7 +57,7 @@ class ComposerGenerator:
         if plan.idle:
             log.info("composer understood nothing in %r; idle motion", text[:80])
         human = HumanMotion(joints=joints, fps=self.fps, text=text, source="composer")
-        return GeneratedMotion(human=human, plan=plan.to_dict(), unparsed=plan.unparsed)
+        return GeneratedMotion(human=human, plan=plan.to_dict(), unparsed=plan.unparsed, notes=plan.notes)
 
 
 def _check_text(text: Any) -> str:
