@@ -29,6 +29,7 @@ from harmon.commands.options import (
     check_duration,
     generator_options,
 )
+from harmon.commands.progress import Pace
 from harmon.errors import InputError
 
 MAX_JOBS = 4 * (os.cpu_count() or 1)
@@ -89,11 +90,13 @@ def run(
         disable=not sys.stderr.isatty(),
     ) as bars:
         task = bars.add_task("", total=None)
+        pace = Pace()
 
         def advance(result, done: int, total: int) -> None:
             bars.update(
                 task, completed=done, total=total, description=f"{result.id} {'pass' if result.passed else 'FAIL'}"
             )
+            pace.update("eval", done, total)
 
         run_ = run_eval(prompts, out, options, on_result=advance, force=force)
     table = Table(title=f"harmon eval {prompts.name}", show_lines=False)

@@ -25,6 +25,7 @@ from harmon.evaluate.predicates import PredicateResult
 from harmon.evaluate.prompts import EvalPrompt, load_prompts
 from harmon.evaluate.signals import Signals
 from harmon.io.atomic import atomic_output_dir
+from harmon.io.config import write_config
 from harmon.pipeline import EditOptions, generate
 from harmon.robots import load_robot
 from harmon.types import RobotMotion
@@ -183,6 +184,7 @@ def run_eval(
             raise GenerationFailed(failed[0].id, failed[0].error or "")
         run = EvalRun(Path(out), prompts, results, time.perf_counter() - start)
         _write_results(tmp / RESULTS_FILE, run, options)
+        write_config(tmp, "eval", {"prompts": prompts_file, **asdict(options)})
     return run
 
 
