@@ -274,7 +274,8 @@ def generate(
     from harmon.motion.generators import get_generator
 
     edit = edit or EditOptions()
-    options: dict[str, Any] = dict(text=text, generator=generator, generator_options=generator_options or {})
+    given = {k: v for k, v in (generator_options or {}).items() if not callable(v)}  # not a progress callback
+    options: dict[str, Any] = dict(text=text, generator=generator, generator_options=given)
     options.update(robot=robot, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
     edit.check()
     if execute is not None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from pathlib import Path
 from typing import Annotated
 
@@ -10,19 +11,29 @@ import typer
 from harmon.commands.common import ForceOpt, only_with, output_dir, print_notes
 from harmon.commands.options import (
     BackendOpt,
+    CheckpointsOpt,
+    ClipOpt,
+    DeviceOpt,
     DurationOpt,
     Generator,
     GeneratorOpt,
+    GuidanceOpt,
+    Humanml3dOpt,
     LibraryOpt,
     LlmBaseUrlOpt,
     LlmOpt,
+    ModelNameOpt,
+    ModelOpt,
     ModeOpt,
     MotionFileOpt,
     PrimitivesOpt,
+    ResNameOpt,
     RobotOpt,
     SeedOpt,
+    StepsOpt,
     check_duration,
     generator_options,
+    learned_options,
 )
 from harmon.commands.progress import stage_progress
 
@@ -60,6 +71,15 @@ def run(
     ] = False,
     rate: Annotated[float, typer.Option(help="With --execute: control rate in Hz.", metavar="HZ")] = 50.0,
     robot_backend: BackendOpt = "dry-run",
+    model: ModelOpt = None,
+    checkpoints: CheckpointsOpt = None,
+    model_name: ModelNameOpt = None,
+    res_name: ResNameOpt = None,
+    clip: ClipOpt = None,
+    steps: StepsOpt = None,
+    guidance: GuidanceOpt = None,
+    device: DeviceOpt = None,
+    humanml3d: Humanml3dOpt = None,
     force: ForceOpt = False,
 ) -> None:
     """Generate a robot motion from text: DIR/motion.npz, human_motion.npy, plan.json, report.json,
@@ -71,16 +91,25 @@ def run(
 
     only_with(ctx, generator is Generator.library, "with --generator library", "library")
     only_with(ctx, generator is Generator.file, "with --generator file", "motion_file")
+    learned = generator in (Generator.mdm, Generator.momask)
+    only_with(ctx, generator is Generator.mdm, "with --generator mdm", "model", "humanml3d")
+    only_with(ctx, generator is Generator.momask, "with --generator momask", "checkpoints", "model_name", "res_name")
+    only_with(ctx, learned, "with --generator mdm or momask", "clip", "steps", "guidance", "device")
     only_with(ctx, execute, "with --execute", "sim", "rate", "robot_backend")
     only_with(ctx, mode != "none", "when editing (not with --mode none)", "llm", "primitives")
     only_with(ctx, mode not in ("none", "retarget-only"), "when the arms are adjusted", "primitives")
     only_with(ctx, backend_kind(llm)[0] == "openai", "with a model (--llm MODEL)", "llm_base_url")
     check_duration(duration)
     options = generator_options(generator.value, library, motion_file)
+    given = dict(model=model, checkpoints=checkpoints, model_name=model_name, res_name=res_name, clip=clip)
+    given.update(steps=steps, guidance=guidance, device=device, humanml3d=humanml3d)
+    options.update(learned_options(generator.value, **given))
     edit = EditOptions(mode=mode, llm=llm, base_url=llm_base_url, primitives=primitives)
     executing = ExecuteOptions(rate=rate, sim=sim, backend=robot_backend) if execute else None
-    out = output_dir(out, force, inputs=[library, motion_file])
+    out = output_dir(out, force, inputs=[library, motion_file, model, checkpoints, clip, humanml3d])
     with stage_progress() as progress:
+        if progress is not None and learned:  # their sampling steps get a bar
+            options["progress"] = functools.partial(progress, "generate")
         result = generate(
             text,
             out,
