@@ -74,12 +74,17 @@ def test_usage_errors_are_one_line(tmp_path, capsys):
         assert code == 2 and err.count("\n") == 1 and needle in err, err
 
 
-def _interrupted(args: list[str], after: float, sig: int, cwd: Path) -> subprocess.CompletedProcess:
+def _interrupted(
+    args: list[str], after: float, sig: int, cwd: Path, when_written: bool = False
+) -> subprocess.CompletedProcess:
+    """Run harmon, send ``sig`` after ``after`` seconds (or once its temporary folder appeared)."""
     env = {**os.environ, "MUJOCO_GL": "egl"}
     proc = subprocess.Popen(
         [sys.executable, "-m", "harmon", *args], cwd=cwd, env=env, stdout=subprocess.PIPE, stderr=subprocess.PIPE
     )
-    time.sleep(after)
+    deadline = time.monotonic() + (30.0 if when_written else after)
+    while time.monotonic() < deadline and not (when_written and any(cwd.glob(".out.*.tmp/motion.npz"))):
+        time.sleep(0.05)
     proc.send_signal(sig)
     out, err = proc.communicate(timeout=60)
     return subprocess.CompletedProcess(proc.args, proc.returncode, out.decode(), err.decode())
@@ -101,7 +106,7 @@ def test_ctrl_c_exits_130_with_one_line_and_leaves_nothing(tmp_path, after, sig,
 @pytest.mark.slow
 def test_the_folder_of_a_killed_run_is_cleaned_by_the_next_run(tmp_path):
     args = ["generate", "a person waves with the right hand", "--out", "out"]
-    killed = _interrupted(args, 3.0, signal.SIGKILL, tmp_path)
+    killed = _interrupted(args, 0.0, signal.SIGKILL, tmp_path, when_written=True)  # while rendering
     assert killed.returncode == -signal.SIGKILL
     left = [p.name for p in tmp_path.iterdir()]
     assert len(left) == 1 and left[0].startswith(".out.") and left[0].endswith(".tmp")  # what a kill -9 leaves
