@@ -115,3 +115,27 @@ def test_the_folder_of_a_killed_run_is_cleaned_by_the_next_run(tmp_path):
     )
     assert again.returncode == 0, again.stderr
     assert [p.name for p in tmp_path.iterdir()] == ["out"]
+
+
+@pytest.mark.slow
+def test_ctrl_c_does_not_wait_for_a_model_request_in_flight(tmp_path):
+    from tests.chat_server import ChatServer, Reply
+
+    with ChatServer(lambda role, body, n: Reply("{}", delay=60.0)) as server:
+        env = {**os.environ, "MUJOCO_GL": "egl", "HARMON_LLM_API_KEY": "sk-test"}
+        args = ["generate", "a person waves", "--out", "out", "--no-render", "--llm", "slow-vlm"]
+        proc = subprocess.Popen(
+            [sys.executable, "-m", "harmon", *args, "--llm-base-url", server.base_url],
+            cwd=tmp_path,
+            env=env,
+            stderr=subprocess.PIPE,
+            text=True,
+        )
+        deadline = time.monotonic() + 60
+        while not server.requests and time.monotonic() < deadline:
+            time.sleep(0.05)
+        proc.send_signal(signal.SIGINT)
+        sent = time.monotonic()
+        _, err = proc.communicate(timeout=30)
+    assert proc.returncode == 130 and time.monotonic() - sent < 10, err
+    assert err.count("\n") == 1 and list(tmp_path.iterdir()) == []

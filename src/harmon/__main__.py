@@ -1,5 +1,3 @@
-import sys
+from harmon.cli import entry
 
-from harmon.cli import main
-
-sys.exit(main())
+entry()

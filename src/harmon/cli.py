@@ -14,8 +14,10 @@ Nothing heavy is imported before the handlers are in place, so an early Ctrl-C i
 
 from __future__ import annotations
 
+import os
 import signal
 import sys
+import threading
 from typing import Any
 
 from harmon.registry import Registry
@@ -77,5 +79,22 @@ def main(argv: list[str] | None = None) -> int:
             signal.signal(signal.SIGTERM, previous)
 
 
+def entry() -> None:
+    """The ``harmon`` executable: :func:`main`, then exit without waiting for a request still in flight.
+
+    After Ctrl-C the temporary output is already removed; a model request on its way (which may
+    take minutes to time out) must not keep the process alive, so the process ends at once.
+    """
+    code = main()
+    main_thread = threading.main_thread()
+    if code in (130, 143) and any(
+        t is not main_thread and t.is_alive() and not t.daemon for t in threading.enumerate()
+    ):
+        sys.stdout.flush()
+        sys.stderr.flush()
+        os._exit(code)
+    sys.exit(code)
+
+
 if __name__ == "__main__":  # pragma: no cover
-    sys.exit(main())
+    entry()

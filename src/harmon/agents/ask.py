@@ -50,7 +50,7 @@ class Recorder:
         with self._lock:
             self._count += 1
             order = self._count
-            self.directory.mkdir(parents=True, exist_ok=True)
+            self.directory.mkdir(exist_ok=True)  # its parent, the run's folder, exists (or the run was stopped)
         body = {"version": RECORD_VERSION, "order": order, "backend": self.backend, **record}
         path = self.directory / f"{name}.json"
         tmp = path.with_suffix(".json.tmp")

@@ -90,6 +90,7 @@ def edit_motion(
     started = time.perf_counter()
     _check(text, primitives, frames)
     robot = robot or load_robot(motion.robot)
+    Path(out_dir).mkdir(parents=True, exist_ok=True)
     backend = make_backend(LlmOptions(llm=llm, base_url=base_url, timeout=llm_timeout))
     make = partial(_renderer, robot, size) if backend.needs_images else None
     render = Frames(Path(out_dir), renderer, frames, make=make)

@@ -11,8 +11,9 @@ The critical path of one judge/adjust round is four round trips to the model, tw
 
 from __future__ import annotations
 
+import contextlib
 import shutil
-from collections.abc import Callable
+from collections.abc import Callable, Iterator
 from concurrent.futures import Future, ThreadPoolExecutor
 from dataclasses import dataclass
 from pathlib import Path
@@ -116,9 +117,25 @@ def _maybe(pool: ThreadPoolExecutor, wanted: bool, fn: Callable[..., T], *args: 
     return pool.submit(fn, *args) if wanted else None
 
 
+@contextlib.contextmanager
+def _together(workers: int) -> Iterator[ThreadPoolExecutor]:
+    """Threads for requests asked at once. After an error the others are awaited (their recordings
+    land before the output is cleaned up); after Ctrl-C they are not (a request may take minutes)."""
+    pool = ThreadPoolExecutor(max_workers=workers)
+    try:
+        yield pool
+    except Exception:
+        pool.shutdown(wait=True)
+        raise
+    except BaseException:
+        pool.shutdown(wait=False, cancel_futures=True)
+        raise
+    pool.shutdown(wait=True)
+
+
 def first_wave(session: Session, text: str, body: RobotMotion) -> FirstWave:
     """``split`` and ``classify`` at once, while the starting frames are rendered."""
-    with ThreadPoolExecutor(max_workers=2) as pool:
+    with _together(2) as pool:
         parts_job = pool.submit(split, session.backend, text, session.recorder)
         verdict_job = _maybe(pool, session.mode.adjust, classify, session.backend, text, session.recorder)
         images, grid = session.render(body, START)  # here: the renderer belongs to this thread
@@ -136,7 +153,7 @@ def second_wave(session: Session, first: FirstWave, body: RobotMotion, can_adjus
     if not (want_fingers or want_judge):
         s.render.discard(START)
     sampled = sample_frames(count, s.frames).tolist()
-    with ThreadPoolExecutor(max_workers=3) as pool:
+    with _together(3) as pool:
         head_job = _maybe(pool, want_head, head, s.backend, parts.head_motion, count, s.fps, s.recorder)
         hands = hands_phrase(s.robot)
         finger_args = (s.backend, parts.hand_motion, count, len(sampled), first.grid, s.recorder, sampled, hands)
