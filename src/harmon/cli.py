@@ -20,6 +20,7 @@ import sys
 import threading
 from typing import Any
 
+from harmon.errors import caused_by_interrupt
 from harmon.registry import Registry
 
 # command name -> "module:attribute": a function (a command) or a typer.Typer (a group of commands)
@@ -68,6 +69,11 @@ def main(argv: list[str] | None = None) -> int:
         from harmon.commands.app import run_app
 
         return run_app(args, debug=debug)
+    except Exception as exc:  # only while importing: run_app turns every error into an exit code
+        if not caused_by_interrupt(exc):
+            raise
+        say("interrupted", "stopped by Ctrl-C; the unfinished output was removed")
+        return 130
     except KeyboardInterrupt:
         say("interrupted", "stopped by Ctrl-C; the unfinished output was removed")
         return 130

@@ -14,7 +14,7 @@ from typer.main import get_command
 
 from harmon import __version__
 from harmon.cli import COMMANDS, DEBUG_FLAG, say
-from harmon.errors import HarmonError
+from harmon.errors import HarmonError, caused_by_interrupt
 
 HELP = (
     "Language to whole-body humanoid motion: generate, retarget, render, execute, eval. "
@@ -135,6 +135,8 @@ def run_app(args: list[str], *, debug: bool = False) -> int:
     except Exception as exc:
         if debug:
             traceback.print_exc()
+        if caused_by_interrupt(exc):
+            raise KeyboardInterrupt() from exc
         kind, line = _describe(exc)
         say(kind, line)
         return 2
