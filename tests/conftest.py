@@ -56,3 +56,16 @@ def pytest_pycollect_makemodule(module_path, parent):
     if module_path.name.startswith("test_learned_") and not _torch_importable():
         return _SkippedModule.from_parent(parent, path=module_path)
     return None
+
+
+@pytest.fixture(scope="session")
+def g1_spec(tmp_path_factory) -> Path:
+    """The Unitree G1 spec exactly as ``harmon robot init`` writes it (named ``g1``)."""
+    from harmon.cli import main
+
+    urdf = SHARED / "robots" / "unitree_g1" / "g1_29dof_with_hand_rev_1_0.urdf"
+    if not urdf.is_file():
+        pytest.skip(f"the Unitree G1 URDF is not at {urdf}")
+    out = tmp_path_factory.mktemp("g1") / "spec.toml"
+    assert main(["robot", "init", str(urdf), "--out", str(out), "--name", "g1"]) == 0
+    return out

@@ -43,7 +43,7 @@ def test_version_and_help_show_choices_and_defaults(capsys, monkeypatch):
 def test_every_registered_command_loads_and_has_help(capsys):
     for name in COMMANDS:
         code, out, err = _run([name, "--help"], capsys)
-        assert code == 0 and "--out" in out and err == "", name
+        assert code == 0 and f"Usage: harmon {name}" in " ".join(out.split()) and err == "", name
 
 
 def test_an_internal_error_is_one_line_and_debug_adds_the_traceback(tmp_path, capsys, monkeypatch):

@@ -32,6 +32,8 @@ COMMANDS: Registry[Any] = Registry(
         "render": "harmon.commands.render:run",
         "execute": "harmon.commands.execute:run",
         "eval": "harmon.commands.eval:run",
+        "robots": "harmon.commands.robots:run",
+        "robot": "harmon.commands.robot:app",
     },
 )
 DEBUG_FLAG = "--debug"

@@ -21,6 +21,7 @@ import numpy as np
 from harmon.agents.backend import LlmOptions, make_backend
 from harmon.agents.commands import PRIMITIVE_MODES
 from harmon.choices import EditMode, Primitives
+from harmon.cues import MotionCues
 from harmon.edit.modes import EDIT_MODES
 from harmon.errors import InputError, UnknownNameError
 from harmon.io.atomic import atomic_output_dir
@@ -30,6 +31,7 @@ from harmon.io.report import Report
 from harmon.limits import MAX_DURATION_S
 from harmon.retarget import RetargetResult, retarget
 from harmon.robots import load_robot
+from harmon.robots.registry import spec_reference
 from harmon.types import HumanMotion, RobotMotion, SmplParams
 
 log = logging.getLogger(__name__)
@@ -156,12 +158,13 @@ def retarget_file(
 
     options = dict(source=path, robot=robot, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map)
     report = Report()
-    load_robot(robot)  # an unknown robot fails before any work
+    spec = load_robot(robot).spec  # an unknown robot fails before any work
     with report.stage("import"):
         human = load_motion(path, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map, fps=fps)
     result = _retarget_stage(human, robot, report, progress, smpl_model=smpl_model)
     report.set("source", str(path))
-    report.set("robot", robot)
+    report.set("robot", spec.name)
+    report.set("robot_spec", spec_reference(spec))
     with atomic_output_dir(out, force=force) as tmp:
         files = _write_core(tmp, result.motion, human)
         files.update(_finish(tmp, report, "retarget", {**options, "fps": fps}, []))
@@ -196,7 +199,13 @@ def _generator_notes(generated: Any) -> list[str]:
 
 
 def _edit_stage(
-    tmp: Path, result: RetargetResult, text: str, edit: EditOptions, report: Report, progress: Progress | None
+    tmp: Path,
+    result: RetargetResult,
+    text: str,
+    edit: EditOptions,
+    report: Report,
+    progress: Progress | None,
+    cues: MotionCues | None = None,
 ) -> tuple[RobotMotion, list[str]]:
     if edit.mode == "none":
         report.set("edit", {"mode": "none"})
@@ -214,6 +223,7 @@ def _edit_stage(
             primitives=edit.primitives,
             retarget=result,
             progress=_stage_progress(progress, "edit"),
+            cues=cues,
         )
     report.set("edit", edited.report)
     return edited.motion, list(edited.notes)
@@ -244,7 +254,13 @@ def _tell(notify: Callable[[str], None] | None, notes: list[str]) -> None:
 
 
 def _write_plan(tmp: Path, text: str, generator: str, generated: Any) -> Path:
-    plan = {"text": text, "generator": generator, "plan": generated.plan, "unparsed": list(generated.unparsed)}
+    plan = {
+        "text": text,
+        "generator": generator,
+        "plan": generated.plan,
+        "unparsed": list(generated.unparsed),
+        "notes": list(generated.notes),  # what was capped, which fallback was taken
+    }
     path = tmp / "plan.json"
     path.write_text(json.dumps(plan, indent=2) + "\n")
     return path
@@ -280,7 +296,7 @@ def generate(
     edit.check()
     if execute is not None:
         execute.check()
-    load_robot(robot)
+    spec = load_robot(robot).spec
     backend = get_generator(generator, **(generator_options or {}))
     report = Report()
     with report.stage("generate"):
@@ -294,10 +310,11 @@ def generate(
     report.set("text", text)
     report.set("generator", generator)
     report.set("seed", seed)
-    report.set("robot", robot)
+    report.set("robot", spec.name)
+    report.set("robot_spec", spec_reference(spec))
     with atomic_output_dir(out, force=force) as tmp:
         result = _retarget_stage(human, robot, report, progress)
-        motion, edit_notes = _edit_stage(tmp, result, human.text, edit, report, progress)
+        motion, edit_notes = _edit_stage(tmp, result, human.text, edit, report, progress, generated.cues)
         _tell(notify, edit_notes)
         files = {**_write_core(tmp, motion, human), "plan": _write_plan(tmp, text, generator, generated)}
         if render:

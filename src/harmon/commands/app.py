@@ -17,7 +17,8 @@ from harmon.cli import COMMANDS, DEBUG_FLAG, say
 from harmon.errors import HarmonError, caused_by_interrupt
 
 HELP = (
-    "Language to whole-body humanoid motion: generate, retarget, render, execute, eval. "
+    "Language to whole-body humanoid motion for the Fourier GR1 and other humanoids: generate, retarget, render, "
+    "execute, eval; robots and robot for the robots. "
     f"Every failure is one line on stderr and exit code 2; {DEBUG_FLAG} (anywhere) shows the traceback."
 )
 

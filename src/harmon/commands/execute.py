@@ -31,18 +31,27 @@ def run(
     grx_namespace: Annotated[
         str, typer.Option(help="Zenoh namespace of the robot (grx backend).", metavar="NAME")
     ] = "gr",
+    robot: Annotated[
+        str | None,
+        typer.Option(
+            help="Your robot's spec.toml, for a motion of your own robot (default: the one its report.json names).",
+            metavar="SPEC",
+        ),
+    ] = None,
     force: ForceOpt = False,
 ) -> None:
     """Split a motion into walking commands and upper-body targets inside the safety envelope; write DIR/execute/."""
     from harmon.commands.progress import stage_progress
     from harmon.execute import execute_motion
     from harmon.execute.stage import EXECUTE_DIR, check_options
-    from harmon.io.motion_file import load_robot_motion
+    from harmon.io.motion_file import load_robot_motion, resolve_motion_path
+    from harmon.robots.registry import recall_robot
 
     only_with(ctx, sim, "with --sim", "no_video")
     only_with(ctx, robot_backend == "grx", "with --robot-backend grx", "grx_server", "grx_namespace")
     check_options(robot_backend, rate)
     motion = load_robot_motion(motion_dir)
+    recall_robot(motion.robot, resolve_motion_path(motion_dir).parent, robot)
     output_dir(out, True, in_place=True)  # OUT must be a folder (it stays; only OUT/execute is replaced)
     output_dir(Path(out) / EXECUTE_DIR, force)
     options = {"server_ip": grx_server, "namespace": grx_namespace} if robot_backend == "grx" else {}

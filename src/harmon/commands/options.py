@@ -31,7 +31,12 @@ LibraryOpt = Annotated[
     typer.Option(help="Motion library folder (BVH or HumanML3D files with labels), for --generator library."),
 ]
 MotionFileOpt = Annotated[Path | None, typer.Option(help="Motion file, for --generator file.")]
-RobotOpt = Annotated[str, typer.Option(help="Registered robot name (see the README's Robots).", metavar="NAME")]
+RobotOpt = Annotated[
+    str,
+    typer.Option(
+        help="Robot: a built-in name (harmon robots) or the path of a robot spec (spec.toml).", metavar="NAME|SPEC"
+    ),
+]
 SeedOpt = Annotated[int, typer.Option(help="Random seed; the same seed gives the same motion.npz, byte for byte.")]
 DurationOpt = Annotated[
     float | None,

@@ -61,6 +61,13 @@ def run(
         ),
     ] = None,
     video: Annotated[bool, typer.Option("--video/--no-video", help="Write video.mp4.")] = True,
+    robot: Annotated[
+        str | None,
+        typer.Option(
+            help="Your robot's spec.toml, for a motion of your own robot (default: the one its report.json names).",
+            metavar="SPEC",
+        ),
+    ] = None,
     force: ForceOpt = False,
 ) -> None:
     """Render a robot motion: DIR/video.mp4, DIR/frames.png, DIR/frames/frame_XX.png, DIR/render.json."""
@@ -73,6 +80,7 @@ def run(
     from harmon.render.outputs import render_to_folder
     from harmon.render.scene import MAX_SIZE, MIN_SIZE
     from harmon.render.video import MAX_FPS, MIN_FPS
+    from harmon.robots.registry import recall_robot
 
     only_with(ctx, video, "with a video (not with --no-video)", "fps")
     if not 1 <= frames <= MAX_FRAMES:
@@ -83,6 +91,7 @@ def run(
         raise InputError("--fps", f"must be between {MIN_FPS:g} and {MAX_FPS:g}, got {fps:g}")
     path = resolve_motion_path(input)
     motion = load_robot_motion(path)
+    recall_robot(motion.robot, path.parent, robot)
     if frames > motion.num_frames:
         raise InputError("--frames", f"{frames} frames asked, the motion has only {motion.num_frames}")
     beside_input = Path(os.path.abspath(out)).resolve() == path.parent.resolve()

@@ -28,8 +28,10 @@ from typing import Any, cast
 from harmon.agents.ask import Recorder
 from harmon.agents.backend import LlmOptions, make_backend
 from harmon.agents.commands import PRIMITIVE_MODES, Primitives
+from harmon.agents.cued import CuedBackend
 from harmon.agents.observation import sample_frames
 from harmon.agents.schemas import ClassifyAnswer, FingerInterval, HeadKeyframe, SplitAnswer
+from harmon.cues import MotionCues
 from harmon.edit.capabilities import finger_report, head_report
 from harmon.edit.compose import compose, t_pose_start
 from harmon.edit.fingers import finger_trajectory
@@ -79,6 +81,7 @@ def edit_motion(
     max_rounds: int = MAX_ROUNDS,
     robot: RobotModel | None = None,
     progress: Callable[[int, int], None] | None = None,
+    cues: MotionCues | None = None,
 ) -> EditResult:
     """Add head and finger motion to ``motion`` and adjust its arms to match ``text``.
 
@@ -86,12 +89,15 @@ def edit_motion(
     it the arms are left as they are. ``renderer`` a ``harmon.render.scene.MotionRenderer`` to
     reuse; one is made (and closed) when the backend needs pictures and none is given.
     ``progress(done, total)`` is called after each agent step (total: the most steps there can be).
+    ``cues``: the head and hand cues the generator read from ``text`` (the offline agents use them).
     """
     started = time.perf_counter()
     _check(text, primitives, frames)
     robot = robot or load_robot(motion.robot)
     Path(out_dir).mkdir(parents=True, exist_ok=True)
     backend = make_backend(LlmOptions(llm=llm, base_url=base_url, timeout=llm_timeout))
+    if cues is not None:
+        backend = CuedBackend(backend, cues)
     make = partial(_renderer, robot, size) if backend.needs_images else None
     render = Frames(Path(out_dir), renderer, frames, make=make)
     try:

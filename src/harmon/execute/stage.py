@@ -102,6 +102,10 @@ def execute_motion(
     settings = dict(rate=rate, sim=sim, backend=backend, video=video, backend_options=backend_options or {})
     config = replace(config or PlanConfig(), rate=float(rate))
     robot = load_robot(motion.robot)
+    if backend == "grx":
+        from harmon.execute.adapters.grx import streamed_joints
+
+        streamed_joints(robot.spec)  # the grx backend drives a GR1 only: refuse before any work
     report = _start_report(robot.spec.name, motion)
     step = _Steps(progress)
     plan = _plan(report, motion, robot, config)

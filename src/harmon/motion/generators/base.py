@@ -5,7 +5,12 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from typing import Any, Protocol
 
+from harmon.cues import MotionCues
+from harmon.limits import MAX_DURATION_S
 from harmon.types import HumanMotion
+
+# [s] the longest motion a generator makes, from a description or a requested duration (one limit for all)
+MAX_DURATION = MAX_DURATION_S
 
 
 @dataclass(frozen=True)
@@ -16,6 +21,7 @@ class GeneratedMotion:
     plan: dict[str, Any] = field(default_factory=dict)  # written to plan.json
     unparsed: tuple[str, ...] = ()  # phrases of the text the generator did not use
     notes: tuple[str, ...] = ()  # one line each: what was capped or which fallback was taken
+    cues: MotionCues | None = None  # the head and hand cues it read, for the editing stage (None: none read)
 
 
 class MotionGenerator(Protocol):
