@@ -60,8 +60,15 @@ class AgentRequest:
 class ModelBackend(Protocol):
     """Anything that answers an agent request with the text of a reply."""
 
-    label: str  # how the backend is named in recordings and reports (never a key)
-    needs_images: bool  # whether its requests should carry rendered frames
+    @property
+    def label(self) -> str:
+        """How the backend is named in recordings and reports (never a key)."""
+        ...
+
+    @property
+    def needs_images(self) -> bool:
+        """Whether its requests should carry rendered frames."""
+        ...
 
     def complete(self, request: AgentRequest) -> str: ...
 

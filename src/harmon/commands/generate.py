@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import functools
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -101,7 +101,8 @@ def run(
     only_with(ctx, backend_kind(llm)[0] == "openai", "with a model (--llm MODEL)", "llm_base_url")
     check_duration(duration)
     options = generator_options(generator.value, library, motion_file)
-    given = dict(model=model, checkpoints=checkpoints, model_name=model_name, res_name=res_name, clip=clip)
+    given: dict[str, Any] = dict(model=model, checkpoints=checkpoints, model_name=model_name, res_name=res_name)
+    given.update(clip=clip)
     given.update(steps=steps, guidance=guidance, device=device, humanml3d=humanml3d)
     options.update(learned_options(generator.value, **given))
     edit = EditOptions(mode=mode, llm=llm, base_url=llm_base_url, primitives=primitives)
