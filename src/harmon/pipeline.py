@@ -266,6 +266,16 @@ def _write_plan(tmp: Path, text: str, generator: str, generated: Any) -> Path:
     return path
 
 
+def _checked(text: str, generator: str, robot: str, edit: EditOptions, execute: ExecuteOptions | None) -> Any:
+    """Every option checked before the first stage runs; the robot's spec."""
+    edit.check()
+    if execute is not None:
+        execute.check()
+    if generator != "file" and not text.strip():  # only a motion file brings its own description
+        raise InputError("TEXT", "the description is empty")
+    return load_robot(robot).spec
+
+
 def generate(
     text: str,
     out: Path,
@@ -293,10 +303,7 @@ def generate(
     given = {k: v for k, v in (generator_options or {}).items() if not callable(v)}  # not a progress callback
     options: dict[str, Any] = dict(text=text, generator=generator, generator_options=given)
     options.update(robot=robot, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
-    edit.check()
-    if execute is not None:
-        execute.check()
-    spec = load_robot(robot).spec
+    spec = _checked(text, generator, robot, edit, execute)
     backend = get_generator(generator, **(generator_options or {}))
     report = Report()
     with report.stage("generate"):
@@ -304,9 +311,9 @@ def generate(
     human, notes = _within_limits(generated.human, generator)
     human = replace(human, text=text or human.text, source=human.source or f"generator:{generator}")
     notes += _generator_notes(generated)
-    _tell(notify, notes)
     if edit.mode != "none" and not human.text.strip():
         raise InputError("TEXT", "the description is empty; editing needs one (or pass --mode none)")
+    _tell(notify, notes)
     report.set("text", text)
     report.set("generator", generator)
     report.set("seed", seed)
