@@ -30,7 +30,7 @@ from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
 from harmon.limits import MAX_DURATION_S
 from harmon.retarget import RetargetResult, retarget
-from harmon.robots import load_robot
+from harmon.robots import RobotSpec, load_robot
 from harmon.robots.registry import spec_reference
 from harmon.types import HumanMotion, RobotMotion, SmplParams
 
@@ -266,7 +266,7 @@ def _write_plan(tmp: Path, text: str, generator: str, generated: Any) -> Path:
     return path
 
 
-def _checked(text: str, generator: str, robot: str, edit: EditOptions, execute: ExecuteOptions | None) -> Any:
+def _checked(text: str, generator: str, robot: str, edit: EditOptions, execute: ExecuteOptions | None) -> RobotSpec:
     """Every option checked before the first stage runs; the robot's spec."""
     edit.check()
     if execute is not None:
