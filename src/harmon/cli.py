@@ -17,10 +17,9 @@ from __future__ import annotations
 import os
 import signal
 import sys
-import threading
 from typing import Any
 
-from harmon.errors import caused_by_interrupt
+from harmon.interrupts import interrupted, watching
 from harmon.registry import Registry
 
 # command name -> "module:attribute": a function (a command) or a typer.Typer (a group of commands)
@@ -68,11 +67,12 @@ def main(argv: list[str] | None = None) -> int:
     except ValueError:  # not the main thread (a test runner): keep the default
         pass
     try:
-        from harmon.commands.app import run_app
+        with watching():
+            from harmon.commands.app import run_app
 
-        return run_app(args, debug=debug)
+            return run_app(args, debug=debug)
     except Exception as exc:  # only while importing: run_app turns every error into an exit code
-        if not caused_by_interrupt(exc):
+        if not interrupted(exc):
             raise
         say("interrupted", "stopped by Ctrl-C; the unfinished output was removed")
         return 130
@@ -94,10 +94,8 @@ def entry() -> None:
     take minutes to time out) must not keep the process alive, so the process ends at once.
     """
     code = main()
-    main_thread = threading.main_thread()
-    if code in (130, 143) and any(
-        t is not main_thread and t.is_alive() and not t.daemon for t in threading.enumerate()
-    ):
+    if code in (130, 143):  # interrupted, output cleaned up: end now, not after the interpreter's teardown
+        signal.signal(signal.SIGINT, signal.SIG_IGN)
         sys.stdout.flush()
         sys.stderr.flush()
         os._exit(code)

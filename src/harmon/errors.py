@@ -8,18 +8,6 @@ from __future__ import annotations
 from collections.abc import Iterable
 
 
-def caused_by_interrupt(exc: BaseException) -> bool:
-    """Whether ``exc`` is, or comes from, a Ctrl-C (an extension being imported turns it into an ImportError)."""
-    seen: set[int] = set()
-    current: BaseException | None = exc
-    while current is not None and id(current) not in seen:
-        if isinstance(current, KeyboardInterrupt):
-            return True
-        seen.add(id(current))
-        current = current.__cause__ or current.__context__
-    return False
-
-
 class HarmonError(Exception):
     """Base class of every error Harmon raises on purpose."""
 

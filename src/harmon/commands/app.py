@@ -14,7 +14,8 @@ from typer.main import get_command
 
 from harmon import __version__
 from harmon.cli import COMMANDS, DEBUG_FLAG, say
-from harmon.errors import HarmonError, caused_by_interrupt
+from harmon.errors import HarmonError
+from harmon.interrupts import interrupted
 
 HELP = (
     "Language to whole-body humanoid motion for the Fourier GR1 and other humanoids: generate, retarget, render, "
@@ -136,7 +137,7 @@ def run_app(args: list[str], *, debug: bool = False) -> int:
     except Exception as exc:
         if debug:
             traceback.print_exc()
-        if caused_by_interrupt(exc):
+        if interrupted(exc):
             raise KeyboardInterrupt() from exc
         kind, line = _describe(exc)
         say(kind, line)

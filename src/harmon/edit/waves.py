@@ -28,7 +28,7 @@ from harmon.agents.schemas import NOTHING, ClassifyAnswer, FingerInterval, HeadK
 from harmon.edit.capabilities import can_move_fingers, can_move_head, hands_phrase
 from harmon.edit.loop import Judged, judge_motion
 from harmon.edit.modes import Mode
-from harmon.errors import caused_by_interrupt
+from harmon.interrupts import interrupted
 from harmon.robots import RobotModel
 from harmon.types import RobotMotion
 
@@ -126,7 +126,7 @@ def _together(workers: int) -> Iterator[ThreadPoolExecutor]:
     try:
         yield pool
     except Exception as exc:
-        pool.shutdown(wait=not caused_by_interrupt(exc), cancel_futures=True)
+        pool.shutdown(wait=not interrupted(exc), cancel_futures=True)
         raise
     except BaseException:
         pool.shutdown(wait=False, cancel_futures=True)

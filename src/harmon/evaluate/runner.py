@@ -24,6 +24,7 @@ from harmon.evaluate.kinematics import MotionKinematics
 from harmon.evaluate.predicates import PredicateResult
 from harmon.evaluate.prompts import EvalPrompt, load_prompts
 from harmon.evaluate.signals import Signals
+from harmon.interrupts import interrupted
 from harmon.io.atomic import atomic_output_dir
 from harmon.io.config import write_config
 from harmon.pipeline import EditOptions, generate
@@ -153,6 +154,8 @@ def run_prompt(prompt: EvalPrompt, folder: Path, options: EvalOptions) -> Prompt
         )
         preds, contract = evaluate_motion(prompt, result.motion)
     except Exception as exc:
+        if interrupted(exc):  # a Ctrl-C that compiled code turned into another error stops the run
+            raise KeyboardInterrupt() from exc
         log.warning("prompt %s failed: %s", prompt.id, exc, exc_info=not isinstance(exc, HarmonError))
         error = str(exc) if isinstance(exc, HarmonError) else f"{type(exc).__name__}: {exc}"
         return PromptResult(prompt.id, prompt.text, (), None, time.perf_counter() - start, error)
