@@ -31,6 +31,7 @@ COMMANDS: Registry[Any] = Registry(
         "render": "harmon.commands.render:run",
         "execute": "harmon.commands.execute:run",
         "eval": "harmon.commands.eval:run",
+        "check": "harmon.commands.check:run",
         "robots": "harmon.commands.robots:run",
         "robot": "harmon.commands.robot:app",
     },

@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from harmon.commands.common import ForceOpt, output_dir
+from harmon.commands.common import ForceOpt, only_with, output_dir
 from harmon.commands.options import RobotOpt
 from harmon.commands.progress import stage_progress
 
@@ -23,8 +23,13 @@ class Format(str, Enum):
 
 
 def run(
+    ctx: typer.Context,
     input: Annotated[
-        Path, typer.Argument(help="Motion file: BVH, HumanML3D .npy (joints or 263-dim), MDM results.npy, AMASS .npz.")
+        Path,
+        typer.Argument(
+            help="Motion file: BVH, HumanML3D .npy (joints or 263-dim), MDM results.npy, AMASS .npz; or a folder or"
+            " a quoted glob of them (a batch: one folder per input in OUT, OUT/index.jsonl, resumable)."
+        ),
     ],
     out: Annotated[Path, typer.Option("--out", help="Output folder (replaced whole on success).")],
     robot: RobotOpt = "gr1t1",
@@ -46,13 +51,35 @@ def run(
         float | None,
         typer.Option(help="Frame rate [Hz] overriding the file's (HumanML3D and MDM store none: 20).", metavar="HZ"),
     ] = None,
+    jobs: Annotated[int, typer.Option(min=1, help="Batch: local worker processes.")] = 1,
+    ray: Annotated[
+        str | None,
+        typer.Option(help="Batch: run on Ray; a head address (HOST:6379), auto (this machine's cluster) or local."),
+    ] = None,
     force: ForceOpt = False,
 ) -> None:
     """Retarget a human motion file onto the robot: writes DIR/motion.npz, human_motion.npy, report.json and
     config.json. An option the input's format does not use is refused."""
+    from harmon.commands.batch import is_batch, run_batch_command
     from harmon.commands.summary import print_summary
     from harmon.pipeline import retarget_file
 
+    batch = is_batch(input)
+    only_with(ctx, batch, "to a batch (a folder or a glob of motion files)", "jobs", "ray")
+    if batch:
+        from harmon.batch import BatchOptions
+
+        out = output_dir(out, force, in_place=True)  # a batch adds to OUT (resumable); its folders are its own
+        options = BatchOptions(
+            robot=str(Path(robot).resolve()) if Path(robot).is_file() else robot,  # workers may run elsewhere
+            format=format.value,
+            sample=sample,
+            smpl_model=str(smpl_model.resolve()) if smpl_model else None,
+            bvh_map=str(bvh_map.resolve()) if bvh_map else None,
+            fps=fps,
+        )
+        run_batch_command(input, out, options, jobs, ray)
+        return
     out = output_dir(out, force, inputs=[input, smpl_model, bvh_map])
     with stage_progress() as progress:
         result = retarget_file(
