@@ -1,7 +1,10 @@
 """The one place Harmon's stages meet: text -> human motion -> robot -> edit -> render -> export.
 
-Commands call these functions; each writes its outputs through a temporary folder that replaces
-``out`` only when everything succeeded.
+Commands call these functions; every option is checked before the first stage runs, and each
+function writes its outputs through a temporary folder that replaces ``out`` only when everything
+succeeded. Besides the outputs: ``report.json`` (what happened, how long, how well, and the notes)
+and ``config.json`` (the resolved options). ``RunResult.notes`` are one line each: what was capped,
+what was not understood, which fallback was taken.
 """
 
 from __future__ import annotations
@@ -15,18 +18,26 @@ from typing import Any
 
 import numpy as np
 
+from harmon.agents.backend import LlmOptions, make_backend
+from harmon.agents.commands import PRIMITIVE_MODES
+from harmon.choices import EditMode, Primitives
 from harmon.cues import MotionCues
+from harmon.edit.modes import EDIT_MODES
+from harmon.errors import InputError, UnknownNameError
 from harmon.io.atomic import atomic_output_dir
+from harmon.io.config import write_config
 from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
+from harmon.limits import MAX_DURATION_S
 from harmon.retarget import RetargetResult, retarget
-from harmon.robots import load_robot
+from harmon.robots import RobotSpec, load_robot
 from harmon.robots.registry import spec_reference
-from harmon.types import HumanMotion, RobotMotion
+from harmon.types import HumanMotion, RobotMotion, SmplParams
 
 log = logging.getLogger(__name__)
 
 Progress = Callable[[str, int, int], None]  # (stage, done, total)
+MAX_SHOWN = 6  # phrases listed in the "not understood" note
 
 
 @dataclass(frozen=True)
@@ -38,6 +49,40 @@ class RunResult:
     human: HumanMotion
     report: dict[str, Any]
     files: dict[str, Path] = field(default_factory=dict)
+    notes: tuple[str, ...] = ()  # one line each, also in report.json
+
+
+@dataclass(frozen=True)
+class EditOptions:
+    """The editing stage's options (``mode`` "none" skips it)."""
+
+    mode: EditMode = "harmon"
+    llm: str = "offline"  # offline | replay:DIR/agents | a model name at an OpenAI-compatible endpoint
+    base_url: str | None = None
+    primitives: Primitives = "fixed"
+
+    def check(self) -> None:
+        """Refuse a bad option before any stage runs (the LLM backend is made once to check it)."""
+        if self.mode not in EDIT_MODES:
+            raise UnknownNameError("editing mode", self.mode, EDIT_MODES)
+        if self.primitives not in PRIMITIVE_MODES:
+            raise UnknownNameError("primitives", self.primitives, PRIMITIVE_MODES)
+        if self.mode != "none":
+            make_backend(LlmOptions(llm=self.llm, base_url=self.base_url))
+
+
+@dataclass(frozen=True)
+class ExecuteOptions:
+    """The execution stage's options, for ``harmon generate --execute``."""
+
+    rate: float = 50.0  # [Hz]
+    sim: bool = False
+    backend: str = "dry-run"  # a name in harmon.execute.adapters.ADAPTERS
+
+    def check(self) -> None:
+        from harmon.execute.stage import check_options
+
+        check_options(self.backend, self.rate)
 
 
 def _stage_progress(progress: Progress | None, stage: str) -> Callable[[int, int], None] | None:
@@ -53,9 +98,9 @@ def _write_core(tmp: Path, motion: RobotMotion, human: HumanMotion) -> dict[str,
     return files
 
 
-def _moved(files: dict[str, Path], out: Path) -> dict[str, Path]:
+def _moved(files: dict[str, Path], tmp: Path, out: Path) -> dict[str, Path]:
     """Paths of files written in the temporary folder, once it became ``out``."""
-    return {k: Path(out) / p.name for k, p in files.items()}
+    return {k: Path(out) / p.relative_to(tmp) for k, p in files.items()}
 
 
 def _retarget_stage(
@@ -87,7 +132,18 @@ def _render_stage(
     with report.stage("render"):  # the sampled frames go to the plan's actions
         rendered = render_motion(motion, tmp, progress=_stage_progress(progress, "render"), plan=plan)
     report.set("render", rendered.summary())
-    return {"video": tmp / "video.mp4", "frames": tmp / "frames.png"}
+    files = {"frames": rendered.grid}
+    if rendered.video is not None:
+        files["video"] = rendered.video
+    return files
+
+
+def _finish(tmp: Path, report: Report, command: str, options: dict[str, Any], notes: list[str]) -> dict[str, Path]:
+    """report.json (with the notes) and config.json."""
+    report.set("notes", list(notes))
+    for note in notes:
+        log.info("note: %s", note)
+    return {"report": report.write(tmp / "report.json"), "config": write_config(tmp, command, options)}
 
 
 def retarget_file(
@@ -96,15 +152,17 @@ def retarget_file(
     *,
     robot: str = "gr1t1",
     format: str = "auto",
-    sample: int = 0,
+    sample: int | None = None,
     smpl_model: Path | None = None,
     bvh_map: Path | None = None,
     fps: float | None = None,
     progress: Progress | None = None,
+    force: bool = False,
 ) -> RunResult:
     """Import a human motion file and retarget it onto ``robot``; writes motion.npz, report.json."""
     from harmon.motion import load_motion
 
+    options = dict(source=path, robot=robot, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map)
     report = Report()
     spec = load_robot(robot).spec  # an unknown robot fails before any work
     with report.stage("import"):
@@ -113,39 +171,37 @@ def retarget_file(
     report.set("source", str(path))
     report.set("robot", spec.name)
     report.set("robot_spec", spec_reference(spec))
-    with atomic_output_dir(out) as tmp:
+    with atomic_output_dir(out, force=force) as tmp:
         files = _write_core(tmp, result.motion, human)
-        report.write(tmp / "report.json")
-    return RunResult(
-        out=Path(out), motion=result.motion, human=human, report=report.to_dict(), files=_moved(files, out)
-    )
+        files.update(_finish(tmp, report, "retarget", {**options, "fps": fps}, []))
+    return RunResult(Path(out), result.motion, human, report.to_dict(), _moved(files, tmp, Path(out)))
 
 
-@dataclass(frozen=True)
-class EditOptions:
-    """The editing stage's options (``mode`` "none" skips it)."""
-
-    mode: str = "harmon"  # harmon | retarget-only | vlm-only | no-head-finger | none
-    llm: str = "offline"  # offline | replay:DIR/agents | a model name at an OpenAI-compatible endpoint
-    base_url: str | None = None
-    primitives: str = "fixed"  # fixed | flexible
-
-    def check(self) -> None:
-        from harmon.edit import MODES
-
-        if self.mode != "none" and self.mode not in MODES:
-            from harmon.errors import UnknownNameError
-
-            raise UnknownNameError("editing mode", self.mode, [*MODES, "none"])
+def _trimmed(human: HumanMotion, frames: int) -> HumanMotion:
+    smpl = human.smpl
+    if smpl is not None:
+        smpl = SmplParams(poses=smpl.poses[:frames], trans=smpl.trans[:frames], betas=smpl.betas)
+    return replace(human, joints=human.joints[:frames], smpl=smpl)
 
 
-@dataclass(frozen=True)
-class ExecuteOptions:
-    """The execution stage's options, for ``harmon generate --execute``."""
+def _within_limits(human: HumanMotion, generator: str) -> tuple[HumanMotion, list[str]]:
+    """The motion cut to the longest motion Harmon makes, with a note when it was longer."""
+    if human.duration <= MAX_DURATION_S + 1e-9:
+        return human, []
+    frames = int(np.floor(MAX_DURATION_S * human.fps + 1e-9)) + 1
+    note = f"the {generator} motion lasts {human.duration:.1f} s; it is cut to the {MAX_DURATION_S:g} s maximum"
+    return _trimmed(human, frames), [note]
 
-    rate: float = 50.0  # [Hz]
-    sim: bool = False
-    backend: str = "dry-run"
+
+def _generator_notes(generated: Any) -> list[str]:
+    """The generator's own notes (caps, fallbacks) and what it did not understand."""
+    notes = [str(n) for n in generated.notes]
+    unparsed = [str(p) for p in generated.unparsed]
+    if unparsed:
+        shown = ", ".join(repr(p) for p in unparsed[:MAX_SHOWN])
+        more = f" and {len(unparsed) - MAX_SHOWN} more" if len(unparsed) > MAX_SHOWN else ""
+        notes.append(f"not understood (left out of the motion): {shown}{more}")
+    return notes
 
 
 def _edit_stage(
@@ -156,10 +212,10 @@ def _edit_stage(
     report: Report,
     progress: Progress | None,
     cues: MotionCues | None = None,
-) -> RobotMotion:
+) -> tuple[RobotMotion, list[str]]:
     if edit.mode == "none":
         report.set("edit", {"mode": "none"})
-        return result.motion
+        return result.motion, []
     from harmon.edit import edit_motion
 
     with report.stage("edit"):
@@ -176,12 +232,12 @@ def _edit_stage(
             cues=cues,
         )
     report.set("edit", edited.report)
-    return edited.motion
+    return edited.motion, list(edited.notes)
 
 
 def _execute_stage(
     tmp: Path, motion: RobotMotion, options: ExecuteOptions, report: Report, progress: Progress | None
-) -> None:
+) -> Path:
     from harmon.execute import execute_motion
 
     with report.stage("execute"):
@@ -191,9 +247,39 @@ def _execute_stage(
             rate=options.rate,
             sim=options.sim,
             backend=options.backend,
-            progress=_stage_progress(progress, "execute"),
+            progress=progress,  # execute_motion reports its own stage name
         )
     report.set("execute", executed.report)
+    return tmp / executed.out_dir.name
+
+
+def _tell(notify: Callable[[str], None] | None, notes: list[str]) -> None:
+    if notify is not None:
+        for note in notes:
+            notify(note)
+
+
+def _write_plan(tmp: Path, text: str, generator: str, generated: Any) -> Path:
+    plan = {
+        "text": text,
+        "generator": generator,
+        "plan": generated.plan,
+        "unparsed": list(generated.unparsed),
+        "notes": list(generated.notes),  # what was capped, which fallback was taken
+    }
+    path = tmp / "plan.json"
+    path.write_text(json.dumps(plan, indent=2) + "\n")
+    return path
+
+
+def _checked(text: str, generator: str, robot: str, edit: EditOptions, execute: ExecuteOptions | None) -> RobotSpec:
+    """Every option checked before the first stage runs; the robot's spec."""
+    edit.check()
+    if execute is not None:
+        execute.check()
+    if generator != "file" and not text.strip():  # only a motion file brings its own description
+        raise InputError("TEXT", "the description is empty")
+    return load_robot(robot).spec
 
 
 def generate(
@@ -209,40 +295,44 @@ def generate(
     edit: EditOptions | None = None,
     execute: ExecuteOptions | None = None,
     progress: Progress | None = None,
+    force: bool = False,
+    notify: Callable[[str], None] | None = None,
 ) -> RunResult:
-    """Language to robot motion: generate, fit, retarget, edit, (render), (execute); writes ``out``."""
+    """Language to robot motion: generate, fit, retarget, edit, (render), (execute); writes ``out``.
+
+    ``notify(note)`` is called with each note as soon as it is known (the notes are also in
+    ``RunResult.notes`` and report.json).
+    """
     from harmon.motion.generators import get_generator
 
     edit = edit or EditOptions()
-    edit.check()
-    report = Report()
-    spec = load_robot(robot).spec
+    given = {k: v for k, v in (generator_options or {}).items() if not callable(v)}  # not a progress callback
+    options: dict[str, Any] = dict(text=text, generator=generator, generator_options=given)
+    options.update(robot=robot, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
+    spec = _checked(text, generator, robot, edit, execute)
     backend = get_generator(generator, **(generator_options or {}))
+    report = Report()
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)
-    human = replace(generated.human, text=text, source=generated.human.source or f"generator:{generator}")
+    human, notes = _within_limits(generated.human, generator)
+    human = replace(human, text=text or human.text, source=human.source or f"generator:{generator}")
+    notes += _generator_notes(generated)
+    if edit.mode != "none" and not human.text.strip():
+        raise InputError("TEXT", "the description is empty; editing needs one (or pass --mode none)")
+    _tell(notify, notes)
     report.set("text", text)
     report.set("generator", generator)
     report.set("seed", seed)
     report.set("robot", spec.name)
     report.set("robot_spec", spec_reference(spec))
-    with atomic_output_dir(out) as tmp:
+    with atomic_output_dir(out, force=force) as tmp:
         result = _retarget_stage(human, robot, report, progress)
-        motion = _edit_stage(tmp, result, text, edit, report, progress, generated.cues)
-        files = _write_core(tmp, motion, human)
-        plan = {
-            "text": text,
-            "generator": generator,
-            "plan": generated.plan,
-            "unparsed": list(generated.unparsed),
-            "notes": list(generated.notes),  # what was capped, which fallback was taken
-        }
-        (tmp / "plan.json").write_text(json.dumps(plan, indent=2) + "\n")
-        files["plan"] = tmp / "plan.json"
+        motion, edit_notes = _edit_stage(tmp, result, human.text, edit, report, progress, generated.cues)
+        _tell(notify, edit_notes)
+        files = {**_write_core(tmp, motion, human), "plan": _write_plan(tmp, text, generator, generated)}
         if render:
             files.update(_render_stage(tmp, motion, report, progress, plan=generated.plan))
         if execute is not None:
-            _execute_stage(tmp, motion, execute, report, progress)
-            files["execute"] = tmp / "execute"
-        report.write(tmp / "report.json")
-    return RunResult(out=Path(out), motion=motion, human=human, report=report.to_dict(), files=_moved(files, out))
+            files["execute"] = _execute_stage(tmp, motion, execute, report, progress)
+        files.update(_finish(tmp, report, "generate", options, notes + edit_notes))
+    return RunResult(Path(out), motion, human, report.to_dict(), _moved(files, tmp, Path(out)), (*notes, *edit_notes))

@@ -21,6 +21,19 @@ class CuedBackend:
     inner: ModelBackend
     cues: MotionCues
 
+    @property
+    def label(self) -> str:
+        return self.inner.label
+
+    @property
+    def needs_images(self) -> bool:
+        return self.inner.needs_images
+
+    @property
+    def notes(self) -> tuple[str, ...]:
+        """The inner backend's notes (a replay recorded for other requests)."""
+        return tuple(getattr(self.inner, "notes", ()))
+
     def complete(self, request: AgentRequest) -> str:
         if request.role in CUED_ROLES:
             request = replace(request, context={**request.context, "cues": self.cues})

@@ -22,7 +22,7 @@ class BatchOptions:
 
     robot: str = "gr1t1"
     format: str = "auto"
-    sample: int = 0
+    sample: int | None = None  # MDM inputs only (default 0)
     smpl_model: str | None = None
     bvh_map: str | None = None
     fps: float | None = None
@@ -51,6 +51,7 @@ def _metrics(report: dict) -> dict | None:
 def retarget_one(task: Task) -> Record:
     """Retarget one input; any error becomes a failed record with its reason (the batch goes on)."""
     from harmon.errors import HarmonError
+    from harmon.motion.importers import OPTIONS, detect_format
     from harmon.pipeline import retarget_file
 
     start = time.perf_counter()
@@ -68,14 +69,15 @@ def retarget_one(task: Task) -> Record:
         )
 
     try:
+        used = OPTIONS[o.format if o.format != "auto" else detect_format(task.input)[0]]  # each input its own
         result = retarget_file(
             Path(task.input),
             Path(task.out),
             robot=o.robot,
             format=o.format,
-            sample=o.sample,
-            smpl_model=Path(o.smpl_model) if o.smpl_model else None,
-            bvh_map=Path(o.bvh_map) if o.bvh_map else None,
+            sample=o.sample if "sample" in used else None,
+            smpl_model=Path(o.smpl_model) if o.smpl_model and "smpl_model" in used else None,
+            bvh_map=Path(o.bvh_map) if o.bvh_map and "bvh_map" in used else None,
             fps=o.fps,
         )
     except HarmonError as exc:

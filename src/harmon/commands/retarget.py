@@ -8,8 +8,9 @@ from typing import Annotated
 
 import typer
 
+from harmon.commands.common import ForceOpt, only_with, output_dir
+from harmon.commands.options import RobotOpt
 from harmon.commands.progress import stage_progress
-from harmon.commands.summary import print_summary
 
 
 class Format(str, Enum):
@@ -22,6 +23,7 @@ class Format(str, Enum):
 
 
 def run(
+    ctx: typer.Context,
     input: Annotated[
         Path,
         typer.Argument(
@@ -30,11 +32,11 @@ def run(
         ),
     ],
     out: Annotated[Path, typer.Option("--out", help="Output folder (replaced whole on success).")],
-    robot: Annotated[
-        str, typer.Option(help="Robot: a built-in name (harmon robots) or the path of a robot spec (spec.toml).")
-    ] = "gr1t1",
+    robot: RobotOpt = "gr1t1",
     format: Annotated[Format, typer.Option("--format", help="Input format; auto detects it.")] = Format.auto,
-    sample: Annotated[int, typer.Option(help="Sample index in an MDM results.npy.")] = 0,
+    sample: Annotated[
+        int | None, typer.Option(help="Sample index in an MDM results.npy (default 0); MDM input only.", metavar="N")
+    ] = None,
     smpl_model: Annotated[
         Path | None,
         typer.Option(
@@ -46,21 +48,28 @@ def run(
         typer.Option(help="JSON mapping SMPL joint names to BVH joint names, for BVH skeletons without a preset."),
     ] = None,
     fps: Annotated[
-        float | None, typer.Option(help="Frame rate, for formats that do not store it (HumanML3D: 20).")
+        float | None,
+        typer.Option(help="Frame rate [Hz] overriding the file's (HumanML3D and MDM store none: 20).", metavar="HZ"),
     ] = None,
     jobs: Annotated[int, typer.Option(min=1, help="Batch: local worker processes.")] = 1,
     ray: Annotated[
         str | None,
         typer.Option(help="Batch: run on Ray; a head address (HOST:6379), auto (this machine's cluster) or local."),
     ] = None,
+    force: ForceOpt = False,
 ) -> None:
-    """Retarget a human motion file onto the robot: writes DIR/motion.npz and DIR/report.json."""
+    """Retarget a human motion file onto the robot: writes DIR/motion.npz, human_motion.npy, report.json and
+    config.json. An option the input's format does not use is refused."""
     from harmon.commands.batch import is_batch, run_batch_command
+    from harmon.commands.summary import print_summary
     from harmon.pipeline import retarget_file
 
-    if is_batch(input):
+    batch = is_batch(input)
+    only_with(ctx, batch, "to a batch (a folder or a glob of motion files)", "jobs", "ray")
+    if batch:
         from harmon.batch import BatchOptions
 
+        out = output_dir(out, force, in_place=True)  # a batch adds to OUT (resumable); its folders are its own
         options = BatchOptions(
             robot=str(Path(robot).resolve()) if Path(robot).is_file() else robot,  # workers may run elsewhere
             format=format.value,
@@ -71,7 +80,7 @@ def run(
         )
         run_batch_command(input, out, options, jobs, ray)
         return
-
+    out = output_dir(out, force, inputs=[input, smpl_model, bvh_map])
     with stage_progress() as progress:
         result = retarget_file(
             input,
@@ -83,5 +92,6 @@ def run(
             bvh_map=bvh_map,
             fps=fps,
             progress=progress,
+            force=force,
         )
     print_summary(result)

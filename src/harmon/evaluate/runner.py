@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import json
 import logging
+import signal
 import time
 from collections.abc import Callable
 from concurrent.futures import ProcessPoolExecutor, as_completed
@@ -23,7 +24,9 @@ from harmon.evaluate.kinematics import MotionKinematics
 from harmon.evaluate.predicates import PredicateResult
 from harmon.evaluate.prompts import EvalPrompt, load_prompts
 from harmon.evaluate.signals import Signals
+from harmon.interrupts import interrupted
 from harmon.io.atomic import atomic_output_dir
+from harmon.io.config import write_config
 from harmon.pipeline import EditOptions, generate
 from harmon.robots import load_robot
 from harmon.types import RobotMotion
@@ -151,6 +154,8 @@ def run_prompt(prompt: EvalPrompt, folder: Path, options: EvalOptions) -> Prompt
         )
         preds, contract = evaluate_motion(prompt, result.motion)
     except Exception as exc:
+        if interrupted(exc):  # a Ctrl-C that compiled code turned into another error stops the run
+            raise KeyboardInterrupt() from exc
         log.warning("prompt %s failed: %s", prompt.id, exc, exc_info=not isinstance(exc, HarmonError))
         error = str(exc) if isinstance(exc, HarmonError) else f"{type(exc).__name__}: {exc}"
         return PromptResult(prompt.id, prompt.text, (), None, time.perf_counter() - start, error)
@@ -162,6 +167,7 @@ def run_eval(
     out: Path | str,
     options: EvalOptions | None = None,
     on_result: Callable[[PromptResult, int, int], None] | None = None,
+    force: bool = False,
 ) -> EvalRun:
     """Evaluate every prompt of ``prompts_file``; ``on_result(result, done, total)`` reports progress."""
     options = options or EvalOptions()
@@ -170,7 +176,7 @@ def run_eval(
     prompts = tuple(load_prompts(prompts_file, tuple(robot.spec.keypoints)))
     start = time.perf_counter()
     by_id: dict[str, PromptResult] = {}
-    with atomic_output_dir(out) as tmp:
+    with atomic_output_dir(out, force=force) as tmp:
         for result in _run_all(prompts, tmp, options):
             by_id[result.id] = result
             if on_result is not None:
@@ -181,6 +187,7 @@ def run_eval(
             raise GenerationFailed(failed[0].id, failed[0].error or "")
         run = EvalRun(Path(out), prompts, results, time.perf_counter() - start)
         _write_results(tmp / RESULTS_FILE, run, options)
+        write_config(tmp, "eval", {"prompts": prompts_file, **asdict(options)})
     return run
 
 
@@ -190,10 +197,15 @@ def _run_all(prompts: tuple[EvalPrompt, ...], tmp: Path, options: EvalOptions):
             yield run_prompt(prompt, tmp / prompt.id, options)
         return
     jobs = min(options.jobs, len(prompts))
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn")) as pool:
+    with ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn"), initializer=_leave_ctrl_c) as pool:
         futures = [pool.submit(run_prompt, p, tmp / p.id, options) for p in prompts]
         for future in as_completed(futures):
             yield future.result()
+
+
+def _leave_ctrl_c() -> None:
+    """In a worker: Ctrl-C is the parent's to handle (it stops the pool and removes the output)."""
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
 def _write_results(path: Path, run: EvalRun, options: EvalOptions) -> None:

@@ -107,3 +107,8 @@ def split_answer(text: str, cues: MotionCues | None = None) -> dict[str, str]:
     if cues is not None:
         return {"head_motion": _cued(cues.head), "hand_motion": _cued(cues.hands), "body_motion": _join(body)}
     return {"head_motion": _join(head), "hand_motion": _join(hand), "body_motion": _join(body)}
+
+
+def body_part(text: str) -> str:
+    """The body description the split role gives for ``text`` (what classify judges)."""
+    return split_answer(text)["body_motion"].strip() or NOTHING

@@ -6,9 +6,11 @@ from dataclasses import dataclass, field
 from typing import Any, Protocol
 
 from harmon.cues import MotionCues
+from harmon.limits import MAX_DURATION_S
 from harmon.types import HumanMotion
 
-MAX_DURATION = 60.0  # [s] the longest motion a generator makes, from a description or a requested duration
+# [s] the longest motion a generator makes, from a description or a requested duration (one limit for all)
+MAX_DURATION = MAX_DURATION_S
 
 
 @dataclass(frozen=True)
