@@ -56,4 +56,4 @@ def test_the_report_says_what_was_lowered(hovering):
     floating = hovering.report["floating"]
     assert floating["max_cm"] == pytest.approx(20.0, abs=1.5)
     assert 1.4 <= floating["seconds"] <= 2.0
-    assert "lowered by up to" in hovering.report["notes"][0]
+    assert "lowered by up to" in hovering.notes[0]

@@ -124,6 +124,14 @@ def _retarget_stage(
     return result
 
 
+def _prewarm_renderers(robot: str) -> None:
+    """The render threads set up their GL contexts while retargeting and editing run on the other core."""
+    from harmon.render.pool import shared_pool
+    from harmon.render.scene import DEFAULT_SIZE
+
+    shared_pool(load_robot(robot), DEFAULT_SIZE).prewarm()
+
+
 def _render_stage(
     tmp: Path, motion: RobotMotion, report: Report, progress: Progress | None, plan: dict[str, Any] | None = None
 ) -> dict[str, Path]:
@@ -168,13 +176,14 @@ def retarget_file(
     with report.stage("import"):
         human = load_motion(path, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map, fps=fps)
     result = _retarget_stage(human, robot, report, progress, smpl_model=smpl_model)
+    notes = list(result.notes)
     report.set("source", str(path))
     report.set("robot", spec.name)
     report.set("robot_spec", spec_reference(spec))
     with atomic_output_dir(out, force=force) as tmp:
         files = _write_core(tmp, result.motion, human)
-        files.update(_finish(tmp, report, "retarget", {**options, "fps": fps}, []))
-    return RunResult(Path(out), result.motion, human, report.to_dict(), _moved(files, tmp, Path(out)))
+        files.update(_finish(tmp, report, "retarget", {**options, "fps": fps}, notes))
+    return RunResult(Path(out), result.motion, human, report.to_dict(), _moved(files, tmp, Path(out)), tuple(notes))
 
 
 def _trimmed(human: HumanMotion, frames: int) -> HumanMotion:
@@ -325,8 +334,12 @@ def generate(
     report.set("seed", seed)
     report.set("robot", spec.name)
     report.set("robot_spec", spec_reference(spec))
+    if render:
+        _prewarm_renderers(robot)
     with atomic_output_dir(out, force=force) as tmp:
         result = _retarget_stage(human, robot, report, progress)
+        notes += result.notes
+        _tell(notify, list(result.notes))
         motion, edit_notes = _edit_stage(tmp, result, human.text, edit, report, progress, generated.cues)
         _tell(notify, edit_notes)
         files = {**_write_core(tmp, motion, human), "plan": _write_plan(tmp, text, generator, generated)}

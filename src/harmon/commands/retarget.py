@@ -8,7 +8,7 @@ from typing import Annotated
 
 import typer
 
-from harmon.commands.common import ForceOpt, only_with, output_dir
+from harmon.commands.common import ForceOpt, only_with, output_dir, print_notes
 from harmon.commands.options import RobotOpt
 from harmon.commands.progress import stage_progress
 
@@ -95,3 +95,4 @@ def run(
             force=force,
         )
     print_summary(result)
+    print_notes(result.notes)

@@ -25,6 +25,7 @@ import coal
 import numpy as np
 import pinocchio as pin
 
+from harmon.robots.collision_hulls import with_hulls
 from harmon.robots.model import RobotModel
 from harmon.types import RobotMotion
 
@@ -86,8 +87,8 @@ class SelfCollisionChecker:
 
     def __init__(self, robot: RobotModel) -> None:
         self.robot = robot
-        # the prepared URDF: mesh paths are absolute, package:// resolved
-        self.geom = pin.buildGeomFromUrdfString(robot.model, robot.urdf_text, pin.COLLISION)
+        # the prepared URDF (mesh paths absolute, package:// resolved), collision meshes as cached hulls
+        self.geom = pin.buildGeomFromUrdfString(robot.model, with_hulls(robot.urdf_text), pin.COLLISION)
         objs = self.geom.geometryObjects
         for g in objs:  # hand meshes -> their convex hulls: GJK instead of triangle-soup tests
             if isinstance(g.geometry, coal.BVHModelBase):

@@ -31,7 +31,7 @@ from harmon.render.grid import label_frame, make_grid, save_png
 from harmon.render.human import human_joints_at, human_offset
 from harmon.render.keyframes import Keyframes, check_sampling, select_frames
 from harmon.render.pool import RenderPool, shared_pool
-from harmon.render.scene import MotionRenderer, check_size
+from harmon.render.scene import DEFAULT_SIZE, MotionRenderer, check_size
 from harmon.render.video import check_fps, resample_motion, video_times, write_video
 from harmon.types import HumanMotion, RobotMotion
 
@@ -133,7 +133,7 @@ def render_motion(
     out_dir: Path | str,
     *,
     frames: int = 4,
-    size: int = 480,
+    size: int = DEFAULT_SIZE,
     view: str = "front",
     camera: str = "fixed",
     fps: float = 30.0,

@@ -98,8 +98,12 @@ class RenderPool:
 
     def warm(self) -> None:
         """Have every worker make its renderer now, all at once (it is kept for later jobs)."""
-        for future in [self.submit(lambda r: None, worker=k) for k in range(self.workers)]:
+        for future in self.prewarm():
             future.result()
+
+    def prewarm(self) -> list[Future]:
+        """Start making every worker's renderer without waiting (e.g. while another stage computes)."""
+        return [self.submit(lambda r: None, worker=k) for k in range(self.workers)]
 
     def submit(self, job: Job, worker: int | None = None) -> Future:
         """Run ``job(renderer)`` on a worker (round robin unless ``worker`` is given)."""

@@ -38,6 +38,7 @@ from harmon.types import HumanMotion, RobotMotion
 log = logging.getLogger(__name__)
 
 MIN_SIZE, MAX_SIZE = 32, 2048  # [px] image side
+DEFAULT_SIZE = 480  # [px] image side of the renders ``harmon generate`` writes
 FRAMING_SAMPLES = 60  # frames of a motion examined to fit the camera distance
 
 
@@ -57,7 +58,7 @@ class MotionRenderer:
         self,
         robot: RobotModel | str = "gr1t1",
         *,
-        size: int = 480,
+        size: int = DEFAULT_SIZE,
         triangles: int | None = RENDER_TRIANGLES,
         model: mujoco.MjModel | None = None,
     ):

@@ -38,6 +38,7 @@ class RetargetResult:
     report: dict = field(default_factory=dict)
     q0: np.ndarray | None = None  # (nq,) reduced configuration at frame 0, for re-solving
     floor_offset: np.ndarray | None = None  # (T,) [m] lowered from root and targets to meet the floor
+    notes: tuple[str, ...] = ()  # one line each: what retargeting had to change (a floating body lowered)
 
     def raw_targets(self) -> IkTargets:
         """The targets before the floor correction (what IK was asked to track)."""
@@ -110,11 +111,12 @@ def retarget(
     }
     lowered = targets.lowered if targets.lowered is not None else np.zeros(motion.num_frames)
     report["floating"] = grounding.summary(lowered, motion.fps)
+    notes: tuple[str, ...] = ()
     if lowered.any():
         f = report["floating"]
-        note = f"the human motion floated: its body was lowered by up to {f['max_cm']:.1f} cm over {f['seconds']:.1f} s"
-        log.info(note)
-        report["notes"] = [note]
+        notes = (
+            f"the human motion floated: its body was lowered by up to {f['max_cm']:.1f} cm over {f['seconds']:.1f} s",
+        )
     return RetargetResult(
         motion=motion,
         targets=placed.targets,
@@ -122,6 +124,7 @@ def retarget(
         report=report,
         q0=solution.q[0],
         floor_offset=placed.floor_offset,
+        notes=notes,
     )
 
 
