@@ -75,6 +75,7 @@ def parse_commands(text: str, primitives: Primitives = "fixed") -> tuple[Command
         if name not in DISTANCES:
             valid = ", ".join(DISTANCES)
             raise ValueError(f"unknown command {part.strip()!r}; valid: {valid}")
+        assert match is not None  # a known name came from the match
         number, unit = match.group(2), match.group(3)
         distance = DISTANCES[name]
         if primitives == "flexible" and number is not None and name != "no_change":

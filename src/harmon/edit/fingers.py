@@ -98,14 +98,17 @@ def finger_trajectory(
     poses = [open_pose(robot)] + [pose_vector(e, robot) for e in intervals]
     # transition i goes from poses[i] to poses[i + 1]; the first starts at frame 0
     times = np.arange(num_frames) / fps
-    centres = [None] + [float(sampled[min(i, len(sampled) - 1)]) / fps for i in range(1, len(intervals))]
+    centres: list[float | None] = [None] + [
+        float(sampled[min(i, len(sampled) - 1)]) / fps for i in range(1, len(intervals))
+    ]
     values = np.tile(poses[0], (num_frames, 1))
     for i in range(len(intervals)):
         delta = poses[i + 1] - poses[i]
         if not np.any(np.abs(delta) > 1e-9):
             continue
         duration = max(MIN_TRANSITION, float(np.max(PEAK * np.abs(delta) / speed)))
-        centre = duration / 2.0 if centres[i] is None else centres[i]
+        given = centres[i]
+        centre = duration / 2.0 if given is None else given
         start = max(0.0, centre - duration / 2.0)
         values = values + delta[None] * smoothstep((times - start) / duration)[:, None]
     step = robot.velocity[idx] / fps * 0.95  # (F,) [rad/frame] a safety net where moves overlap

@@ -37,7 +37,7 @@ def command_step(command: Command, wrist: np.ndarray, side: str, obs: Observatio
         axis, sign = _BODY_AXES[command.name]
         body = np.zeros(3)
         body[axis] = sign * command.distance
-        return heading_to_world(body, float(obs.heading[i]))
+        return heading_to_world(body, obs.heading[i])
     place = _PLACES[command.name]
     target = obs.world[f"{side}_hip" if place == "hip" else place][i]
     d = target - wrist

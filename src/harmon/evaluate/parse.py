@@ -117,11 +117,11 @@ class _Parser:
                 raise self.fail(where, "delta_final needs 'min', 'max' or both")
             return P.DeltaFinal(self.signal(raw, "signal", where), lo, hi)
         if kind in ("delta_min", "min"):
-            cls = P.DeltaMin if kind == "delta_min" else P.Min
-            return cls(self.signal(raw, "signal", where), self.number(raw, "max", where))
+            low: type[P.DeltaMin] | type[P.Min] = P.DeltaMin if kind == "delta_min" else P.Min
+            return low(self.signal(raw, "signal", where), self.number(raw, "max", where))
         if kind in ("delta_max", "max"):
-            cls = P.DeltaMax if kind == "delta_max" else P.Max
-            return cls(self.signal(raw, "signal", where), self.number(raw, "min", where))
+            high: type[P.DeltaMax] | type[P.Max] = P.DeltaMax if kind == "delta_max" else P.Max
+            return high(self.signal(raw, "signal", where), self.number(raw, "min", where))
         if kind == "not":
             return P.Not(self.predicate(raw["pred"], f"{where}.pred"))
         items = raw["preds"]

@@ -56,6 +56,9 @@ class PredicateResult:
 
 
 class Predicate(Protocol):
+    @property
+    def type(self) -> str: ...
+
     def evaluate(self, signals: SignalSource) -> PredicateResult: ...
 
     def describe(self) -> str: ...
@@ -95,7 +98,7 @@ def _result(
     return PredicateResult(
         type=pred.type,
         description=pred.describe(),
-        passed=bool(passed),  # type: ignore[attr-defined]
+        passed=bool(passed),
         measured=value,
         label=label,
         unit=unit,

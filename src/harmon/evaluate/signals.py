@@ -92,7 +92,8 @@ def _split_finger(word: str) -> tuple[str, str] | None:
 class SignalSource(Protocol):
     """What predicates read: named (T,) series sampled at ``fps``."""
 
-    fps: float
+    @property
+    def fps(self) -> float: ...
 
     def __getitem__(self, name: str) -> np.ndarray: ...
 

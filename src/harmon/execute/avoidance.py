@@ -14,6 +14,7 @@ applied afterwards. What could not be freed is left to the final collision repor
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from scipy.ndimage import gaussian_filter1d, maximum_filter1d
@@ -97,7 +98,7 @@ def avoid_self_collisions(
             offsets[t, SIDES.index(side)] = min(hi + np.deg2rad(config.clearance_deg), cap)
     out = joint_pos.copy()
     width = max(int(round(config.spread_s * rate)), 1)
-    summary = {
+    summary: dict[str, Any] = {
         "enabled": True,
         "ticks_adjusted": int(np.count_nonzero(offsets.max(axis=1) > 0)),
         "ticks_unresolved": unresolved,

@@ -186,7 +186,7 @@ class SelfCollisionChecker:
         pairs.sort(key=lambda p: (-p.frames, p.parts))
         flagged = hits.any(axis=1)
         return CollisionReport(
-            len(frames), int(flagged.sum()), flagged, tuple(pairs), len(self.active), dict(self.excluded)
+            len(frames), int(flagged.sum()), np.asarray(flagged), tuple(pairs), len(self.active), dict(self.excluded)
         )
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 from collections import defaultdict
+from typing import Any
 
 from harmon.execute.collisions import MERGE_GAP_S, body_part
 from harmon.robots.model import RobotModel
@@ -28,7 +29,7 @@ class ContactLog:
         self._times: dict[tuple[str, str], list[float]] = defaultdict(list)
         self._depth: dict[tuple[str, str], float] = defaultdict(float)
         self._step = 0.0
-        self._last = None
+        self._last: float | None = None
 
     def _name(self, geom: int) -> str:
         if self._model.geom_bodyid[geom] == 0:
@@ -54,7 +55,7 @@ class ContactLog:
         return "self"
 
     def summary(self) -> list[dict]:
-        out = []
+        out: list[dict[str, Any]] = []
         for (a, b), times in self._times.items():
             ranges: list[list[float]] = []
             for t in times:

@@ -110,10 +110,10 @@ def retarget(
         "stance_share": {k: float(v.mean()) for k, v in placed.targets.stance.items()},
     }
     lowered = targets.lowered if targets.lowered is not None else np.zeros(motion.num_frames)
-    report["floating"] = grounding.summary(lowered, motion.fps)
+    f = grounding.summary(lowered, motion.fps)
+    report["floating"] = f
     notes: tuple[str, ...] = ()
     if lowered.any():
-        f = report["floating"]
         notes = (
             f"the human motion floated: its body was lowered by up to {f['max_cm']:.1f} cm over {f['seconds']:.1f} s",
         )

@@ -66,7 +66,7 @@ def save_meshes(key: str, meshes: list[tuple[np.ndarray, np.ndarray]]) -> None:
         folder.mkdir(parents=True, exist_ok=True)
         fd, tmp = tempfile.mkstemp(prefix=".meshes-", suffix=".npz", dir=folder)
         with os.fdopen(fd, "wb") as out:
-            np.savez(out, **arrays)
+            np.savez(out, **arrays)  # type: ignore[arg-type]  # numpy's stubs type **kwds as allow_pickle
         os.replace(tmp, folder / f"meshes-{key}.npz")
     except OSError as exc:
         log.debug("mesh cache not written (%s)", exc)

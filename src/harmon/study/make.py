@@ -21,7 +21,9 @@ import random
 import shutil
 from collections.abc import Callable
 from pathlib import Path
+from typing import cast
 
+from harmon.choices import EditMode
 from harmon.errors import InputError, UnknownNameError
 from harmon.io.atomic import atomic_output_dir
 from harmon.study.spec import STUDY_FILE, Clip, Item, Study
@@ -87,7 +89,7 @@ def make_study(
                     seed=seed,
                     duration=duration,
                     render=False,
-                    edit=EditOptions(mode=mode, llm=llm, base_url=base_url),
+                    edit=EditOptions(mode=cast(EditMode, mode), llm=llm, base_url=base_url),
                 )
                 plan = json.loads((tmp / run / "plan.json").read_text())
                 render_to_folder(result.motion, tmp / run, size=size, camera="follow-heading", plan=plan)

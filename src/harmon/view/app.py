@@ -59,7 +59,7 @@ class Viewer:
         except OSError as exc:
             raise InputError(f"{host}:{port}", f"cannot listen there ({exc.strerror or exc})") from None
         # Nothing leaves this machine: no share-URL tunnel (viser's share button calls an outside server).
-        self.server.request_share_url = lambda *args, **kwargs: None  # type: ignore[method-assign]
+        self.server.request_share_url = lambda *args, **kwargs: None
         self.server.gui.configure_theme(show_share_button=False, control_width="large")
         self.server.scene.set_up_direction("+z")
         self.scene = ViewerScene(self.server, runs)

@@ -105,7 +105,7 @@ def choose_commands(
     hand = obs.hand(side)[i].copy()
     if primitives == "flexible":
         error = sum((g.error(obs, i) for g in goals), np.zeros(3))
-        out = []
+        out: list[Command] = []
         for axis, (pos, neg) in enumerate(
             (("move_forward", "move_backward"), ("move_left", "move_right"), ("move_up", "move_down"))
         ):

@@ -109,7 +109,7 @@ class GrxAdapter(RobotAdapter):
 
     def connect(self) -> None:
         try:
-            from fourier_grx_client import RobotClient  # type: ignore[import-untyped]
+            from fourier_grx_client import RobotClient
             from loguru import logger
         except ImportError as exc:
             raise MissingDependencyError(

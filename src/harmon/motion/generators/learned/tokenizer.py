@@ -88,7 +88,7 @@ class ClipTokenizer:
     def __init__(self, vocabulary: Path | None = None) -> None:
         try:
             import ftfy  # noqa: F401
-            import regex  # type: ignore[import-untyped]
+            import regex
         except ImportError:
             raise MissingDependencyError("CLIP's tokenizer", "ftfy and regex: pip install 'harmon[learned]'") from None
         path = Path(vocabulary) if vocabulary is not None else find_vocabulary()
