@@ -2,8 +2,6 @@
 
 from __future__ import annotations
 
-import gc
-import json
 import socket
 import threading
 import time
@@ -12,66 +10,14 @@ import numpy as np
 import pytest
 
 pytest.importorskip("fourier_grx_client", reason="the grx extra is not installed")
-import msgpack
-import zenoh
 
 from harmon.execute.adapters import AdapterError, UnsupportedCommandError, make_adapter, stream_plan
 from harmon.execute.plan import plan_execution
 from harmon.robots import load_robot
+from tests.grx_server import LEG_POSE, PORT, FakeGrxServer
 from tests.robot_motions import straight_walk, wave
 
 ROBOT = load_robot("gr1t1")
-PORT = 7447  # the client always connects to this port
-LEG_POSE = [0.0, 0.0, -15.0, 30.0, -15.0, 0.0] * 2  # [deg] what the fake robot's legs report
-
-
-class FakeGrxServer:
-    """Answers ``robot/info`` and ``control/enable``, publishes joint states, records position commands."""
-
-    def __init__(self, namespace: str = "gr") -> None:
-        conf = zenoh.Config()
-        conf.insert_json5("mode", '"peer"')
-        conf.insert_json5("listen/endpoints", json.dumps([f"tcp/127.0.0.1:{PORT}"]))
-        conf.insert_json5("scouting/multicast/enabled", "false")
-        conf.insert_json5("scouting/gossip/enabled", "false")
-        self.session = zenoh.open(conf)
-        self.commands: list[list[float]] = []
-        self.enabled: list[str] = []
-        self.position = LEG_POSE + [0.0] * 20  # [deg], 32 joints
-        self._handles = [
-            self.session.declare_queryable(f"{namespace}/robot/info", self._info),
-            self.session.declare_queryable(f"{namespace}/control/enable", self._enable),
-            self.session.declare_subscriber(f"{namespace}/control/joints/position", self._command),
-        ]
-        self._state = self.session.declare_publisher(f"{namespace}/joint/position")
-        self._stop = threading.Event()
-        self._thread = threading.Thread(target=self._publish, daemon=True)
-        self._thread.start()
-
-    def _info(self, query) -> None:
-        query.reply(zenoh.Sample(query.key_expr, msgpack.packb({"robot": "fake GR1T1"})))
-
-    def _enable(self, query) -> None:
-        self.enabled.append(msgpack.unpackb(query.value.payload))
-        query.reply(zenoh.Sample(query.key_expr, msgpack.packb("OK")))
-
-    def _command(self, sample) -> None:
-        self.commands.append(list(msgpack.unpackb(sample.payload)))
-
-    def _publish(self) -> None:
-        while not self._stop.is_set():
-            self._state.put(msgpack.packb(list(self.position)))
-            time.sleep(0.005)
-
-    def close(self) -> None:
-        self._stop.set()
-        self._thread.join()
-        for handle in [*self._handles, self._state]:
-            handle.undeclare()
-        self.session.close()
-        # the listening socket goes only with the last reference to the session
-        self._handles, self._state, self.session = [], None, None
-        gc.collect()
 
 
 def _port_free(wait_s: float = 3.0) -> bool:
@@ -91,9 +37,9 @@ def server():
     if not _port_free():
         pytest.skip(f"port {PORT} is in use on this machine")
     fake = FakeGrxServer()
-    time.sleep(0.2)
     yield fake
-    _within(10.0, fake.close, fail=False)  # a Zenoh session that does not close is left to the process
+    fake.received()
+    fake.close()
 
 
 def _within(seconds: float, fn, fail: bool = True):
@@ -118,6 +64,7 @@ def _within(seconds: float, fn, fail: bool = True):
     return outcome.get("value")
 
 
+@pytest.mark.slow
 def test_upper_body_stream_reaches_the_robot_in_grx_order_and_degrees(server):
     plan = plan_execution(wave(seconds=0.6, frequency=1.0), ROBOT)
     robot = make_adapter("grx", plan, server_ip="127.0.0.1", enable=True, approach_s=0.1)
@@ -128,8 +75,9 @@ def test_upper_body_stream_reaches_the_robot_in_grx_order_and_degrees(server):
 
     stats = _within(30.0, stream)
     time.sleep(0.2)
-    assert server.enabled == ["ON"]
-    sent = np.array(server.commands)  # (K, 32) [deg]
+    received = server.received()
+    assert received["enabled"] == ["ON"]
+    sent = np.array(received["commands"])  # (K, 32) [deg]
     assert sent.shape[1] == 32 and len(sent) >= stats.ticks
     assert np.allclose(sent[:, :12], LEG_POSE)  # legs held where the robot reports them
     elbow = ROBOT.spec.adapters.grx.joints.index("right_elbow_pitch_joint")
@@ -158,20 +106,21 @@ def test_no_server_is_a_clear_adapter_error():
         robot.connect()
 
 
-def test_a_session_that_never_closes_does_not_hang_disconnect(monkeypatch, caplog):
-    import harmon.execute.adapters.grx as grx
+def test_a_client_process_that_never_answers_is_killed(monkeypatch, caplog):
+    import harmon.execute.adapters.grx_process as gp
 
-    class Stuck:
-        def close(self):
-            threading.Event().wait()  # what a Zenoh session sometimes does
-
-    monkeypatch.setattr(grx, "CLOSE_S", 0.3)
-    robot = make_adapter("grx", plan_execution(wave(seconds=0.5), ROBOT), server_ip="127.0.0.1")
-    robot._client, robot._connected = Stuck(), True
+    monkeypatch.setattr(gp, "CLOSE_S", 0.3)
+    stuck = gp.GrxProcess("gr", "127.0.0.1")
+    ctx = gp.mp.get_context("spawn")
+    ours, theirs = ctx.Pipe()
+    stuck._process = ctx.Process(target=time.sleep, args=(60,), daemon=True)  # what a deadlocked session does
+    stuck._process.start()
+    stuck._conn = ours
     started = time.monotonic()
-    robot.disconnect()
-    assert time.monotonic() - started < 2.0 and not robot.is_connected
-    assert "closing the session did not finish within 0.3 s" in caplog.text
+    stuck.close()
+    assert time.monotonic() - started < 3.0 and not stuck.alive
+    assert "was killed" in caplog.text
+    theirs.close()
 
 
 def test_execute_without_a_robot_is_one_line_and_leaves_no_folder(tmp_path, capsys):

@@ -8,7 +8,7 @@ from typing import Annotated, Any
 import typer
 
 from harmon.commands.common import ForceOpt, only_with, output_dir
-from harmon.commands.options import BackendOpt
+from harmon.commands.options import BackendOpt, RecalledRobotOpt
 
 
 def run(
@@ -31,13 +31,7 @@ def run(
     grx_namespace: Annotated[
         str, typer.Option(help="Zenoh namespace of the robot (grx backend).", metavar="NAME")
     ] = "gr",
-    robot: Annotated[
-        str | None,
-        typer.Option(
-            help="Your robot's spec.toml, for a motion of your own robot (default: the one its report.json names).",
-            metavar="SPEC",
-        ),
-    ] = None,
+    robot: RecalledRobotOpt = None,
     force: ForceOpt = False,
 ) -> None:
     """Split a motion into walking commands and upper-body targets inside the safety envelope; write DIR/execute/."""

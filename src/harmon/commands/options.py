@@ -37,6 +37,14 @@ RobotOpt = Annotated[
         help="Robot: a built-in name (harmon robots) or the path of a robot spec (spec.toml).", metavar="NAME|SPEC"
     ),
 ]
+RecalledRobotOpt = Annotated[  # for a command reading a motion folder: its report.json names the robot
+    str | None,
+    typer.Option(
+        "--robot",
+        help="Your robot's spec.toml, for a motion of your own robot (default: the one its report.json names).",
+        metavar="SPEC",
+    ),
+]
 SeedOpt = Annotated[int, typer.Option(help="Random seed; the same seed gives the same motion.npz, byte for byte.")]
 DurationOpt = Annotated[
     float | None,

@@ -10,6 +10,7 @@ from typing import Annotated
 import typer
 
 from harmon.commands.common import ForceOpt, only_with, output_dir
+from harmon.commands.options import RecalledRobotOpt
 from harmon.errors import InputError
 
 HUMAN_FILE = "human_motion.npy"
@@ -82,13 +83,7 @@ def run(
         ),
     ] = None,
     video: Annotated[bool, typer.Option("--video/--no-video", help="Write video.mp4.")] = True,
-    robot: Annotated[
-        str | None,
-        typer.Option(
-            help="Your robot's spec.toml, for a motion of your own robot (default: the one its report.json names).",
-            metavar="SPEC",
-        ),
-    ] = None,
+    robot: RecalledRobotOpt = None,
     force: ForceOpt = False,
 ) -> None:
     """Render a robot motion: DIR/video.mp4, DIR/frames.png, DIR/frames/frame_XX.png, DIR/render.json."""

@@ -105,16 +105,16 @@ def balance_report(
                 continue
             com_m.append(signed_margin(com[k, :2], poly))
             zmp_m.append(signed_margin(zmp[k], poly))
-        com, zmp_ = np.array(com_m), np.array(zmp_m)  # (K,) [m]
+        com_margin, zmp_margin = np.array(com_m), np.array(zmp_m)  # (K,) [m]
         out.append(
             {
                 "start_s": round(seg.start, 3),
                 "end_s": round(seg.end, 3),
-                "com_margin_min_cm": _cm(np.nanmin(com) if np.isfinite(com).any() else np.nan),
-                "zmp_margin_min_cm": _cm(np.nanmin(zmp_) if np.isfinite(zmp_).any() else np.nan),
-                "com_inside_share": round(float(np.mean(com > 0)), 4),
-                "zmp_inside_share": round(float(np.mean(zmp_ > 0)), 4),
-                "no_support_ticks": int(np.count_nonzero(~np.isfinite(com))),
+                "com_margin_min_cm": _cm(np.nanmin(com_margin) if np.isfinite(com_margin).any() else np.nan),
+                "zmp_margin_min_cm": _cm(np.nanmin(zmp_margin) if np.isfinite(zmp_margin).any() else np.nan),
+                "com_inside_share": round(float(np.mean(com_margin > 0)), 4),
+                "zmp_inside_share": round(float(np.mean(zmp_margin > 0)), 4),
+                "no_support_ticks": int(np.count_nonzero(~np.isfinite(com_margin))),
             }
         )
     return {"model": "cart-table ZMP from the planned CoM", "standing_segments": out}

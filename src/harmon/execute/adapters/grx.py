@@ -8,6 +8,9 @@ head (3), left arm (7), right arm (7); the order and the head's pitch-roll-yaw s
 client's documentation of ``RobotClient.move_joints``). Only the GR1 specs have that table: for any
 other robot the backend refuses with a clear error.
 
+The client runs in a child process (``harmon.execute.adapters.grx_process``): the Zenoh release it
+pins can deadlock a whole process when a session closes, and a child that does not answer is killed.
+
 What this adapter does:
 
 - ``connect``: opens the client (the client checks the server answers ``robot/info``), enables the
@@ -24,45 +27,21 @@ What this adapter does:
 
 from __future__ import annotations
 
+import importlib.util
 import logging
-import threading
-from collections.abc import Callable
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Any
 
 import numpy as np
 
 from harmon.errors import MissingDependencyError
 from harmon.execute.adapters.base import AdapterError, RobotAdapter, UnsupportedCommandError
+from harmon.execute.adapters.grx_process import GrxProcess
 from harmon.robots.spec import RobotSpec
 
 log = logging.getLogger(__name__)
-T = TypeVar("T")
 
 ZERO = 1e-9  # walking commands below this are "stand"
-CONNECT_S = 15.0  # [s] longest wait for the client to reach the server (it gives up after ~1.5 s itself)
-CLOSE_S = 3.0  # [s] longest wait for the Zenoh session to close
-
-
-def _within(seconds: float, what: str, fn: Callable[[], T]) -> T:
-    """``fn()`` run in a helper thread; an ``AdapterError`` if it takes longer than ``seconds``."""
-    done: list[T] = []
-    failed: list[BaseException] = []
-
-    def run() -> None:
-        try:
-            done.append(fn())
-        except BaseException as exc:
-            failed.append(exc)
-
-    worker = threading.Thread(target=run, name=f"grx {what}", daemon=True)
-    worker.start()
-    worker.join(seconds)
-    if worker.is_alive():
-        raise AdapterError(f"grx: {what} did not finish within {seconds:g} s")
-    if failed:
-        raise failed[0]
-    return done[0]
 
 
 def streamed_joints(spec: RobotSpec) -> tuple[str, ...]:
@@ -95,7 +74,7 @@ class GrxAdapter(RobotAdapter):
         self.namespace = namespace
         self.enable = enable
         self.approach_s = float(approach_s)
-        self._client: Any = None  # a fourier_grx_client.RobotClient once connected
+        self._client: GrxProcess | None = None  # the client's process once connected
         self._sent = 0
 
     def check_plan(self, plan) -> None:
@@ -108,36 +87,30 @@ class GrxAdapter(RobotAdapter):
             )
 
     def connect(self) -> None:
+        if importlib.util.find_spec("fourier_grx_client") is None:
+            raise MissingDependencyError("the grx robot backend", "pip install 'harmon[grx]' (fourier-grx-client)")
+        client = GrxProcess(self.namespace, self.server_ip)
         try:
-            from fourier_grx_client import RobotClient
-            from loguru import logger
-        except ImportError as exc:
-            raise MissingDependencyError(
-                "the grx robot backend", "pip install 'harmon[grx]' (fourier-grx-client)"
-            ) from exc
-        logger.disable("fourier_grx_client")  # it prints its own line; the AdapterError says it once
-        try:
-            self._client = _within(
-                CONNECT_S, "connecting", lambda: RobotClient(namespace=self.namespace, server_ip=self.server_ip)
-            )
-        except Exception as exc:  # the client raises its own ConnectionError subclass
+            states = client.start()
+        except AdapterError as exc:
+            reason = str(exc).removeprefix("grx: connecting failed: ")
             raise AdapterError(
-                f"grx: no robot server at {self.server_ip} (namespace {self.namespace!r}): {exc}"
+                f"grx: no robot server at {self.server_ip} (namespace {self.namespace!r}): {reason}"
             ) from None
-        if self._client.joint_positions is None or np.ndim(self._client.joint_positions) == 0:
+        self._client = client
+        if not states:
             self.disconnect()
             raise AdapterError(f"grx: the server at {self.server_ip} publishes no joint states")
         if self.enable:
-            self._client.enable()
+            client.call("enable")
         self._connected = True
 
     def send_upper_body(self, t: float, positions: np.ndarray) -> None:
-        from fourier_grx_client import ControlGroup
-
         self._require_connected()
+        assert self._client is not None
         degrees = np.rad2deg(np.asarray(positions, dtype=np.float64))
         duration = self.approach_s if self._sent == 0 else 0.0
-        self._client.move_joints(ControlGroup.UPPER_EXTENDED, degrees, duration=duration, degrees=True, blocking=True)
+        self._client.call("move", degrees, duration, seconds=duration)
         self._sent += 1
 
     def send_locomotion(self, t: float, vx: float, vy: float, yaw_rate: float) -> None:
@@ -147,17 +120,14 @@ class GrxAdapter(RobotAdapter):
 
     def stop(self) -> None:
         self._require_connected()
-        self._client.abort()
+        assert self._client is not None
+        self._client.call("abort")
 
     def disconnect(self) -> None:
-        """Close the client; a Zenoh session that does not close within ``CLOSE_S`` is left behind."""
+        """Close the client; its process is killed when its Zenoh session does not close in time."""
         client, self._client, self._connected = self._client, None, False
-        if client is None:
-            return
-        try:
-            _within(CLOSE_S, "closing the session", client.close)
-        except AdapterError as exc:
-            log.warning("%s; going on without it", exc)
+        if client is not None:
+            client.close()
 
     def summary(self) -> dict:
         return {
