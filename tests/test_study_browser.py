@@ -75,6 +75,23 @@ def test_bad_study_folders_and_modes_fail_in_one_line(tmp_path):
     assert done.returncode == 2 and "magic" in done.stderr and not (tmp_path / "s").exists()
 
 
+def test_make_keeps_a_folder_of_other_files_and_replaces_its_own_study(tmp_path):
+    prompts = tmp_path / "p.jsonl"
+    prompts.write_text(json.dumps(PROMPTS[1]) + "\n")
+    theirs = tmp_path / "theirs"
+    theirs.mkdir()
+    (theirs / "notes.txt").write_text("mine")
+    args = ["study", "make", str(prompts), "--modes", "none", "--size", "64", "--duration", "1"]
+    done = _harmon(*args, "--out", str(theirs))
+    assert done.returncode == 2 and "not a Harmon output" in done.stderr
+    assert sorted(p.name for p in theirs.iterdir()) == ["notes.txt"]
+    ours = tmp_path / "ours"
+    for _ in range(2):  # the second run replaces the first study
+        done = _harmon(*args, "--out", str(ours))
+        assert done.returncode == 0, done.stderr
+    assert json.loads((ours / "study.json").read_text())["modes"] == ["none"]
+
+
 @pytest.mark.browser
 def test_a_scripted_rater_answers_every_item_and_the_score_matches(study, tmp_path):
     require_chromium()

@@ -8,6 +8,7 @@ from typing import Annotated
 
 import typer
 
+from harmon.commands.common import ForceOpt, output_dir
 from harmon.commands.options import DurationOpt, LlmBaseUrlOpt, LlmOpt, RobotOpt, SeedOpt, check_duration
 from harmon.errors import InputError
 
@@ -27,6 +28,7 @@ def make(
     size: Annotated[int, typer.Option(help="Video side in pixels.")] = 480,
     llm: LlmOpt = "offline",
     llm_base_url: LlmBaseUrlOpt = None,
+    force: ForceOpt = False,
 ) -> None:
     """Generate every (description, mode), render each from a camera turning with the robot; write STUDY/."""
     from rich.console import Console
@@ -36,6 +38,7 @@ def make(
     from harmon.study.make import make_study
 
     check_duration(duration)
+    out = output_dir(out, force, inputs=[prompts])
     names = [m.strip() for m in modes.split(",") if m.strip()]
     with stage_progress() as progress:
         report = (lambda done, total, what: progress("study", done, total)) if progress else None
@@ -50,6 +53,7 @@ def make(
             llm=llm,
             base_url=llm_base_url,
             progress=report,
+            force=force,
         )
     Console().print(
         f"[bold]{escape(str(out))}[/bold]: {len(study.items)} items x {len(study.modes)} modes "

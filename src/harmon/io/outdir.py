@@ -27,7 +27,7 @@ log = logging.getLogger(__name__)
 
 OWNER_FILE = ".harmon-owner"  # inside a temporary folder: "pid start-time"
 # files by which an output of an earlier Harmon version is recognised
-REPORT_FILES: tuple[str, ...] = ("report.json", "render.json", "results.json", "index.jsonl")
+REPORT_FILES: tuple[str, ...] = ("report.json", "render.json", "results.json", "index.jsonl", "study.json")
 
 
 def is_harmon_output(folder: Path) -> bool:

@@ -59,6 +59,7 @@ def make_study(
     llm: str = "offline",
     base_url: str | None = None,
     progress: Progress | None = None,
+    force: bool = False,
 ) -> Study:
     """Generate and render every prompt of ``prompts`` in every mode; write the study folder ``out``."""
     from harmon.evaluate.prompts import load_prompts
@@ -76,7 +77,7 @@ def make_study(
     rng = random.Random(seed)
     total, done = len(items_in) * len(modes), 0
     items = []
-    with atomic_output_dir(out) as tmp:
+    with atomic_output_dir(out, force=force) as tmp:
         for n, prompt in enumerate(items_in):
             folder = f"item_{n:03d}"
             clips = []
