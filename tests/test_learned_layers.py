@@ -45,5 +45,8 @@ def test_sinusoid_table_equals_the_encoding_saved_in_momask_checkpoints():
     need_fixtures()
     saved = load_state(CHECKPOINTS / MODEL_NAME / "model" / "latest.tar", ["t2m_transformer"])["position_enc.pe"]
     table = sinusoid_table(5000, 64)
-    assert torch.equal(table, saved)
+    # float32 sin of arguments up to 5000 rad differs by a few ulp between CPUs' math libraries: the
+    # deviation grows with position (measured: 4e-6 below position 100, 2.4e-4 at 5000)
+    torch.testing.assert_close(table[:200], saved[:200], atol=1e-5, rtol=0)  # every HumanML3D length (<= 196)
+    torch.testing.assert_close(table, saved, atol=5e-4, rtol=0)
     assert table[0, 0, 0] == 0 and table[0, 0, 1] == 1  # sin on even channels, cos on odd ones

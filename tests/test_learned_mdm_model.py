@@ -41,4 +41,7 @@ def test_masked_frames_are_not_attended_to_but_still_predicted():
 
 def test_positional_encoding_is_rebuilt_equal_to_the_saved_one():
     saved = load_state(MDM_MODEL, [])["sequence_pos_encoder.pe"]  # (5000, 1, 64)
-    assert torch.equal(mdm_model().pe, saved[:, 0])
+    rebuilt = mdm_model().pe
+    # equal up to the few-ulp differences of float32 sin between CPUs, which grow with position
+    torch.testing.assert_close(rebuilt[:200], saved[:200, 0], atol=1e-5, rtol=0)
+    torch.testing.assert_close(rebuilt, saved[:, 0], atol=5e-4, rtol=0)

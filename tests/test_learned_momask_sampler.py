@@ -42,7 +42,7 @@ class Recorded:
 
     def categorical(self, probs):
         expected = self.probs.pop(0)
-        assert_close(probs / probs.sum(-1, keepdim=True), expected, 1e-6)
+        assert_close(probs / probs.sum(-1, keepdim=True), expected, FORWARD)  # float32 softmax: CPU-dependent ulps
         return self.categoricals.pop(0)
 
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from harmon.errors import InputError
-from harmon.render.video import resample_motion, video_times, write_video
+from harmon.render.video import EncoderError, resample_motion, video_times, write_video
 
 
 def _turning_motion(robot, frames: int = 21, fps: float = 20.0):
@@ -62,3 +62,23 @@ def test_odd_sized_frames_are_padded_to_even_sides(tmp_path):
     reader = imageio.get_reader(path, format="ffmpeg")
     assert next(iter(reader.iter_data())).shape == (34, 34, 3)
     reader.close()
+
+
+def test_an_encoder_failure_is_one_error_naming_the_file_and_ffmpegs_reason(tmp_path):
+    path = tmp_path / "missing-folder" / "v.mp4"
+    with pytest.raises(EncoderError) as caught:
+        write_video(path, iter([np.zeros((32, 32, 3), np.uint8)] * 5), 10.0, (32, 32))
+    assert caught.value.returncode != 0 and str(path) in str(caught.value) and "\n" not in str(caught.value)
+    assert "No such file or directory" in caught.value.log
+
+
+def test_stopping_mid_video_kills_ffmpeg_silently(tmp_path, capfd):
+    """Ctrl-C while frames are being sent: ffmpeg is gone and printed nothing about a cut frame."""
+
+    def frames():
+        yield from [np.zeros((480, 480, 3), np.uint8)] * 3
+        raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        write_video(tmp_path / "v.mp4", frames(), 25.0, (480, 480))
+    assert capfd.readouterr().err == ""

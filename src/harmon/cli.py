@@ -94,11 +94,13 @@ def entry() -> None:
     """The ``harmon`` executable: :func:`main`, then exit without waiting for a request still in flight.
 
     After Ctrl-C the temporary output is already removed; a model request on its way (which may
-    take minutes to time out) must not keep the process alive, so the process ends at once.
+    take minutes to time out) must not keep the process alive, so the process ends at once. Once
+    ``main`` has returned, the outputs are in place or removed: a late Ctrl-C has nothing left to stop
+    and is ignored during the interpreter's teardown.
     """
     code = main()
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
     if code in (130, 143):  # interrupted, output cleaned up: end now, not after the interpreter's teardown
-        signal.signal(signal.SIGINT, signal.SIG_IGN)
         sys.stdout.flush()
         sys.stderr.flush()
         os._exit(code)

@@ -2,13 +2,16 @@
 
 from __future__ import annotations
 
+import contextlib
+import subprocess
+import tempfile
 from collections.abc import Iterable
 from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
 
-from harmon.errors import InputError
+from harmon.errors import HarmonError, InputError
 from harmon.types import RobotMotion
 
 MIN_FPS, MAX_FPS = 1.0, 240.0  # [Hz]
@@ -62,35 +65,65 @@ def resample_motion(motion: RobotMotion, fps: float) -> RobotMotion:
     )
 
 
+class EncoderError(HarmonError):
+    """ffmpeg stopped before the video was complete; ``log`` is what it printed."""
+
+    def __init__(self, path: Path, returncode: int, log: str) -> None:
+        self.path = path
+        self.returncode = returncode
+        self.log = log
+        last = log.strip().splitlines()[-1] if log.strip() else "no message"
+        super().__init__(f"{path}: ffmpeg failed with exit code {returncode}: {last}")
+
+
+def _ffmpeg_command(path: Path, size: tuple[int, int], fps: float) -> list[str]:
+    import imageio_ffmpeg
+
+    return [
+        imageio_ffmpeg.get_ffmpeg_exe(),
+        "-y", "-hide_banner", "-loglevel", "error", "-nostdin",
+        "-f", "rawvideo", "-pix_fmt", "rgb24", "-s", f"{size[0]}x{size[1]}", "-r", f"{fps:g}", "-i", "pipe:0",
+        "-an", "-c:v", "libx264", "-pix_fmt", "yuv420p", "-crf", str(CRF), "-preset", "veryfast",
+        "-movflags", "+faststart", str(path),
+    ]  # fmt: skip
+
+
 def write_video(path: Path, frames: Iterable[np.ndarray], fps: float, size: tuple[int, int]) -> int:
     """Encode ``frames`` ((H, W, 3) uint8, ``size`` = (W, H)) as H.264 yuv420p MP4; returns the frame count.
 
-    yuv420p needs even sides: an odd width or height is padded by one repeated edge pixel.
+    yuv420p needs even sides: an odd width or height is padded by one repeated edge pixel. ffmpeg runs in
+    its own session, so Ctrl-C reaches only Harmon; if writing stops early (an error, Ctrl-C) ffmpeg is
+    killed before its input closes and prints nothing. Its messages are kept and raised as
+    ``EncoderError`` when it fails.
     """
-    import imageio_ffmpeg
-
     pad_w, pad_h = size[0] % 2, size[1] % 2
-
-    writer = imageio_ffmpeg.write_frames(
-        str(path),
-        (size[0] + pad_w, size[1] + pad_h),
-        fps=fps,
-        codec="libx264",
-        pix_fmt_in="rgb24",
-        pix_fmt_out="yuv420p",
-        quality=None,
-        macro_block_size=2,
-        ffmpeg_log_level="error",
-        output_params=["-crf", str(CRF), "-preset", "veryfast", "-movflags", "+faststart"],
-    )
-    writer.send(None)  # start ffmpeg
-    count = 0
-    try:
-        for frame in frames:
-            if pad_w or pad_h:
-                frame = np.pad(frame, ((0, pad_h), (0, pad_w), (0, 0)), mode="edge")
-            writer.send(np.ascontiguousarray(frame))
-            count += 1
-    finally:
-        writer.close()
+    even = (size[0] + pad_w, size[1] + pad_h)
+    with tempfile.TemporaryFile() as log:
+        proc = subprocess.Popen(
+            _ffmpeg_command(path, even, fps),
+            stdin=subprocess.PIPE,
+            stdout=subprocess.DEVNULL,
+            stderr=log,
+            start_new_session=True,
+        )
+        assert proc.stdin is not None
+        count = 0
+        try:
+            for frame in frames:
+                if pad_w or pad_h:
+                    frame = np.pad(frame, ((0, pad_h), (0, pad_w), (0, 0)), mode="edge")
+                proc.stdin.write(np.ascontiguousarray(frame, dtype=np.uint8).tobytes())
+                count += 1
+        except BrokenPipeError:
+            pass  # ffmpeg stopped early: its exit code and log below say why
+        except BaseException:
+            proc.kill()  # before its input closes, so a half-sent frame is never reported
+            raise
+        finally:
+            with contextlib.suppress(BrokenPipeError):
+                proc.stdin.close()
+            returncode = proc.wait()
+        if returncode != 0:
+            log.seek(0)
+            raise EncoderError(path, returncode, log.read().decode(errors="replace"))
     return count
