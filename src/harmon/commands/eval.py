@@ -14,20 +14,29 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 from rich.table import Table
 
 from harmon.commands.common import ForceOpt, only_with, output_dir
+from harmon.commands.generator_flags import generator_flags, generator_inputs
 from harmon.commands.options import (
+    CheckpointsOpt,
+    ClipOpt,
+    DeviceOpt,
     DurationOpt,
     Generator,
     GeneratorOpt,
+    GuidanceOpt,
+    Humanml3dOpt,
     LibraryOpt,
     LlmBaseUrlOpt,
     LlmOpt,
+    ModelNameOpt,
+    ModelOpt,
     ModeOpt,
     MotionFileOpt,
     PrimitivesOpt,
+    ResNameOpt,
     RobotOpt,
     SeedOpt,
+    StepsOpt,
     check_duration,
-    generator_options,
 )
 from harmon.commands.progress import Pace
 from harmon.errors import InputError
@@ -53,6 +62,15 @@ def run(
     llm_base_url: LlmBaseUrlOpt = None,
     primitives: PrimitivesOpt = "fixed",
     jobs: Annotated[int, typer.Option(help=f"Prompts generated in parallel processes, 1 to {MAX_JOBS}.")] = 1,
+    model: ModelOpt = None,
+    checkpoints: CheckpointsOpt = None,
+    model_name: ModelNameOpt = None,
+    res_name: ResNameOpt = None,
+    clip: ClipOpt = None,
+    steps: StepsOpt = None,
+    guidance: GuidanceOpt = None,
+    device: DeviceOpt = None,
+    humanml3d: Humanml3dOpt = None,
     force: ForceOpt = False,
 ) -> None:
     """Generate every prompt, check its predicates and the output contract; print a table, write DIR/results.json."""
@@ -60,21 +78,20 @@ def run(
     from harmon.evaluate.runner import EvalOptions, run_eval
     from harmon.pipeline import EditOptions
 
-    only_with(ctx, generator is Generator.library, "with --generator library", "library")
-    only_with(ctx, generator is Generator.file, "with --generator file", "motion_file")
     only_with(ctx, mode != "none", "when editing (not with --mode none)", "llm", "primitives")
     only_with(ctx, backend_kind(llm)[0] == "openai", "with a model (--llm MODEL)", "llm_base_url")
     check_duration(duration)
     if not 1 <= jobs <= MAX_JOBS:
         raise InputError("--jobs", f"must be between 1 and {MAX_JOBS}, got {jobs}")
-    out = output_dir(out, force, inputs=[prompts, library, motion_file])
+    generating = generator_flags(ctx, generator)
+    out = output_dir(out, force, inputs=[prompts, *generator_inputs(ctx)])
     options = EvalOptions(
         generator=generator.value,
         robot=robot,
         seed=seed,
         duration=duration,
         render=render,
-        generator_options=generator_options(generator.value, library, motion_file),
+        generator_options=generating,
         edit=EditOptions(mode=mode, llm=llm, base_url=llm_base_url, primitives=primitives),
         jobs=jobs,
     )

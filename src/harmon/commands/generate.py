@@ -4,11 +4,12 @@ from __future__ import annotations
 
 import functools
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated
 
 import typer
 
 from harmon.commands.common import ForceOpt, only_with, output_dir, print_notes
+from harmon.commands.generator_flags import LEARNED, generator_flags, generator_inputs
 from harmon.commands.options import (
     BackendOpt,
     CheckpointsOpt,
@@ -32,8 +33,6 @@ from harmon.commands.options import (
     SeedOpt,
     StepsOpt,
     check_duration,
-    generator_options,
-    learned_options,
 )
 from harmon.commands.progress import stage_progress
 
@@ -89,25 +88,16 @@ def run(
     from harmon.commands.summary import print_summary
     from harmon.pipeline import EditOptions, ExecuteOptions, generate
 
-    only_with(ctx, generator is Generator.library, "with --generator library", "library")
-    only_with(ctx, generator is Generator.file, "with --generator file", "motion_file")
-    learned = generator in (Generator.mdm, Generator.momask)
-    only_with(ctx, generator is Generator.mdm, "with --generator mdm", "model", "humanml3d")
-    only_with(ctx, generator is Generator.momask, "with --generator momask", "checkpoints", "model_name", "res_name")
-    only_with(ctx, learned, "with --generator mdm or momask", "clip", "steps", "guidance", "device")
+    learned = generator in LEARNED
     only_with(ctx, execute, "with --execute", "sim", "rate", "robot_backend")
     only_with(ctx, mode != "none", "when editing (not with --mode none)", "llm", "primitives")
     only_with(ctx, mode not in ("none", "retarget-only"), "when the arms are adjusted", "primitives")
     only_with(ctx, backend_kind(llm)[0] == "openai", "with a model (--llm MODEL)", "llm_base_url")
     check_duration(duration)
-    options = generator_options(generator.value, library, motion_file)
-    given: dict[str, Any] = dict(model=model, checkpoints=checkpoints, model_name=model_name, res_name=res_name)
-    given.update(clip=clip)
-    given.update(steps=steps, guidance=guidance, device=device, humanml3d=humanml3d)
-    options.update(learned_options(generator.value, **given))
+    options = generator_flags(ctx, generator)
     edit = EditOptions(mode=mode, llm=llm, base_url=llm_base_url, primitives=primitives)
     executing = ExecuteOptions(rate=rate, sim=sim, backend=robot_backend) if execute else None
-    out = output_dir(out, force, inputs=[library, motion_file, model, checkpoints, clip, humanml3d])
+    out = output_dir(out, force, inputs=generator_inputs(ctx))
     with stage_progress() as progress:
         if progress is not None and learned:  # their sampling steps get a bar
             options["progress"] = functools.partial(progress, "generate")
