@@ -190,3 +190,18 @@ def test_learned_flags_are_refused_in_eval_without_a_learned_generator(tmp_path,
     code, err = _run(["eval", str(prompts), "--out", str(tmp_path / "out"), "--steps", "5"], capsys)
     assert code == 2 and err.count("\n") == 1 and "--steps: applies only with --generator mdm or momask" in err, err
     assert not (tmp_path / "out").exists()
+
+
+def test_harmon_eval_loads_the_checkpoint_once_for_all_prompts(tmp_path, capsys):
+    need_fixtures()
+    prompts = tmp_path / "prompts.jsonl"
+    prompts.write_text(
+        "".join(json.dumps({"id": f"p{k}", "text": "a man jumps.", "preds": []}) + "\n" for k in range(3))
+    )
+    args = ["eval", str(prompts), "--out", str(tmp_path / "out"), "--generator", "mdm", "--model", str(MDM_MODEL)]
+    args += ["--clip", str(CLIP), "--humanml3d", str(HUMANML3D), "--steps", "3", "--duration", "1", "--mode", "none"]
+    assert _run(args, capsys)[0] == 0
+    loads = [
+        json.loads((tmp_path / "out" / f"p{k}" / "plan.json").read_text())["plan"]["timing"]["load_s"] for k in range(3)
+    ]
+    assert loads[0] > 0 and loads[1:] == [0.0, 0.0], loads

@@ -29,6 +29,7 @@ from harmon.io.config import write_config
 from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
 from harmon.limits import MAX_DURATION_S
+from harmon.motion.generators.base import MotionGenerator
 from harmon.retarget import RetargetResult, retarget
 from harmon.robots import RobotSpec, load_robot
 from harmon.robots.registry import spec_reference
@@ -301,6 +302,7 @@ def generate(
     duration: float | None = None,
     render: bool = True,
     generator_options: dict[str, Any] | None = None,
+    motion_generator: MotionGenerator | None = None,
     edit: EditOptions | None = None,
     execute: ExecuteOptions | None = None,
     progress: Progress | None = None,
@@ -310,7 +312,8 @@ def generate(
     """Language to robot motion: generate, fit, retarget, edit, (render), (execute); writes ``out``.
 
     ``notify(note)`` is called with each note as soon as it is known (the notes are also in
-    ``RunResult.notes`` and report.json).
+    ``RunResult.notes`` and report.json). ``motion_generator``, when given, is the generator already
+    built from ``generator`` and ``generator_options`` (one loaded model serving many texts).
     """
     from harmon.motion.generators import get_generator
 
@@ -319,7 +322,7 @@ def generate(
     options: dict[str, Any] = dict(text=text, generator=generator, generator_options=given)
     options.update(robot=robot, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
     spec = _checked(text, generator, robot, edit, execute)
-    backend = get_generator(generator, **(generator_options or {}))
+    backend = motion_generator or get_generator(generator, **(generator_options or {}))
     report = Report()
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)

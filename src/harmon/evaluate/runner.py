@@ -27,6 +27,7 @@ from harmon.evaluate.signals import Signals
 from harmon.interrupts import interrupted
 from harmon.io.atomic import atomic_output_dir
 from harmon.io.config import write_config
+from harmon.motion.generators import shared_generator
 from harmon.pipeline import EditOptions, generate
 from harmon.robots import load_robot
 from harmon.types import RobotMotion
@@ -141,6 +142,7 @@ def run_prompt(prompt: EvalPrompt, folder: Path, options: EvalOptions) -> Prompt
     """Generate one prompt into ``folder`` and evaluate it; a failure is recorded, not raised."""
     start = time.perf_counter()
     try:
+        built = shared_generator(options.generator, **options.generator_options)  # loaded once per process
         result = generate(
             prompt.text,
             folder,
@@ -150,6 +152,7 @@ def run_prompt(prompt: EvalPrompt, folder: Path, options: EvalOptions) -> Prompt
             duration=options.duration,
             render=options.render,
             generator_options=options.generator_options,
+            motion_generator=built,
             edit=options.edit,
         )
         preds, contract = evaluate_motion(prompt, result.motion)

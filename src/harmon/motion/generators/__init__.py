@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 from typing import Any
 
 from harmon.motion.generators.base import GeneratedMotion, MotionGenerator
@@ -25,4 +26,19 @@ def get_generator(name: str, **options: Any) -> MotionGenerator:
     return BACKENDS.create(name, **options)
 
 
-__all__ = ["BACKENDS", "GeneratedMotion", "MotionGenerator", "get_generator"]
+def shared_generator(name: str, **options: Any) -> MotionGenerator:
+    """Like :func:`get_generator`, but the process keeps the last two it built and hands them out again.
+
+    For callers that run many texts through one configuration (``harmon eval``): a learned prior
+    loads its checkpoint once, not once per text. ``options`` must be hashable values (paths,
+    numbers, strings).
+    """
+    return _shared(name, tuple(sorted(options.items())))
+
+
+@functools.lru_cache(maxsize=2)
+def _shared(name: str, options: tuple[tuple[str, Any], ...]) -> MotionGenerator:
+    return get_generator(name, **dict(options))
+
+
+__all__ = ["BACKENDS", "GeneratedMotion", "MotionGenerator", "get_generator", "shared_generator"]

@@ -175,6 +175,7 @@ class MdmGenerator:
             else ()
         )
         timing: dict[str, float] = {"load_s": round(self.load_seconds, 3)}
+        self.load_seconds = 0.0  # a later call reuses the loaded model: its plan records no load
         started = time.perf_counter()
         embed = text_features(self.clip, text, TEXT_CONTEXT)
         timing["text_s"] = round(time.perf_counter() - started, 3)

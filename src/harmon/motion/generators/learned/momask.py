@@ -212,6 +212,7 @@ class MomaskGenerator:
 
         generator = seeded_generator(seed, self.device)
         timing: dict[str, float] = {"load_s": round(self.load_seconds, 3)}
+        self.load_seconds = 0.0  # a later call reuses the loaded model: its plan records no load
         started = time.perf_counter()
         embed = text_features(self.clip, text)
         tokens, notes = self._tokens(embed, duration, generator)
