@@ -41,6 +41,7 @@ class FrameSolver:
         self.ideal_limits = tuple(limit for limit in self.limits if not limit.speed_limit)
         self.speed_limits = tuple(limit for limit in self.limits if limit.speed_limit)
         self.steps = 0
+        self.predicted = np.zeros((0, 3))  # (K, 3) [m] the last step's predicted convergence errors
         self.scratch: dict[str, object] = {}  # the limits' per-solve reuse (``FrameContext.scratch``)
 
     def context(self, t: int, start: np.ndarray) -> FrameContext:
@@ -59,7 +60,9 @@ class FrameSolver:
             culprits = infeasible_limits(problem, solver)
             raise IkFailure(frame.t, f"{self.mode}, {phase}", exc, problem, culprits) from exc
         before = kin.q
-        kin.update(self.body.keep(kin.integrate(scatter(dq, self.body, self.ik.model.nv)), before))
+        step = scatter(dq, self.body, self.ik.model.nv)
+        self.predicted = self.ik.frame_tasks.predicted_errors(kin, self.targets, frame.t, step)
+        kin.update(self.body.keep(kin.integrate(step), before))
         self.steps += 1
 
     def iterate(self, t: int, start: np.ndarray, tasks: Sequence[Task], limits: Sequence[Limit], phase: str) -> None:
@@ -69,8 +72,11 @@ class FrameSolver:
         error = np.inf
         for _ in range(cfg.max_iterations):
             self.step(frame, tasks, limits, phase)
-            previous, error = error, self.ik.frame_tasks.convergence_error(self.kinematics, self.targets, t)
-            if error < cfg.tolerance or error > cfg.progress * previous:
+            errors = self.ik.frame_tasks.convergence_errors(self.kinematics, self.targets, t)  # (K, 3) [m]
+            previous, error = error, float(np.sqrt(np.einsum("ki,ki->k", errors, errors).max()))
+            missed = errors - self.predicted  # what the step's linear model got wrong
+            unforeseen = float(np.sqrt(np.einsum("ki,ki->k", missed, missed).max()))
+            if error < cfg.tolerance or error > cfg.progress * previous or unforeseen < (1.0 - cfg.progress) * error:
                 break  # close enough, or another iteration would not help much
 
     def warm_up(self) -> np.ndarray:

@@ -74,10 +74,22 @@ class FrameTasks(Task):
         """(P, 3) [m] current minus target position of every position task at frame ``t``."""
         return kinematics.pos[self.position_rows] - targets.positions[t]
 
+    def convergence_errors(self, kinematics: FrameKinematics, targets: StackedTargets, t: int) -> np.ndarray:
+        """(K, 3) [m] current minus target position of the tasks that decide when a frame has converged."""
+        return kinematics.pos[self.position_rows[self.convergence]] - targets.positions[t, self.convergence]
+
     def convergence_error(self, kinematics: FrameKinematics, targets: StackedTargets, t: int) -> float:
         """[m] largest position error among the tasks that decide when a frame has converged."""
-        e = kinematics.pos[self.position_rows[self.convergence]] - targets.positions[t, self.convergence]
+        e = self.convergence_errors(kinematics, targets, t)
         return float(np.einsum("ki,ki->k", e, e).max()) ** 0.5
+
+    def predicted_errors(
+        self, kinematics: FrameKinematics, targets: StackedTargets, t: int, dq: np.ndarray
+    ) -> np.ndarray:
+        """(K, 3) [m] the convergence tasks' errors after the step ``dq`` (nv,) as the linear model
+        predicts them (``e + J dq``), at the configuration before the step."""
+        linear, _ = kinematics.jacobians()
+        return self.convergence_errors(kinematics, targets, t) + linear[self.position_rows[self.convergence]] @ dq
 
     # ---- the task -------------------------------------------------------------------------
     def _rotation_errors(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
