@@ -3,6 +3,8 @@ them keeps two links from closing in, and retargeted motion capture stays out of
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pinocchio as pin
 import pytest
@@ -67,6 +69,36 @@ def test_a_step_that_closes_the_elbow_further_is_forbidden(retargeter):
     flex[model.joints[model.getJointId(ELBOW)].idx_v] = np.radians(5.0)  # bend 5 deg further
     assert row @ flex > bound[list(pairs).index(k)]  # forbidden
     assert row @ -flex <= bound[list(pairs).index(k)]  # opening the elbow is allowed
+
+
+def test_distances_carried_over_steps_stay_within_a_millimetre_of_coal(retargeter):
+    """The elbow closing 1 deg a frame from 80 to 112 deg, the other joints drifting: where the limit
+    moves what coal said along its rows instead of asking again, its bounds stay those of coal's
+    distances to ``collision_accuracy`` (1 mm; 0.4 mm here)."""
+    limit, kin, model, cfg = (
+        retargeter.limit("self-collision"),
+        retargeter.kinematics,
+        retargeter.model,
+        retargeter.config,
+    )
+    rng = np.random.default_rng(1)
+    drift = np.zeros(model.nq - 7)
+    scratch: dict = {}
+    worst, compared = 0.0, 0
+    for degrees in np.arange(80.0, 113.0):
+        drift += rng.normal(scale=0.004, size=drift.shape)  # [rad] per frame
+        q = _bent_elbow(retargeter, degrees)
+        q[7:] += drift
+        kin.update(q)
+        frame = replace(context(retargeter, q), scratch=scratch)  # one solve, a new frame each step
+        _, bound = limit.compute_qp_inequalities(kin, frame)
+        _, exact, *_ = limit.contacts(kin, frame)
+        if len(bound) == len(exact):  # the same pairs within the detection distance
+            gap = np.abs(bound / cfg.collision_gain - np.maximum(exact - cfg.collision_distance, 0.0))
+            worst, compared = max(worst, float(gap.max(initial=0.0))), compared + 1
+    assert compared >= 25
+    assert cfg.collision_accuracy == 0.001
+    assert worst <= 0.0012, f"carried distances {1000 * worst:.2f} mm off coal's"
 
 
 def test_the_limit_is_in_the_list_with_its_configured_constants(retargeter):

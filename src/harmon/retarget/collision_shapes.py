@@ -8,9 +8,10 @@ pair of their geometries is one the model checks (not adjacent, not in the spec'
 touching at the neutral pose); ``can_meet`` then drops the pairs that no motion within the joint
 limits brings within the detection distance.
 
-The broad phase: each shape is covered by a few spheres fixed to its joint (along a cylinder's axis,
-clustered over a hull's vertices); two shapes go to coal only when two of their spheres come within
-the detection distance.
+The broad phase: each shape is held by one sphere fixed to its joint; two shapes go to coal only when
+their spheres come within the detection distance. The spheres are placed from frames the IK's
+kinematics pass already has (``placing_frames``: a frame on the shape's joint, the joint's own where
+the IK has none), so the broad phase costs no extra forward kinematics.
 """
 
 from __future__ import annotations
@@ -24,9 +25,9 @@ import pinocchio as pin
 
 from harmon.robots.self_collision import SelfCollisionModel
 
-MOST_SPHERES = 4  # spheres covering one shape
 SAMPLES = 7  # values per joint when a pair's reach is sampled (pairs separated by at most REACH_JOINTS joints)
 REACH_JOINTS = 3
+TOUCH = 1e-6  # [m] closer than this the witness points coincide: coal's normal is used
 
 
 @dataclass(frozen=True)
@@ -73,38 +74,19 @@ def _shapes(geom: pin.GeometryModel, links: list[str], parts: list[str]) -> tupl
     return shapes, members
 
 
-def _cover(shape: Shape) -> tuple[np.ndarray, np.ndarray]:
-    """Centres (k, 3) [m] in the joint frame and radii (k,) [m] of spheres holding ``shape``."""
+def _enclosing(shape: Shape) -> tuple[np.ndarray, float]:
+    """A sphere holding ``shape``: its centre (3,) [m] in the joint's frame and its radius [m]."""
     g, rot, pos = shape.geometry, shape.placement.rotation, shape.placement.translation
     if isinstance(g, (coal.Cylinder, coal.Capsule)):
-        half, radius = float(g.halfLength), float(g.radius)
-        k = min(MOST_SPHERES, max(1, int(np.ceil(2.0 * half / max(radius, 1e-3)))))
-        along = (2.0 * (np.arange(k) + 0.5) / k - 1.0) * half
-        return pos + along[:, None] * rot[:, 2], np.full(k, np.hypot(radius, half / k))
+        extra = float(g.radius) if isinstance(g, coal.Capsule) else 0.0
+        return pos, float(np.hypot(float(g.radius), float(g.halfLength))) + extra
     if isinstance(g, coal.Sphere):
-        return pos[None], np.array([float(g.radius)])
+        return pos, float(g.radius)
     if isinstance(g, coal.Box):
-        sides = np.asarray(g.halfSide, dtype=float)
-        local = np.array(list(itertools.product(*[(-h, h) for h in sides])))
-    else:
-        local = _points(g)
-    pts = local @ rot.T + pos
-    return _clusters(pts, MOST_SPHERES)
-
-
-def _clusters(pts: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray]:
-    """k-means of ``pts`` (N, 3) seeded along their principal axis: centres and covering radii."""
-    centre = pts.mean(axis=0)
-    axis = np.linalg.svd(pts - centre, full_matrices=False)[2][0]
-    s = (pts - centre) @ axis
-    centres = centre + np.linspace(s.min(), s.max(), k + 2)[1:-1, None] * axis
-    for _ in range(20):
-        label = np.argmin(((pts[:, None] - centres[None]) ** 2).sum(-1), axis=1)
-        centres = np.array([pts[label == j].mean(axis=0) if (label == j).any() else centres[j] for j in range(k)])
-    label = np.argmin(((pts[:, None] - centres[None]) ** 2).sum(-1), axis=1)
-    used = [j for j in range(k) if (label == j).any()]
-    radii = np.array([np.linalg.norm(pts[label == j] - centres[j], axis=1).max() for j in used])
-    return centres[used], radii
+        return pos, float(np.linalg.norm(np.asarray(g.halfSide, dtype=float)))
+    pts = _points(g) @ rot.T + pos
+    centre = 0.5 * (pts.min(axis=0) + pts.max(axis=0))
+    return centre, float(np.linalg.norm(pts - centre, axis=1).max())
 
 
 def _chain(model: pin.Model, j: int) -> list[int]:
@@ -176,44 +158,25 @@ class CollisionShapes:
                 jm = reduced.joints[joint]
                 self.support[k, jm.idx_v : jm.idx_v + jm.nv] = 1.0
                 joint = reduced.parents[joint]
-        self._broad_phase(within)
-        self.levers = self._levers(reduced)
-
-    def _broad_phase(self, within: float) -> None:
-        covers = [_cover(s) for s in self.shapes]
-        owner = np.concatenate([np.full(len(c[1]), k) for k, c in enumerate(covers)])
-        self.centres = np.vstack([c[0] for c in covers])  # (C, 3) [m] in their joint's frame
-        self.radii = radii = np.concatenate([c[1] for c in covers])  # (C,) [m]
-        self.sphere_owner = owner
         self.unique_joints = sorted(set(self.joints))
-        self.sphere_joint = np.array([self.unique_joints.index(self.joints[o]) for o in owner])
-        ia: list[int] = []
-        ib: list[int] = []
-        start: list[int] = []
-        for a, b in self.pairs.tolist():
-            start.append(len(ia))
-            ca, cb = np.flatnonzero(owner == a), np.flatnonzero(owner == b)
-            ia += np.repeat(ca, len(cb)).tolist()
-            ib += np.tile(cb, len(ca)).tolist()
-        self._ia, self._ib = np.array(ia, dtype=int), np.array(ib, dtype=int)
-        self.flat = self._ia * len(self.centres) + self._ib  # into the (C, C) matrix of centre products
-        count = len(self.centres)
-        self._centres_h = np.vstack([self.centres.T, np.ones(count)])  # (4, C)
-        rows = 3 * self.sphere_joint[:, None] + np.arange(3)  # (C, 3) rows of each centre's joint
-        self._own = (rows * count + np.arange(count)[:, None]).ravel()  # into the (3 J, C) product
-        self.start = np.array(start, dtype=int)
-        self.reach2 = (radii[ia] + radii[ib] + within) ** 2  # [m^2]
+        spheres = [_enclosing(shape) for shape in self.shapes]
+        self.centres = np.array([c for c, _ in spheres])  # (S, 3) [m] in each shape's joint frame
+        self.radii = np.array([r for _, r in spheres])  # (S,) [m]
+        self.within = within  # [m] the broad phase hands a pair to coal when its spheres come this close
+        self.reach2 = (self.radii[self.pairs[:, 0]] + self.radii[self.pairs[:, 1]] + within) ** 2  # (P,) [m^2]
+        # the joints between a pair's two shapes: those that move one and not the other
+        self.path = self.support[self.pairs[:, 0]] != self.support[self.pairs[:, 1]]  # (P, nv)
+        self.lever = self._levers(reduced)  # (P,) [m]
+        self._shape_pairs = [(self.shapes[a], self.shapes[b]) for a, b in self.pairs.tolist()]
+        self._request, self._result = coal.DistanceRequest(), coal.DistanceResult()
 
     def _levers(self, model: pin.Model) -> np.ndarray:
-        """(P, nq) [m] per radian (or metre) of each joint between a pair's two shapes: how far the
-        joint can move the pair's points relative to each other, whatever the other joints do (the
-        joint offsets down to the shape plus the shape's extent); zero off the path between them."""
-        extent = np.zeros(len(self.shapes))
-        for k in range(len(self.shapes)):
-            own = np.flatnonzero(self.sphere_owner == k)
-            extent[k] = np.max(np.linalg.norm(self.centres[own], axis=1) + self.radii[own])
+        """(P,) [m] for each pair, the farthest any point of its shapes lies from a joint between them
+        (the joint offsets down to the shape plus the shape's sphere): how far a radian of that joint
+        moves the point, whatever the others do."""
+        extent = np.linalg.norm(self.centres, axis=1) + self.radii  # (S,) [m] from the shape's joint
         offset = [float(np.linalg.norm(model.jointPlacements[j].translation)) for j in range(model.njoints)]
-        levers = np.zeros((len(self.pairs), model.nq))
+        levers = np.zeros(len(self.pairs))
         for p, (a, b) in enumerate(self.pairs.tolist()):
             ja, jb = self.joints[a], self.joints[b]
             for j in _path(model, ja, jb):
@@ -222,19 +185,43 @@ class CollisionShapes:
                 while k != j:  # joint offsets from j down to the shape's joint
                     reach += offset[k]
                     k = model.parents[k]
-                levers[p, model.joints[j].idx_q] = reach
+                levers[p] = max(levers[p], reach)
         return levers
 
-    def near(self, placements: np.ndarray) -> np.ndarray:
-        """Pairs whose spheres come within the detection distance, with the joints' world placements
-        ``placements`` (J, 4, 4) in ``unique_joints`` order."""
-        if not len(self.pairs):
-            return np.zeros(0, dtype=int)
-        # every joint's transform applied to every centre in one product, then each centre's own joint
-        world = (placements[:, :3, :].reshape(-1, 4) @ self._centres_h).ravel()[self._own].reshape(-1, 3)  # (C, 3)
-        sq = np.einsum("ij,ij->i", world, world)
-        gap2 = sq[self._ia] + sq[self._ib] - 2.0 * (world @ world.T).ravel()[self.flat]
-        return np.flatnonzero(np.minimum.reduceat(gap2 - self.reach2, self.start) < 0.0)
+    def near(self, centres: np.ndarray) -> np.ndarray:
+        """(k,) the pairs whose spheres come within ``within`` of each other, the spheres' world centres
+        being ``centres`` (S, 3) [m]."""
+        between = centres[self.pairs[:, 0]] - centres[self.pairs[:, 1]]  # (P, 3)
+        return np.flatnonzero(np.einsum("pi,pi->p", between, between) < self.reach2)
+
+    def distances(self, oMi: pin.StdVec_SE3, pairs: np.ndarray) -> tuple[np.ndarray, ...]:
+        """Coal's distances (k,) [m] of ``pairs`` (k,) at the joint placements ``oMi``, the witness points
+        on their first and second shapes (k, 3) [m] and unit normals from the first to the second (k, 3).
+
+        The normal is the witness points' difference over the distance (the gradient of the distance),
+        coal's own only where the shapes touch: near parallel cylinders coal's is off by degrees."""
+        k = len(pairs)
+        d, first, second, touch = np.empty(k), np.empty((k, 3)), np.empty((k, 3)), np.empty((k, 3))
+        request, result = self._request, self._result
+        for i, pair in enumerate(pairs.tolist()):
+            a, b = self._shape_pairs[pair]
+            result.clear()
+            d[i] = coal.distance(
+                a.geometry, oMi[a.joint] * a.placement, b.geometry, oMi[b.joint] * b.placement, request, result
+            )
+            first[i], second[i], touch[i] = result.getNearestPoint1(), result.getNearestPoint2(), result.normal
+        apart = d > TOUCH
+        normal = np.where(apart[:, None], (second - first) / np.where(apart, d, 1.0)[:, None], touch)
+        return d, first, second, normal
 
 
-__all__ = ["CollisionShapes", "Shape", "can_meet"]
+def placing_frames(model: pin.Model, joints: list[int], frames: list[str]) -> list[str]:
+    """For each of ``joints`` (reduced-model indices), a frame of ``model`` fixed to it: the first of
+    ``frames`` on that joint, else the joint's own frame."""
+    on: dict[int, str] = {}
+    for name in frames:
+        on.setdefault(model.frames[model.getFrameId(name)].parentJoint, name)
+    return [on.get(j, model.names[j]) for j in joints]
+
+
+__all__ = ["CollisionShapes", "Shape", "can_meet", "placing_frames"]

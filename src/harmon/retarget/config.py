@@ -78,7 +78,9 @@ class IkConfig:
     convergence_tasks: tuple[str, ...] = ("pelvis", "l_wrist", "r_wrist", "l_ankle", "r_ankle")
     """Position tasks whose error decides when a frame has converged."""
     progress: float = 0.7
-    """A frame stops iterating when a step removes less than 1 - progress of the remaining error."""
+    """A frame stops iterating when a step removes less than 1 - progress of the remaining error, or
+    when what is left is mostly what the step chose to leave (the part of it the step's linear model
+    did not foresee is under 1 - progress of it, about all another step could still remove)."""
     rejoin_tolerance: float = 1e-3
     """[rad] or [m]: a partial re-solve has rejoined the earlier solution."""
     # ---- limits ----------------------------------------------------------------------------
@@ -101,8 +103,13 @@ class IkConfig:
     """Body parts whose links the self-collision limit keeps off every other part (legs and pelvis
     among themselves follow the human's own leg paths and planted soles)."""
     collision_reuse: float = 0.1
-    """[rad] or [m]: a frame's later steps reuse the self-collision rows of its first step while no
-    coordinate has moved more than this since."""
+    """[rad] or [m]: the later steps of one chain of a frame carry the self-collision rows of its first
+    step (their distances moved along them) while no body joint has moved more than this since."""
+    collision_accuracy: float = 0.001
+    """[m] what coal said about a pair of links is carried over later steps and frames (the distance
+    moved along its row) until it may be off by more than this (half the pair's lever times the square
+    of how far the joints between its links have turned), or by more than the pair's distance above
+    collision_detection."""
     # ---- targets: contacts and feet (``footing``, ``targets``) -------------------------------
     stance_speed: float = 0.3
     """[m/s] horizontal ankle speed below which a human foot may be in contact."""

@@ -41,6 +41,7 @@ class FrameKinematics:
         self.q = pin.neutral(model)
         self.pos = np.zeros((len(self.ids), 3))  # (F, 3) [m] world positions
         self.rot = np.tile(np.eye(3), (len(self.ids), 1, 1))  # (F, 3, 3) world rotations
+        self.homogeneous = np.tile(np.eye(4), (len(self.ids), 1, 1))  # (F, 4, 4) world placements
         self._jacobians: tuple[np.ndarray, np.ndarray] | None = None
 
     def index(self, frame: str) -> int:
@@ -52,7 +53,7 @@ class FrameKinematics:
         pin.computeJointJacobians(self.model, self.data, self.q)
         pin.updateFramePlacements(self.model, self.data)
         placements = self.data.oMf
-        h = np.array([placements[i].homogeneous for i in self.ids])  # (F, 4, 4)
+        self.homogeneous = h = np.array([placements[i].homogeneous for i in self.ids])  # (F, 4, 4)
         self.pos = h[:, :3, 3]
         self.rot = h[:, :3, :3]
         self._jacobians = None

@@ -20,7 +20,7 @@ from collections.abc import Callable
 import numpy as np
 import pinocchio as pin
 
-from harmon.retarget.collision_shapes import CollisionShapes
+from harmon.retarget.collision_shapes import CollisionShapes, placing_frames
 from harmon.retarget.config import IkConfig
 from harmon.retarget.frames import FrameKinematics
 from harmon.retarget.limits import ConfigurationLimit, FloorLimit, FrameVelocityLimit, Limit, SelfCollisionLimit
@@ -52,6 +52,11 @@ class Retargeter:
         names = self.config.task_names
         self.frames = {n: robot.spec.retarget_frames[n] for n in names}
         frame_list = list(dict.fromkeys([*self.frames.values(), *robot.spec.foot_frames]))
+        shapes = self._collision_shapes(locked) if self.config.self_collision else None
+        if shapes is not None:  # a frame on every collision shape's joint, for its bounding sphere
+            frame_list = list(
+                dict.fromkeys([*frame_list, *placing_frames(self.model, shapes.unique_joints, frame_list)])
+            )
         self.kinematics = FrameKinematics(self.model, frame_list)
         neutral = robot.neutral_rotations([self.frames[n] for n in names])
         self.frame_tasks = FrameTasks(self.kinematics, self.frames, dict(zip(names, neutral, strict=True)), self.config)
@@ -66,8 +71,20 @@ class Retargeter:
             FrameVelocityLimit(self.model, self.config.speed_margin),
             FloorLimit(self.kinematics, robot, self.config.floor_gain),
         )
-        if self.config.self_collision:
-            self.limits = (*self.limits, self._self_collision(locked))
+        if shapes is not None:
+            cfg = self.config
+            self.limits = (
+                *self.limits,
+                SelfCollisionLimit(
+                    shapes,
+                    self.kinematics,
+                    cfg.collision_distance,
+                    cfg.collision_detection,
+                    cfg.collision_gain,
+                    cfg.collision_accuracy,
+                    cfg.collision_reuse,
+                ),
+            )
         held = [self.model.names[1], *robot.spec.groups["legs"]]  # the floating base is joint 1
         self._held_q = np.concatenate([self._q_span(j) for j in held])  # base and legs, configuration
         held_v = np.concatenate([self._v_span(j) for j in held])
@@ -94,18 +111,11 @@ class Retargeter:
         weight = np.r_[np.zeros(6), np.full(self.model.nv - 6, self.config.step_cost**2)] + self.config.damping
         return DampingTask(np.sqrt(weight))
 
-    def _self_collision(self, locked: list[int]) -> SelfCollisionLimit:
+    def _collision_shapes(self, locked: list[int]) -> CollisionShapes:
         cfg = self.config
-        shapes = CollisionShapes(
-            self_collision_model(self.robot),
-            self.robot.model,
-            locked,
-            self.model,
-            cfg.collision_detection,
-            cfg.collision_parts,
-        )
-        return SelfCollisionLimit(
-            shapes, cfg.collision_distance, cfg.collision_detection, cfg.collision_gain, cfg.collision_reuse
+        model = self_collision_model(self.robot)
+        return CollisionShapes(
+            model, self.robot.model, locked, self.model, cfg.collision_detection, cfg.collision_parts
         )
 
     def limit(self, name: str) -> Limit:

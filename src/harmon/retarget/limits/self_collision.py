@@ -9,44 +9,63 @@ above ``d_safe``; a pair already inside ``d_safe`` may not come closer (its boun
 that stands still is always feasible, as with the other limits). The values are ``d_safe - d``.
 
 Pairs of body parts the description brings together (``targets.touching``: a clap's hands, a hand
-on the hips) are left out over their interval. The later steps of a frame reuse the rows of its first step (kept in ``FrameContext.scratch``), with
-the distances moved along them, while no coordinate has moved more than ``reuse`` since.
+on the hips) are left out over their interval.
+
+Each step asks the broad phase (one bounding sphere per shape) which pairs may be within the
+detection distance. What coal said about such a pair is carried to the later steps and frames of
+the solve (``FrameContext.scratch``): its distance moved along its row (``d - G dq``) and the row as
+it was. The carried distance misses at most about ``lever turn^2 / 2`` (``turn``: how far the joints
+between the two shapes have turned since, in sum; ``lever``: the farthest point of the shapes from
+one of those joints), so coal is asked again once that exceeds ``accuracy``, or the pair's distance
+above the detection distance. A pair held near its safety distance is asked at most steps, one
+far from touching keeps its row over several frames. The distance depends only on the joints
+between the shapes, so the floating base never counts. The later steps of one chain of a frame
+(``FrameContext`` the same) carry the near pairs of its first step while no body joint has moved
+more than ``reuse`` since.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
 
-import coal
 import numpy as np
 import pinocchio as pin
 
-from harmon.retarget.collision_shapes import CollisionShapes
+from harmon.retarget.collision_shapes import CollisionShapes, placing_frames
 from harmon.retarget.context import FrameContext
 from harmon.retarget.frames import FrameKinematics
 from harmon.retarget.limits.base import Limit
 
-TOUCH = 1e-6  # [m] closer than this the witness points coincide: coal's normal is used
+BASE = 6  # tangent coordinates of the floating base
 
 
-def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Row-wise cross products of (N, 3) arrays."""
-    return np.stack(
-        [
-            a[:, 1] * b[:, 2] - a[:, 2] * b[:, 1],
-            a[:, 2] * b[:, 0] - a[:, 0] * b[:, 2],
-            a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0],
-        ],
-        axis=1,
-    )
+# (3, 3, 3) the Levi-Civita symbol: einsum("ijk,pj,pk->pi", _EPS, a, b) is the row-wise a x b
+_EPS = np.zeros((3, 3, 3))
+for _i, _j, _k in ((0, 1, 2), (1, 2, 0), (2, 0, 1)):
+    _EPS[_i, _j, _k], _EPS[_i, _k, _j] = 1.0, -1.0
+
+
+class _Known:
+    """What one solve knows of every pair (P of them) from the last time coal was asked about it."""
+
+    def __init__(self, pairs: int, nv: int) -> None:
+        self.at = np.zeros((pairs, nv - BASE))  # body coordinates then
+        self.rows = np.zeros((pairs, nv))  # (P, nv) G = -dd/d(dq) then
+        # (P,) [m] the distance then plus G . at, so that the distance carried to ``body`` is
+        # ``offset - G[:, 6:] @ body``
+        self.offset = np.zeros(pairs)
+        self.asked = np.zeros(pairs, dtype=bool)  # (P,) coal was asked about the pair in this solve
 
 
 @dataclass(frozen=True)
-class _Linearisation:
-    t: int  # frame
-    q: np.ndarray  # (nq,) where it was computed
-    rows: np.ndarray  # (k, nv) G = -dd/d(dq)
-    distances: np.ndarray  # (k,) [m]
+class _Chain:
+    """The near pairs at the first step of one chain of a frame, carried to its later steps."""
+
+    frame: FrameContext  # the chain's (one per chain of a frame)
+    body: np.ndarray  # (nv - 6,) body coordinates at its first step
+    rows: np.ndarray  # (k, nv) G of the near pairs
+    offset: np.ndarray  # (k,) [m] distance plus G . body, as in ``_Known``
+    distance: np.ndarray  # (k,) [m] at the first step
 
 
 class SelfCollisionLimit(Limit):
@@ -54,90 +73,116 @@ class SelfCollisionLimit(Limit):
 
     name = "self-collision"
 
-    def __init__(self, shapes: CollisionShapes, safe: float, detection: float, gain: float, reuse: float) -> None:
+    def __init__(
+        self,
+        shapes: CollisionShapes,
+        kinematics: FrameKinematics,
+        safe: float,
+        detection: float,
+        gain: float,
+        accuracy: float,
+        reuse: float,
+    ) -> None:
+        """``kinematics`` must place a frame on every shape's joint (``placing_frames``)."""
         self.shapes = shapes
         self.safe = safe  # [m]
         self.detection = detection  # [m]
         self.gain = gain
+        self._path = shapes.path[:, BASE:].astype(float)  # (P, nv - 6) 1 on the joints between a pair's shapes
+        self._half_lever = 0.5 * shapes.lever  # (P,) [m]
+        self.accuracy = accuracy  # [m]
         self.reuse = reuse  # [rad] or [m]
-        self.request = coal.DistanceRequest()
-        self.result = coal.DistanceResult()
-        self._pairs = shapes.pairs.tolist()
-        self._joint_rows = [shapes.unique_joints.index(j) for j in shapes.joints]
+        self.model = model = kinematics.model
+        names = placing_frames(model, shapes.unique_joints, list(kinematics.frames))
+        by_joint = dict(zip(shapes.unique_joints, names, strict=True))
+        # each shape's sphere centre in a frame of the kinematics on its joint (homogeneous (S, 4))
+        self._rows_of = np.array([kinematics.index(by_joint[j]) for j in shapes.joints])  # (S,)
+        local = [
+            model.frames[model.getFrameId(by_joint[j])].placement.actInv(c)
+            for j, c in zip(shapes.joints, shapes.centres, strict=True)
+        ]
+        self._centres = np.hstack([np.array(local), np.ones((len(local), 1))])  # (S, 4) [m]
+        self._support = shapes.support[shapes.pairs[:, 0]], shapes.support[shapes.pairs[:, 1]]  # (P, nv) each
+        self._neutral = pin.neutral(model) if model.nq - 1 != model.nv else None  # a body joint with nq != nv
 
-    def _candidates(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
-        """Pairs that may be closer than ``detection``: near in the broad phase, and not known to be
-        farther from an earlier distance of this solve and how far their joints moved since."""
-        sh, oMi, q = self.shapes, kinematics.data.oMi, kinematics.q
-        near = sh.near(np.array([oMi[j].homogeneous for j in sh.unique_joints]))
-        touching = {key for key, frames in frame.targets.touching.items() if frames[frame.t]}
-        if touching:  # pairs the description brings together are free to touch
-            near = np.array([k for k in near.tolist() if sh.parts[k] not in touching], dtype=int)
-        known = frame.scratch.get(self.name + " distances")
-        if not isinstance(known, tuple) or not len(near):
-            return near
-        last_q, last_d = known
-        bound = np.einsum("kj,kj->k", np.abs(q - last_q[near]), sh.levers[near])  # [m] how much closer they may be
-        return near[last_d[near] - bound < self.detection]
+    def _body(self, q: np.ndarray) -> np.ndarray:
+        """(nv - 6,) coordinates of the body joints: ``q`` past the base, or, where some joint has more
+        coordinates than velocities (a continuous joint), its tangent displacement from neutral."""
+        if self._neutral is None:
+            return q[BASE + 1 :]
+        return pin.difference(self.model, self._neutral, q)[BASE:]
 
+    # ---- exact, at the current configuration ------------------------------------------------
     def contacts(self, kinematics: FrameKinematics, frame: FrameContext) -> tuple[np.ndarray, ...]:
-        """The pairs closer than ``detection``: indices (k,), distances (k,) [m], witness points on the
-        first and second shape (k, 3) [m] and unit normals from the first towards the second (k, 3)."""
-        sh, oMi, q = self.shapes, kinematics.data.oMi, kinematics.q
-        known = frame.scratch.setdefault(
-            self.name + " distances", (np.zeros((len(sh.pairs), len(q))), np.full(len(sh.pairs), -np.inf))
-        )
-        out: list[tuple[int, float, np.ndarray, np.ndarray, np.ndarray]] = []
-        for k in self._candidates(kinematics, frame).tolist():
-            a, b = self._pairs[k]
-            first, second = sh.shapes[a], sh.shapes[b]
-            self.result.clear()
-            d = coal.distance(
-                first.geometry,
-                oMi[first.joint] * first.placement,
-                second.geometry,
-                oMi[second.joint] * second.placement,
-                self.request,
-                self.result,
-            )
-            known[0][k], known[1][k] = q, d
-            if d >= self.detection:
-                continue
-            pa, pb = np.array(self.result.getNearestPoint1()), np.array(self.result.getNearestPoint2())
-            normal = (pb - pa) / d if d > TOUCH else np.array(self.result.normal)
-            out.append((k, d, pa, pb, normal))
-        if not out:
-            empty = np.zeros((0, 3))
-            return np.zeros(0, dtype=int), np.zeros(0), empty, empty, empty
-        return tuple(np.array([c[i] for c in out]) for i in range(5))
+        """The pairs closer than ``detection`` [m]: indices (k,), distances (k,) [m], witness points on
+        the first and second shape (k, 3) [m] and unit normals from the first towards the second (k, 3)."""
+        oMi = kinematics.data.oMi
+        near = self.shapes.near(self._sphere_centres(kinematics))
+        d, pa, pb, n = self.shapes.distances(oMi, near)
+        kept = d < self.detection
+        return near[kept], d[kept], pa[kept], pb[kept], n[kept]
+
+    def _sphere_centres(self, kinematics: FrameKinematics) -> np.ndarray:
+        """(S, 3) [m] the world centres of the shapes' bounding spheres."""
+        return np.einsum("sij,sj->si", kinematics.homogeneous[self._rows_of, :3], self._centres)
 
     def values(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
         return self.safe - self.contacts(kinematics, frame)[1]
 
-    def compute_qp_inequalities(
-        self, kinematics: FrameKinematics, frame: FrameContext
-    ) -> tuple[np.ndarray, np.ndarray]:
-        kept = frame.scratch.get(self.name)
-        if isinstance(kept, _Linearisation) and kept.t == frame.t:
-            moved = pin.difference(kinematics.model, kept.q, kinematics.q)
-            if np.max(np.abs(moved)) <= self.reuse:
-                d = kept.distances - kept.rows @ moved
-                return kept.rows, self.gain * np.maximum(d - self.safe, 0.0)
-        rows, d = self.linearise(kinematics, frame)
-        frame.scratch[self.name] = _Linearisation(frame.t, kinematics.q.copy(), rows, d)
-        return rows, self.gain * np.maximum(d - self.safe, 0.0)
-
     def linearise(self, kinematics: FrameKinematics, frame: FrameContext) -> tuple[np.ndarray, np.ndarray]:
         """``G`` (k, nv) and the distances (k,) [m] of the pairs closer than ``detection``."""
         pairs, d, pa, pb, n = self.contacts(kinematics, frame)
-        jac = kinematics.data.J  # (6, nv) world-frame joint Jacobian at the world origin
-        linear = n @ jac[:3]  # (k, nv)
-        first, second = self.shapes.pairs[pairs, 0], self.shapes.pairs[pairs, 1]
-        support = self.shapes.support
-        rows = support[first] * (linear - _cross(n, pa) @ jac[3:]) - support[second] * (
-            linear - _cross(n, pb) @ jac[3:]
-        )
-        return rows, d
+        return self._rows(kinematics, pairs, pa, pb, n), d
+
+    def _rows(
+        self, kinematics: FrameKinematics, pairs: np.ndarray, pa: np.ndarray, pb: np.ndarray, n: np.ndarray
+    ) -> np.ndarray:
+        """(k, nv) ``G`` of ``pairs`` from their witness points and normals (k, 3): a point ``p`` fixed to
+        a shape moves by ``J_v dq + (J_w dq) x p``, so ``n^T J(p) = [n ; p x n]^T J`` (``J`` (6, nv) the
+        world-frame joint Jacobian at the world origin), masked to the joints that move the shape."""
+        k = len(pairs)
+        normals = np.vstack([n, n])  # (2k, 3)
+        wrench = np.hstack([normals, np.einsum("ijk,pj,pk->pi", _EPS, np.vstack([pa, pb]), normals)])  # (2k, 6)
+        moved = wrench @ kinematics.data.J  # (2k, nv)
+        first, second = self._support
+        return first[pairs] * moved[:k] - second[pairs] * moved[k:]
+
+    # ---- the QP's rows, from what the solve knows ---------------------------------------------
+    def compute_qp_inequalities(
+        self, kinematics: FrameKinematics, frame: FrameContext
+    ) -> tuple[np.ndarray, np.ndarray]:
+        body = self._body(kinematics.q)  # (nv - 6,)
+        chain = frame.scratch.get(self.name + " chain")
+        if isinstance(chain, _Chain) and chain.frame is frame and np.abs(body - chain.body).max() <= self.reuse:
+            d = chain.offset - chain.rows[:, BASE:] @ body  # (k,) [m] carried along the rows
+        else:
+            chain = frame.scratch[self.name + " chain"] = self._evaluate(kinematics, frame, body)
+            d = chain.distance
+        entered = d < self.detection
+        return chain.rows[entered], self.gain * np.maximum(d[entered] - self.safe, 0.0)
+
+    def _evaluate(self, kinematics: FrameKinematics, frame: FrameContext, body: np.ndarray) -> _Chain:
+        """The pairs the broad phase finds near, their rows and distances: carried from what the solve
+        knows, coal asked again where the carried distance may be off by more than ``accuracy``."""
+        near = self.shapes.near(self._sphere_centres(kinematics))
+        touching = [key for key, frames in frame.targets.touching.items() if frames[frame.t]]
+        if touching:  # pairs the description brings together are free to touch
+            near = near[np.array([self.shapes.parts[k] not in touching for k in near.tolist()], dtype=bool)]
+        known = frame.scratch.get(self.name)
+        if not isinstance(known, _Known):
+            known = frame.scratch[self.name] = _Known(len(self.shapes.pairs), kinematics.model.nv)
+        rows = known.rows[near]  # (k, nv)
+        d = known.offset[near] - rows[:, BASE:] @ body  # (k,) [m] carried along the rows
+        turn = (np.abs(body - known.at[near]) * self._path[near]).sum(axis=1)  # (k,) [rad] since coal was asked
+        error = self._half_lever[near] * turn * turn  # (k,) [m] what the carried distance may miss
+        look = np.flatnonzero((error > np.maximum(self.accuracy, d - self.detection)) | ~known.asked[near])
+        if len(look):
+            asked = near[look]
+            d[look], pa, pb, n = self.shapes.distances(kinematics.data.oMi, asked)
+            rows[look] = new = self._rows(kinematics, asked, pa, pb, n)
+            known.rows[asked], known.at[asked], known.asked[asked] = new, body, True
+            known.offset[asked] = d[look] + new[:, BASE:] @ body
+        return _Chain(frame, body.copy(), rows, d + rows[:, BASE:] @ body, d)
 
 
 __all__ = ["SelfCollisionLimit"]
