@@ -43,19 +43,22 @@ def test_every_registry_entry_loads_and_the_choices_agree():
 
     from harmon.agents.backend import BACKENDS as LLM
     from harmon.agents.commands import PRIMITIVE_MODES
-    from harmon.choices import BackendName, EditModeName, LlmKind, Primitives
+    from harmon.choices import BackendName, EditModeName, ExportFormat, LlmKind, Primitives
     from harmon.cli import COMMANDS
     from harmon.edit.modes import MODES
     from harmon.execute.adapters import ADAPTERS
+    from harmon.export.base import Exporter
+    from harmon.export.formats import FORMATS
     from harmon.motion.generators import BACKENDS as GENERATORS
     from harmon.motion.importers import IMPORTERS, OPTIONS
 
     for registry in (COMMANDS, LLM, ADAPTERS, GENERATORS, IMPORTERS):
         for name in registry:
             assert callable(registry.load(name)) or hasattr(registry.load(name), "registered_commands"), name
+    assert all(isinstance(FORMATS.load(name), Exporter) for name in FORMATS)
     assert tuple(MODES) == get_args(EditModeName) and get_args(Primitives) == PRIMITIVE_MODES
     assert tuple(ADAPTERS) == get_args(BackendName) and tuple(LLM) == get_args(LlmKind)
-    assert set(OPTIONS) == set(IMPORTERS)
+    assert set(OPTIONS) == set(IMPORTERS) and tuple(FORMATS) == get_args(ExportFormat)
 
 
 def test_robot_adapters_declare_what_they_do():

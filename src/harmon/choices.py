@@ -15,3 +15,5 @@ BackendName = Literal["dry-run", "grx"]  # robot backends of the execution stage
 LlmKind = Literal["offline", "replay", "openai"]  # how the editing agents are answered
 GeneratorName = Literal["composer", "library", "file", "mdm", "momask"]  # human-motion generators
 MotionFormat = Literal["auto", "bvh", "humanml3d", "hml263", "mdm", "amass"]  # input formats of harmon retarget
+# trainer formats of harmon export (harmon.export.formats.FORMATS)
+ExportFormat = Literal["mjlab", "beyondmimic", "unitree-csv", "holosoma", "protomotions", "sonic", "gmr", "csv"]

@@ -43,6 +43,16 @@ class Record:
         return asdict(self)
 
 
+def batch_folder(path: Path | str) -> Path | None:
+    """The batch output ``path`` names (a folder holding ``index.jsonl``, or that file), else None."""
+    path = Path(path)
+    if path.name == FILE_NAME and path.is_file():
+        return path.parent
+    if path.is_dir() and (path / FILE_NAME).is_file():
+        return path
+    return None
+
+
 class Index:
     """The index file of an output folder."""
 
@@ -77,4 +87,4 @@ class Index:
         os.replace(tmp, self.path)
 
 
-__all__ = ["FILE_NAME", "Index", "Record"]
+__all__ = ["FILE_NAME", "Index", "Record", "batch_folder"]
