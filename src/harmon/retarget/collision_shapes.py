@@ -164,19 +164,17 @@ class CollisionShapes:
         self.radii = np.array([r for _, r in spheres])  # (S,) [m]
         self.within = within  # [m] the broad phase hands a pair to coal when its spheres come this close
         self.reach2 = (self.radii[self.pairs[:, 0]] + self.radii[self.pairs[:, 1]] + within) ** 2  # (P,) [m^2]
-        # the joints between a pair's two shapes: those that move one and not the other
-        self.path = self.support[self.pairs[:, 0]] != self.support[self.pairs[:, 1]]  # (P, nv)
-        self.lever = self._levers(reduced)  # (P,) [m]
+        self.levers = self._levers(reduced)  # (P, nv) [m]
         self._shape_pairs = [(self.shapes[a], self.shapes[b]) for a, b in self.pairs.tolist()]
         self._request, self._result = coal.DistanceRequest(), coal.DistanceResult()
 
     def _levers(self, model: pin.Model) -> np.ndarray:
-        """(P,) [m] for each pair, the farthest any point of its shapes lies from a joint between them
-        (the joint offsets down to the shape plus the shape's sphere): how far a radian of that joint
-        moves the point, whatever the others do."""
+        """(P, nv) [m] for each pair and each joint between its shapes, the farthest any point of the
+        shapes lies from that joint (the joint offsets down to the shape plus the shape's sphere): how
+        far a radian of the joint moves the point, whatever the others do; zero off the path."""
         extent = np.linalg.norm(self.centres, axis=1) + self.radii  # (S,) [m] from the shape's joint
         offset = [float(np.linalg.norm(model.jointPlacements[j].translation)) for j in range(model.njoints)]
-        levers = np.zeros(len(self.pairs))
+        levers = np.zeros((len(self.pairs), model.nv))
         for p, (a, b) in enumerate(self.pairs.tolist()):
             ja, jb = self.joints[a], self.joints[b]
             for j in _path(model, ja, jb):
@@ -185,7 +183,8 @@ class CollisionShapes:
                 while k != j:  # joint offsets from j down to the shape's joint
                     reach += offset[k]
                     k = model.parents[k]
-                levers[p] = max(levers[p], reach)
+                joint = model.joints[j]
+                levers[p, joint.idx_v : joint.idx_v + joint.nv] = reach
         return levers
 
     def near(self, centres: np.ndarray) -> np.ndarray:

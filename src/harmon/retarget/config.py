@@ -107,8 +107,8 @@ class IkConfig:
     step (their distances moved along them) while no body joint has moved more than this since."""
     collision_accuracy: float = 0.001
     """[m] what coal said about a pair of links is carried over later steps and frames (the distance
-    moved along its row) until it may be off by more than this (half the pair's lever times the square
-    of how far the joints between its links have turned), or by more than the pair's distance above
+    moved along its row) until it may be off by more than this (from how far each joint between the
+    links has turned and how far it lies from them), or by more than the pair's distance above
     collision_detection."""
     # ---- targets: contacts and feet (``footing``, ``targets``) -------------------------------
     stance_speed: float = 0.3

@@ -14,9 +14,10 @@ on the hips) are left out over their interval.
 Each step asks the broad phase (one bounding sphere per shape) which pairs may be within the
 detection distance. What coal said about such a pair is carried to the later steps and frames of
 the solve (``FrameContext.scratch``): its distance moved along its row (``d - G dq``) and the row as
-it was. The carried distance misses at most about ``lever turn^2 / 2`` (``turn``: how far the joints
-between the two shapes have turned since, in sum; ``lever``: the farthest point of the shapes from
-one of those joints), so coal is asked again once that exceeds ``accuracy``, or the pair's distance
+it was. The carried distance misses about ``(sum_j sqrt(r_j) |dq_j|)^2 / 2`` (``dq_j``: how far joint
+``j`` between the two shapes has turned since; ``r_j``: the farthest point of the shapes from it; a
+point carried by joints ``j`` and ``k`` moves to second order by at most the lever of the one nearer
+the shape), so coal is asked again once that exceeds ``accuracy``, or the pair's distance
 above the detection distance. A pair held near its safety distance is asked at most steps, one
 far from touching keeps its row over several frames. The distance depends only on the joints
 between the shapes, so the floating base never counts. The later steps of one chain of a frame
@@ -88,8 +89,7 @@ class SelfCollisionLimit(Limit):
         self.safe = safe  # [m]
         self.detection = detection  # [m]
         self.gain = gain
-        self._path = shapes.path[:, BASE:].astype(float)  # (P, nv - 6) 1 on the joints between a pair's shapes
-        self._half_lever = 0.5 * shapes.lever  # (P,) [m]
+        self._root_levers = np.sqrt(shapes.levers[:, BASE:])  # (P, nv - 6) [m^0.5]
         self.accuracy = accuracy  # [m]
         self.reuse = reuse  # [rad] or [m]
         self.model = model = kinematics.model
@@ -173,8 +173,8 @@ class SelfCollisionLimit(Limit):
             known = frame.scratch[self.name] = _Known(len(self.shapes.pairs), kinematics.model.nv)
         rows = known.rows[near]  # (k, nv)
         d = known.offset[near] - rows[:, BASE:] @ body  # (k,) [m] carried along the rows
-        turn = (np.abs(body - known.at[near]) * self._path[near]).sum(axis=1)  # (k,) [rad] since coal was asked
-        error = self._half_lever[near] * turn * turn  # (k,) [m] what the carried distance may miss
+        # (k,) [m] what the carried distance may miss: 0.5 (sum_j sqrt(lever_j) |dq_j|)^2 since coal was asked
+        error = 0.5 * np.square((np.abs(body - known.at[near]) * self._root_levers[near]).sum(axis=1))
         look = np.flatnonzero((error > np.maximum(self.accuracy, d - self.detection)) | ~known.asked[near])
         if len(look):
             asked = near[look]
