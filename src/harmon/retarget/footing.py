@@ -5,7 +5,9 @@ position and one heading (its mean) at the sole height, so the sole cannot slide
 sole is flat while a human foot rolls from heel to toe, so near the floor the swinging ankle is
 also drawn to the plant it leaves or reaches: its horizontal target blends from the human's
 ankle (at ``IkConfig.approach_height`` and above) to the plant (at the floor) with a smoothstep of the
-height, whose zero slope at the floor brings the sole down and up without sliding. A swinging
+height, whose zero slope at the floor brings the sole down and up without sliding. In the air
+the foot's heading turns from the plant it leaves to the plant it reaches: the human's own (the
+foot's projection on the floor) is noise while the toes point down. A swinging
 sole must also clear the floor (``swing_clearance``): a robot foot pitched toe-down while the
 human's foot is high would otherwise scrape its toe along the floor. The thresholds are the
 ``IkConfig``'s (``stance_*``, ``approach_height``, ``swing_clearance``).
@@ -45,6 +47,24 @@ def plant(ankle: np.ndarray, heading: np.ndarray, mask: np.ndarray, sole: float)
         heading[start:end] = rot_z(float(np.arctan2(np.sin(yaw).mean(), np.cos(yaw).mean())))
 
 
+def swing_heading(heading: np.ndarray, mask: np.ndarray) -> None:
+    """In place: a swinging foot's heading (T, 3, 3) turns from the plant it leaves to the plant it
+    reaches (a smoothstep over the swing), the one plant's before the first or after the last run.
+    The human's own foot heading is unreliable in the air: with the toes pointing down the foot's
+    projection on the floor shrinks to nothing and its direction swings (a hip yaw jumping 20 deg)."""
+    runs = contact_runs(mask)
+    if not runs:
+        return
+    yaw = matrix_heading(heading)  # (T,) [rad]
+    n = len(mask)
+    heading[: runs[0][0]] = rot_z(np.full(runs[0][0], yaw[runs[0][0]]))
+    heading[runs[-1][1] :] = rot_z(np.full(n - runs[-1][1], yaw[runs[-1][1] - 1]))
+    for (_, end), (start, _) in itertools.pairwise(runs):
+        share = smoothstep((np.arange(end, start) - end + 1.0) / (start - end + 1.0))
+        gap = np.angle(np.exp(1j * (yaw[start] - yaw[end - 1])))  # wrapped to (-pi, pi]
+        heading[end:start] = rot_z(yaw[end - 1] + share * gap)
+
+
 def approach(ankle: np.ndarray, mask: np.ndarray, sole: float, height: float) -> None:
     """In place: swinging ankle positions (T, 3) less than ``height`` [m] above the sole height drawn
     horizontally towards the plant before them (first half of the swing) or after them (second half)."""
@@ -80,4 +100,5 @@ __all__ = [
     "plant",
     "stance_mask",
     "swing_clearance",
+    "swing_heading",
 ]

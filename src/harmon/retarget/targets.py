@@ -8,7 +8,7 @@ import numpy as np
 
 from harmon.geometry import unit
 from harmon.retarget.config import POSITION_COSTS, IkConfig
-from harmon.retarget.footing import approach, plant, stance_mask, swing_clearance
+from harmon.retarget.footing import approach, plant, stance_mask, swing_clearance, swing_heading
 from harmon.retarget.grounding import floating_correction
 from harmon.robots.model import RobotModel
 from harmon.skeleton import INDEX, LEFT_FOOT, RIGHT_FOOT
@@ -109,6 +109,7 @@ def build_targets(human: HumanMotion, robot: RobotModel, config: IkConfig | None
         ankle[:, 2] = np.maximum(ankle[:, 2], sole)
         rotations[name] = yaw_frames(j[:, foot_i] - j[:, ankle_i])
         plant(ankle, rotations[name], stance[side], sole)
+        swing_heading(rotations[name], stance[side])
         approach(ankle, stance[side], sole, config.approach_height)
         clearance[side] = swing_clearance(ankle, sole, config)
     return IkTargets(
