@@ -1,0 +1,268 @@
+"""The dynamics filter: a retargeted motion made dynamically consistent, its meaning kept.
+
+1. Dynamics of the motion as it is: velocities and accelerations (``derivatives``), the wrench it
+   needs (RNEA, ``wrench``), its centre of mass and ZMP.
+2. The contact schedule (``schedule``): the soles the motion planted or rests on the floor, the
+   double support of every step, the flights; the feet planted over it, swings retimed (``feet``).
+3. A ZMP reference: where the motion's ZMP lies outside the support polygon of the planted soles
+   (shrunk by ``zmp_margin``), the nearest point inside it. ZMP preview control (``preview``) on the
+   cart-table model at the motion's CoM height turns the ZMP errors into a smooth horizontal CoM
+   correction that starts moving ahead of each step, so the weight shifts onto the stance foot.
+4. Flights made ballistic between their take-off and landing (``flight``).
+5. The pelvis moved by the CoM correction (scaled by how much of the body moves with it) and the
+   legs solved again for the planned feet (``legs``); a second pass removes what the first missed.
+   The waist, arms and head keep their joint angles: the upper body's gesture rides on the pelvis.
+"""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from harmon.dynamics.body import Body, body_of
+from harmon.dynamics.chain import evaluate
+from harmon.dynamics.config import DynamicsConfig
+from harmon.dynamics.contacts import detect_contacts
+from harmon.dynamics.derivatives import derivatives, velocities
+from harmon.dynamics.feet import FootPaths, foot_paths
+from harmon.dynamics.flight import ballistic_correction
+from harmon.dynamics.legs import LegSolution, com_sensitivity, leg_mass_moments, legs_of, solve_legs
+from harmon.dynamics.preview import preview_gains, track
+from harmon.dynamics.schedule import ContactSchedule, plan_schedule
+from harmon.dynamics.standing import GRAVITY
+from harmon.dynamics.support import hull, project_many
+from harmon.dynamics.wrench import required_wrenches, zmp
+from harmon.robots.model import RobotModel
+from harmon.robots.soles import lowest_point
+from harmon.types import RobotMotion
+
+log = logging.getLogger(__name__)
+
+MOVED = 1e-5  # [m] a pelvis or foot moved less than this is left as it was
+PASSES = 2  # pelvis shifts: from the CoM's sensitivity, then from the CoM reached
+REPLANS = 1  # plans on the planned CoM's own ZMP
+MISSED = 0.002  # [m] a planted foot missing its plant by more makes the pelvis give way
+EDGE_S = 0.3  # [s] the ZMP errors a motion begins and ends with: medians over this much of each end
+
+
+@dataclass(frozen=True)
+class Filtered:
+    motion: RobotMotion
+    schedule: ContactSchedule
+    shift: np.ndarray  # (T, 3) [m] how far the pelvis moved
+    com_before: np.ndarray  # (T, 3) [m]
+    com_after: np.ndarray  # (T, 3) [m]
+    foot_error: np.ndarray  # (T, 2) [m] planned feet the legs could not reach
+
+    def summary(self) -> dict:
+        moved = np.linalg.norm(self.shift, axis=1)
+        return {
+            "pelvis_shift_max_cm": float(100 * moved.max(initial=0.0)),
+            "pelvis_shift_mean_cm": float(100 * moved.mean()) if len(moved) else 0.0,
+            "double_support_frames": self.schedule.double_support_frames(),
+            "contact_frames_added": int(self.schedule.added.any(axis=1).sum()),
+            "flight_frames": int(self.schedule.flight.sum()),
+            "foot_error_max_cm": float(100 * self.foot_error.max(initial=0.0)),
+        }
+
+
+def foot_placements(body: Body, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """World positions (T, 2, 3) [m] and rotations (T, 2, 3, 3) of the left and right foot frames."""
+    states = [evaluate(chain, q) for chain in legs_of(body).chains]
+    return np.stack([s.tip_pos for s in states], axis=1), np.stack([s.tip_rot for s in states], axis=1)
+
+
+def _soles(robot: RobotModel, pos: np.ndarray, rot: np.ndarray, fps: float) -> tuple[np.ndarray, np.ndarray]:
+    """Sole heights (T, 2) [m] and horizontal sole speeds (T, 2) [m/s] of foot frames (T, 2, 3), (T, 2, 3, 3)."""
+    frames = robot.spec.foot_frames
+    height = np.stack([lowest_point(robot, f, pos[:, k], rot[:, k]) for k, f in enumerate(frames)], axis=1)
+    centre = pos + np.einsum("tfij,j->tfi", rot, robot.spec.sole.corners().mean(axis=0))
+    speed = np.linalg.norm(np.gradient(centre[..., :2], axis=0), axis=-1) * fps if len(pos) > 1 else np.zeros((1, 2))
+    return height, speed
+
+
+def _sole_polygon(robot: RobotModel, feet: FootPaths, t: int, sides: np.ndarray, margin: float) -> np.ndarray:
+    """(K, 2) the hull of the soles ``sides`` at frame ``t``, each shrunk by ``margin`` [m]."""
+    sole = robot.spec.sole
+    hl, hw = max(sole.half_length - margin, 1e-3), max(sole.half_width - margin, 1e-3)
+    local = np.array([[sole.center_x + dx * hl, sole.center_y + dy * hw, 0.0] for dx in (-1, 1) for dy in (-1, 1)])
+    pts = [feet.pos[t, s, :2] + (feet.rot[t, s] @ local.T).T[:, :2] for s in np.flatnonzero(sides)]
+    return hull(np.concatenate(pts))
+
+
+Stretch = tuple[np.ndarray, np.ndarray]  # (frames (F,), support polygon (K, 2) [m] shared by them)
+
+
+def support_stretches(robot: RobotModel, feet: FootPaths, schedule: ContactSchedule, margin: float) -> list[Stretch]:
+    """The contact frames in stretches of one support polygon each (planted soles do not move), the
+    soles shrunk by ``margin`` [m]."""
+    frames = np.flatnonzero(schedule.contact.any(axis=1))
+    keys = [(tuple(schedule.contact[t]), feet.pos[t, schedule.contact[t]].tobytes()) for t in frames]
+    starts = [0] + [k for k in range(1, len(frames)) if keys[k] != keys[k - 1] or frames[k] != frames[k - 1] + 1]
+    out = []
+    for a, b in zip(starts, [*starts[1:], len(frames)], strict=True):
+        span = frames[a:b]
+        out.append((span, _sole_polygon(robot, feet, int(span[0]), schedule.contact[span[0]], margin)))
+    return out
+
+
+def zmp_errors(stretches: list[Stretch], zmp_xy: np.ndarray) -> np.ndarray:
+    """(T, 2) [m] from the ZMP (T, 2) to the nearest point of each frame's support polygon (0 in flight)."""
+    errors = np.zeros_like(zmp_xy)
+    for span, polygon in stretches:
+        errors[span] = project_many(zmp_xy[span], polygon) - zmp_xy[span]
+    return errors
+
+
+def _padded(errors: np.ndarray, frames: int, edge: int) -> np.ndarray:
+    """``errors`` (T, 2) between ``frames`` copies of the median of its first and of its last ``edge``
+    rows: the controller settles before frame 0 and reads on after the end what the motion ends with
+    (medians, since the derivatives at a clip's ends are the least certain)."""
+    first = np.median(errors[:edge], axis=0, keepdims=True)
+    last = np.median(errors[-edge:], axis=0, keepdims=True)
+    return np.concatenate([np.repeat(first, frames, axis=0), errors, np.repeat(last, frames, axis=0)])
+
+
+def planned_com(
+    com: np.ndarray, errors: np.ndarray, schedule: ContactSchedule, fps: float, config: DynamicsConfig
+) -> np.ndarray:
+    """(T, 3) [m] the centre of mass path: preview-controlled ZMP corrections, then ballistic flights."""
+    down = schedule.contact.any(axis=1)
+    height = float(np.median(com[down, 2])) if down.any() else float(np.median(com[:, 2]))
+    height = round(height, 2)  # [m] to the centimetre: the gains barely change, and are cached
+    preview = max(1, int(round(config.preview_s * fps)))
+    gains = preview_gains(1.0 / fps, height, preview, r=config.jerk_cost)
+    padded = _padded(errors, preview, max(1, int(round(EDGE_S * fps))))
+    shift = track(gains, padded, start=padded[0])[preview : preview + len(errors), :, 0]  # (T, 2) [m]
+    planned = com.copy()
+    planned[:, :2] += shift
+    return planned + ballistic_correction(planned, schedule.flight, fps)
+
+
+def centres_of_mass(body: Body, q: np.ndarray) -> np.ndarray:
+    """(T, 3) [m] centre of mass of body configurations (T, nq)."""
+    data = body.model.createData()
+    return np.array([pin.centerOfMass(body.model, data, qt, False) for qt in q])
+
+
+def _carry_feet(feet: FootPaths, shift: np.ndarray, flight: np.ndarray) -> FootPaths:
+    """In flight the feet move with the pelvis (never lower than they were)."""
+    if not flight.any():
+        return feet
+    pos = feet.pos.copy()
+    pos[flight] += shift[flight, None, :]
+    pos[flight, :, 2] = np.maximum(pos[flight, :, 2], feet.pos[flight, :, 2])
+    return FootPaths(pos, feet.rot)
+
+
+def realise(
+    body: Body, q: np.ndarray, com: np.ndarray, target: np.ndarray, feet: FootPaths, schedule: ContactSchedule
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Configurations (T, nq) from ``q`` whose CoM (now ``com``, (T, 3)) follows ``target`` (T, 3) with
+    the feet at ``feet``: the pelvis shifted, the legs solved again. Also the CoM reached and the
+    feet's remaining error (T, 2) [m].
+
+    The shift comes from how the CoM follows the pelvis with the feet held (``com_sensitivity``; in a
+    flight the feet go along and the CoM follows one for one), then once more from the CoM reached.
+    The upper body moves rigidly with the pelvis, so that CoM is exact without a pass over the whole
+    body: ``com + rest / m * shift + (legs' mass moments now - before) / m``. Where a leg cannot
+    follow (a joint limit), the pelvis gives up what the planted foot would miss: a foot on the
+    floor never slides for the sake of the CoM."""
+    legs = legs_of(body)
+    frames = np.flatnonzero(np.abs(target - com).max(axis=1) > MOVED)
+    if len(frames) == 0:
+        return q, com, np.zeros((len(q), 2))
+    before = leg_mass_moments(body, q[frames])
+    follow = com_sensitivity(body, q[frames])
+    follow[schedule.flight[frames]] = np.eye(3)
+    shift = np.zeros((len(frames), 3))
+    reached = com[frames]
+    legs_now = LegSolution(q, np.zeros((len(q), 2, 3)), before)
+    for _ in range(PASSES):
+        shift = shift + np.linalg.solve(follow, (target[frames] - reached)[..., None])[..., 0]
+        legs_now = _solve(body, q, legs_now.q, frames, shift, feet, schedule)
+        reached = com[frames] + (legs.rest_mass * shift + legs_now.moments - before) / legs.mass
+    planted = np.where(schedule.contact[frames, :, None], legs_now.miss[frames], 0.0)  # (F, 2, 3)
+    worst = np.take_along_axis(planted, np.argmax(np.linalg.norm(planted, axis=2), axis=1)[:, None, None], 1)[:, 0]
+    if np.any(np.linalg.norm(worst, axis=1) > MISSED):
+        shift[:, :2] -= worst[:, :2]  # the pelvis gives up what a planted foot would miss
+        legs_now = _solve(body, q, legs_now.q, frames, shift, feet, schedule)
+        reached = com[frames] + (legs.rest_mass * shift + legs_now.moments - before) / legs.mass
+    out = com.copy()
+    out[frames] = reached
+    return legs_now.q, out, np.linalg.norm(legs_now.miss, axis=2)
+
+
+def _solve(
+    body: Body,
+    q: np.ndarray,
+    start: np.ndarray,
+    frames: np.ndarray,
+    shift: np.ndarray,
+    feet: FootPaths,
+    schedule: ContactSchedule,
+) -> LegSolution:
+    """The legs solved on ``frames`` from the configurations ``start`` (T, nq), the pelvis of ``q`` moved
+    by ``shift`` (F, 3)."""
+    moved = np.zeros((len(q), 3))
+    moved[frames] = shift
+    return solve_legs(body, start, q[:, :3] + moved, _carry_feet(feet, moved, schedule.flight), frames)
+
+
+def zmp_change(com: np.ndarray, change: np.ndarray, fps: float) -> np.ndarray:
+    """(T, 2) [m] how the ZMP moves when the CoM path ``com`` (T, 3) moves by ``change`` (T, 3) and the
+    rest of the motion's momentum stays: the cart-table ZMP ``c - c_z c'' / (g + c_z'')`` linearised."""
+    acc = derivatives(com, fps)[1]
+    scale = com[:, 2:3] / np.maximum(GRAVITY + acc[:, 2:3], 0.1 * GRAVITY)
+    return change[:, :2] - scale * derivatives(change, fps)[1][:, :2]
+
+
+def _measured_zmp(body: Body, q: np.ndarray, fps: float) -> tuple[np.ndarray, np.ndarray]:
+    """(T, 3) [m] CoM and (T, 2) [m] ZMP of configurations (T, nq) (the CoM where nothing pushes up)."""
+    v, a = velocities(body.model, q, fps)
+    wrench, com = required_wrenches(body.model, q, v, a)
+    zmp_xy = zmp(wrench, com)
+    return com, np.where(np.isnan(zmp_xy), com[:, :2], zmp_xy)
+
+
+def filter_motion(
+    motion: RobotMotion, robot: RobotModel, stance: np.ndarray, config: DynamicsConfig | None = None
+) -> Filtered:
+    """``motion`` re-planned over its contact schedule; ``stance`` (T, 2) bool is the contact the motion
+    was planned with (left, right; the IK targets' stance).
+
+    The plan starts from the ZMP measured by inverse dynamics once the feet are planted, and is made
+    again on that ZMP moved by the planned CoM (``zmp_change``, with the derivatives the measurement
+    takes), which catches what the smoothing of those derivatives hides from the cart-table model."""
+    config = config or DynamicsConfig()
+    fps, body = motion.fps, body_of(robot)
+    q = body.q(motion)
+    pos, rot = foot_placements(body, q)
+    height, speed = _soles(robot, pos, rot, fps)
+    detected = detect_contacts(height, speed)
+    pelvis_acc = derivatives(q[:, :3], fps)[1][:, 2]  # the pelvis falls with the CoM in a flight
+    schedule = plan_schedule(stance, detected, pelvis_acc, pos, height, fps)
+    feet = foot_paths(robot, pos, rot, schedule.contact, np.asarray(stance, dtype=bool) | detected, fps)
+    moved = np.flatnonzero(np.abs(feet.pos - pos).max(axis=(1, 2)) > MOVED)
+    q1 = solve_legs(body, q, q[:, :3], feet, moved).q  # the feet first, the pelvis where it was
+    com, zmp_xy = _measured_zmp(body, q1, fps)
+    stretches = support_stretches(robot, feet, schedule, config.zmp_margin)
+    errors = zmp_errors(stretches, zmp_xy)
+    q2, reached, error = q1, com, np.zeros((len(q), 2))
+    if np.abs(errors).max(initial=0.0) > MOVED or schedule.flight.any():
+        target = planned_com(com, errors, schedule, fps, config)
+        for _ in range(REPLANS):  # the ZMP of the planned CoM, measured as the derivatives measure it
+            moved = zmp_xy + zmp_change(com, target - com, fps)
+            errors = zmp_errors(stretches, moved)
+            target = planned_com(target, errors, schedule, fps, config)
+        q2, reached, error = realise(body, q1, com, target, feet, schedule)
+    joint_pos = body.joint_pos(motion, q2)
+    out = robot.make_motion(fps, joint_pos, q2[:, :3], motion.root_quat, text=motion.text, source=motion.source)
+    log.debug("dynamics filter: pelvis moved by up to %.1f cm", 100 * np.abs(q2[:, :3] - q[:, :3]).max())
+    return Filtered(out, schedule, q2[:, :3] - q[:, :3], com, reached, error)
+
+
+__all__ = ["Filtered", "filter_motion", "planned_com", "realise", "support_stretches", "zmp_errors"]

@@ -1,0 +1,147 @@
+"""The legs solved again under a moved pelvis, so that the feet stay where they are planned.
+
+Each leg is the chain of leg joints from the floating base to its foot frame (``chain``; six on the
+GR1), so a foot placement has as many constraints as its leg has joints: damped Gauss-Newton steps
+on the foot's placement error (world position and rotation, against the chain's Jacobian), all
+frames at once, warm-started from the motion's own legs, converge in a few steps for the
+centimetres the filter moves the pelvis. Where a joint limit makes the placement unreachable,
+position comes first (``ROTATION_WEIGHT``); joints on a limit that a step pushes further are held.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import cache
+
+import numpy as np
+
+from harmon.dynamics.body import Body
+from harmon.dynamics.chain import Chain, ChainState, chain_to, evaluate
+from harmon.dynamics.feet import FootPaths
+from harmon.geometry import matrix_to_axis_angle
+
+ITERATIONS = 2  # Gauss-Newton steps at most
+TOLERANCE = 1e-4  # [m] or [rad]: every foot this close to its target ends the iteration
+DAMPING = 1e-4  # Levenberg-Marquardt damping on the leg systems [m^2]
+MAX_STEP = 0.2  # [rad] largest joint step of one iteration (a straight knee makes the Jacobian singular)
+ROTATION_WEIGHT = 0.1  # [m/rad] a leg that cannot reach both gives up 1 rad of the foot's orientation for 10 cm
+HELD = 1e6  # damping that holds a joint resting on a limit
+
+
+@dataclass(frozen=True)
+class Legs:
+    chains: tuple[Chain, Chain]  # left, right
+    mass: float  # [kg] the whole body
+    rest_mass: float  # [kg] everything but the legs (it moves rigidly with the pelvis)
+
+
+@cache
+def _legs(identity: str, body: Body) -> Legs:
+    group = set(body.robot.spec.groups["legs"])
+    chains = tuple(chain_to(body.model, body.frame_id(f), group) for f in body.robot.spec.foot_frames)
+    mass = float(sum(i.mass for i in body.model.inertias))
+    return Legs((chains[0], chains[1]), mass, mass - float(sum(c.mass.sum() for c in chains)))
+
+
+def legs_of(body: Body) -> Legs:
+    return _legs(body.robot.identity, body)
+
+
+def _error(state: ChainState, pos: np.ndarray, rot: np.ndarray) -> np.ndarray:
+    """(T, 6) world position and rotation error of the chain's tip against targets (T, 3), (T, 3, 3)."""
+    return np.concatenate([pos - state.tip_pos, matrix_to_axis_angle(rot @ state.tip_rot.transpose(0, 2, 1))], 1)
+
+
+def _step(chain: Chain, state: ChainState, angles: np.ndarray, error: np.ndarray) -> np.ndarray:
+    """(T, k) joint angles after one damped step of every frame towards removing ``error`` (T, 6)."""
+    weight = np.r_[np.ones(3), np.full(3, ROTATION_WEIGHT)]
+    jac = weight[None, :, None] * state.jacobian()  # (T, 6, k)
+    rhs = np.einsum("tik,ti->tk", jac, weight * error)
+    normal = np.einsum("tik,til->tkl", jac, jac) + DAMPING * np.eye(len(chain.q_index))
+    step = np.linalg.solve(normal, rhs[..., None])[..., 0]
+    blocked = ((angles <= chain.lower + 1e-9) & (step < 0)) | ((angles >= chain.upper - 1e-9) & (step > 0))
+    if blocked.any():
+        normal = normal + HELD * blocked[:, :, None] * np.eye(len(chain.q_index))
+        step = np.linalg.solve(normal, rhs[..., None])[..., 0]
+    step *= np.minimum(1.0, MAX_STEP / np.maximum(np.abs(step).max(axis=1, keepdims=True), 1e-12))
+    return np.clip(angles + step, chain.lower, chain.upper)
+
+
+@dataclass(frozen=True)
+class LegSolution:
+    q: np.ndarray  # (T, nq) configurations
+    miss: np.ndarray  # (T, 2, 3) [m] where the feet are left from their targets (0 on frames not solved)
+    moments: np.ndarray  # (F, 3) [kg m] the legs' mass moments (``leg_mass_moments``) on the frames solved
+
+
+def _solve_leg(chain: Chain, sub: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> ChainState:
+    """In place on ``sub`` (F, nq): the leg's joints stepped towards the targets (F, 3), (F, 3, 3), each
+    frame until it is within ``TOLERANCE`` or ``ITERATIONS`` are done; returns the final state."""
+    state = evaluate(chain, sub)
+    active = np.arange(len(sub))
+    tip_pos, body_com = state.tip_pos.copy(), state.body_com.copy()
+    part = state
+    for _ in range(ITERATIONS):
+        error = _error(part, pos[active], rot[active])
+        going = np.abs(error).max(axis=1) >= TOLERANCE
+        if not going.any():
+            break
+        active, error = active[going], error[going]
+        part = part if going.all() else part.take(going)
+        sub[np.ix_(active, chain.q_index)] = _step(chain, part, sub[np.ix_(active, chain.q_index)], error)
+        part = evaluate(chain, sub[active])
+        tip_pos[active], body_com[active] = part.tip_pos, part.body_com
+    return ChainState(state.joint_pos, state.joint_axis, tip_pos, state.tip_rot, body_com)
+
+
+def solve_legs(body: Body, q: np.ndarray, base: np.ndarray, feet: FootPaths, frames: np.ndarray) -> LegSolution:
+    """Configurations ``q`` (T, nq) with, on ``frames`` (indices), the base at ``base`` (T, 3) [m] and the
+    legs solved (from their joints in ``q``) to put the feet at ``feet``."""
+    out = np.array(q, dtype=float, copy=True)
+    miss = np.zeros((len(q), 2, 3))
+    moments = np.zeros((len(frames), 3))
+    if len(frames) == 0:
+        return LegSolution(out, miss, moments)
+    sub = out[frames]
+    sub[:, :3] = base[frames]
+    for side, chain in enumerate(legs_of(body).chains):
+        pos = feet.pos[frames, side]
+        state = _solve_leg(chain, sub, pos, feet.rot[frames, side])
+        miss[frames, side] = state.tip_pos - pos
+        moments += np.einsum("k,tkd->td", chain.mass, state.body_com)
+    out[frames] = sub
+    return LegSolution(out, miss, moments)
+
+
+def com_sensitivity(body: Body, q: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) how the centre of mass moves per metre the pelvis moves with both feet held, at the
+    configurations (T, nq): ``I - 1/m sum_legs K J^-1 [I; 0]``, where the tip Jacobian ``J`` gives the
+    legs' joint motion that keeps the foot in place and ``K`` (3, k) sums over the leg's bodies their
+    mass times how each joint moves their centre of mass (``a_i x (x_j - p_i)`` for joints i up to j)."""
+    legs = legs_of(body)
+    out = np.broadcast_to(np.eye(3), (len(q), 3, 3)).copy()
+    for chain in legs.chains:
+        state = evaluate(chain, q)
+        k = len(chain.q_index)
+        arms = state.body_com[:, :, None, :] - state.joint_pos[:, None, :, :]  # (T, body j, joint i, 3)
+        moves = np.cross(state.joint_axis[:, None, :, :], arms) * np.tril(np.ones((k, k)))[None, :, :, None]
+        weight = np.einsum("j,tjid->tdi", chain.mass, moves)  # (T, 3, k)
+        jac = state.jacobian()  # (T, 6, k)
+        carry = np.zeros((6, 3))
+        carry[:3] = np.eye(3)  # the foot would follow the pelvis: the legs must undo it
+        undo = np.linalg.solve(
+            np.einsum("tik,til->tkl", jac, jac) + DAMPING * np.eye(k), np.einsum("tik,ij->tkj", jac, carry)
+        )
+        out -= np.einsum("tdi,tij->tdj", weight, undo) / legs.mass
+    return out
+
+
+def leg_mass_moments(body: Body, q: np.ndarray) -> np.ndarray:
+    """(T, 3) [kg m] sum over both legs' bodies of mass times centre of mass, for configurations (T, nq)."""
+    out = np.zeros((len(q), 3))
+    for chain in legs_of(body).chains:
+        out += np.einsum("k,tkd->td", chain.mass, evaluate(chain, q).body_com)
+    return out
+
+
+__all__ = ["LegSolution", "Legs", "com_sensitivity", "leg_mass_moments", "legs_of", "solve_legs"]
