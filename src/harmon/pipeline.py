@@ -22,6 +22,7 @@ from harmon.agents.backend import LlmOptions, make_backend
 from harmon.agents.commands import PRIMITIVE_MODES
 from harmon.choices import EditMode, Primitives
 from harmon.cues import MotionCues
+from harmon.dynamics import DynamicsConfig
 from harmon.edit.modes import EDIT_MODES
 from harmon.errors import InputError, UnknownNameError
 from harmon.io.atomic import atomic_output_dir
@@ -105,7 +106,12 @@ def _moved(files: dict[str, Path], tmp: Path, out: Path) -> dict[str, Path]:
 
 
 def _retarget_stage(
-    human: HumanMotion, robot: str, report: Report, progress: Progress | None, smpl_model: Path | None = None
+    human: HumanMotion,
+    robot: str,
+    report: Report,
+    progress: Progress | None,
+    smpl_model: Path | None = None,
+    dynamics: DynamicsConfig | None = None,
 ) -> RetargetResult:
     model = load_robot(robot)
     with report.stage("retarget"):
@@ -115,6 +121,12 @@ def _retarget_stage(
 
             fit = fit_smpl_motion(human, smpl_model, model)
         result = retarget(human, model, fit=fit, progress=_stage_progress(progress, "retarget"))
+    dynamics = dynamics or DynamicsConfig()
+    if dynamics.enabled:
+        from harmon.dynamics import filter_result
+
+        with report.stage("dynamics"):
+            result = filter_result(result, model, dynamics)
     from harmon.quality import assess
 
     with report.stage("quality"):
@@ -167,16 +179,20 @@ def retarget_file(
     fps: float | None = None,
     progress: Progress | None = None,
     force: bool = False,
+    dynamics: DynamicsConfig | None = None,
 ) -> RunResult:
-    """Import a human motion file and retarget it onto ``robot``; writes motion.npz, report.json."""
+    """Import a human motion file and retarget it onto ``robot`` (then the dynamics filter, unless
+    ``dynamics`` turns it off); writes motion.npz, report.json."""
     from harmon.motion import load_motion
 
+    dynamics = dynamics or DynamicsConfig()
     options = dict(source=path, robot=robot, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map)
+    options["dynamics"] = dynamics
     report = Report()
     spec = load_robot(robot).spec  # an unknown robot fails before any work
     with report.stage("import"):
         human = load_motion(path, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map, fps=fps)
-    result = _retarget_stage(human, robot, report, progress, smpl_model=smpl_model)
+    result = _retarget_stage(human, robot, report, progress, smpl_model=smpl_model, dynamics=dynamics)
     notes = list(result.notes)
     report.set("source", str(path))
     report.set("robot", spec.name)
@@ -308,6 +324,7 @@ def generate(
     progress: Progress | None = None,
     force: bool = False,
     notify: Callable[[str], None] | None = None,
+    dynamics: DynamicsConfig | None = None,
 ) -> RunResult:
     """Language to robot motion: generate, fit, retarget, edit, (render), (execute); writes ``out``.
 
@@ -318,9 +335,11 @@ def generate(
     from harmon.motion.generators import get_generator
 
     edit = edit or EditOptions()
+    dynamics = dynamics or DynamicsConfig()
     given = {k: v for k, v in (generator_options or {}).items() if not callable(v)}  # not a progress callback
     options: dict[str, Any] = dict(text=text, generator=generator, generator_options=given)
     options.update(robot=robot, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
+    options["dynamics"] = dynamics
     spec = _checked(text, generator, robot, edit, execute)
     backend = motion_generator or get_generator(generator, **(generator_options or {}))
     report = Report()
@@ -340,7 +359,7 @@ def generate(
     if render:
         _prewarm_renderers(robot)
     with atomic_output_dir(out, force=force) as tmp:
-        result = _retarget_stage(human, robot, report, progress)
+        result = _retarget_stage(human, robot, report, progress, dynamics=dynamics)
         notes += result.notes
         _tell(notify, list(result.notes))
         motion, edit_notes = _edit_stage(tmp, result, human.text, edit, report, progress, generated.cues)

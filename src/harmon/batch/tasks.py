@@ -14,6 +14,7 @@ from pathlib import Path
 from typing import Any
 
 from harmon.batch.index import Record
+from harmon.dynamics.config import OnOff
 
 
 @dataclass(frozen=True)
@@ -26,6 +27,7 @@ class BatchOptions:
     smpl_model: str | None = None
     bvh_map: str | None = None
     fps: float | None = None
+    dynamics: OnOff = "on"  # the dynamics filter (``DynamicsConfig.dynamics``)
 
     def digest(self) -> str:
         """A short digest: an input retargeted with other options is done again."""
@@ -50,6 +52,7 @@ def _metrics(report: dict) -> dict | None:
 
 def retarget_one(task: Task) -> Record:
     """Retarget one input; any error becomes a failed record with its reason (the batch goes on)."""
+    from harmon.dynamics import DynamicsConfig
     from harmon.errors import HarmonError
     from harmon.motion.importers import OPTIONS, detect_format
     from harmon.pipeline import retarget_file
@@ -79,6 +82,7 @@ def retarget_one(task: Task) -> Record:
             smpl_model=Path(o.smpl_model) if o.smpl_model and "smpl_model" in used else None,
             bvh_map=Path(o.bvh_map) if o.bvh_map and "bvh_map" in used else None,
             fps=o.fps,
+            dynamics=DynamicsConfig(dynamics=o.dynamics),
         )
     except HarmonError as exc:
         return record("failed", error=str(exc))

@@ -16,6 +16,7 @@ from harmon.commands.options import (
     ClipOpt,
     DeviceOpt,
     DurationOpt,
+    DynamicsOpt,
     Generator,
     GeneratorOpt,
     GuidanceOpt,
@@ -79,6 +80,7 @@ def run(
     guidance: GuidanceOpt = None,
     device: DeviceOpt = None,
     humanml3d: Humanml3dOpt = None,
+    dynamics: DynamicsOpt = "on",
     force: ForceOpt = False,
 ) -> None:
     """Generate a robot motion from text: DIR/motion.npz, human_motion.npy, plan.json, report.json,
@@ -86,6 +88,7 @@ def run(
     (with --execute). What was capped, not understood or replaced by a fallback is noted on stderr."""
     from harmon.agents.backend import backend_kind
     from harmon.commands.summary import print_summary
+    from harmon.dynamics import DynamicsConfig
     from harmon.pipeline import EditOptions, ExecuteOptions, generate
 
     learned = generator in LEARNED
@@ -115,5 +118,6 @@ def run(
             execute=executing,
             force=force,
             notify=lambda note: print_notes([note]),
+            dynamics=DynamicsConfig(dynamics=dynamics),
         )
     print_summary(result)

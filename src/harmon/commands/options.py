@@ -13,6 +13,7 @@ from typing import Annotated
 import typer
 
 from harmon.choices import BackendName, EditMode, Primitives
+from harmon.dynamics.config import DynamicsConfig, OnOff, field_help
 from harmon.errors import InputError
 from harmon.limits import MAX_DURATION_S, MIN_DURATION_S
 
@@ -74,6 +75,9 @@ LlmBaseUrlOpt = Annotated[
 ]
 BackendOpt = Annotated[
     BackendName, typer.Option(help="Where the stream goes: dry-run checks and logs it, grx sends it to a GR1.")
+]
+DynamicsOpt = Annotated[  # DynamicsConfig.dynamics
+    OnOff, typer.Option("--dynamics", help=field_help(DynamicsConfig, "dynamics"), metavar="on|off")
 ]
 PrimitivesOpt = Annotated[
     Primitives,

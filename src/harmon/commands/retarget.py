@@ -9,7 +9,7 @@ from typing import Annotated
 import typer
 
 from harmon.commands.common import ForceOpt, only_with, output_dir, print_notes
-from harmon.commands.options import RobotOpt
+from harmon.commands.options import DynamicsOpt, RobotOpt
 from harmon.commands.progress import stage_progress
 
 
@@ -56,12 +56,14 @@ def run(
         str | None,
         typer.Option(help="Batch: run on Ray; a head address (HOST:6379), auto (this machine's cluster) or local."),
     ] = None,
+    dynamics: DynamicsOpt = "on",
     force: ForceOpt = False,
 ) -> None:
     """Retarget a human motion file onto the robot: writes DIR/motion.npz, human_motion.npy, report.json and
     config.json. An option the input's format does not use is refused."""
     from harmon.commands.batch import is_batch, run_batch_command
     from harmon.commands.summary import print_summary
+    from harmon.dynamics import DynamicsConfig
     from harmon.pipeline import retarget_file
 
     batch = is_batch(input)
@@ -77,6 +79,7 @@ def run(
             smpl_model=str(smpl_model.resolve()) if smpl_model else None,
             bvh_map=str(bvh_map.resolve()) if bvh_map else None,
             fps=fps,
+            dynamics=dynamics,
         )
         run_batch_command(input, out, options, jobs, ray)
         return
@@ -93,6 +96,7 @@ def run(
             fps=fps,
             progress=progress,
             force=force,
+            dynamics=DynamicsConfig(dynamics=dynamics),
         )
     print_summary(result)
     print_notes(result.notes)

@@ -1,2 +1,60 @@
-"""Dynamics of robot motions: inverse dynamics, contacts, support polygons, and the filter that
-makes a retargeted motion dynamically consistent."""
+"""Dynamics of robot motions: inverse dynamics, contacts and support polygons, and the filter that
+makes a retargeted motion one the robot can perform.
+
+``filter_result`` runs the dynamics filter (``filter``) on a retargeting result; the pieces are
+usable alone: ``derivatives`` (smoothed velocities and accelerations), ``wrench`` (RNEA, contact
+forces in friction cones), ``contacts`` and ``schedule`` (who stands on what, when), ``support``
+(polygons), ``preview`` (ZMP preview control), ``flight`` (ballistic arcs), ``feet`` (plants and
+swings), ``legs`` and ``chain`` (the legs solved for the planted feet). Importing this package
+is light; the numeric modules load on first use.
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import replace
+from typing import TYPE_CHECKING
+
+from harmon.dynamics.config import DynamicsConfig, OnOff, field_help
+
+if TYPE_CHECKING:
+    from harmon.retarget import RetargetResult
+    from harmon.robots.model import RobotModel
+
+# IK tasks whose frames ride on the pelvis with the upper body: their targets move with it
+CARRIED_TASKS = ("pelvis", "l_shoulder", "r_shoulder", "l_elbow", "r_elbow", "l_wrist", "r_wrist")
+
+
+def filter_result(result: RetargetResult, robot: RobotModel, config: DynamicsConfig | None = None) -> RetargetResult:
+    """``result`` with its motion made dynamically consistent (``config.dynamics == "off"``: unchanged).
+
+    The targets follow the re-planned motion: the pelvis and the upper body's position targets move
+    with the pelvis, the ankles' go to the planted feet, and the stance is the planned contact
+    schedule, so that editing re-solves the upper body on the motion as filtered. ``report["dynamics"]``
+    says what changed."""
+    import numpy as np
+
+    from harmon.dynamics.filter import filter_motion
+
+    config = config or DynamicsConfig()
+    if not config.enabled:
+        return replace(result, report={**result.report, "dynamics": {"config": config.as_dict()}})
+    stance = np.stack([result.targets.stance["left"], result.targets.stance["right"]], axis=1)
+    start = time.perf_counter()
+    filtered = filter_motion(result.motion, robot, stance, config)
+    seconds = time.perf_counter() - start
+    positions = dict(result.targets.positions)
+    for name in CARRIED_TASKS:
+        if name in positions:
+            positions[name] = positions[name] + filtered.shift
+    for side, ankle in enumerate(("l_ankle", "r_ankle")):
+        if ankle in positions:
+            positions[ankle] = filtered.feet.pos[:, side].copy()
+    stance_now = {"left": filtered.schedule.contact[:, 0].copy(), "right": filtered.schedule.contact[:, 1].copy()}
+    targets = replace(result.targets, positions=positions, stance=stance_now)
+    report = {**result.report, "dynamics": {**filtered.summary(), "seconds": seconds, "config": config.as_dict()}}
+    # q0 None: a re-solve converges at frame 0 from the filtered motion's own pose
+    return replace(result, motion=filtered.motion, targets=targets, report=report, q0=None)
+
+
+__all__ = ["CARRIED_TASKS", "DynamicsConfig", "OnOff", "field_help", "filter_result"]

@@ -1,9 +1,15 @@
-"""The dynamics filter's options in one typed value, recorded in ``report.json``."""
+"""The dynamics filter's options in one typed value, recorded in ``config.json`` and ``report.json``.
+
+Each field carries its help text (``metadata["help"]``), which the command line shows for its
+flag; ``--dynamics on|off`` is the field ``dynamics``. Light to import (``harmon --help`` reads it).
+"""
 
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
-from typing import Any, Literal
+from dataclasses import asdict, dataclass, field, fields
+from typing import Any, Literal, get_args
+
+from harmon.errors import InputError
 
 OnOff = Literal["on", "off"]
 
@@ -12,19 +18,34 @@ OnOff = Literal["on", "off"]
 class DynamicsConfig:
     """Options of the dynamics filter that follows retargeting."""
 
-    dynamics: OnOff = "on"
-    """Dynamics filter after retargeting: on re-plans the pelvis and centre-of-mass path over the
-    contact schedule (ZMP preview control, double support, ballistic flights) so the robot can
-    perform the motion; off keeps the IK's motion as it is."""
+    dynamics: OnOff = field(
+        default="on",
+        metadata={
+            "help": "Dynamics filter after retargeting: on re-plans the pelvis and centre of mass over the "
+            "contact schedule (ZMP preview control, double support, ballistic flights) so that the robot can "
+            "perform the motion; off keeps the IK's motion as it is."
+        },
+    )
+    zmp_margin: float = field(
+        default=0.015, metadata={"help": "[m] The planned ZMP keeps this far inside the support polygon's edge."}
+    )
+    preview_s: float = field(
+        default=1.6, metadata={"help": "[s] How far ahead the preview controller reads the ZMP reference."}
+    )
+    jerk_cost: float = field(
+        default=1e-6,
+        metadata={"help": "Weight of the change of CoM jerk against the ZMP error (Kajita's R; Q = 1) [s^6]."},
+    )
 
-    zmp_margin: float = 0.015
-    """[m] The planned ZMP stays at least this far inside the edge of the support polygon."""
-
-    preview_s: float = 1.6
-    """[s] How far ahead the preview controller reads the ZMP reference."""
-
-    jerk_cost: float = 1e-6
-    """Weight of the change of CoM jerk against the ZMP error [m^2 s^6 / m^2] (Kajita's R, Q = 1)."""
+    def __post_init__(self) -> None:
+        if self.dynamics not in get_args(OnOff):
+            raise InputError("--dynamics", f"must be on or off, got {self.dynamics!r}")
+        if not 0.0 <= self.zmp_margin <= 0.05:
+            raise InputError("zmp_margin", f"must be between 0 and 0.05 m, got {self.zmp_margin}")
+        if not 0.1 <= self.preview_s <= 5.0:
+            raise InputError("preview_s", f"must be between 0.1 and 5 s, got {self.preview_s}")
+        if not self.jerk_cost > 0.0:
+            raise InputError("jerk_cost", f"must be positive, got {self.jerk_cost}")
 
     @property
     def enabled(self) -> bool:
@@ -34,4 +55,9 @@ class DynamicsConfig:
         return asdict(self)
 
 
-__all__ = ["DynamicsConfig", "OnOff"]
+def field_help(config: type, name: str) -> str:
+    """The help text of field ``name`` of a config dataclass."""
+    return str(next(f.metadata["help"] for f in fields(config) if f.name == name))
+
+
+__all__ = ["DynamicsConfig", "OnOff", "field_help"]

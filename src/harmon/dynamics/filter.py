@@ -56,6 +56,7 @@ class Filtered:
     com_before: np.ndarray  # (T, 3) [m]
     com_after: np.ndarray  # (T, 3) [m]
     foot_error: np.ndarray  # (T, 2) [m] planned feet the legs could not reach
+    feet: FootPaths  # the planned feet
 
     def summary(self) -> dict:
         moved = np.linalg.norm(self.shift, axis=1)
@@ -65,7 +66,8 @@ class Filtered:
             "double_support_frames": self.schedule.double_support_frames(),
             "contact_frames_added": int(self.schedule.added.any(axis=1).sum()),
             "flight_frames": int(self.schedule.flight.sum()),
-            "foot_error_max_cm": float(100 * self.foot_error.max(initial=0.0)),
+            "planted_foot_error_max_cm": float(100 * self.foot_error[self.schedule.contact].max(initial=0.0)),
+            "swing_foot_error_max_cm": float(100 * self.foot_error[~self.schedule.contact].max(initial=0.0)),
         }
 
 
@@ -262,7 +264,7 @@ def filter_motion(
     joint_pos = body.joint_pos(motion, q2)
     out = robot.make_motion(fps, joint_pos, q2[:, :3], motion.root_quat, text=motion.text, source=motion.source)
     log.debug("dynamics filter: pelvis moved by up to %.1f cm", 100 * np.abs(q2[:, :3] - q[:, :3]).max())
-    return Filtered(out, schedule, q2[:, :3] - q[:, :3], com, reached, error)
+    return Filtered(out, schedule, q2[:, :3] - q[:, :3], com, reached, error, feet)
 
 
 __all__ = ["Filtered", "filter_motion", "planned_com", "realise", "support_stretches", "zmp_errors"]

@@ -58,7 +58,7 @@ def preview_gains(dt: float, z_c: float, preview: int, q: float = 1.0, r: float 
     qq = np.zeros((4, 4))
     qq[0, 0] = q
     p = solve_discrete_are(aa, bb, qq, np.array([[r]]))
-    s = float(r + bb.T @ p @ bb)
+    s = r + float((bb.T @ p @ bb)[0, 0])
     k = (bb.T @ p @ aa).ravel() / s  # (4,)
     closed = aa - bb @ k[None, :]
     ident = np.array([1.0, 0.0, 0.0, 0.0])
@@ -66,7 +66,7 @@ def preview_gains(dt: float, z_c: float, preview: int, q: float = 1.0, r: float 
     g_p = np.empty(preview)
     g_p[0] = -k[0]
     for j in range(1, preview):
-        g_p[j] = float(bb.T @ x) / s
+        g_p[j] = float((bb.T @ x)[0]) / s
         x = closed.T @ x
     return PreviewGains(dt=dt, z_c=z_c, a=a, b=b, c=c, g_i=float(k[0]), g_x=k[1:].copy(), g_p=g_p)
 

@@ -2,8 +2,9 @@
 
 ``assess`` sweeps the motion's kinematics once (``MotionSample``) and measures foot contact
 (``feet``), self-collision (``collision``), joint limits and accelerations (``joints``), tracking
-of the human (``tracking``, when the human is known) and standing balance (``balance``); ``checks``
-holds the documented pass/fail thresholds. The families can be used alone by other tools.
+of the human (``tracking``, when the human is known), standing balance (``balance``) and dynamic
+consistency (``dynamics``: the push from outside the motion needs, its ZMP, its flights);
+``checks`` holds the documented pass/fail thresholds. The families can be used alone by other tools.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ import numpy as np
 from harmon.quality.balance import balance_quality
 from harmon.quality.checks import THRESHOLDS, Check, run_checks
 from harmon.quality.collision import collision_quality
+from harmon.quality.dynamics import dynamics_quality
 from harmon.quality.feet import foot_quality
 from harmon.quality.joints import joint_quality
 from harmon.quality.sample import MotionSample
@@ -62,6 +64,7 @@ def assess(
         "joints": joint_quality(sample).as_dict(),
         "tracking": tracking.as_dict() if tracking is not None else None,
         "balance": balance_quality(sample).as_dict(),
+        "dynamics": dynamics_quality(sample).as_dict(),
     }
     return Quality(metrics, tuple(run_checks(metrics)))
 

@@ -55,6 +55,11 @@ THRESHOLDS: tuple[Threshold, ...] = (
     Threshold("tracking.local_mean_cm", "<=", 4.0, "cm", "the same, pelvis at the origin"),
     Threshold("tracking.limb_angle_mean_deg", "<=", 10.0, "deg", "limb directions against the human"),
     Threshold("balance.com_inside_share", ">=", 0.9, "", "standing frames with the CoM over the feet"),
+    Threshold(
+        "dynamics.external_force_mean_pct", "<=", 5.0, "%", "push from outside the feet cannot give, of body weight"
+    ),
+    Threshold("dynamics.zmp_outside_share", "<=", 0.1, "", "contact frames with the ZMP outside the support polygon"),
+    Threshold("dynamics.flight_ballistic_error_cm", "<=", 3.0, "cm", "CoM in flight off its ballistic arc"),
 )
 
 
