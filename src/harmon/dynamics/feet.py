@@ -22,6 +22,7 @@ from harmon.robots.soles import lowest_point
 
 SMOOTHING_S = 0.04  # [s] Gaussian sigma on swing paths in the air: a retargeted touch-down's jolt spread out
 SMOOTH_ABOVE = 0.03  # [m] ... fully once the foot is this far above where it stands
+CLEARANCE = 0.01  # [m] a bend leaves a swinging sole at least this high (or as high as it was)
 BEND_S = 0.2  # [s] a swing's offset onto its plant fades out over this much of it
 
 Plant = tuple[np.ndarray, np.ndarray]  # (3,) [m] position and (3, 3) level rotation of a planted foot frame
@@ -63,10 +64,16 @@ def _bend(pos: np.ndarray, rot: np.ndarray, weight: np.ndarray, plant: tuple[np.
 
 
 def _swing(
-    pos: np.ndarray, rot: np.ndarray, span: tuple[int, int], ends: tuple[Plant | None, Plant | None], fps: float
+    pos: np.ndarray,
+    rot: np.ndarray,
+    sole: np.ndarray,
+    span: tuple[int, int],
+    ends: tuple[Plant | None, Plant | None],
+    fps: float,
 ) -> tuple[np.ndarray, np.ndarray]:
-    """Placements over the swing frames ``span`` from the motion's (smoothed), bent onto the plants
-    ``ends`` (before, after; None where the motion begins or ends in the air)."""
+    """Placements over the swing frames ``span`` from the motion's (smoothed; its sole's lowest point
+    ``sole`` (T,) [m] high), bent onto the plants ``ends`` (before, after; None where the motion
+    begins or ends in the air)."""
     start, end = span
     lo, hi = max(start - 1, 0), min(end + 1, len(pos))  # the swing with its contact frames
     p = pos[lo:hi].copy()
@@ -75,16 +82,25 @@ def _swing(
         p = rise * gaussian_filter1d(p, SMOOTHING_S * fps, axis=0, mode="nearest") + (1.0 - rise) * p
     r = rot[lo:hi].copy()
     before, after = ends
+    own_z = p[:, 2].copy()
     if before is not None:
         _bend(p, r, np.r_[1.0, _fade(len(p) - 1, fps)], before, 0)
     if after is not None:
         _bend(p, r, np.r_[1.0, _fade(len(p) - 1, fps)][::-1], after, len(p) - 1)
+    drop = np.maximum(sole[lo:hi] - CLEARANCE, 0.0)  # [m] a bend may lower the swinging sole this much
+    p[1:-1, 2] = np.maximum(p[1:-1, 2], (own_z - drop)[1:-1])
     first = start - lo
     return p[first : first + end - start], r[first : first + end - start]
 
 
 def _one_foot(
-    pos: np.ndarray, rot: np.ndarray, contact: np.ndarray, original: np.ndarray, height: float, fps: float
+    pos: np.ndarray,
+    rot: np.ndarray,
+    sole: np.ndarray,
+    contact: np.ndarray,
+    original: np.ndarray,
+    height: float,
+    fps: float,
 ) -> tuple[np.ndarray, np.ndarray]:
     out_p, out_r = pos.copy(), rot.copy()
     plants: dict[int, Plant] = {}  # run start -> plant
@@ -98,19 +114,32 @@ def _one_foot(
         before, after = ends.get(start), plants.get(end)
         if before is None and after is None:
             continue  # never on the floor: the motion's own path
-        out_p[start:end], out_r[start:end] = _swing(pos, rot, (start, end), (before, after), fps)
+        out_p[start:end], out_r[start:end] = _swing(pos, rot, sole, (start, end), (before, after), fps)
     return out_p, out_r
 
 
 def foot_paths(
-    robot: RobotModel, pos: np.ndarray, rot: np.ndarray, contact: np.ndarray, original: np.ndarray, fps: float
+    robot: RobotModel,
+    pos: np.ndarray,
+    rot: np.ndarray,
+    sole: np.ndarray,
+    contact: np.ndarray,
+    original: np.ndarray,
+    fps: float,
 ) -> FootPaths:
-    """The feet (T, 2, 3), (T, 2, 3, 3) planted over the schedule's ``contact`` (T, 2), with plants from
-    the frames of ``original`` (T, 2) contact, and their swings retimed."""
+    """The feet (T, 2, 3), (T, 2, 3, 3) (their soles' lowest points ``sole`` (T, 2) [m] high) planted
+    over the schedule's ``contact`` (T, 2), with plants from the frames of ``original`` (T, 2)
+    contact, and their swings bent onto the plants."""
     out_p, out_r = pos.copy(), rot.copy()
     for side, frame in enumerate(robot.spec.foot_frames):
         out_p[:, side], out_r[:, side] = _one_foot(
-            pos[:, side], rot[:, side], contact[:, side], original[:, side], level_height(robot, frame), fps
+            pos[:, side],
+            rot[:, side],
+            sole[:, side],
+            contact[:, side],
+            original[:, side],
+            level_height(robot, frame),
+            fps,
         )
     return FootPaths(out_p, out_r)
 

@@ -20,7 +20,6 @@ import logging
 from dataclasses import dataclass
 
 import numpy as np
-import pinocchio as pin
 
 from harmon.dynamics.body import Body, body_of
 from harmon.dynamics.chain import evaluate
@@ -29,22 +28,21 @@ from harmon.dynamics.contacts import detect_contacts
 from harmon.dynamics.derivatives import derivatives, velocities
 from harmon.dynamics.feet import FootPaths, foot_paths
 from harmon.dynamics.flight import ballistic_correction
-from harmon.dynamics.legs import LegSolution, com_sensitivity, leg_mass_moments, legs_of, solve_legs
+from harmon.dynamics.legs import legs_of, solve_legs
+from harmon.dynamics.pelvis import MOVED, realise
 from harmon.dynamics.preview import preview_gains, track
 from harmon.dynamics.schedule import ContactSchedule, plan_schedule
 from harmon.dynamics.standing import GRAVITY
 from harmon.dynamics.support import hull, project_many
 from harmon.dynamics.wrench import required_wrenches, zmp
+from harmon.geometry import xyzw_to_wxyz
 from harmon.robots.model import RobotModel
 from harmon.robots.soles import lowest_point
 from harmon.types import RobotMotion
 
 log = logging.getLogger(__name__)
 
-MOVED = 1e-5  # [m] a pelvis or foot moved less than this is left as it was
-PASSES = 2  # pelvis shifts: from the CoM's sensitivity, then from the CoM reached
 REPLANS = 1  # plans on the planned CoM's own ZMP
-MISSED = 0.002  # [m] a planted foot missing its plant by more makes the pelvis give way
 EDGE_S = 0.3  # [s] the ZMP errors a motion begins and ends with: medians over this much of each end
 
 
@@ -144,76 +142,6 @@ def planned_com(
     return planned + ballistic_correction(planned, schedule.flight, fps)
 
 
-def centres_of_mass(body: Body, q: np.ndarray) -> np.ndarray:
-    """(T, 3) [m] centre of mass of body configurations (T, nq)."""
-    data = body.model.createData()
-    return np.array([pin.centerOfMass(body.model, data, qt, False) for qt in q])
-
-
-def _carry_feet(feet: FootPaths, shift: np.ndarray, flight: np.ndarray) -> FootPaths:
-    """In flight the feet move with the pelvis (never lower than they were)."""
-    if not flight.any():
-        return feet
-    pos = feet.pos.copy()
-    pos[flight] += shift[flight, None, :]
-    pos[flight, :, 2] = np.maximum(pos[flight, :, 2], feet.pos[flight, :, 2])
-    return FootPaths(pos, feet.rot)
-
-
-def realise(
-    body: Body, q: np.ndarray, com: np.ndarray, target: np.ndarray, feet: FootPaths, schedule: ContactSchedule
-) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Configurations (T, nq) from ``q`` whose CoM (now ``com``, (T, 3)) follows ``target`` (T, 3) with
-    the feet at ``feet``: the pelvis shifted, the legs solved again. Also the CoM reached and the
-    feet's remaining error (T, 2) [m].
-
-    The shift comes from how the CoM follows the pelvis with the feet held (``com_sensitivity``; in a
-    flight the feet go along and the CoM follows one for one), then once more from the CoM reached.
-    The upper body moves rigidly with the pelvis, so that CoM is exact without a pass over the whole
-    body: ``com + rest / m * shift + (legs' mass moments now - before) / m``. Where a leg cannot
-    follow (a joint limit), the pelvis gives up what the planted foot would miss: a foot on the
-    floor never slides for the sake of the CoM."""
-    legs = legs_of(body)
-    frames = np.flatnonzero(np.abs(target - com).max(axis=1) > MOVED)
-    if len(frames) == 0:
-        return q, com, np.zeros((len(q), 2))
-    before = leg_mass_moments(body, q[frames])
-    follow = com_sensitivity(body, q[frames])
-    follow[schedule.flight[frames]] = np.eye(3)
-    shift = np.zeros((len(frames), 3))
-    reached = com[frames]
-    legs_now = LegSolution(q, np.zeros((len(q), 2, 3)), before)
-    for _ in range(PASSES):
-        shift = shift + np.linalg.solve(follow, (target[frames] - reached)[..., None])[..., 0]
-        legs_now = _solve(body, q, legs_now.q, frames, shift, feet, schedule)
-        reached = com[frames] + (legs.rest_mass * shift + legs_now.moments - before) / legs.mass
-    planted = np.where(schedule.contact[frames, :, None], legs_now.miss[frames], 0.0)  # (F, 2, 3)
-    worst = np.take_along_axis(planted, np.argmax(np.linalg.norm(planted, axis=2), axis=1)[:, None, None], 1)[:, 0]
-    if np.any(np.linalg.norm(worst, axis=1) > MISSED):
-        shift[:, :2] -= worst[:, :2]  # the pelvis gives up what a planted foot would miss
-        legs_now = _solve(body, q, legs_now.q, frames, shift, feet, schedule)
-        reached = com[frames] + (legs.rest_mass * shift + legs_now.moments - before) / legs.mass
-    out = com.copy()
-    out[frames] = reached
-    return legs_now.q, out, np.linalg.norm(legs_now.miss, axis=2)
-
-
-def _solve(
-    body: Body,
-    q: np.ndarray,
-    start: np.ndarray,
-    frames: np.ndarray,
-    shift: np.ndarray,
-    feet: FootPaths,
-    schedule: ContactSchedule,
-) -> LegSolution:
-    """The legs solved on ``frames`` from the configurations ``start`` (T, nq), the pelvis of ``q`` moved
-    by ``shift`` (F, 3)."""
-    moved = np.zeros((len(q), 3))
-    moved[frames] = shift
-    return solve_legs(body, start, q[:, :3] + moved, _carry_feet(feet, moved, schedule.flight), frames)
-
-
 def zmp_change(com: np.ndarray, change: np.ndarray, fps: float) -> np.ndarray:
     """(T, 2) [m] how the ZMP moves when the CoM path ``com`` (T, 3) moves by ``change`` (T, 3) and the
     rest of the motion's momentum stays: the cart-table ZMP ``c - c_z c'' / (g + c_z'')`` linearised."""
@@ -246,8 +174,8 @@ def filter_motion(
     height, speed = _soles(robot, pos, rot, fps)
     detected = detect_contacts(height, speed)
     pelvis_acc = derivatives(q[:, :3], fps)[1][:, 2]  # the pelvis falls with the CoM in a flight
-    schedule = plan_schedule(stance, detected, pelvis_acc, pos, height, fps)
-    feet = foot_paths(robot, pos, rot, schedule.contact, np.asarray(stance, dtype=bool) | detected, fps)
+    schedule = plan_schedule(stance, detected, pelvis_acc, pos, (height, speed), fps)
+    feet = foot_paths(robot, pos, rot, height, schedule.contact, np.asarray(stance, dtype=bool) | detected, fps)
     moved = np.flatnonzero(np.abs(feet.pos - pos).max(axis=(1, 2)) > MOVED)
     q1 = solve_legs(body, q, q[:, :3], feet, moved).q  # the feet first, the pelvis where it was
     com, zmp_xy = _measured_zmp(body, q1, fps)
@@ -260,11 +188,13 @@ def filter_motion(
             moved = zmp_xy + zmp_change(com, target - com, fps)
             errors = zmp_errors(stretches, moved)
             target = planned_com(target, errors, schedule, fps, config)
-        q2, reached, error = realise(body, q1, com, target, feet, schedule)
+        done = realise(body, q1, com, target, feet, schedule)
+        q2, reached, error = done.q, done.com, done.foot_error
     joint_pos = body.joint_pos(motion, q2)
-    out = robot.make_motion(fps, joint_pos, q2[:, :3], motion.root_quat, text=motion.text, source=motion.source)
+    quat = xyzw_to_wxyz(q2[:, 3:7])  # the pelvis may have tilted
+    out = robot.make_motion(fps, joint_pos, q2[:, :3], quat, text=motion.text, source=motion.source)
     log.debug("dynamics filter: pelvis moved by up to %.1f cm", 100 * np.abs(q2[:, :3] - q[:, :3]).max())
     return Filtered(out, schedule, q2[:, :3] - q[:, :3], com, reached, error, feet)
 
 
-__all__ = ["Filtered", "filter_motion", "planned_com", "realise", "support_stretches", "zmp_errors"]
+__all__ = ["Filtered", "filter_motion", "planned_com", "support_stretches", "zmp_errors"]

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 from functools import cache
 
 import numpy as np
+import pinocchio as pin
 
 from harmon.dynamics.body import Body
 from harmon.dynamics.chain import Chain, ChainState, chain_to, evaluate
@@ -33,6 +34,8 @@ class Legs:
     chains: tuple[Chain, Chain]  # left, right
     mass: float  # [kg] the whole body
     rest_mass: float  # [kg] everything but the legs (it moves rigidly with the pelvis)
+    waist: Chain  # pelvis to torso: turned to keep the torso's orientation when the pelvis tilts
+    length: float  # [m] a leg's length, first joint to foot frame, straight
 
 
 @cache
@@ -40,7 +43,12 @@ def _legs(identity: str, body: Body) -> Legs:
     group = set(body.robot.spec.groups["legs"])
     chains = tuple(chain_to(body.model, body.frame_id(f), group) for f in body.robot.spec.foot_frames)
     mass = float(sum(i.mass for i in body.model.inertias))
-    return Legs((chains[0], chains[1]), mass, mass - float(sum(c.mass.sum() for c in chains)))
+    torso = body.frame_id(body.robot.spec.retarget_frames["spine3"])
+    waist = chain_to(body.model, torso, set(body.robot.spec.groups["waist"]))
+    zero = evaluate(chains[0], pin.neutral(body.model)[None])
+    length = float(np.linalg.norm(zero.tip_pos[0] - zero.joint_pos[0, 0]))
+    rest = mass - float(sum(c.mass.sum() for c in chains))
+    return Legs((chains[0], chains[1]), mass, rest, waist, length)
 
 
 def legs_of(body: Body) -> Legs:
@@ -52,9 +60,13 @@ def _error(state: ChainState, pos: np.ndarray, rot: np.ndarray) -> np.ndarray:
     return np.concatenate([pos - state.tip_pos, matrix_to_axis_angle(rot @ state.tip_rot.transpose(0, 2, 1))], 1)
 
 
-def _step(chain: Chain, state: ChainState, angles: np.ndarray, error: np.ndarray) -> np.ndarray:
-    """(T, k) joint angles after one damped step of every frame towards removing ``error`` (T, 6)."""
-    weight = np.r_[np.ones(3), np.full(3, ROTATION_WEIGHT)]
+FOOT = np.r_[np.ones(3), np.full(3, ROTATION_WEIGHT)]  # (6,) weights of a foot's position and rotation
+TURN = np.r_[np.zeros(3), np.ones(3)]  # (6,) the rotation alone (the torso kept upright)
+
+
+def _step(chain: Chain, state: ChainState, angles: np.ndarray, error: np.ndarray, weight: np.ndarray) -> np.ndarray:
+    """(T, k) joint angles after one damped step of every frame towards removing ``error`` (T, 6),
+    weighed by ``weight`` (6,)."""
     jac = weight[None, :, None] * state.jacobian()  # (T, 6, k)
     rhs = np.einsum("tik,ti->tk", jac, weight * error)
     normal = np.einsum("tik,til->tkl", jac, jac) + DAMPING * np.eye(len(chain.q_index))
@@ -74,24 +86,47 @@ class LegSolution:
     moments: np.ndarray  # (F, 3) [kg m] the legs' mass moments (``leg_mass_moments``) on the frames solved
 
 
-def _solve_leg(chain: Chain, sub: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> ChainState:
-    """In place on ``sub`` (F, nq): the leg's joints stepped towards the targets (F, 3), (F, 3, 3), each
-    frame until it is within ``TOLERANCE`` or ``ITERATIONS`` are done; returns the final state."""
+def _solve_chain(
+    chain: Chain, sub: np.ndarray, pos: np.ndarray, rot: np.ndarray, weight: np.ndarray = FOOT
+) -> ChainState:
+    """In place on ``sub`` (F, nq): the chain's joints stepped towards the targets (F, 3), (F, 3, 3), each
+    frame until it is within ``TOLERANCE`` (weighed) or ``ITERATIONS`` are done; the final state."""
     state = evaluate(chain, sub)
     active = np.arange(len(sub))
     tip_pos, body_com = state.tip_pos.copy(), state.body_com.copy()
     part = state
     for _ in range(ITERATIONS):
         error = _error(part, pos[active], rot[active])
-        going = np.abs(error).max(axis=1) >= TOLERANCE
+        going = np.abs(error * weight).max(axis=1) >= TOLERANCE
         if not going.any():
             break
         active, error = active[going], error[going]
         part = part if going.all() else part.take(going)
-        sub[np.ix_(active, chain.q_index)] = _step(chain, part, sub[np.ix_(active, chain.q_index)], error)
+        sub[np.ix_(active, chain.q_index)] = _step(chain, part, sub[np.ix_(active, chain.q_index)], error, weight)
         part = evaluate(chain, sub[active])
         tip_pos[active], body_com[active] = part.tip_pos, part.body_com
     return ChainState(state.joint_pos, state.joint_axis, tip_pos, state.tip_rot, body_com)
+
+
+def keep_torso(body: Body, sub: np.ndarray, rot: np.ndarray) -> None:
+    """In place on configurations ``sub`` (F, nq): the waist turned so that the torso frame has the
+    world rotations ``rot`` (F, 3, 3) (its position follows the pelvis)."""
+    waist = legs_of(body).waist
+    _solve_chain(waist, sub, np.zeros((len(sub), 3)), rot, TURN)
+
+
+def torso_rotations(body: Body, q: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) world rotations of the torso frame for configurations (T, nq)."""
+    return evaluate(legs_of(body).waist, q).tip_rot
+
+
+def solve_legs_in_place(body: Body, sub: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> np.ndarray:
+    """In place on configurations ``sub`` (F, nq): both legs solved for foot placements (F, 2, 3),
+    (F, 2, 3, 3); returns (F, 2, 3) [m] where the feet are left from their targets."""
+    miss = np.zeros((len(sub), 2, 3))
+    for side, chain in enumerate(legs_of(body).chains):
+        miss[:, side] = _solve_chain(chain, sub, pos[:, side], rot[:, side]).tip_pos - pos[:, side]
+    return miss
 
 
 def solve_legs(body: Body, q: np.ndarray, base: np.ndarray, feet: FootPaths, frames: np.ndarray) -> LegSolution:
@@ -106,7 +141,7 @@ def solve_legs(body: Body, q: np.ndarray, base: np.ndarray, feet: FootPaths, fra
     sub[:, :3] = base[frames]
     for side, chain in enumerate(legs_of(body).chains):
         pos = feet.pos[frames, side]
-        state = _solve_leg(chain, sub, pos, feet.rot[frames, side])
+        state = _solve_chain(chain, sub, pos, feet.rot[frames, side])
         miss[frames, side] = state.tip_pos - pos
         moments += np.einsum("k,tkd->td", chain.mass, state.body_com)
     out[frames] = sub
@@ -144,4 +179,14 @@ def leg_mass_moments(body: Body, q: np.ndarray) -> np.ndarray:
     return out
 
 
-__all__ = ["LegSolution", "Legs", "com_sensitivity", "leg_mass_moments", "legs_of", "solve_legs"]
+__all__ = [
+    "LegSolution",
+    "Legs",
+    "com_sensitivity",
+    "keep_torso",
+    "leg_mass_moments",
+    "legs_of",
+    "solve_legs",
+    "solve_legs_in_place",
+    "torso_rotations",
+]

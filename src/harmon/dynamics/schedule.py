@@ -8,8 +8,8 @@ vertical acceleration below ``-FLIGHT_ACCEL``); otherwise they belong to the dou
 step that the human's contact detection missed (a heel still rolling, a toe already pushing).
 There, and wherever the stance foot changes with less than ``MIN_DOUBLE_SUPPORT`` of double
 support, the soles next to the change are put down, as long as the motion holds them close to
-where they stand (within ``TOUCH_HEIGHT`` of the floor and ``TOUCH_DISTANCE`` of their plant): the
-arriving sole lands a little earlier, the leaving one lifts a little later.
+where they stand (within ``TOUCH_HEIGHT`` of the floor and ``TOUCH_DISTANCE`` of their plant, slower
+than ``TOUCH_SPEED``): the arriving sole lands a little earlier, the leaving one lifts a little later.
 """
 
 from __future__ import annotations
@@ -25,7 +25,8 @@ FLIGHT_ACCEL = 4.9  # [m/s^2] a gap whose CoM falls faster than this on average 
 MERGE_GAP = 0.1  # [s] a sole lifted this briefly back to the same place stayed on the floor
 MIN_DOUBLE_SUPPORT = 0.1  # [s] both soles down at least this long when the stance foot changes
 TOUCH_HEIGHT = 0.02  # [m] a sole may be put down where it is this close to the floor ...
-TOUCH_DISTANCE = 0.03  # [m] ... and its foot this close to where it stands
+TOUCH_DISTANCE = 0.03  # [m] ... its foot this close to where it stands ...
+TOUCH_SPEED = 0.15  # [m/s] ... and moving this slowly (half the speed at which a sole may land)
 
 
 @dataclass(frozen=True)
@@ -48,15 +49,16 @@ class _Feet:
 
     pos: np.ndarray  # (T, 2, 3) [m] foot frames
     height: np.ndarray  # (T, 2) [m] lowest sole points
+    speed: np.ndarray  # (T, 2) [m/s] horizontal sole speeds
 
 
 def _touch(contact: np.ndarray, feet: _Feet, side: int, frames: range, run: tuple[int, int]) -> None:
     """In place: ``frames`` (walking away from the contact ``run`` of sole ``side``) put down while the
-    sole stays low and close to the run's plant."""
+    sole stays low, slow and close to the run's plant."""
     plant = feet.pos[run[0] : run[1], side, :2].mean(axis=0)
     for t in frames:
         near = np.linalg.norm(feet.pos[t, side, :2] - plant) <= TOUCH_DISTANCE
-        if not (near and feet.height[t, side] <= TOUCH_HEIGHT):
+        if not (near and feet.height[t, side] <= TOUCH_HEIGHT and feet.speed[t, side] <= TOUCH_SPEED):
             break
         contact[t, side] = True
 
@@ -109,11 +111,17 @@ def _double_support(contact: np.ndarray, flight: np.ndarray, feet: _Feet, frames
 
 
 def plan_schedule(
-    stance: np.ndarray, detected: np.ndarray, com_acc_z: np.ndarray, pos: np.ndarray, height: np.ndarray, fps: float
+    stance: np.ndarray,
+    detected: np.ndarray,
+    com_acc_z: np.ndarray,
+    pos: np.ndarray,
+    soles: tuple[np.ndarray, np.ndarray],
+    fps: float,
 ) -> ContactSchedule:
     """The schedule from the motion's stance (T, 2), the robot's detected contacts (T, 2), the vertical
-    CoM acceleration (T,) [m/s^2], the foot frames (T, 2, 3) [m] and the sole heights (T, 2) [m]."""
-    feet = _Feet(pos, height)
+    CoM acceleration (T,) [m/s^2], the foot frames (T, 2, 3) [m] and the soles' heights (T, 2) [m]
+    and horizontal speeds (T, 2) [m/s]."""
+    feet = _Feet(pos, *soles)
     original = np.asarray(stance, dtype=bool) | np.asarray(detected, dtype=bool)
     contact = original.copy()
     for side in range(2):
@@ -132,6 +140,7 @@ __all__ = [
     "MIN_DOUBLE_SUPPORT",
     "TOUCH_DISTANCE",
     "TOUCH_HEIGHT",
+    "TOUCH_SPEED",
     "ContactSchedule",
     "plan_schedule",
 ]

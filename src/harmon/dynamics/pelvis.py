@@ -1,0 +1,121 @@
+"""The pelvis moved so that the centre of mass follows a planned path, the feet where they are planned.
+
+A shift of the pelvis comes from how the CoM follows it with the feet held (``legs.com_sensitivity``;
+in a flight the feet go along and the CoM follows one for one), then once more from the CoM the
+first shift reached. Sideways the pelvis also tilts, the side away from the shift rising, by the
+angle the stance leg would lean (``lateral shift / leg length``, at most ``TILT_LIMIT``): the leg
+keeps its angle to the pelvis (a humanoid's hips turn inwards only a few degrees; the GR1's 5°)
+and the ankle takes up the lean, while the waist turns back so that the torso, the arms and the
+head keep their orientation in the world. The legs are solved again for the planned feet. Where a
+leg still cannot follow (a joint limit), the pelvis gives up what the planted foot would miss: a
+foot on the floor never slides for the sake of the CoM.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pinocchio as pin
+
+from harmon.dynamics.body import Body
+from harmon.dynamics.feet import FootPaths
+from harmon.dynamics.legs import com_sensitivity, keep_torso, legs_of, solve_legs_in_place, torso_rotations
+from harmon.dynamics.schedule import ContactSchedule
+from harmon.geometry import axis_angle_to_matrix, matrix_heading, matrix_to_quat, wxyz_to_xyzw
+
+MOVED = 1e-5  # [m] a CoM this close to its target is left as it is
+PASSES = 2  # pelvis shifts: from the CoM's sensitivity, then from the CoM reached
+MISSED = 0.002  # [m] a planted foot missing its plant by more makes the pelvis give way
+TILT_LIMIT = 0.15  # [rad] largest sideways tilt of the pelvis
+
+
+@dataclass(frozen=True)
+class Realised:
+    q: np.ndarray  # (T, nq) configurations
+    com: np.ndarray  # (T, 3) [m] their centre of mass
+    foot_error: np.ndarray  # (T, 2) [m] planned feet the legs could not reach
+
+
+def centres_of_mass(body: Body, q: np.ndarray) -> np.ndarray:
+    """(T, 3) [m] centre of mass of body configurations (T, nq)."""
+    data = body.model.createData()
+    return np.array([pin.centerOfMass(body.model, data, qt, False) for qt in q])
+
+
+def _base_rotations(q: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) rotations of the floating base in configurations (T, nq) (xyzw quaternions)."""
+    from harmon.dynamics.chain import base_placements
+
+    return base_placements(q)[0]
+
+
+def moved(body: Body, q: np.ndarray, shift: np.ndarray) -> np.ndarray:
+    """(F, nq) configurations ``q`` (F, nq) with the pelvis shifted by ``shift`` (F, 3) [m] and tilted
+    sideways (module doc)."""
+    out = q.copy()
+    out[:, :3] += shift
+    rot = _base_rotations(q)
+    yaw = matrix_heading(rot)
+    forward = np.column_stack([np.cos(yaw), np.sin(yaw), np.zeros_like(yaw)])
+    lateral = -np.sin(yaw) * shift[:, 0] + np.cos(yaw) * shift[:, 1]
+    tilt = np.clip(-lateral / legs_of(body).length, -TILT_LIMIT, TILT_LIMIT)
+    turned = axis_angle_to_matrix(tilt[:, None] * forward) @ rot
+    out[:, 3:7] = wxyz_to_xyzw(matrix_to_quat(turned))
+    return out
+
+
+def _carried(
+    feet: FootPaths, frames: np.ndarray, shift: np.ndarray, flight: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """(F, 2, 3), (F, 2, 3, 3) the planned feet on ``frames``; in flight they move with the pelvis
+    (never lower than planned)."""
+    pos, rot = feet.pos[frames].copy(), feet.rot[frames]
+    air = flight[frames]
+    pos[air] += shift[air, None, :]
+    pos[air, :, 2] = np.maximum(pos[air, :, 2], feet.pos[frames][air, :, 2])
+    return pos, rot
+
+
+def _attempt(
+    body: Body,
+    start: np.ndarray,
+    q: np.ndarray,
+    shift: np.ndarray,
+    feet: tuple[np.ndarray, np.ndarray],
+    torso: np.ndarray,
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Configurations (F, nq) for ``shift`` from the joints of ``start``, their CoM and the feet's miss."""
+    sub = moved(body, q, shift)
+    sub[:, 7:] = start[:, 7:]
+    keep_torso(body, sub, torso)
+    miss = solve_legs_in_place(body, sub, *feet)
+    return sub, centres_of_mass(body, sub), miss
+
+
+def realise(
+    body: Body, q: np.ndarray, com: np.ndarray, target: np.ndarray, feet: FootPaths, schedule: ContactSchedule
+) -> Realised:
+    """Configurations from ``q`` (T, nq) whose CoM (now ``com``, (T, 3)) follows ``target`` (T, 3) with
+    the feet at ``feet`` (module doc)."""
+    frames = np.flatnonzero(np.abs(target - com).max(axis=1) > MOVED)
+    if len(frames) == 0:
+        return Realised(q, com, np.zeros((len(q), 2)))
+    base, follow = q[frames], com_sensitivity(body, q[frames])
+    follow[schedule.flight[frames]] = np.eye(3)
+    torso = torso_rotations(body, base)
+    shift, sub, reached = np.zeros((len(frames), 3)), base, com[frames]
+    for _ in range(PASSES):
+        shift = shift + np.linalg.solve(follow, (target[frames] - reached)[..., None])[..., 0]
+        sub, reached, miss = _attempt(body, sub, base, shift, _carried(feet, frames, shift, schedule.flight), torso)
+    planted = np.where(schedule.contact[frames, :, None], miss, 0.0)  # (F, 2, 3)
+    worst = np.take_along_axis(planted, np.argmax(np.linalg.norm(planted, axis=2), axis=1)[:, None, None], 1)[:, 0]
+    if np.any(np.linalg.norm(worst, axis=1) > MISSED):
+        shift[:, :2] -= worst[:, :2]  # the pelvis gives up what a planted foot would miss
+        sub, reached, miss = _attempt(body, sub, base, shift, _carried(feet, frames, shift, schedule.flight), torso)
+    out_q, out_com, error = q.copy(), com.copy(), np.zeros((len(q), 2))
+    out_q[frames], out_com[frames], error[frames] = sub, reached, np.linalg.norm(miss, axis=2)
+    return Realised(out_q, out_com, error)
+
+
+__all__ = ["MISSED", "MOVED", "PASSES", "TILT_LIMIT", "Realised", "centres_of_mass", "moved", "realise"]
