@@ -1,8 +1,11 @@
 """Retargeting speed and quality on the shared motion clips, on one core, beside a plain pink baseline.
 
     python benchmarks/retarget_speed.py [--data ../shared/data] [--robot gr1t1] [--clips bandai|all]
+                                        [--dynamics on|off|both]
 
-For every clip (the fastest of ``--repeat`` runs): this retargeter (``harmon.retarget.retarget``) and a plain per-frame pink IK on the
+For every clip (the fastest of ``--repeat`` runs): this retargeter (``harmon.retarget.retarget``,
+followed by the dynamics filter ``harmon.dynamics.filter_result`` as ``harmon retarget`` runs it;
+``--dynamics both`` also times it without the filter, in the same run) and a plain per-frame pink IK on the
 same fitted targets (9 frame tasks: pelvis, elbows, wrists, knees, ankles; configuration and
 velocity limits; 3 iterations per frame, warm-started from the previous frame). Prints frames/s
 (CPU time of this process, shape fitting included for both), mean keypoint error [cm], mean limb
@@ -106,14 +109,18 @@ def pink_baseline(human, robot):
 
 
 def measure(human, robot, method: str, repeat: int = 1) -> dict:
+    """``method``: "harmon" (retargeting and the dynamics filter), "harmon-ik" (retargeting alone) or "pink"."""
+    from harmon.dynamics import filter_result
     from harmon.quality import assess
     from harmon.retarget import retarget
 
     seconds = np.inf
     for _ in range(repeat):  # the fastest of ``repeat`` runs: other work on the machine only slows
         cpu = time.process_time()
-        if method == "harmon":
+        if method.startswith("harmon"):
             result = retarget(human, robot)
+            if method == "harmon":
+                result = filter_result(result, robot)
             motion, targets = result.motion, result.targets
         else:
             motion, targets = pink_baseline(human, robot)
@@ -135,6 +142,9 @@ def main() -> int:
     parser.add_argument("--robot", default="gr1t1")
     parser.add_argument("--clips", choices=["bandai", "all"], default="bandai")
     parser.add_argument("--repeat", type=int, default=3, help="timed runs per clip and method; the fastest counts")
+    parser.add_argument(
+        "--dynamics", choices=["on", "off", "both"], default="on", help="the dynamics filter after retargeting"
+    )
     args = parser.parse_args()
     if hasattr(os, "sched_setaffinity"):
         os.sched_setaffinity(0, {sorted(os.sched_getaffinity(0))[0]})
@@ -145,16 +155,16 @@ def main() -> int:
     robot = load_robot(args.robot)
     paths = clips(args.data, args.clips)
     humans = [load_motion(p) for p in paths]
-    for method in ("harmon", "pink"):
+    methods = {"on": ("harmon",), "off": ("harmon-ik",), "both": ("harmon", "harmon-ik")}[args.dynamics] + ("pink",)
+    for method in methods:
         measure(humans[0], robot, method)  # warm-up: model building, imports
-    totals = {
-        m: {"frames": 0, "seconds": 0.0, "kp": [], "limb": [], "slide": 0.0, "contact": 0} for m in ("harmon", "pink")
-    }
+    totals = {m: {"frames": 0, "seconds": 0.0, "kp": [], "limb": [], "slide": 0.0, "contact": 0} for m in methods}
+    first = methods[0]
     print(
-        f"{'clip':40s} {'frames':>6s} | {'harmon f/s':>10s} {'cm':>5s} {'deg':>5s} | {'pink f/s':>8s} {'cm':>5s} {'deg':>5s}"
+        f"{'clip':40s} {'frames':>6s} | {first + ' f/s':>10s} {'cm':>5s} {'deg':>5s} | {'pink f/s':>8s} {'cm':>5s} {'deg':>5s}"
     )
     for path, human in zip(paths, humans, strict=True):
-        row = {m: measure(human, robot, m, args.repeat) for m in ("harmon", "pink")}
+        row = {m: measure(human, robot, m, args.repeat) for m in methods}
         for m, r in row.items():
             t = totals[m]
             t["frames"] += r["frames"]
@@ -163,7 +173,7 @@ def main() -> int:
             t["limb"].append(r["limb_deg"])
             t["slide"] += r["sliding"] * r["contact"]
             t["contact"] += r["contact"]
-        h, p = row["harmon"], row["pink"]
+        h, p = row[first], row["pink"]
         print(
             f"{path.name[:40]:40s} {h['frames']:6d} | {h['frames'] / h['seconds']:10.0f} {h['keypoint_cm']:5.2f}"
             f" {h['limb_deg']:5.2f} | {p['frames'] / p['seconds']:8.0f} {p['keypoint_cm']:5.2f} {p['limb_deg']:5.2f}"
@@ -171,10 +181,13 @@ def main() -> int:
     print()
     for m, t in totals.items():
         print(
-            f"{m:7s}: {t['frames']} frames in {t['seconds']:.2f} CPU s = {t['frames'] / t['seconds']:.0f} frames/s on one core;"
+            f"{m:9s}: {t['frames']} frames in {t['seconds']:.2f} CPU s = {t['frames'] / t['seconds']:.0f} frames/s on one core;"
             f" keypoint error {np.mean(t['kp']):.2f} cm, limb direction error {np.mean(t['limb']):.2f} deg (clip means),"
             f" sliding {100 * t['slide'] / max(t['contact'], 1):.1f} % of contact frames"
         )
+    if args.dynamics == "both":
+        on, off = totals["harmon"], totals["harmon-ik"]
+        print(f"with the dynamics filter: {off['seconds'] / on['seconds']:.2f} x the speed of retargeting alone")
     return 0
 
 

@@ -27,7 +27,7 @@ class DynamicsConfig:
         },
     )
     zmp_margin: float = field(
-        default=0.015, metadata={"help": "[m] The planned ZMP keeps this far inside the support polygon's edge."}
+        default=0.03, metadata={"help": "[m] The planned ZMP keeps this far inside the support polygon's edge."}
     )
     preview_s: float = field(
         default=1.6, metadata={"help": "[s] How far ahead the preview controller reads the ZMP reference."}

@@ -5,7 +5,7 @@ heading over the frames the motion itself had the sole down, level, at the heigh
 lowest point on the floor. A swing between two plants keeps the motion's own timing and path,
 lightly smoothed (``SMOOTHING_S``: a retargeted foot can jump centimetres in the frame it lands),
 and bent so that it leaves and reaches the plants exactly: the offsets between the swing's ends
-and the plants fade out over ``BEND_S``.
+and the plants fade out over ``BEND_S``; over ``EASE_S`` at each end it starts and stops at rest.
 """
 
 from __future__ import annotations
@@ -23,6 +23,7 @@ from harmon.robots.soles import lowest_point
 SMOOTHING_S = 0.04  # [s] Gaussian sigma on swing paths in the air: a retargeted touch-down's jolt spread out
 SMOOTH_ABOVE = 0.03  # [m] ... fully once the foot is this far above where it stands
 CLEARANCE = 0.01  # [m] a bend leaves a swinging sole at least this high (or as high as it was)
+EASE_S = 0.1  # [s] a sole leaves and reaches its plant from rest over this much of its swing
 BEND_S = 0.2  # [s] a swing's offset onto its plant fades out over this much of it
 
 Plant = tuple[np.ndarray, np.ndarray]  # (3,) [m] position and (3, 3) level rotation of a planted foot frame
@@ -63,6 +64,21 @@ def _bend(pos: np.ndarray, rot: np.ndarray, weight: np.ndarray, plant: tuple[np.
     rot[:] = axis_angle_to_matrix(weight[:, None] * turn) @ rot
 
 
+def _ease(p: np.ndarray, frames: int, lift: bool) -> None:
+    """In place on a swing ``p`` (F, 3) [m] with its plants at both ends: its first (``lift``) or last
+    ``frames`` steps replaced by a cubic from (to) rest at the plant that joins the swing with its
+    own velocity, so a sole lifts off and lands without sliding."""
+    if frames < 2 or len(p) < 2 * frames + 2:
+        return
+    path = p if lift else p[::-1]
+    start, joint = path[0].copy(), path[frames].copy()
+    speed = path[frames + 1] - path[frames]  # [m per frame] the swing's own step where the cubic joins
+    u = np.arange(1, frames)[:, None] / frames
+    # Hermite: value start at 0 (at rest), value joint and slope ``speed * frames`` at 1
+    path[1:frames] = start + (joint - start) * (3 * u * u - 2 * u**3) + speed * frames * (u**3 - u * u)
+    path[1:frames, 2] = np.maximum(path[1:frames, 2], start[2])  # never below the plant's height
+
+
 def _swing(
     pos: np.ndarray,
     rot: np.ndarray,
@@ -89,6 +105,11 @@ def _swing(
         _bend(p, r, np.r_[1.0, _fade(len(p) - 1, fps)][::-1], after, len(p) - 1)
     drop = np.maximum(sole[lo:hi] - CLEARANCE, 0.0)  # [m] a bend may lower the swinging sole this much
     p[1:-1, 2] = np.maximum(p[1:-1, 2], (own_z - drop)[1:-1])
+    ease = int(round(EASE_S * fps))
+    if before is not None:
+        _ease(p, ease, lift=True)
+    if after is not None:
+        _ease(p, ease, lift=False)
     first = start - lo
     return p[first : first + end - start], r[first : first + end - start]
 
@@ -132,7 +153,7 @@ def foot_paths(
     contact, and their swings bent onto the plants."""
     out_p, out_r = pos.copy(), rot.copy()
     for side, frame in enumerate(robot.spec.foot_frames):
-        out_p[:, side], out_r[:, side] = _one_foot(
+        p, r = _one_foot(
             pos[:, side],
             rot[:, side],
             sole[:, side],
@@ -141,6 +162,10 @@ def foot_paths(
             level_height(robot, frame),
             fps,
         )
+        air = ~contact[:, side]  # a swing never dips lower into the floor than the motion's own did
+        low = lowest_point(robot, frame, p[air], r[air])
+        p[air, 2] += np.maximum(np.minimum(sole[air, side], 0.0) - low, 0.0)
+        out_p[:, side], out_r[:, side] = p, r
     return FootPaths(out_p, out_r)
 
 

@@ -24,7 +24,7 @@ import numpy as np
 from harmon.dynamics.body import Body, body_of
 from harmon.dynamics.chain import evaluate
 from harmon.dynamics.config import DynamicsConfig
-from harmon.dynamics.contacts import detect_contacts
+from harmon.dynamics.contacts import detect_contacts, runs
 from harmon.dynamics.derivatives import derivatives, velocities
 from harmon.dynamics.feet import FootPaths, foot_paths
 from harmon.dynamics.flight import ballistic_correction
@@ -42,7 +42,9 @@ from harmon.types import RobotMotion
 
 log = logging.getLogger(__name__)
 
-REPLANS = 1  # plans on the planned CoM's own ZMP
+REPLANS = 3  # plans on the planned CoM's own ZMP
+BALANCE_S = 0.8  # [s] single support this long is standing on one leg ...
+SHIFT_S = 0.2  # [s] ... and the weight is over the stance foot this long before and after
 EDGE_S = 0.3  # [s] the ZMP errors a motion begins and ends with: medians over this much of each end
 
 
@@ -96,16 +98,37 @@ def _sole_polygon(robot: RobotModel, feet: FootPaths, t: int, sides: np.ndarray,
 Stretch = tuple[np.ndarray, np.ndarray]  # (frames (F,), support polygon (K, 2) [m] shared by them)
 
 
-def support_stretches(robot: RobotModel, feet: FootPaths, schedule: ContactSchedule, margin: float) -> list[Stretch]:
+def balance_support(contact: np.ndarray, fps: float) -> np.ndarray:
+    """(T, 2) bool: the soles whose polygon the ZMP plan uses. Before and after standing on one leg
+    for ``BALANCE_S`` or longer, the double support within ``SHIFT_S`` of it already (still) plans
+    on the stance sole alone: the weight is over the stance foot before the other lifts."""
+    out = contact.copy()
+    single = contact.sum(axis=1) == 1
+    shift = max(1, int(round(SHIFT_S * fps)))
+    for start, end in runs(single):
+        if (end - start) / fps < BALANCE_S:
+            continue
+        stance = contact[start]
+        for span in (range(max(start - shift, 0), start), range(end, min(end + shift, len(contact)))):
+            for t in span:
+                if contact[t].all():
+                    out[t] = stance
+    return out
+
+
+def support_stretches(
+    robot: RobotModel, feet: FootPaths, schedule: ContactSchedule, margin: float, fps: float
+) -> list[Stretch]:
     """The contact frames in stretches of one support polygon each (planted soles do not move), the
-    soles shrunk by ``margin`` [m]."""
-    frames = np.flatnonzero(schedule.contact.any(axis=1))
-    keys = [(tuple(schedule.contact[t]), feet.pos[t, schedule.contact[t]].tobytes()) for t in frames]
+    soles shrunk by ``margin`` [m] (``balance_support`` says which soles count)."""
+    support = balance_support(schedule.contact, fps)
+    frames = np.flatnonzero(support.any(axis=1))
+    keys = [(tuple(support[t]), feet.pos[t, support[t]].tobytes()) for t in frames]
     starts = [0] + [k for k in range(1, len(frames)) if keys[k] != keys[k - 1] or frames[k] != frames[k - 1] + 1]
     out = []
     for a, b in zip(starts, [*starts[1:], len(frames)], strict=True):
         span = frames[a:b]
-        out.append((span, _sole_polygon(robot, feet, int(span[0]), schedule.contact[span[0]], margin)))
+        out.append((span, _sole_polygon(robot, feet, int(span[0]), support[span[0]], margin)))
     return out
 
 
@@ -179,7 +202,7 @@ def filter_motion(
     moved = np.flatnonzero(np.abs(feet.pos - pos).max(axis=(1, 2)) > MOVED)
     q1 = solve_legs(body, q, q[:, :3], feet, moved).q  # the feet first, the pelvis where it was
     com, zmp_xy = _measured_zmp(body, q1, fps)
-    stretches = support_stretches(robot, feet, schedule, config.zmp_margin)
+    stretches = support_stretches(robot, feet, schedule, config.zmp_margin, fps)
     errors = zmp_errors(stretches, zmp_xy)
     q2, reached, error = q1, com, np.zeros((len(q), 2))
     if np.abs(errors).max(initial=0.0) > MOVED or schedule.flight.any():
@@ -188,7 +211,7 @@ def filter_motion(
             moved = zmp_xy + zmp_change(com, target - com, fps)
             errors = zmp_errors(stretches, moved)
             target = planned_com(target, errors, schedule, fps, config)
-        done = realise(body, q1, com, target, feet, schedule)
+        done = realise(body, q1, com, target, feet, schedule, fps)
         q2, reached, error = done.q, done.com, done.foot_error
     joint_pos = body.joint_pos(motion, q2)
     quat = xyzw_to_wxyz(q2[:, 3:7])  # the pelvis may have tilted

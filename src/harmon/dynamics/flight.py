@@ -5,7 +5,7 @@ take-off frame's CoM and reaches the landing frame's (constant horizontal veloci
 vertically), so take-off and landing stay where and when the motion has them. The arc's velocity
 at take-off and landing generally differs from the motion's; the difference is taken up over
 ``BLEND_S`` of stance before take-off (a push-off) and after landing (an absorption) by a cubic
-that starts and ends at zero with zero slope at its far end and the arc's slope at the flight.
+that starts and ends at zero, flat at its far end, whose step next to the flight matches the arc's.
 """
 
 from __future__ import annotations
@@ -28,12 +28,13 @@ def _arc(com: np.ndarray, a: int, b: int, fps: float) -> np.ndarray:
 
 
 def _blend(slope: np.ndarray, frames: int, fps: float, before: bool) -> np.ndarray:
-    """(frames, 3) [m] a cubic over ``frames`` that is 0 at both ends, has ``slope`` (3,) [m/s] at the
-    flight's side and 0 at the other (``before``: the flight follows)."""
-    width = frames / fps  # [s]
+    """(frames, 3) [m] a cubic over ``frames`` that is 0 at both ends and flat at the far one, scaled so
+    that its last step into the flight (its first out of it) is ``slope`` (3,) [m/s] (``before``: the
+    flight follows)."""
     s = np.arange(frames) / frames if before else np.arange(1, frames + 1) / frames
-    shape = s * s * (s - 1.0) if before else s * (1.0 - s) ** 2  # d/ds = 1 at the flight's end
-    return width * np.outer(shape, slope)
+    shape = s * s * (s - 1.0) if before else s * (1.0 - s) ** 2
+    step = -shape[-1] if before else shape[0]  # the cubic's step next to the flight, per unit
+    return np.outer(shape / max(step, 1e-9), slope / fps)
 
 
 def ballistic_correction(com: np.ndarray, flight: np.ndarray, fps: float) -> np.ndarray:

@@ -25,7 +25,7 @@ ITERATIONS = 2  # Gauss-Newton steps at most
 TOLERANCE = 1e-4  # [m] or [rad]: every foot this close to its target ends the iteration
 DAMPING = 1e-4  # Levenberg-Marquardt damping on the leg systems [m^2]
 MAX_STEP = 0.2  # [rad] largest joint step of one iteration (a straight knee makes the Jacobian singular)
-ROTATION_WEIGHT = 0.1  # [m/rad] a leg that cannot reach both gives up 1 rad of the foot's orientation for 10 cm
+ROTATION_WEIGHT = 0.3  # [m/rad] a leg that cannot reach both gives up 1 rad of the foot's orientation for 30 cm
 HELD = 1e6  # damping that holds a joint resting on a limit
 
 
@@ -86,6 +86,15 @@ class LegSolution:
     moments: np.ndarray  # (F, 3) [kg m] the legs' mass moments (``leg_mass_moments``) on the frames solved
 
 
+def _cost_of(error: np.ndarray, weight: np.ndarray) -> np.ndarray:
+    return np.sum((error * weight) ** 2, axis=1)
+
+
+def _cost(state: ChainState, pos: np.ndarray, rot: np.ndarray, weight: np.ndarray) -> np.ndarray:
+    """(F,) weighed squared error of the chain's tip against its targets."""
+    return _cost_of(_error(state, pos, rot), weight)
+
+
 def _solve_chain(
     chain: Chain, sub: np.ndarray, pos: np.ndarray, rot: np.ndarray, weight: np.ndarray = FOOT
 ) -> ChainState:
@@ -102,8 +111,14 @@ def _solve_chain(
             break
         active, error = active[going], error[going]
         part = part if going.all() else part.take(going)
-        sub[np.ix_(active, chain.q_index)] = _step(chain, part, sub[np.ix_(active, chain.q_index)], error, weight)
+        before = sub[np.ix_(active, chain.q_index)]
+        after = _step(chain, part, before, error, weight)
+        sub[np.ix_(active, chain.q_index)] = after
         part = evaluate(chain, sub[active])
+        worse = _cost(part, pos[active], rot[active], weight) > _cost_of(error, weight)
+        if worse.any():  # a step that overshoots (a knee swung through straight) goes half as far
+            sub[np.ix_(active[worse], chain.q_index)] = 0.5 * (before[worse] + after[worse])
+            part = evaluate(chain, sub[active])
         tip_pos[active], body_com[active] = part.tip_pos, part.body_com
     return ChainState(state.joint_pos, state.joint_axis, tip_pos, state.tip_rot, body_com)
 

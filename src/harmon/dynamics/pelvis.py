@@ -7,8 +7,9 @@ angle the stance leg would lean (``lateral shift / leg length``, at most ``TILT_
 keeps its angle to the pelvis (a humanoid's hips turn inwards only a few degrees; the GR1's 5°)
 and the ankle takes up the lean, while the waist turns back so that the torso, the arms and the
 head keep their orientation in the world. The legs are solved again for the planned feet. Where a
-leg still cannot follow (a joint limit), the pelvis gives up what the planted foot would miss: a
-foot on the floor never slides for the sake of the CoM.
+leg still cannot follow (a joint limit, a straight knee), the pelvis gives up what the planted foot
+would miss sideways and lowers, smoothly, by what it misses in height: a foot on the floor never
+slides or lifts for the sake of the CoM.
 """
 
 from __future__ import annotations
@@ -17,6 +18,7 @@ from dataclasses import dataclass
 
 import numpy as np
 import pinocchio as pin
+from scipy.ndimage import gaussian_filter1d, maximum_filter1d
 
 from harmon.dynamics.body import Body
 from harmon.dynamics.feet import FootPaths
@@ -28,6 +30,7 @@ MOVED = 1e-5  # [m] a CoM this close to its target is left as it is
 PASSES = 2  # pelvis shifts: from the CoM's sensitivity, then from the CoM reached
 MISSED = 0.002  # [m] a planted foot missing its plant by more makes the pelvis give way
 TILT_LIMIT = 0.15  # [rad] largest sideways tilt of the pelvis
+DIP_S = 0.15  # [s] the pelvis lowers for a short leg over this much before and after
 
 
 @dataclass(frozen=True)
@@ -93,8 +96,25 @@ def _attempt(
     return sub, centres_of_mass(body, sub), miss
 
 
+def _dip(frames: np.ndarray, short: np.ndarray, n: int, fps: float) -> np.ndarray:
+    """(F,) [m] how far to lower the pelvis on ``frames`` where planted feet stay ``short`` (F,) [m]
+    above their plants: the largest shortfall within ``DIP_S``, smoothed, so the pelvis sinks and
+    rises again without a jolt."""
+    full = np.zeros(n)
+    full[frames] = np.maximum(short, 0.0)
+    width = max(1, int(round(DIP_S * fps)))
+    full = gaussian_filter1d(maximum_filter1d(full, 2 * width + 1), width / 2.0)
+    return full[frames]
+
+
 def realise(
-    body: Body, q: np.ndarray, com: np.ndarray, target: np.ndarray, feet: FootPaths, schedule: ContactSchedule
+    body: Body,
+    q: np.ndarray,
+    com: np.ndarray,
+    target: np.ndarray,
+    feet: FootPaths,
+    schedule: ContactSchedule,
+    fps: float,
 ) -> Realised:
     """Configurations from ``q`` (T, nq) whose CoM (now ``com``, (T, 3)) follows ``target`` (T, 3) with
     the feet at ``feet`` (module doc)."""
@@ -107,12 +127,13 @@ def realise(
     shift, sub, reached = np.zeros((len(frames), 3)), base, com[frames]
     for _ in range(PASSES):
         shift = shift + np.linalg.solve(follow, (target[frames] - reached)[..., None])[..., 0]
-        sub, reached, miss = _attempt(body, sub, base, shift, _carried(feet, frames, shift, schedule.flight), torso)
+        sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, schedule.flight), torso)
     planted = np.where(schedule.contact[frames, :, None], miss, 0.0)  # (F, 2, 3)
     worst = np.take_along_axis(planted, np.argmax(np.linalg.norm(planted, axis=2), axis=1)[:, None, None], 1)[:, 0]
     if np.any(np.linalg.norm(worst, axis=1) > MISSED):
-        shift[:, :2] -= worst[:, :2]  # the pelvis gives up what a planted foot would miss
-        sub, reached, miss = _attempt(body, sub, base, shift, _carried(feet, frames, shift, schedule.flight), torso)
+        shift[:, :2] -= worst[:, :2]  # the pelvis gives up what a planted foot would miss ...
+        shift[:, 2] -= _dip(frames, planted[:, :, 2].max(axis=1), len(q), fps)  # ... and lowers where a leg is short
+        sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, schedule.flight), torso)
     out_q, out_com, error = q.copy(), com.copy(), np.zeros((len(q), 2))
     out_q[frames], out_com[frames], error[frames] = sub, reached, np.linalg.norm(miss, axis=2)
     return Realised(out_q, out_com, error)

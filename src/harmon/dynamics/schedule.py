@@ -10,6 +10,7 @@ There, and wherever the stance foot changes with less than ``MIN_DOUBLE_SUPPORT`
 support, the soles next to the change are put down, as long as the motion holds them close to
 where they stand (within ``TOUCH_HEIGHT`` of the floor and ``TOUCH_DISTANCE`` of their plant, slower
 than ``TOUCH_SPEED``): the arriving sole lands a little earlier, the leaving one lifts a little later.
+Frames left with no sole down are flights too: nothing holds the body up there.
 """
 
 from __future__ import annotations
@@ -131,6 +132,7 @@ def plan_schedule(
         if float(np.mean(com_acc_z[start:end])) < -FLIGHT_ACCEL:
             flight[start:end] = True
     _double_support(contact, flight, feet, max(1, int(round(MIN_DOUBLE_SUPPORT * fps))))
+    flight |= ~contact.any(axis=1)  # nothing holds the body up: it flies, whatever the motion says
     return ContactSchedule(contact=contact, flight=flight, added=contact & ~original)
 
 

@@ -1,0 +1,83 @@
+"""The dynamics filter on motions whose fix is known: standing is left alone, the weight goes over the
+stance foot on one leg (upper body unchanged), a hop becomes ballistic, ``--dynamics off`` is off."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from harmon.dynamics import DynamicsConfig, filter_result
+from harmon.dynamics.filter import filter_motion
+from harmon.errors import InputError
+from harmon.geometry import smoothstep
+from harmon.quality.dynamics import dynamics_quality
+from harmon.quality.sample import MotionSample
+from tests.dynamics_motions import LIFTED, held, moving, pose
+
+UPPER = ("waist", "head", "left_arm", "right_arm")
+
+
+def _left_only(motion) -> np.ndarray:
+    stance = np.zeros((motion.num_frames, 2), dtype=bool)
+    stance[:, 0] = True
+    return stance
+
+
+def _quality(robot, motion):
+    return dynamics_quality(MotionSample.of(motion, robot))
+
+
+def test_standing_still_is_left_as_it_is(robot):
+    motion = held(robot, robot.neutral_joint_pos())
+    filtered = filter_motion(motion, robot, np.ones((motion.num_frames, 2), dtype=bool))
+    assert np.abs(filtered.shift).max() < 1e-9
+    assert np.abs(filtered.motion.joint_pos - motion.joint_pos).max() < 1e-9
+
+
+def test_on_one_leg_the_weight_goes_over_the_stance_foot(robot):
+    motion = held(robot, pose(robot, **LIFTED))  # the CoM 6.6 cm beside the stance sole
+    before = _quality(robot, motion)
+    filtered = filter_motion(motion, robot, _left_only(motion))
+    after = _quality(robot, filtered.motion)
+    assert before.com_over_stance_share == 0.0 and before.zmp_outside_share == 1.0
+    assert after.com_over_stance_share == 1.0 and after.zmp_outside_share == 0.0
+    assert after.external_force_mean_pct < 0.5
+    # the stance foot stays where it was (within 1 cm), the arms and head keep their joints
+    feet = MotionSample.of(filtered.motion, robot).corners[:, 0].mean(axis=1)
+    assert np.abs(feet - MotionSample.of(motion, robot).corners[:, 0].mean(axis=1)).max() < 0.01
+    arms = robot.indices([j for g in UPPER[1:] for j in robot.spec.groups[g]])
+    assert np.abs(filtered.motion.joint_pos[:, arms] - motion.joint_pos[:, arms]).max() < 1e-12
+
+
+def test_a_hop_that_floats_becomes_ballistic(robot):
+    start = held(robot, robot.neutral_joint_pos(), frames=60).root_pos
+    t = np.arange(60)
+    lift = 0.06 * (smoothstep((t - 20) / 6.0) - smoothstep((t - 26) / 6.0))  # up 6 cm and down in 0.4 s
+    motion = moving(robot, robot.neutral_joint_pos(), start + np.outer(lift, [0.0, 0.0, 1.0]))
+    both = np.zeros((60, 2), dtype=bool)
+    before = _quality(robot, motion)
+    filtered = filter_motion(motion, robot, both)
+    after = _quality(robot, filtered.motion)
+    assert before.flight_frames > 3 and before.flight_ballistic_error_cm > 1.0
+    assert filtered.schedule.flight.any()
+    assert after.flight_ballistic_error_cm < 0.3
+    assert np.allclose(filtered.motion.root_pos[:15], motion.root_pos[:15])  # long before take-off: as it was
+
+
+def test_off_leaves_the_motion_and_says_so(robot):
+    from tests.quality_motions import standing
+
+    result, _ = standing()
+    off = filter_result(result, robot, DynamicsConfig(dynamics="off"))
+    assert off.motion is result.motion
+    assert off.report["dynamics"]["config"]["dynamics"] == "off"
+    on = filter_result(result, robot)
+    assert on.report["dynamics"]["pelvis_shift_max_cm"] < 1.0  # standing: hardly anything to do
+    assert on.targets.stance["left"].all() and on.motion.num_frames == result.motion.num_frames
+
+
+def test_bad_options_are_refused_with_the_option_named():
+    with pytest.raises(InputError, match="--dynamics"):
+        DynamicsConfig(dynamics="maybe")  # type: ignore[arg-type]
+    with pytest.raises(InputError, match="zmp_margin"):
+        DynamicsConfig(zmp_margin=0.2)
