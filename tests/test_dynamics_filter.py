@@ -15,6 +15,7 @@ from harmon.quality.sample import MotionSample
 from tests.dynamics_motions import LIFTED, held, moving, pose
 
 UPPER = ("waist", "head", "left_arm", "right_arm")
+BENT = {"hip_pitch_joint": -0.26, "knee_pitch_joint": 0.52, "ankle_pitch_joint": -0.26}  # [rad]
 
 
 def _left_only(motion) -> np.ndarray:
@@ -50,10 +51,12 @@ def test_on_one_leg_the_weight_goes_over_the_stance_foot(robot):
 
 
 def test_a_hop_that_floats_becomes_ballistic(robot):
-    start = held(robot, robot.neutral_joint_pos(), frames=60).root_pos
+    knees = {f"{s}_{j}": v for s in ("left", "right") for j, v in BENT.items()}  # a straight knee cannot crouch
+    bent = pose(robot, **knees)
+    start = held(robot, bent, frames=60).root_pos
     t = np.arange(60)
     lift = 0.06 * (smoothstep((t - 20) / 6.0) - smoothstep((t - 26) / 6.0))  # up 6 cm and down in 0.4 s
-    motion = moving(robot, robot.neutral_joint_pos(), start + np.outer(lift, [0.0, 0.0, 1.0]))
+    motion = moving(robot, bent, start + np.outer(lift, [0.0, 0.0, 1.0]))
     both = np.zeros((60, 2), dtype=bool)
     before = _quality(robot, motion)
     filtered = filter_motion(motion, robot, both)
@@ -81,3 +84,14 @@ def test_bad_options_are_refused_with_the_option_named():
         DynamicsConfig(dynamics="maybe")  # type: ignore[arg-type]
     with pytest.raises(InputError, match="zmp_margin"):
         DynamicsConfig(zmp_margin=0.2)
+
+
+def test_a_motion_the_legs_cannot_follow_is_left_as_it_was_and_said_so(robot):
+    start = held(robot, robot.neutral_joint_pos(), frames=60).root_pos  # straight knees: no crouch to push off
+    t = np.arange(60)
+    lift = 0.06 * (smoothstep((t - 20) / 6.0) - smoothstep((t - 26) / 6.0))
+    motion = moving(robot, robot.neutral_joint_pos(), start + np.outer(lift, [0.0, 0.0, 1.0]))
+    filtered = filter_motion(motion, robot, np.zeros((60, 2), dtype=bool))
+    assert "sink into the floor" in filtered.skipped
+    assert filtered.motion is motion
+    assert filtered.summary()["applied"] is False

@@ -43,6 +43,10 @@ def filter_result(result: RetargetResult, robot: RobotModel, config: DynamicsCon
     start = time.perf_counter()
     filtered = filter_motion(result.motion, robot, stance, config)
     seconds = time.perf_counter() - start
+    report = {**result.report, "dynamics": {**filtered.summary(), "seconds": seconds, "config": config.as_dict()}}
+    if filtered.skipped:
+        note = f"the dynamics filter left the motion as it was: {filtered.skipped} (its steps need moving feet)"
+        return replace(result, report=report, notes=(*result.notes, note))
     positions = dict(result.targets.positions)
     for name in CARRIED_TASKS:
         if name in positions:
@@ -52,7 +56,6 @@ def filter_result(result: RetargetResult, robot: RobotModel, config: DynamicsCon
             positions[ankle] = filtered.feet.pos[:, side].copy()
     stance_now = {"left": filtered.schedule.contact[:, 0].copy(), "right": filtered.schedule.contact[:, 1].copy()}
     targets = replace(result.targets, positions=positions, stance=stance_now)
-    report = {**result.report, "dynamics": {**filtered.summary(), "seconds": seconds, "config": config.as_dict()}}
     # q0 None: a re-solve converges at frame 0 from the filtered motion's own pose
     return replace(result, motion=filtered.motion, targets=targets, report=report, q0=None)
 

@@ -65,9 +65,10 @@ def _bend(pos: np.ndarray, rot: np.ndarray, weight: np.ndarray, plant: tuple[np.
 
 
 def _ease(p: np.ndarray, frames: int, lift: bool) -> None:
-    """In place on a swing ``p`` (F, 3) [m] with its plants at both ends: its first (``lift``) or last
-    ``frames`` steps replaced by a cubic from (to) rest at the plant that joins the swing with its
-    own velocity, so a sole lifts off and lands without sliding."""
+    """In place on a swing ``p`` (F, 3) [m] with its plants at both ends: the horizontal path of its
+    first (``lift``) or last ``frames`` steps replaced by a cubic from (to) rest at the plant that
+    joins the swing with its own velocity, so a sole rises before it moves and lands without sliding
+    (its height keeps the swing's own path)."""
     if frames < 2 or len(p) < 2 * frames + 2:
         return
     path = p if lift else p[::-1]
@@ -75,8 +76,8 @@ def _ease(p: np.ndarray, frames: int, lift: bool) -> None:
     speed = path[frames + 1] - path[frames]  # [m per frame] the swing's own step where the cubic joins
     u = np.arange(1, frames)[:, None] / frames
     # Hermite: value start at 0 (at rest), value joint and slope ``speed * frames`` at 1
-    path[1:frames] = start + (joint - start) * (3 * u * u - 2 * u**3) + speed * frames * (u**3 - u * u)
-    path[1:frames, 2] = np.maximum(path[1:frames, 2], start[2])  # never below the plant's height
+    cubic = start + (joint - start) * (3 * u * u - 2 * u**3) + speed * frames * (u**3 - u * u)
+    path[1:frames, :2] = cubic[:, :2]
 
 
 def _swing(
@@ -162,9 +163,9 @@ def foot_paths(
             level_height(robot, frame),
             fps,
         )
-        air = ~contact[:, side]  # a swing never dips lower into the floor than the motion's own did
+        air = ~contact[:, side]  # a swing keeps CLEARANCE over the floor, or the height it had
         low = lowest_point(robot, frame, p[air], r[air])
-        p[air, 2] += np.maximum(np.minimum(sole[air, side], 0.0) - low, 0.0)
+        p[air, 2] += np.maximum(np.minimum(sole[air, side], CLEARANCE) - low, 0.0)
         out_p[:, side], out_r[:, side] = p, r
     return FootPaths(out_p, out_r)
 

@@ -43,6 +43,11 @@ from harmon.types import RobotMotion
 log = logging.getLogger(__name__)
 
 REPLANS = 3  # plans on the planned CoM's own ZMP
+FLOOR = 0.005  # [m] a sole this low is on the floor ...
+SLIDING = 0.3  # [m/s] ... and slides faster than this (``harmon.quality.feet``)
+SINKING = 0.01  # [m] a sole this far below the floor sinks into it
+HARM = 0.05  # [-] a filtered motion with 5 % more of either is left as it was
+ZMP_REACH = 1.0  # [m] the longest ZMP error the CoM is asked to remove
 BALANCE_S = 0.8  # [s] single support this long is standing on one leg ...
 SHIFT_S = 0.2  # [s] ... and the weight is over the stance foot this long before and after
 EDGE_S = 0.3  # [s] the ZMP errors a motion begins and ends with: medians over this much of each end
@@ -57,10 +62,13 @@ class Filtered:
     com_after: np.ndarray  # (T, 3) [m]
     foot_error: np.ndarray  # (T, 2) [m] planned feet the legs could not reach
     feet: FootPaths  # the planned feet
+    skipped: str = ""  # why the motion was left as it was ("" when filtered)
 
     def summary(self) -> dict:
         moved = np.linalg.norm(self.shift, axis=1)
         return {
+            "applied": not self.skipped,
+            "left_as_it_was": self.skipped or None,
             "pelvis_shift_max_cm": float(100 * moved.max(initial=0.0)),
             "pelvis_shift_mean_cm": float(100 * moved.mean()) if len(moved) else 0.0,
             "double_support_frames": self.schedule.double_support_frames(),
@@ -133,11 +141,13 @@ def support_stretches(
 
 
 def zmp_errors(stretches: list[Stretch], zmp_xy: np.ndarray) -> np.ndarray:
-    """(T, 2) [m] from the ZMP (T, 2) to the nearest point of each frame's support polygon (0 in flight)."""
+    """(T, 2) [m] from the ZMP (T, 2) to the nearest point of each frame's support polygon (0 in flight),
+    at most ``ZMP_REACH`` long: a ZMP further out says the contacts are wrong, not the CoM."""
     errors = np.zeros_like(zmp_xy)
     for span, polygon in stretches:
         errors[span] = project_many(zmp_xy[span], polygon) - zmp_xy[span]
-    return errors
+    size = np.linalg.norm(errors, axis=1, keepdims=True)
+    return errors * np.minimum(1.0, ZMP_REACH / np.maximum(size, 1e-12))
 
 
 def _padded(errors: np.ndarray, frames: int, edge: int) -> np.ndarray:
@@ -165,12 +175,17 @@ def planned_com(
     return planned + ballistic_correction(planned, schedule.flight, fps)
 
 
-def zmp_change(com: np.ndarray, change: np.ndarray, fps: float) -> np.ndarray:
-    """(T, 2) [m] how the ZMP moves when the CoM path ``com`` (T, 3) moves by ``change`` (T, 3) and the
-    rest of the motion's momentum stays: the cart-table ZMP ``c - c_z c'' / (g + c_z'')`` linearised."""
+def zmp_lever(com: np.ndarray, fps: float) -> np.ndarray:
+    """(T, 1) [s^2] ``c_z / (g + c_z'')`` of the CoM path (T, 3): how far the ZMP moves per m/s^2."""
     acc = derivatives(com, fps)[1]
-    scale = com[:, 2:3] / np.maximum(GRAVITY + acc[:, 2:3], 0.1 * GRAVITY)
-    return change[:, :2] - scale * derivatives(change, fps)[1][:, :2]
+    return com[:, 2:3] / np.maximum(GRAVITY + acc[:, 2:3], 0.1 * GRAVITY)
+
+
+def zmp_change(lever: np.ndarray, change: np.ndarray, fps: float) -> np.ndarray:
+    """(T, 2) [m] how the ZMP moves when the CoM path moves by ``change`` (T, 3) and the rest of the
+    motion's momentum stays: the cart-table ZMP ``c - c_z c'' / (g + c_z'')`` linearised, with the
+    path's ``lever`` (``zmp_lever``)."""
+    return change[:, :2] - lever * derivatives(change, fps)[1][:, :2]
 
 
 def _measured_zmp(body: Body, q: np.ndarray, fps: float) -> tuple[np.ndarray, np.ndarray]:
@@ -207,17 +222,43 @@ def filter_motion(
     q2, reached, error = q1, com, np.zeros((len(q), 2))
     if np.abs(errors).max(initial=0.0) > MOVED or schedule.flight.any():
         target = planned_com(com, errors, schedule, fps, config)
+        lever = zmp_lever(com, fps)
         for _ in range(REPLANS):  # the ZMP of the planned CoM, measured as the derivatives measure it
-            moved = zmp_xy + zmp_change(com, target - com, fps)
+            moved = zmp_xy + zmp_change(lever, target - com, fps)
             errors = zmp_errors(stretches, moved)
             target = planned_com(target, errors, schedule, fps, config)
         done = realise(body, q1, com, target, feet, schedule, fps)
         q2, reached, error = done.q, done.com, done.foot_error
+    harm = foot_harm(robot, body, (height, speed), q2, fps)
+    if harm:
+        log.info("dynamics filter: motion left as it was (%s)", harm)
+        return Filtered(motion, schedule, np.zeros((len(q), 3)), com, com, np.zeros((len(q), 2)), feet, harm)
     joint_pos = body.joint_pos(motion, q2)
     quat = xyzw_to_wxyz(q2[:, 3:7])  # the pelvis may have tilted
     out = robot.make_motion(fps, joint_pos, q2[:, :3], quat, text=motion.text, source=motion.source)
     log.debug("dynamics filter: pelvis moved by up to %.1f cm", 100 * np.abs(q2[:, :3] - q[:, :3]).max())
     return Filtered(out, schedule, q2[:, :3] - q[:, :3], com, reached, error, feet)
+
+
+def _foot_faults(height: np.ndarray, speed: np.ndarray) -> tuple[float, float]:
+    """Shares of foot-frames with a sole sliding on the floor (within 5 mm, faster than 0.3 m/s) and
+    of frames with a sole more than 1 cm into it (the feet metrics of ``harmon check``)."""
+    sliding = (height < FLOOR) & (speed > SLIDING)
+    return float(sliding.mean()), float(np.mean(height.min(axis=1) < -SINKING))
+
+
+def foot_harm(robot: RobotModel, body: Body, soles: tuple[np.ndarray, np.ndarray], q: np.ndarray, fps: float) -> str:
+    """Why the filtered configurations (T, nq) would be worse for the feet than the motion with the
+    sole heights and speeds ``soles`` ((T, 2) each), or "" if they are not: the filter keeps a motion
+    whose steps it cannot make consistent as it was rather than make its soles slide or sink."""
+    pos, rot = foot_placements(body, q)
+    before = _foot_faults(*soles)
+    after = _foot_faults(*_soles(robot, pos, rot, fps))
+    if after[0] > before[0] + HARM:
+        return f"soles would slide on {100 * after[0]:.0f} % of foot-frames instead of {100 * before[0]:.0f} %"
+    if after[1] > before[1] + HARM:
+        return f"soles would sink into the floor on {100 * after[1]:.0f} % of frames instead of {100 * before[1]:.0f} %"
+    return ""
 
 
 __all__ = ["Filtered", "filter_motion", "planned_com", "support_stretches", "zmp_errors"]

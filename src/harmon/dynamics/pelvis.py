@@ -6,7 +6,9 @@ first shift reached. Sideways the pelvis also tilts, the side away from the shif
 angle the stance leg would lean (``lateral shift / leg length``, at most ``TILT_LIMIT``): the leg
 keeps its angle to the pelvis (a humanoid's hips turn inwards only a few degrees; the GR1's 5°)
 and the ankle takes up the lean, while the waist turns back so that the torso, the arms and the
-head keep their orientation in the world. The legs are solved again for the planned feet. Where a
+head keep their orientation in the world. The legs are solved again for the planned feet (in a
+flight the feet go along with the pelvis); a swinging leg that cannot reach its planned foot keeps
+the motion's joints. Where a
 leg still cannot follow (a joint limit, a straight knee), the pelvis gives up what the planted foot
 would miss sideways and lowers, smoothly, by what it misses in height: a foot on the floor never
 slides or lifts for the sake of the CoM.
@@ -29,6 +31,7 @@ from harmon.geometry import axis_angle_to_matrix, matrix_heading, matrix_to_quat
 MOVED = 1e-5  # [m] a CoM this close to its target is left as it is
 PASSES = 2  # pelvis shifts: from the CoM's sensitivity, then from the CoM reached
 MISSED = 0.002  # [m] a planted foot missing its plant by more makes the pelvis give way
+LOST = 0.01  # [m] a swinging foot missing its path by more keeps the motion's leg
 TILT_LIMIT = 0.15  # [rad] largest sideways tilt of the pelvis
 DIP_S = 0.15  # [s] the pelvis lowers for a short leg over this much before and after
 
@@ -69,14 +72,13 @@ def moved(body: Body, q: np.ndarray, shift: np.ndarray) -> np.ndarray:
 
 
 def _carried(
-    feet: FootPaths, frames: np.ndarray, shift: np.ndarray, flight: np.ndarray
+    feet: FootPaths, frames: np.ndarray, shift: np.ndarray, carry: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
-    """(F, 2, 3), (F, 2, 3, 3) the planned feet on ``frames``; in flight they move with the pelvis
-    (never lower than planned)."""
+    """(F, 2, 3), (F, 2, 3, 3) the planned feet on ``frames``, moved along with the pelvis by ``carry``
+    (T, 2) (never lower than planned)."""
     pos, rot = feet.pos[frames].copy(), feet.rot[frames]
-    air = flight[frames]
-    pos[air] += shift[air, None, :]
-    pos[air, :, 2] = np.maximum(pos[air, :, 2], feet.pos[frames][air, :, 2])
+    pos += carry[frames][:, :, None] * shift[:, None, :]
+    pos[..., 2] = np.maximum(pos[..., 2], feet.pos[frames][..., 2])
     return pos, rot
 
 
@@ -124,19 +126,40 @@ def realise(
     base, follow = q[frames], com_sensitivity(body, q[frames])
     follow[schedule.flight[frames]] = np.eye(3)
     torso = torso_rotations(body, base)
+    carry = np.repeat(schedule.flight[:, None], 2, axis=1).astype(float)  # in a flight the feet go along
     shift, sub, reached = np.zeros((len(frames), 3)), base, com[frames]
     for _ in range(PASSES):
         shift = shift + np.linalg.solve(follow, (target[frames] - reached)[..., None])[..., 0]
-        sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, schedule.flight), torso)
+        sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, carry), torso)
     planted = np.where(schedule.contact[frames, :, None], miss, 0.0)  # (F, 2, 3)
     worst = np.take_along_axis(planted, np.argmax(np.linalg.norm(planted, axis=2), axis=1)[:, None, None], 1)[:, 0]
     if np.any(np.linalg.norm(worst, axis=1) > MISSED):
         shift[:, :2] -= worst[:, :2]  # the pelvis gives up what a planted foot would miss ...
         shift[:, 2] -= _dip(frames, planted[:, :, 2].max(axis=1), len(q), fps)  # ... and lowers where a leg is short
-        sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, schedule.flight), torso)
+        sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, carry), torso)
+    sub, kept, miss = _keep_lost_swings(body, sub, base, miss, ~schedule.contact[frames])
+    reached = reached if kept is None else kept
     out_q, out_com, error = q.copy(), com.copy(), np.zeros((len(q), 2))
     out_q[frames], out_com[frames], error[frames] = sub, reached, np.linalg.norm(miss, axis=2)
     return Realised(out_q, out_com, error)
+
+
+def _keep_lost_swings(
+    body: Body, sub: np.ndarray, base: np.ndarray, miss: np.ndarray, swinging: np.ndarray
+) -> tuple[np.ndarray, np.ndarray | None, np.ndarray]:
+    """A swinging leg that cannot reach its planned foot (out by more than ``LOST``) keeps its joints
+    from ``base``: its foot goes along with the pelvis instead of wherever the solver gave up (into
+    the floor, behind a straight knee). Returns the configurations, their CoM (None: unchanged) and
+    the feet's miss."""
+    lost = swinging & (np.linalg.norm(miss, axis=2) > LOST)  # (F, 2)
+    if not lost.any():
+        return sub, None, miss
+    sub = sub.copy()
+    for side, chain in enumerate(legs_of(body).chains):
+        rows = np.flatnonzero(lost[:, side])
+        sub[np.ix_(rows, chain.q_index)] = base[np.ix_(rows, chain.q_index)]
+    miss = np.where(lost[:, :, None], 0.0, miss)  # the plan gave way there: no longer a miss of the plan
+    return sub, centres_of_mass(body, sub), miss
 
 
 __all__ = ["MISSED", "MOVED", "PASSES", "TILT_LIMIT", "Realised", "centres_of_mass", "moved", "realise"]

@@ -23,6 +23,7 @@ from functools import lru_cache
 
 import numpy as np
 from scipy.linalg import solve_discrete_are
+from scipy.signal import lfilter, ss2tf
 
 GRAVITY = 9.81  # [m/s^2]
 
@@ -39,6 +40,10 @@ class PreviewGains:
     g_i: float  # integral gain on the summed ZMP error
     g_x: np.ndarray  # (3,) state feedback
     g_p: np.ndarray  # (N,) gains on the reference 1..N samples ahead
+    # the closed loop as transfer functions from the reference and from the preview term to the
+    # CoM's position, velocity and acceleration: numerators (2, 3, 5), denominator (5,)
+    num: np.ndarray
+    den: np.ndarray
 
 
 @lru_cache(maxsize=64)
@@ -68,34 +73,52 @@ def preview_gains(dt: float, z_c: float, preview: int, q: float = 1.0, r: float 
     for j in range(1, preview):
         g_p[j] = float((bb.T @ x)[0]) / s
         x = closed.T @ x
-    return PreviewGains(dt=dt, z_c=z_c, a=a, b=b, c=c, g_i=float(k[0]), g_x=k[1:].copy(), g_p=g_p)
+    num, den = _closed_loop(a, b, c, float(k[0]), k[1:])
+    return PreviewGains(dt=dt, z_c=z_c, a=a, b=b, c=c, g_i=float(k[0]), g_x=k[1:].copy(), g_p=g_p, num=num, den=den)
+
+
+def _closed_loop(
+    a: np.ndarray, b: np.ndarray, c: np.ndarray, g_i: float, g_x: np.ndarray
+) -> tuple[np.ndarray, np.ndarray]:
+    """The controlled cart as transfer functions. With ``s`` the ZMP errors summed before sample k,
+    the state ``(x, s)`` evolves by ``M`` under the inputs (reference, preview term) through ``N``:
+    ``x' = (A - B (g_i c + g_x)) x - B g_i s + B g_i p_ref - B preview``, ``s' = s + c x - p_ref``."""
+    m = np.zeros((4, 4))
+    m[:3, :3] = a - np.outer(b, g_i * c + g_x)
+    m[:3, 3] = -b * g_i
+    m[3, :3] = c
+    m[3, 3] = 1.0
+    n = np.zeros((4, 2))
+    n[:3, 0] = b * g_i
+    n[:3, 1] = -b
+    n[3, 0] = -1.0
+    out = np.eye(4)[:3]  # position, velocity, acceleration
+    nums = [ss2tf(m, n, out, np.zeros((3, 2)), input=i)[0] for i in range(2)]
+    den = ss2tf(m, n, out, np.zeros((3, 2)), input=0)[1]
+    return np.stack(nums), den
 
 
 def track(gains: PreviewGains, reference: np.ndarray, start: np.ndarray | None = None) -> np.ndarray:
     """(T, D, 3) CoM states ``(c, c', c'')`` tracking the ZMP ``reference`` (T, D) [m], one axis per
-    column; ``start`` (D,) is the initial CoM (default the first reference), at rest."""
+    column, from rest at ``start`` (D,) (default the first reference).
+
+    The loop runs as linear filters (``scipy.signal.lfilter``) on the deviation from ``start``; the
+    preview term of every sample, ``sum_j G_p[j] p_ref[k + j]``, is one correlation."""
     ref = np.asarray(reference, dtype=float)
     if ref.ndim == 1:
         ref = ref[:, None]
     n, dims = ref.shape
-    depth = len(gains.g_p)
-    ahead = np.concatenate([ref[1:], np.repeat(ref[-1:], depth, axis=0)])  # the last value held beyond the end
-    # the preview term of every sample at once: sum_j G_p[j] p_ref[k + j], j = 1..N
-    preview = np.stack([np.correlate(ahead[:, d], gains.g_p, mode="valid")[:n] for d in range(dims)], axis=1)
-    a, b, c = gains.a, gains.b, gains.c
-    out = np.empty((n, dims, 3))
     first = ref[0] if start is None else np.asarray(start, dtype=float)
-    for d in range(dims):  # plain floats: a few hundred steps of a 3-state recurrence
-        x0, x1, x2, summed = float(first[d]), 0.0, 0.0, 0.0
-        for k in range(n):
-            out[k, d] = (x0, x1, x2)
-            summed += c[0] * x0 + c[2] * x2 - ref[k, d]
-            u = -gains.g_i * summed - (gains.g_x[0] * x0 + gains.g_x[1] * x1 + gains.g_x[2] * x2) - preview[k, d]
-            x0, x1, x2 = (
-                x0 + a[0, 1] * x1 + a[0, 2] * x2 + b[0] * u,
-                x1 + a[1, 2] * x2 + b[1] * u,
-                x2 + b[2] * u,
-            )
+    dev = ref - first
+    depth = len(gains.g_p)
+    ahead = np.concatenate([dev[1:], np.repeat(dev[-1:], depth, axis=0)])  # the last value held beyond the end
+    preview = np.stack([np.correlate(ahead[:, d], gains.g_p, mode="valid")[:n] for d in range(dims)], axis=1)
+    out = np.empty((n, dims, 3))
+    for k in range(3):
+        out[:, :, k] = lfilter(gains.num[0, k], gains.den, dev, axis=0) + lfilter(
+            gains.num[1, k], gains.den, preview, axis=0
+        )
+    out[:, :, 0] += first
     return out
 
 

@@ -10,7 +10,8 @@ There, and wherever the stance foot changes with less than ``MIN_DOUBLE_SUPPORT`
 support, the soles next to the change are put down, as long as the motion holds them close to
 where they stand (within ``TOUCH_HEIGHT`` of the floor and ``TOUCH_DISTANCE`` of their plant, slower
 than ``TOUCH_SPEED``): the arriving sole lands a little earlier, the leaving one lifts a little later.
-Frames left with no sole down are flights too: nothing holds the body up there.
+A sole down for less than ``MIN_CONTACT`` that the motion did not plant is not down. Frames left with
+no sole down are flights too: nothing holds the body up there.
 """
 
 from __future__ import annotations
@@ -25,6 +26,7 @@ from harmon.dynamics.contacts import runs
 FLIGHT_ACCEL = 4.9  # [m/s^2] a gap whose CoM falls faster than this on average is a flight (half of g)
 MERGE_GAP = 0.1  # [s] a sole lifted this briefly back to the same place stayed on the floor
 MIN_DOUBLE_SUPPORT = 0.1  # [s] both soles down at least this long when the stance foot changes
+MIN_CONTACT = 0.1  # [s] a sole the motion did not plant is down at least this long, or not at all
 TOUCH_HEIGHT = 0.02  # [m] a sole may be put down where it is this close to the floor ...
 TOUCH_DISTANCE = 0.03  # [m] ... its foot this close to where it stands ...
 TOUCH_SPEED = 0.15  # [m/s] ... and moving this slowly (half the speed at which a sole may land)
@@ -132,6 +134,11 @@ def plan_schedule(
         if float(np.mean(com_acc_z[start:end])) < -FLIGHT_ACCEL:
             flight[start:end] = True
     _double_support(contact, flight, feet, max(1, int(round(MIN_DOUBLE_SUPPORT * fps))))
+    shortest = max(1, int(round(MIN_CONTACT * fps)))
+    for side in range(2):  # a sole down for a frame or two carries nothing: it only jolts the foot
+        for start, end in runs(contact[:, side]):
+            if end - start < shortest and not np.asarray(stance, dtype=bool)[start:end, side].any():
+                contact[start:end, side] = False
     flight |= ~contact.any(axis=1)  # nothing holds the body up: it flies, whatever the motion says
     return ContactSchedule(contact=contact, flight=flight, added=contact & ~original)
 
@@ -139,6 +146,7 @@ def plan_schedule(
 __all__ = [
     "FLIGHT_ACCEL",
     "MERGE_GAP",
+    "MIN_CONTACT",
     "MIN_DOUBLE_SUPPORT",
     "TOUCH_DISTANCE",
     "TOUCH_HEIGHT",
