@@ -43,6 +43,7 @@ from harmon.types import RobotMotion
 log = logging.getLogger(__name__)
 
 REPLANS = 3  # plans on the planned CoM's own ZMP
+FOOT_MOVED = 0.001  # [m] feet planned within this of where they are keep their legs until the pelvis moves
 FLOOR = 0.005  # [m] a sole this low is on the floor ...
 SLIDING = 0.3  # [m/s] ... and slides faster than this (``harmon.quality.feet``)
 SINKING = 0.01  # [m] a sole this far below the floor sinks into it
@@ -214,7 +215,7 @@ def filter_motion(
     pelvis_acc = derivatives(q[:, :3], fps)[1][:, 2]  # the pelvis falls with the CoM in a flight
     schedule = plan_schedule(stance, detected, pelvis_acc, pos, (height, speed), fps)
     feet = foot_paths(robot, pos, rot, height, schedule.contact, np.asarray(stance, dtype=bool) | detected, fps)
-    moved = np.flatnonzero(np.abs(feet.pos - pos).max(axis=(1, 2)) > MOVED)
+    moved = np.flatnonzero(np.abs(feet.pos - pos).max(axis=(1, 2)) > FOOT_MOVED)
     q1 = solve_legs(body, q, q[:, :3], feet, moved).q  # the feet first, the pelvis where it was
     com, zmp_xy = _measured_zmp(body, q1, fps)
     stretches = support_stretches(robot, feet, schedule, config.zmp_margin, fps)
@@ -229,6 +230,9 @@ def filter_motion(
             target = planned_com(target, errors, schedule, fps, config)
         done = realise(body, q1, com, target, feet, schedule, fps)
         q2, reached, error = done.q, done.com, done.foot_error
+        if done.failed:
+            log.info("dynamics filter: motion left as it was (%s)", done.failed)
+            return Filtered(motion, schedule, np.zeros((len(q), 3)), com, com, error, feet, done.failed)
     harm = foot_harm(robot, body, (height, speed), q2, fps)
     if harm:
         log.info("dynamics filter: motion left as it was (%s)", harm)

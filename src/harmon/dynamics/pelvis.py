@@ -11,7 +11,8 @@ flight the feet go along with the pelvis); a swinging leg that cannot reach its 
 the motion's joints. Where a
 leg still cannot follow (a joint limit, a straight knee), the pelvis gives up what the planted foot
 would miss sideways and lowers, smoothly, by what it misses in height: a foot on the floor never
-slides or lifts for the sake of the CoM.
+slides or lifts for the sake of the CoM. When the first shift already leaves a foot ``FAR`` off on
+``GIVE_UP`` of the frames, the plan is given up (the motion's steps need moving feet).
 """
 
 from __future__ import annotations
@@ -32,6 +33,8 @@ MOVED = 1e-5  # [m] a CoM this close to its target is left as it is
 PASSES = 2  # pelvis shifts: from the CoM's sensitivity, then from the CoM reached
 MISSED = 0.002  # [m] a planted foot missing its plant by more makes the pelvis give way
 LOST = 0.01  # [m] a swinging foot missing its path by more keeps the motion's leg
+FAR = 0.03  # [m] a foot this far off its plan ...
+GIVE_UP = 0.1  # [-] ... on this share of frames after the first shift: the plan is given up
 TILT_LIMIT = 0.15  # [rad] largest sideways tilt of the pelvis
 DIP_S = 0.15  # [s] the pelvis lowers for a short leg over this much before and after
 
@@ -41,6 +44,7 @@ class Realised:
     q: np.ndarray  # (T, nq) configurations
     com: np.ndarray  # (T, 3) [m] their centre of mass
     foot_error: np.ndarray  # (T, 2) [m] planned feet the legs could not reach
+    failed: str = ""  # why the plan could not be realised ("" when it was)
 
 
 def centres_of_mass(body: Body, q: np.ndarray) -> np.ndarray:
@@ -128,9 +132,13 @@ def realise(
     torso = torso_rotations(body, base)
     carry = np.repeat(schedule.flight[:, None], 2, axis=1).astype(float)  # in a flight the feet go along
     shift, sub, reached = np.zeros((len(frames), 3)), base, com[frames]
-    for _ in range(PASSES):
+    for k in range(PASSES):
         shift = shift + np.linalg.solve(follow, (target[frames] - reached)[..., None])[..., 0]
         sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, carry), torso)
+        off = float(np.mean(np.linalg.norm(miss, axis=2).max(axis=1) > FAR)) * len(frames) / len(q)
+        if k == 0 and off > GIVE_UP:  # the legs cannot follow: no second try will make it consistent
+            reason = f"the legs cannot follow the planned pelvis ({100 * off:.0f} % of frames with a foot {100 * FAR:.0f} cm off)"
+            return Realised(q, com, np.zeros((len(q), 2)), reason)
     planted = np.where(schedule.contact[frames, :, None], miss, 0.0)  # (F, 2, 3)
     worst = np.take_along_axis(planted, np.argmax(np.linalg.norm(planted, axis=2), axis=1)[:, None, None], 1)[:, 0]
     if np.any(np.linalg.norm(worst, axis=1) > MISSED):
