@@ -36,16 +36,20 @@ def test_standing_still_is_left_as_it_is(robot):
 
 
 def test_on_one_leg_the_weight_goes_over_the_stance_foot(robot):
-    motion = held(robot, pose(robot, **LIFTED))  # the CoM 6.6 cm beside the stance sole
+    stance_knee = {f"left_{j}": v / 2 for j, v in BENT.items()}
+    motion = held(robot, pose(robot, **LIFTED, **stance_knee))  # the CoM 6.6 cm beside the stance sole
     before = _quality(robot, motion)
     filtered = filter_motion(motion, robot, _left_only(motion))
     after = _quality(robot, filtered.motion)
     assert before.com_over_stance_share == 0.0 and before.zmp_outside_share == 1.0
     assert after.com_over_stance_share == 1.0 and after.zmp_outside_share == 0.0
     assert after.external_force_mean_pct < 0.5
-    # the stance foot stays where it was (within 1 cm), the arms and head keep their joints
-    feet = MotionSample.of(filtered.motion, robot).corners[:, 0].mean(axis=1)
-    assert np.abs(feet - MotionSample.of(motion, robot).corners[:, 0].mean(axis=1)).max() < 0.01
+    # the stance sole stays flat on the floor and still (the motion as a whole starts over the origin
+    # again), the arms and head keep their joints
+    sole = MotionSample.of(filtered.motion, robot).corners[:, 0]  # (T, 4, 3)
+    assert np.abs(sole[..., 2]).max() < 0.003
+    assert np.abs(sole - sole[:1]).max() < 1e-3
+    assert np.abs(filtered.motion.root_pos[0, :2]).max() < 1e-9
     arms = robot.indices([j for g in UPPER[1:] for j in robot.spec.groups[g]])
     assert np.abs(filtered.motion.joint_pos[:, arms] - motion.joint_pos[:, arms]).max() < 1e-12
 

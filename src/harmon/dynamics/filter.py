@@ -237,6 +237,10 @@ def filter_motion(
     if harm:
         log.info("dynamics filter: motion left as it was (%s)", harm)
         return Filtered(motion, schedule, np.zeros((len(q), 3)), com, com, np.zeros((len(q), 2)), feet, harm)
+    # a motion starts with the pelvis where it was (over the origin): everything moves with it
+    offset = np.r_[q2[0, :2] - q[0, :2], 0.0]
+    q2, reached = q2 - np.r_[offset, np.zeros(q2.shape[1] - 3)], reached - offset
+    feet = FootPaths(feet.pos - offset, feet.rot)
     joint_pos = body.joint_pos(motion, q2)
     quat = xyzw_to_wxyz(q2[:, 3:7])  # the pelvis may have tilted
     out = robot.make_motion(fps, joint_pos, q2[:, :3], quat, text=motion.text, source=motion.source)
