@@ -23,15 +23,15 @@ def _bent(robot):
     return body, body.q(motion)
 
 
-def test_moving_the_pelvis_three_centimetres_keeps_the_feet_within_a_tenth_of_a_millimetre(robot):
+def test_moving_the_pelvis_three_centimetres_keeps_the_feet_within_a_millimetre(robot):
     body, q = _bent(robot)
     pos, rot = foot_placements(body, q)
     shift = np.array([0.03, 0.02, -0.01])
     solved = solve_legs(body, q, q[:, :3] + shift, FootPaths(pos, rot), np.arange(len(q)))
     assert np.abs(solved.q[:, :3] - (q[:, :3] + shift)).max() < 1e-12
-    assert np.linalg.norm(solved.miss, axis=2).max() < 1e-4
+    assert np.linalg.norm(solved.miss, axis=2).max() < 1e-3
     now, _ = foot_placements(body, solved.q)
-    assert np.abs(now - pos).max() < 1e-4
+    assert np.abs(now - pos).max() < 1e-3
 
 
 def test_a_foot_out_of_reach_is_reported_as_missed(robot):
@@ -41,7 +41,7 @@ def test_a_foot_out_of_reach_is_reported_as_missed(robot):
     far[:, 0, 2] -= 0.3  # 30 cm below the floor: the straight leg cannot get there
     solved = solve_legs(body, q, q[:, :3], FootPaths(far, rot), np.arange(len(q)))
     assert np.linalg.norm(solved.miss[:, 0], axis=1).min() > 0.1
-    assert np.linalg.norm(solved.miss[:, 1], axis=1).max() < 1e-4
+    assert np.linalg.norm(solved.miss[:, 1], axis=1).max() < 1e-3
 
 
 def test_the_centre_of_mass_follows_the_pelvis_as_its_sensitivity_says(robot):

@@ -27,6 +27,7 @@ DAMPING = 1e-4  # Levenberg-Marquardt damping on the leg systems [m^2]
 MAX_STEP = 0.2  # [rad] largest joint step of one iteration (a straight knee makes the Jacobian singular)
 ROTATION_WEIGHT = 0.3  # [m/rad] a leg that cannot reach both gives up 1 rad of the foot's orientation for 30 cm
 HELD = 1e6  # damping that holds a joint resting on a limit
+POSTURE = 1e-3  # [m^2/rad^2] pull towards the joints a solve starts from (0.1 rad weighs like 3 mm)
 
 
 @dataclass(frozen=True)
@@ -64,12 +65,20 @@ FOOT = np.r_[np.ones(3), np.full(3, ROTATION_WEIGHT)]  # (6,) weights of a foot'
 TURN = np.r_[np.zeros(3), np.ones(3)]  # (6,) the rotation alone (the torso kept upright)
 
 
-def _step(chain: Chain, state: ChainState, angles: np.ndarray, error: np.ndarray, weight: np.ndarray) -> np.ndarray:
+def _step(
+    chain: Chain,
+    state: ChainState,
+    angles: np.ndarray,
+    error: np.ndarray,
+    weight: np.ndarray,
+    home: np.ndarray,
+    posture: float,
+) -> np.ndarray:
     """(T, k) joint angles after one damped step of every frame towards removing ``error`` (T, 6),
-    weighed by ``weight`` (6,)."""
+    weighed by ``weight`` (6,), drawn by ``posture`` [m^2/rad^2] towards the joints ``home`` (T, k)."""
     jac = weight[None, :, None] * state.jacobian()  # (T, 6, k)
-    rhs = np.einsum("tik,ti->tk", jac, weight * error)
-    normal = np.einsum("tik,til->tkl", jac, jac) + DAMPING * np.eye(len(chain.q_index))
+    rhs = np.einsum("tik,ti->tk", jac, weight * error) + posture * (home - angles)
+    normal = np.einsum("tik,til->tkl", jac, jac) + (DAMPING + posture) * np.eye(len(chain.q_index))
     step = np.linalg.solve(normal, rhs[..., None])[..., 0]
     blocked = ((angles <= chain.lower + 1e-9) & (step < 0)) | ((angles >= chain.upper - 1e-9) & (step > 0))
     if blocked.any():
@@ -101,6 +110,7 @@ def _solve_chain(
     """In place on ``sub`` (F, nq): the chain's joints stepped towards the targets (F, 3), (F, 3, 3), each
     frame until it is within ``TOLERANCE`` (weighed) or ``ITERATIONS`` are done; the final state."""
     state = evaluate(chain, sub)
+    home = sub[:, chain.q_index].copy()
     active = np.arange(len(sub))
     tip_pos, body_com = state.tip_pos.copy(), state.body_com.copy()
     part = state
@@ -112,7 +122,9 @@ def _solve_chain(
         active, error = active[going], error[going]
         part = part if going.all() else part.take(going)
         before = sub[np.ix_(active, chain.q_index)]
-        after = _step(chain, part, before, error, weight)
+        # every step is drawn lightly towards the starting joints, so a leg keeps its knee on the side
+        # it bends to instead of swinging through straight (it costs the foot a fraction of a mm)
+        after = _step(chain, part, before, error, weight, home[active], POSTURE)
         sub[np.ix_(active, chain.q_index)] = after
         part = evaluate(chain, sub[active])
         worse = _cost(part, pos[active], rot[active], weight) > _cost_of(error, weight)
