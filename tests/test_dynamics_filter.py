@@ -99,3 +99,12 @@ def test_a_motion_the_legs_cannot_follow_is_left_as_it_was_and_said_so(robot):
     assert "sink into the floor" in filtered.skipped
     assert filtered.motion is motion
     assert filtered.summary()["applied"] is False
+
+
+def test_a_motion_that_never_touches_the_floor_is_only_made_ballistic(robot):
+    from tests.dynamics_motions import fall
+
+    motion = fall(robot)
+    filtered = filter_motion(motion, robot, np.zeros((motion.num_frames, 2), dtype=bool))
+    assert filtered.schedule.flight.all()
+    assert _quality(robot, filtered.motion).flight_ballistic_error_cm < 0.01

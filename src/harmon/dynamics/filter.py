@@ -132,6 +132,8 @@ def support_stretches(
     soles shrunk by ``margin`` [m] (``balance_support`` says which soles count)."""
     support = balance_support(schedule.contact, fps)
     frames = np.flatnonzero(support.any(axis=1))
+    if len(frames) == 0:
+        return []  # no sole ever down: nothing to plan the ZMP on
     keys = [(tuple(support[t]), feet.pos[t, support[t]].tobytes()) for t in frames]
     starts = [0] + [k for k in range(1, len(frames)) if keys[k] != keys[k - 1] or frames[k] != frames[k - 1] + 1]
     out = []
