@@ -45,7 +45,7 @@ def filter_result(result: RetargetResult, robot: RobotModel, config: DynamicsCon
     seconds = time.perf_counter() - start
     report = {**result.report, "dynamics": {**filtered.summary(), "seconds": seconds, "config": config.as_dict()}}
     if filtered.skipped:
-        note = f"the dynamics filter left the motion as it was: {filtered.skipped} (its steps need moving feet)"
+        note = f"the dynamics filter left the motion as it was: {filtered.skipped}"
         return replace(result, report=report, notes=(*result.notes, note))
     positions = dict(result.targets.positions)
     for name in CARRIED_TASKS:

@@ -18,6 +18,11 @@ import pinocchio as pin
 
 from harmon.errors import InputError
 
+
+class UnsupportedChain(InputError):
+    """A robot whose legs (or waist) are not a plain chain of revolute joints from the pelvis."""
+
+
 _AXES = {"JointModelRX": (1.0, 0.0, 0.0), "JointModelRY": (0.0, 1.0, 0.0), "JointModelRZ": (0.0, 0.0, 1.0)}
 _PLANES = {0: (1, 2), 1: (2, 0), 2: (0, 1)}  # axis -> the two coordinates a rotation about it mixes
 
@@ -64,12 +69,12 @@ def chain_to(model: pin.Model, frame: int, joints: set[str]) -> Chain:
     parent = model.frames[frame].parentJoint
     ids = [j for j in model.supports[parent] if model.names[j] in joints]
     if not ids or model.parents[ids[0]] != 1 or ids[-1] != parent:
-        raise InputError(model.frames[frame].name, "is not at the end of a leg chain hanging from the pelvis")
+        raise UnsupportedChain(model.frames[frame].name, "is not at the end of a joint chain hanging from the pelvis")
     rot, pos, axis = [], [], []
     for k, j in enumerate(ids):
         kind = model.joints[j].shortname()
         if kind not in _AXES or (k and model.parents[j] != ids[k - 1]):
-            raise InputError(model.names[j], f"is a {kind}; the dynamics filter needs a chain of revolute joints")
+            raise UnsupportedChain(model.names[j], f"is a {kind}; the dynamics filter needs a chain of revolute joints")
         placement = model.jointPlacements[j]
         rot.append(placement.rotation)
         pos.append(placement.translation)
@@ -137,4 +142,4 @@ def evaluate(chain: Chain, q: np.ndarray) -> ChainState:
     return ChainState(joint_pos, joint_axis, pos + _apply(rot, chain.tip_pos), _apply(rot, chain.tip_rot), body_com)
 
 
-__all__ = ["Chain", "ChainState", "base_placements", "chain_to", "evaluate"]
+__all__ = ["Chain", "ChainState", "UnsupportedChain", "base_placements", "chain_to", "evaluate"]

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harmon.dynamics.body import Body, body_of
-from harmon.dynamics.chain import evaluate
+from harmon.dynamics.chain import UnsupportedChain, evaluate
 from harmon.dynamics.config import DynamicsConfig
 from harmon.dynamics.contacts import detect_contacts, runs
 from harmon.dynamics.derivatives import derivatives, velocities
@@ -210,6 +210,10 @@ def filter_motion(
     takes), which catches what the smoothing of those derivatives hides from the cart-table model."""
     config = config or DynamicsConfig()
     fps, body = motion.fps, body_of(robot)
+    try:
+        legs_of(body)
+    except UnsupportedChain as exc:  # the filter's leg model does not fit this robot
+        return _unfiltered(motion, f"the robot's legs do not fit the filter ({exc})")
     q = body.q(motion)
     pos, rot = foot_placements(body, q)
     height, speed = _soles(robot, pos, rot, fps)
@@ -250,6 +254,15 @@ def filter_motion(
     return Filtered(out, schedule, q2[:, :3] - q[:, :3], com, reached, error, feet)
 
 
+def _unfiltered(motion: RobotMotion, reason: str) -> Filtered:
+    """``motion`` as it was, with the reason."""
+    n = motion.num_frames
+    none = ContactSchedule(np.zeros((n, 2), dtype=bool), np.zeros(n, dtype=bool), np.zeros((n, 2), dtype=bool))
+    feet = FootPaths(np.zeros((n, 2, 3)), np.broadcast_to(np.eye(3), (n, 2, 3, 3)).copy())
+    log.info("dynamics filter: motion left as it was (%s)", reason)
+    return Filtered(motion, none, np.zeros((n, 3)), np.zeros((n, 3)), np.zeros((n, 3)), np.zeros((n, 2)), feet, reason)
+
+
 def _foot_faults(height: np.ndarray, speed: np.ndarray) -> tuple[float, float]:
     """Shares of foot-frames with a sole sliding on the floor (within 5 mm, faster than 0.3 m/s) and
     of frames with a sole more than 1 cm into it (the feet metrics of ``harmon check``)."""
@@ -265,9 +278,15 @@ def foot_harm(robot: RobotModel, body: Body, soles: tuple[np.ndarray, np.ndarray
     before = _foot_faults(*soles)
     after = _foot_faults(*_soles(robot, pos, rot, fps))
     if after[0] > before[0] + HARM:
-        return f"soles would slide on {100 * after[0]:.0f} % of foot-frames instead of {100 * before[0]:.0f} %"
+        return (
+            f"its soles would slide on {100 * after[0]:.0f} % of foot-frames instead of {100 * before[0]:.0f} %"
+            " (the steps need moving feet)"
+        )
     if after[1] > before[1] + HARM:
-        return f"soles would sink into the floor on {100 * after[1]:.0f} % of frames instead of {100 * before[1]:.0f} %"
+        return (
+            f"its soles would sink into the floor on {100 * after[1]:.0f} % of frames instead of"
+            f" {100 * before[1]:.0f} % (the legs cannot follow)"
+        )
     return ""
 
 
