@@ -46,7 +46,7 @@ def cases(data: Path, which: str) -> list[tuple[str, str, str]]:
     return out
 
 
-def make(source: str, dynamics: str, robot: str, out: Path) -> tuple[object, float]:
+def make(source: str, dynamics: str, robot, out: Path) -> tuple[object, float]:
     """The final motion of the pipeline for ``source`` (a description or a motion file), and seconds."""
     from harmon.dynamics import DynamicsConfig
     from harmon.pipeline import generate, retarget_file
@@ -96,7 +96,7 @@ def main() -> int:
         for k, (kind, name, source) in enumerate(cases(args.data, args.set)):
             motions = {}
             for dynamics in ("off", "on"):
-                motions[dynamics], took = make(source, dynamics, args.robot, Path(tmp) / f"{k}_{dynamics}")
+                motions[dynamics], took = make(source, dynamics, robot, Path(tmp) / f"{k}_{dynamics}")
                 seconds[dynamics] += took
             before, after = measure(motions["off"], robot), measure(motions["on"], robot)
             summary.setdefault(kind, []).append((before, after))

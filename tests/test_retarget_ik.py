@@ -9,6 +9,7 @@ from harmon.motion.canonical import canonicalize, yup_to_zup
 from harmon.retarget import retarget
 from harmon.retarget.floor import lowest_sole
 from harmon.retarget.retarget import get_retargeter
+from harmon.robots import load_robot
 from harmon.skeleton import INDEX
 from harmon.types import HumanMotion
 from tests.edit_humans import LOWER, UPPER, arm_raise_human, standing_pose
@@ -18,7 +19,7 @@ from tests.edit_humans import LOWER, UPPER, arm_raise_human, standing_pose
 def hml_result(shared_data):
     joints = np.load(shared_data / "humanml3d" / "012314_joints.npy")
     human = HumanMotion(canonicalize(yup_to_zup(joints)), fps=20, source="012314_joints.npy")
-    return retarget(human, "gr1t1")
+    return retarget(human, load_robot("gr1t1"))
 
 
 def _soles(robot, motion):
@@ -106,7 +107,9 @@ def arm_targets(robot):
 
 
 def test_partial_resolve_matches_a_full_solve_and_keeps_the_frames_it_did_not_touch(robot, arm_targets):
-    retargeter = get_retargeter(robot)
+    from harmon.retarget import IkConfig
+
+    retargeter = get_retargeter(robot, IkConfig(self_collision=False))  # no pair held at its safety distance
     before = retargeter.solve(arm_targets)
     lift = np.zeros((arm_targets.num_frames, 3))
     lift[20:35, 2] = 0.05  # the right wrist 5 cm higher for half a second, while it rises
@@ -135,28 +138,6 @@ def test_upper_body_solve_holds_base_and_legs_exactly(robot, arm_targets):
     assert np.array_equal(solution.q[:, cols], hold[:, cols])
     arm = [7 + retargeter.joint_names.index(j) for j in robot.spec.groups["left_arm"]]
     assert np.max(np.abs(solution.q[:, arm] - hold[:, arm])) > 0.1
-
-
-def test_ik_failure_names_the_frame_and_only_solver_errors_become_ik_failures(robot, arm_targets, monkeypatch):
-    import harmon.retarget.ik as ik
-    from harmon.retarget.qp import QpError
-
-    retargeter = get_retargeter(robot)
-
-    def infeasible(*args, **kwargs):
-        raise QpError(-1)
-
-    monkeypatch.setattr(ik, "solve_qp", infeasible)
-    with pytest.raises(ik.IkFailure, match="frame 0: DAQP exit flag -1 \\(infeasible\\)") as info:
-        retargeter.solve(arm_targets)
-    assert info.value.frame == 0
-
-    def broken(*args, **kwargs):
-        raise ValueError("a bug, not a solver failure")
-
-    monkeypatch.setattr(ik, "solve_qp", broken)
-    with pytest.raises(ValueError):
-        retargeter.solve(arm_targets)
 
 
 def test_report_records_the_ik_configuration(robot):

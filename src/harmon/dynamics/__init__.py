@@ -15,7 +15,7 @@ import time
 from dataclasses import replace
 from typing import TYPE_CHECKING
 
-from harmon.dynamics.config import DynamicsConfig, OnOff, field_help
+from harmon.dynamics.config import DynamicsConfig, OnOff
 
 if TYPE_CHECKING:
     from harmon.retarget import RetargetResult
@@ -60,4 +60,4 @@ def filter_result(result: RetargetResult, robot: RobotModel, config: DynamicsCon
     return replace(result, motion=filtered.motion, targets=targets, report=report, q0=None)
 
 
-__all__ = ["CARRIED_TASKS", "DynamicsConfig", "OnOff", "field_help", "filter_result"]
+__all__ = ["CARRIED_TASKS", "DynamicsConfig", "OnOff", "filter_result"]

@@ -1,22 +1,23 @@
 """Physical quality of a robot motion: one module per metric family, one entry point.
 
-``assess`` sweeps the motion's kinematics once (``MotionSample``) and measures foot contact
-(``feet``), self-collision (``collision``), joint limits and accelerations (``joints``), tracking
-of the human (``tracking``, when the human is known), standing balance (``balance``) and dynamic
-consistency (``dynamics``: the push from outside the motion needs, its ZMP, its flights);
-``checks`` holds the documented pass/fail thresholds. The families can be used alone by other tools.
+``assess`` reads the motion's one kinematics sweep (``harmon.kinematics.MotionKinematics``, made
+here unless given) and measures foot contact (``feet``), self-collision (``collision``), joint limits
+and accelerations (``joints``), tracking of the human (``tracking``, when the human is known),
+standing balance (``balance``) and dynamic consistency (``dynamics``: the push from outside the motion
+needs, its ZMP, its flights); ``checks`` tests them against the table of ``harmon.thresholds``.
+The families can be used alone by other tools.
 """
 
 from __future__ import annotations
 
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from harmon.kinematics import MotionKinematics
 from harmon.quality.balance import balance_quality
-from harmon.quality.checks import THRESHOLDS, Check, run_checks
+from harmon.quality.checks import Check, run_checks
 from harmon.quality.collision import collision_quality
 from harmon.quality.dynamics import dynamics_quality
 from harmon.quality.feet import foot_quality
@@ -24,7 +25,9 @@ from harmon.quality.joints import joint_quality
 from harmon.quality.sample import MotionSample
 from harmon.quality.tracking import tracking_quality
 from harmon.retarget.targets import IkTargets
-from harmon.robots.model import RobotModel, load_robot
+from harmon.robots.model import RobotModel
+from harmon.robots.saved import SavedMotion
+from harmon.thresholds import THRESHOLDS
 from harmon.types import HumanMotion, RobotMotion
 
 
@@ -49,18 +52,21 @@ def assess(
     motion: RobotMotion,
     human: HumanMotion | None = None,
     *,
+    robot: RobotModel,
     targets: IkTargets | None = None,
-    robot: RobotModel | None = None,
     collisions: bool = True,
+    kinematics: MotionKinematics | None = None,
+    touching: dict[str, np.ndarray] | None = None,
 ) -> Quality:
-    """Every metric of ``motion``; ``human`` (same frames) enables tracking, ``targets`` (the IK's own,
-    in the motion's frame) makes its keypoint errors exact."""
-    robot = robot or load_robot(motion.robot)
-    sample = MotionSample.of(motion, robot, human)
+    """Every metric of ``motion`` on ``robot``; ``human`` (same frames) enables tracking, ``targets``
+    (the IK's own, in the motion's frame) makes its keypoint errors exact; ``kinematics`` is the
+    motion's sweep when the caller has it already; ``touching`` the body-part pairs the description
+    brings together (part pair -> (T,) bool), not counted as collisions there."""
+    sample = MotionSample.of(motion, robot, human, kinematics)
     tracking = tracking_quality(sample, targets)
     metrics: dict[str, dict[str, Any] | None] = {
         "feet": foot_quality(sample).as_dict(),
-        "collision": collision_quality(sample).as_dict() if collisions else None,
+        "collision": collision_quality(sample, touching).as_dict() if collisions else None,
         "joints": joint_quality(sample).as_dict(),
         "tracking": tracking.as_dict() if tracking is not None else None,
         "balance": balance_quality(sample).as_dict(),
@@ -72,24 +78,46 @@ def assess(
 HUMAN_FILE = "human_motion.npy"
 
 
-def assess_file(path: Path | str, *, collisions: bool = True) -> tuple[Quality, RobotMotion, HumanMotion | None]:
-    """``assess`` of a ``motion.npz`` (or a folder holding one); the ``human_motion.npy`` beside it, when
-    there is one with as many frames, enables the tracking metrics."""
+def human_beside(saved: SavedMotion) -> HumanMotion | None:
+    """The ``human_motion.npy`` beside a saved motion, when there is one with as many frames."""
     from harmon.errors import InputError
-    from harmon.io.motion_file import load_robot_motion, resolve_motion_path
 
-    motion_path = resolve_motion_path(path)
-    motion = load_robot_motion(motion_path)
-    human = None
-    human_path = motion_path.parent / HUMAN_FILE
-    if human_path.is_file():
-        try:
-            joints = np.load(human_path, allow_pickle=False)
-        except (ValueError, OSError, EOFError) as exc:
-            raise InputError(str(human_path), f"cannot read human motion ({exc})") from None
-        if joints.ndim == 3 and len(joints) == motion.num_frames:
-            human = HumanMotion(joints, fps=motion.fps, source=str(human_path))
-    return assess(motion, human, collisions=collisions), motion, human
+    human_path = saved.folder / HUMAN_FILE
+    if not human_path.is_file():
+        return None
+    try:
+        joints = np.load(human_path, allow_pickle=False)
+    except (ValueError, OSError, EOFError) as exc:
+        raise InputError(str(human_path), f"cannot read human motion ({exc})") from None
+    if joints.ndim == 3 and len(joints) == saved.motion.num_frames:
+        return HumanMotion(joints, fps=saved.motion.fps, source=str(human_path))
+    return None
 
 
-__all__ = ["HUMAN_FILE", "THRESHOLDS", "Check", "MotionSample", "Quality", "assess", "assess_file"]
+def touching_beside(saved: SavedMotion) -> dict[str, np.ndarray]:
+    """The body contacts the description asked for (``report.json`` -> ``retarget.contacts``), as
+    part pair -> (T,) bool frames; empty without a report that records them."""
+    import json
+
+    from harmon.cues import ContactCue, contact_frames
+
+    path = saved.folder / "report.json"
+    try:
+        recorded = json.loads(path.read_text()).get("retarget", {}).get("contacts", [])
+        contacts = tuple(
+            ContactCue(parts=tuple(c["parts"]), start=float(c["start"]), end=float(c["end"])) for c in recorded
+        )
+    except (OSError, ValueError, TypeError, KeyError, AttributeError):
+        return {}
+    return contact_frames(contacts, saved.motion.num_frames, saved.motion.fps)
+
+
+def assess_saved(saved: SavedMotion, *, collisions: bool = True) -> tuple[Quality, HumanMotion | None]:
+    """``assess`` of a saved motion on its robot; the human beside it (:func:`human_beside`) enables the
+    tracking metrics, the contacts its report recorded (:func:`touching_beside`) are not collisions."""
+    human = human_beside(saved)
+    touching = touching_beside(saved)
+    return assess(saved.motion, human, robot=saved.robot, collisions=collisions, touching=touching), human
+
+
+__all__ = ["HUMAN_FILE", "THRESHOLDS", "Check", "MotionSample", "Quality", "assess", "assess_saved", "human_beside"]

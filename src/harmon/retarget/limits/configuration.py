@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 import pinocchio as pin
 
+from harmon.retarget.context import FrameContext
 from harmon.retarget.frames import FrameKinematics
 from harmon.retarget.limits.base import BoxLimit
 
@@ -18,7 +19,9 @@ from harmon.retarget.limits.base import BoxLimit
 class ConfigurationLimit(BoxLimit):
     """``q_min <= q <= q_max`` for the joints whose URDF limits are finite."""
 
-    def __init__(self, model: pin.Model, gain: float = 0.5) -> None:
+    name = "configuration"
+
+    def __init__(self, model: pin.Model, gain: float) -> None:
         indices: list[int] = []
         q_indices: list[int] = []
         lower = model.lowerPositionLimit
@@ -35,7 +38,7 @@ class ConfigurationLimit(BoxLimit):
         self.lower = lower[self.q_indices].copy()  # (k,) [rad] or [m]
         self.upper = upper[self.q_indices].copy()
 
-    def distances(self, kinematics: FrameKinematics, start: np.ndarray, dt: float) -> tuple[np.ndarray, np.ndarray]:
+    def distances(self, kinematics: FrameKinematics, frame: FrameContext) -> tuple[np.ndarray, np.ndarray]:
         q = kinematics.q[self.q_indices]
         return self.lower - q, self.upper - q
 
