@@ -1,17 +1,19 @@
 """Running a batch's tasks as Ray tasks on an existing cluster (``pip install "harmon[ray]"``).
 
 Every node must see the inputs and the output folder at the same paths (shared storage) and have
-Harmon installed in the same environment; the driver only sends paths and collects index records.
+Harmon installed in the same environment; the driver only sends paths and collects the results.
 """
 
 from __future__ import annotations
 
 import logging
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
+from typing import TypeVar
 
-from harmon.batch.index import Record
-from harmon.batch.tasks import Task, retarget_one
 from harmon.errors import InputError, MissingDependencyError
+
+T = TypeVar("T")
+R = TypeVar("R")
 
 
 def connect(address: str) -> None:
@@ -33,15 +35,15 @@ def connect(address: str) -> None:
         ) from None
 
 
-def ray_records(tasks: list[Task]) -> Iterator[Record]:
-    """Records of ``tasks`` as they finish, on the cluster :func:`connect` joined."""
+def ray_results(work: Callable[[T], R], tasks: list[T]) -> Iterator[R]:
+    """Results of ``work`` on each task as they finish, on the cluster :func:`connect` joined."""
     import ray
 
-    remote = ray.remote(num_cpus=1)(retarget_one)
+    remote = ray.remote(num_cpus=1)(work)
     pending = [remote.remote(t) for t in tasks]
     while pending:
         ready, pending = ray.wait(pending, num_returns=1)
         yield ray.get(ready[0])
 
 
-__all__ = ["connect", "ray_records"]
+__all__ = ["connect", "ray_results"]

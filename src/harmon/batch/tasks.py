@@ -2,7 +2,8 @@
 
 ``retarget_one`` is a plain top-level function of picklable values, so local processes and Ray
 workers run exactly the same code as a serial batch. The options carry the robot's reference (a
-built-in name or a spec file); each process loads that robot once and hands it to every input.
+built-in name or a spec file); each process loads that robot once
+(``harmon.batch.executor.worker_robot``) and hands it to every input.
 """
 
 from __future__ import annotations
@@ -11,10 +12,10 @@ import hashlib
 import json
 import time
 from dataclasses import dataclass, field
-from functools import cache
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
+from harmon.batch.executor import worker_robot
 from harmon.batch.index import Record
 from harmon.configs import check_fields, option
 from harmon.dynamics.config import DynamicsConfig
@@ -32,10 +33,6 @@ class BatchConfig:
 
     def __post_init__(self) -> None:
         check_fields(self)
-
-
-if TYPE_CHECKING:
-    from harmon.robots import RobotModel
 
 
 @dataclass(frozen=True)
@@ -76,14 +73,6 @@ def _quality(report: dict) -> dict[str, Any]:
     return {"metrics": metrics, "failed_checks": [c["metric"] for c in quality["checks"] if c["passed"] is False]}
 
 
-@cache
-def _robot(reference: str) -> RobotModel:
-    """The batch's robot in this process, loaded once."""
-    from harmon.robots import load_robot
-
-    return load_robot(reference)
-
-
 def retarget_one(task: Task) -> Record:
     """Retarget one input; any error becomes a failed record with its reason (the batch goes on)."""
     from harmon.errors import HarmonError
@@ -110,7 +99,7 @@ def retarget_one(task: Task) -> Record:
         result = retarget_file(
             Path(task.input),
             Path(task.out),
-            robot=_robot(o.robot),
+            robot=worker_robot(o.robot),
             format=s.format,
             sample=s.sample if "sample" in used else None,
             smpl_model=s.smpl_model if "smpl_model" in used else None,
