@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import json
+
 from harmon.cli import main
 from harmon.io.motion_file import save_robot_motion
+from harmon.quality.checks import run_checks
+from harmon.quality.waivers import waived_by_report
 from tests.quality_motions import shifted, standing
 
 
@@ -48,3 +52,34 @@ def test_a_value_just_over_its_limit_is_shown_with_the_digits_that_say_so():
     assert beside(0.186, 0.05) == "0.186" and beside(1234567.0, 4.0) == "1.23e+06"
     assert against(4.0004, "<=", 4, "cm") == "4.0004 cm (limit <= 4 cm)"
     assert against(None, ">=", 0.9) == "n/a (limit >= 0.9)"
+
+
+def test_a_walk_the_dynamics_filter_moved_is_judged_by_its_pelvis_relative_error(tmp_path, capsys):
+    """The filter shifts the pelvis for balance: check shows the global keypoint error but judges the
+    motion by the pelvis-relative one, and says why."""
+    out = tmp_path / "walk"
+    assert main(["generate", "a person walks forward two meters", "--out", str(out), "--no-render"]) == 0
+    report = json.loads((out / "report.json").read_text())
+    shift = report["retarget"]["dynamics"]["pelvis_shift_max_cm"]
+    assert report["retarget"]["dynamics"]["applied"] and shift > 1.0  # the weight moved over the stance foot
+    capsys.readouterr()
+    main(["check", str(out), "--no-collisions"])
+    text = " ".join(capsys.readouterr().out.split())
+    assert f"tracking.keypoint_mean_cm skipped: the dynamics filter moved the pelvis up to {shift:.1f} cm" in text
+    local = text.split("tracking.local_mean_cm │")[1].split("│")
+    assert float(local[0].split()[0]) <= 4.0 and "pass" in local[2]
+
+
+def test_waivers_come_only_from_a_report_whose_filter_moved_the_pelvis(tmp_path):
+    report = tmp_path / "report.json"
+    assert waived_by_report(report) == {}  # no report
+    report.write_text("{not json")
+    assert waived_by_report(report) == {}
+    report.write_text(json.dumps({"retarget": {"dynamics": {"applied": False, "pelvis_shift_max_cm": 0.0}}}))
+    assert waived_by_report(report) == {}
+    report.write_text(json.dumps({"retarget": {"dynamics": {"applied": True, "pelvis_shift_max_cm": 6.5}}}))
+    assert "up to 6.5 cm" in waived_by_report(report)["tracking.keypoint_mean_cm"]
+    metrics = {"tracking": {"keypoint_mean_cm": 7.0, "local_mean_cm": 1.0}}
+    checks = {c.threshold.metric: c for c in run_checks(metrics, waived_by_report(report))}
+    assert checks["tracking.keypoint_mean_cm"].value == 7.0 and checks["tracking.keypoint_mean_cm"].passed is None
+    assert checks["tracking.local_mean_cm"].passed is True

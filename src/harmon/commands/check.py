@@ -47,6 +47,8 @@ def run(
     shown.print(table)
     if human is None:
         shown.print("no human_motion.npy with as many frames beside the motion: tracking metrics skipped")
+    for metric, reason in quality.waived.items():
+        shown.print(escape(f"{metric} skipped: {reason}"))
     shown.print(tally(quality.checks))
     if quality.failed:
         raise typer.Exit(code=1)

@@ -10,7 +10,7 @@ The families can be used alone by other tools.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 import numpy as np
@@ -24,6 +24,7 @@ from harmon.quality.feet import foot_quality
 from harmon.quality.joints import joint_quality
 from harmon.quality.sample import MotionSample
 from harmon.quality.tracking import tracking_quality
+from harmon.quality.waivers import waived_by_report
 from harmon.retarget.targets import IkTargets
 from harmon.robots.model import RobotModel
 from harmon.robots.saved import SavedMotion
@@ -35,6 +36,7 @@ from harmon.types import HumanMotion, RobotMotion
 class Quality:
     metrics: dict[str, dict[str, Any] | None]  # family -> field -> value (None: not measurable)
     checks: tuple[Check, ...]
+    waived: dict[str, str] = field(default_factory=dict)  # metric -> why it is shown but not judged
 
     @property
     def passed(self) -> bool:
@@ -45,7 +47,8 @@ class Quality:
         return tuple(c for c in self.checks if c.passed is False)
 
     def as_dict(self) -> dict[str, Any]:
-        return {**self.metrics, "checks": [c.as_dict() for c in self.checks], "passed": self.passed}
+        checks = [c.as_dict() for c in self.checks]
+        return {**self.metrics, "checks": checks, "waived": dict(self.waived), "passed": self.passed}
 
 
 def assess(
@@ -57,11 +60,13 @@ def assess(
     collisions: bool = True,
     kinematics: MotionKinematics | None = None,
     touching: dict[str, np.ndarray] | None = None,
+    waived: dict[str, str] | None = None,
 ) -> Quality:
     """Every metric of ``motion`` on ``robot``; ``human`` (same frames) enables tracking, ``targets``
     (the IK's own, in the motion's frame) makes its keypoint errors exact; ``kinematics`` is the
     motion's sweep when the caller has it already; ``touching`` the body-part pairs the description
-    brings together (part pair -> (T,) bool), not counted as collisions there."""
+    brings together (part pair -> (T,) bool), not counted as collisions there; ``waived`` the checks
+    measured but not judged (metric -> reason, ``Quality.waived``)."""
     sample = MotionSample.of(motion, robot, human, kinematics)
     tracking = tracking_quality(sample, targets)
     metrics: dict[str, dict[str, Any] | None] = {
@@ -72,7 +77,7 @@ def assess(
         "balance": balance_quality(sample).as_dict(),
         "dynamics": dynamics_quality(sample).as_dict(),
     }
-    return Quality(metrics, tuple(run_checks(metrics)))
+    return Quality(metrics, tuple(run_checks(metrics, waived or {})), dict(waived or {}))
 
 
 HUMAN_FILE = "human_motion.npy"
@@ -114,10 +119,13 @@ def touching_beside(saved: SavedMotion) -> dict[str, np.ndarray]:
 
 def assess_saved(saved: SavedMotion, *, collisions: bool = True) -> tuple[Quality, HumanMotion | None]:
     """``assess`` of a saved motion on its robot; the human beside it (:func:`human_beside`) enables the
-    tracking metrics, the contacts its report recorded (:func:`touching_beside`) are not collisions."""
+    tracking metrics, the contacts its report recorded (:func:`touching_beside`) are not collisions,
+    the checks its report waives (:func:`harmon.quality.waivers.waived_by_report`) are shown, not judged."""
     human = human_beside(saved)
     touching = touching_beside(saved)
-    return assess(saved.motion, human, robot=saved.robot, collisions=collisions, touching=touching), human
+    waived = waived_by_report(saved.folder / "report.json")
+    quality = assess(saved.motion, human, robot=saved.robot, collisions=collisions, touching=touching, waived=waived)
+    return quality, human
 
 
 __all__ = ["HUMAN_FILE", "THRESHOLDS", "Check", "MotionSample", "Quality", "assess", "assess_saved", "human_beside"]

@@ -1,12 +1,14 @@
 """Every threshold of the table (``harmon.thresholds``) against a motion's quality metrics.
 
 A motion passes a check when the metric is on the right side of the threshold. Metrics that cannot
-be computed (no human for the tracking family, a family not measured) are skipped, never failed.
+be computed (no human for the tracking family, a family not measured) are skipped, never failed; so
+is a metric the motion's own record waives (``harmon.quality.waivers``).
 """
 
 from __future__ import annotations
 
 import operator
+from collections.abc import Collection
 from dataclasses import dataclass
 from typing import Any
 
@@ -33,15 +35,16 @@ class Check:
         }
 
 
-def run_checks(metrics: dict[str, dict[str, Any] | None]) -> list[Check]:
-    """Every threshold against ``metrics`` (family -> field -> value; a family may be None)."""
+def run_checks(metrics: dict[str, dict[str, Any] | None], waived: Collection[str] = ()) -> list[Check]:
+    """Every threshold against ``metrics`` (family -> field -> value; a family may be None); a metric
+    in ``waived`` is measured and shown but skipped (``harmon.quality.waivers``)."""
     out = []
     for t in THRESHOLDS:
         family, field = t.metric.split(".")
         values = metrics.get(family)
         value = None if values is None else values.get(field)
-        if value is None:
-            out.append(Check(t, None, None))
+        if value is None or t.metric in waived:
+            out.append(Check(t, None if value is None else float(value), None))
             continue
         out.append(Check(t, float(value), bool(OPERATORS[t.op](float(value), t.value))))
     return out
