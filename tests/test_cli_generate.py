@@ -39,7 +39,29 @@ def test_generate_writes_the_output_folder_and_same_seed_gives_same_motion(tmp_p
     plan = json.loads((outs[0] / "plan.json").read_text())
     assert [x["kind"] for x in plan["plan"]["actions"]][:2] == ["walk", "wave"] and plan["unparsed"] == []
     report = json.loads((outs[0] / "report.json").read_text())
-    assert {"generate", "retarget", "edit"} <= set(report["stages_s"])
+    assert {"generate", "retarget", "edit", "quality"} <= set(report["stages_s"])
+
+
+def test_the_quality_reported_is_that_of_the_edited_motion_the_user_gets(tmp_path, capsys):
+    """Editing changes the head and fingers after retargeting: report.json and the terminal give the
+    figures ``harmon check`` gives for the motion.npz written, not those of the motion before editing."""
+    from harmon.quality import assess_file
+
+    out = tmp_path / "edited"
+    text = "a person nods and makes a fist with the left hand"
+    code, _ = _run(["generate", text, "--out", str(out), "--no-render"], capsys)
+    assert code == 0
+    report = json.loads((out / "report.json").read_text())
+    assert "quality" not in report["retarget"]
+    checked, motion, _ = assess_file(out)
+    reported = {c["metric"]: c for c in report["quality"]["checks"]}
+    assert set(reported) == {c.threshold.metric for c in checked.checks}
+    for check in checked.checks:
+        got = reported[check.threshold.metric]
+        assert got["passed"] == check.passed
+        assert got["value"] == pytest.approx(check.value, rel=1e-3, abs=1e-6)  # collision depths: solver ulps
+    assert report["edit"]["head"] is not None  # the head was edited after retargeting
+    assert np.ptp(motion.column("head_pitch_joint")) > np.radians(5)
 
 
 @pytest.mark.slow

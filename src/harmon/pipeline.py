@@ -115,14 +115,20 @@ def _retarget_stage(
 
             fit = fit_smpl_motion(human, smpl_model, model)
         result = retarget(human, model, fit=fit, progress=_stage_progress(progress, "retarget"))
-    from harmon.quality import assess
-
-    with report.stage("quality"):
-        quality = assess(result.motion, human, targets=result.targets, robot=model)
     report.set("frames", result.motion.num_frames)
     report.set("fps", result.motion.fps)
-    report.set("retarget", {**result.report, "quality": quality.as_dict()})
+    report.set("retarget", result.report)
     return result
+
+
+def _quality_stage(files: dict[str, Path], report: Report) -> None:
+    """The quality of ``motion.npz`` as written, beside its ``human_motion.npy``: what ``harmon check``
+    says of the motion the user gets (after editing, not before)."""
+    from harmon.quality import assess_file
+
+    with report.stage("quality"):
+        quality, _, _ = assess_file(files["motion"])
+    report.set("quality", quality.as_dict())
 
 
 def _prewarm_renderers(robot: str) -> None:
@@ -183,6 +189,7 @@ def retarget_file(
     report.set("robot_spec", spec_reference(spec))
     with atomic_output_dir(out, force=force) as tmp:
         files = _write_core(tmp, result.motion, human)
+        _quality_stage(files, report)
         files.update(_finish(tmp, report, "retarget", {**options, "fps": fps}, notes))
     return RunResult(Path(out), result.motion, human, report.to_dict(), _moved(files, tmp, Path(out)), tuple(notes))
 
@@ -346,6 +353,7 @@ def generate(
         motion, edit_notes = _edit_stage(tmp, result, human.text, edit, report, progress, generated.cues)
         _tell(notify, edit_notes)
         files = {**_write_core(tmp, motion, human), "plan": _write_plan(tmp, text, generator, generated)}
+        _quality_stage(files, report)
         if render:
             files.update(_render_stage(tmp, motion, report, progress, plan=generated.plan))
         if execute is not None:

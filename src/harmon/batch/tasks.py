@@ -42,7 +42,7 @@ class Task:
 
 
 def _metrics(report: dict) -> dict | None:
-    quality = report.get("retarget", {}).get("quality")
+    quality = report.get("quality")
     if not quality:
         return None
     return {**{c["metric"]: c["value"] for c in quality["checks"]}, "passed": quality["passed"]}

@@ -18,7 +18,7 @@ def print_summary(result: RunResult) -> None:
         f" on {result.motion.robot}; keypoint error mean {err.get('mean_cm', float('nan')):.1f} cm,"
         f" max {err.get('max_cm', float('nan')):.1f} cm; {stages}"
     )
-    quality = report.get("retarget", {}).get("quality")
+    quality = report.get("quality")
     if quality:
         checks = quality["checks"]
         failed = [c for c in checks if c["passed"] is False]

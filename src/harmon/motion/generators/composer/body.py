@@ -33,7 +33,7 @@ _CENTRE_OFFSETS: dict[str, tuple[float, float, float]] = {
     "spine2": (0.01, 0.0, 0.135),
     "spine3": (0.0, 0.0, 0.055),
     "neck": (-0.015, 0.0, 0.215),
-    "head": (0.05, 0.0, 0.09),
+    "head": (-0.007, 0.0, 0.103),  # along the neck bone: the head sits level on the chest at rest
 }
 SPINE_SHARE = (0.3, 0.35, 0.35)  # share of the trunk bend taken by spine1, spine2, spine3
 

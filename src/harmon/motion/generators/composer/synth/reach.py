@@ -8,7 +8,8 @@ from harmon.motion.generators.composer.body import REFERENCE_HEIGHT, Body, two_b
 from harmon.motion.generators.composer.synth.arm_poses import mirror
 
 # Landmarks of the LEFT side in the chest (spine3) frame of the reference body [m], relative to
-# the head joint ("head" base) or to the chest joint ("chest" base).
+# the centre of the head ("head" base) or to the chest joint ("chest" base).
+HEAD_CENTRE = (0.05, 0.0, 0.09)  # [m] centre of the head from the neck joint (reference body, chest frame)
 _HEAD_MARKS: dict[str, tuple[float, float, float]] = {
     "head": (0.03, 0.075, 0.085),  # side of the head, above the ear
     "head_top": (-0.01, 0.04, 0.135),
@@ -55,7 +56,8 @@ def landmark(body: Body, name: str, side: int) -> np.ndarray:
     """(3,) [m] chest-frame point a hand of ``side`` (0 left, 1 right) goes to for ``name``."""
     k = body.height / REFERENCE_HEIGHT
     if name in _HEAD_MARKS:
-        return body.in_chest("head") + mirror(np.array(_HEAD_MARKS[name]) * k, side)
+        centre = body.in_chest("neck") + np.array(HEAD_CENTRE) * k
+        return centre + mirror(np.array(_HEAD_MARKS[name]) * k, side)
     return mirror(np.array(_CHEST_MARKS[name]) * k, side)
 
 

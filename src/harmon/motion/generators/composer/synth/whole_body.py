@@ -67,6 +67,9 @@ def _rise_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     buf.add_trunk(w, pitch=trunk_pitch + 15.0)
 
 
+BOW_NECK = 3.0  # [deg] the head follows the trunk in a bow, barely bent on the neck
+
+
 def _bow_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     span = a.duration
     size = float(np.clip(a.scale, 0.5, 1.5)) * ctx.jitter(a, 0.05)
@@ -74,7 +77,7 @@ def _bow_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     w = envelope(buf.t, a.start, a.end, 0.36 * span, 0.36 * span)
     buf.add_pelvis(w, pitch=0.45 * total, dx=-0.07 * total / 48.0)
     buf.add_trunk(w, pitch=0.55 * total)
-    buf.neck[:, 1] += np.deg2rad(10.0) * w
+    buf.neck[:, 1] += np.deg2rad(BOW_NECK) * w
 
 
 def _bend_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
