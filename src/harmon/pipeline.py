@@ -29,7 +29,7 @@ from harmon.io.config import write_config
 from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
 from harmon.limits import MAX_DURATION_S
-from harmon.motion.generators.base import MotionGenerator
+from harmon.motion.generators.base import MotionGenerator, fitted_to
 from harmon.retarget import RetargetResult, retarget
 from harmon.robots import RobotSpec, load_robot
 from harmon.robots.registry import spec_reference
@@ -329,7 +329,7 @@ def generate(
     options: dict[str, Any] = dict(text=text, generator=generator, generator_options=given)
     options.update(robot=robot, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
     spec = _checked(text, generator, robot, edit, execute)
-    backend = motion_generator or get_generator(generator, **(generator_options or {}))
+    backend = fitted_to(motion_generator or get_generator(generator, **(generator_options or {})), load_robot(robot))
     report = Report()
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)

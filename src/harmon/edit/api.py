@@ -47,6 +47,10 @@ from harmon.types import RobotMotion
 log = logging.getLogger(__name__)
 
 AGENTS_DIR = "agents"
+# the head of a generated motion whose generator read no head motion in the text: level throughout
+LEVEL = (
+    HeadKeyframe(keyframe=0, reasoning="no head motion asked: level", head_pitch=0.0, head_yaw=0.0, head_roll=0.0),
+)
 
 
 @dataclass(frozen=True)
@@ -89,7 +93,8 @@ def edit_motion(
     it the arms are left as they are. ``renderer`` a ``harmon.render.scene.MotionRenderer`` to
     reuse; one is made (and closed) when the backend needs pictures and none is given.
     ``progress(done, total)`` is called after each agent step (total: the most steps there can be).
-    ``cues``: the head and hand cues the generator read from ``text`` (the offline agents use them).
+    ``cues``: the head and hand cues the generator read from ``text`` (the offline agents use them);
+    with cues and no head keyframes, the head is held level (the generator read no head motion).
     """
     started = time.perf_counter()
     _check(text, primitives, frames)
@@ -111,6 +116,7 @@ def edit_motion(
             frames=frames,
             max_rounds=max_rounds,
             render=render,
+            level_head=cues is not None,
         )
         return _edit(session, motion, text, retarget, _Steps(progress, 2 + 2 * max_rounds), started)
     finally:
@@ -169,7 +175,8 @@ def _dresser(session: Session, second: SecondWave, body: RobotMotion) -> Dress:
     """body -> body with the head and fingers (Q_b -> Q*)."""
     n, robot, mode = body.num_frames, session.robot, session.mode
     sampled = sample_frames(n, session.frames)
-    head = head_trajectory(second.keyframes, n, session.fps, robot) if second.keyframes else None
+    keyframes = second.keyframes or (list(LEVEL) if session.level_head else [])
+    head = head_trajectory(keyframes, n, session.fps, robot) if keyframes else None
     fingers = finger_trajectory(second.intervals, sampled, n, session.fps, robot) if second.intervals else None
     return lambda motion: compose(motion, robot, head, fingers, zero_head_and_fingers=not mode.head_and_fingers)
 

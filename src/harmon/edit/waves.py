@@ -101,6 +101,7 @@ class Session:
     frames: int  # sampled frames shown to the agents
     max_rounds: int
     render: Frames
+    level_head: bool = False  # with no head keyframes, hold the head level (the generator said what it does)
 
 
 @dataclass(frozen=True)

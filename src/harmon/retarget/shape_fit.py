@@ -143,6 +143,12 @@ def _leg_length(kp: dict[str, np.ndarray]) -> float:
     return float(np.linalg.norm(kp["l_hip"] - kp["l_knee"]) + np.linalg.norm(kp["l_knee"] - kp["l_ankle"]))
 
 
+def robot_leg_length(robot: RobotModel) -> float:
+    """[m] hip to knee to ankle of ``robot`` in its T pose: ``fit_segments`` scales a human's root path
+    by this over the human's own leg length."""
+    return _leg_length(t_pose_keypoints(robot))
+
+
 def human_t_pose(joints: np.ndarray) -> dict[str, np.ndarray]:
     """A T pose with the motion's mean bone lengths: legs down, arms out, spine up (pelvis at 0)."""
     length = np.linalg.norm(joints[:, 1:] - joints[:, np.array(PARENTS[1:])], axis=-1).mean(axis=0)

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any, Protocol
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 from harmon.cues import MotionCues
 from harmon.limits import MAX_DURATION_S
 from harmon.types import HumanMotion
+
+if TYPE_CHECKING:
+    from harmon.robots.model import RobotModel
 
 # [s] the longest motion a generator makes, from a description or a requested duration (one limit for all)
 MAX_DURATION = MAX_DURATION_S
@@ -32,3 +35,18 @@ class MotionGenerator(Protocol):
     def generate(self, text: str, duration: float | None = None, seed: int = 0) -> GeneratedMotion:
         """``duration`` [s] or None for the generator's own choice; same seed, same motion."""
         ...
+
+
+@runtime_checkable
+class FitsRobot(Protocol):
+    """A generator that can make its motions for one robot (the composer: a distance said in metres
+    is that many metres on the robot once the motion is fitted to it)."""
+
+    def for_robot(self, robot: RobotModel) -> MotionGenerator:
+        """This generator, making motions for ``robot``."""
+        ...
+
+
+def fitted_to(generator: MotionGenerator, robot: RobotModel) -> MotionGenerator:
+    """``generator`` making its motions for ``robot`` when it can, else ``generator`` itself."""
+    return generator.for_robot(robot) if isinstance(generator, FitsRobot) else generator

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import copy
 import logging
 import math
-from typing import Any
+from dataclasses import replace
+from typing import TYPE_CHECKING, Any
 
 from harmon.errors import InputError
 from harmon.motion.generators.base import MAX_DURATION, GeneratedMotion
@@ -17,20 +19,26 @@ from harmon.motion.generators.composer.schedule import schedule
 from harmon.motion.generators.composer.synthesis import synthesize
 from harmon.types import HumanMotion
 
+if TYPE_CHECKING:
+    from harmon.robots.model import RobotModel
+
 log = logging.getLogger(__name__)
 
 
-def plan_motion(text: str, duration: float | None = None) -> MotionPlan:
+def plan_motion(text: str, duration: float | None = None, metre: float = 1.0) -> MotionPlan:
     """The timed plan of a description (``duration`` [s] or its natural length, within the limits of
-    ``limits.py``; each cap is said in the plan's notes)."""
+    ``limits.py``; each cap is said in the plan's notes). ``metre``: the body's metres that make one
+    metre on the robot the motion is for (a distance said in metres is drawn that much longer)."""
     caps = Caps()
-    return schedule(text, interpret(parse(caps.text(text))), duration, caps)
+    plan = schedule(text, interpret(parse(caps.text(text)), metre), duration, caps)
+    return replace(plan, metre=float(metre))
 
 
 class ComposerGenerator:
     """Built-in motion composer: parses the description into a plan and synthesises it.
 
     Options: ``fps`` [Hz] of the output (default 30), ``height`` [m] of the body (default 1.72).
+    Made for a robot (:meth:`for_robot`), a distance said in metres is that many metres on the robot.
     """
 
     name = "composer"
@@ -45,9 +53,19 @@ class ComposerGenerator:
             raise InputError("composer height", f"must be between 1.0 and 2.3 m, got {height!r}")
         self.fps = float(fps)
         self.body = Body(height=float(height))
+        self.metre = 1.0  # the body's metres per metre on the robot the motions are for
+
+    def for_robot(self, robot: RobotModel) -> ComposerGenerator:
+        """This composer making motions for ``robot``: retargeting scales the body's path by the robot's
+        leg length over the body's, so a distance said in metres is drawn longer by the inverse."""
+        from harmon.retarget.shape_fit import robot_leg_length
+
+        fitted = copy.copy(self)
+        fitted.metre = self.body.leg / robot_leg_length(robot)
+        return fitted
 
     def plan(self, text: str, duration: float | None = None) -> MotionPlan:
-        return plan_motion(_check_text(text), _check_duration(duration))
+        return plan_motion(_check_text(text), _check_duration(duration), self.metre)
 
     def generate(self, text: str, duration: float | None = None, seed: int = 0) -> GeneratedMotion:
         plan = self.plan(text, duration)

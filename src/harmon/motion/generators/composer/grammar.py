@@ -41,7 +41,7 @@ FILLER = frozenset(
         "upper lower whole entire full sudden hand arm leg foot feet head obstacle step original initial "
         "previous same take away play single successive complete radius together extended compensate need "
         "pass hold touch draw target track air there short again hat wear interact interaction complex repeat "
-        "repeats mimic imitate pretend show display try attempt"
+        "repeats mimic imitate pretend show display try attempt diameter width"
     ).split()
 )
 

@@ -31,7 +31,8 @@ class Interpreted:
     text: str = ""
 
 
-def interpret(clauses: list[Clause]) -> list[Interpreted]:
+def interpret(clauses: list[Clause], metre: float = 1.0) -> list[Interpreted]:
+    """Plan entries of each clause; a distance said in metres becomes ``metre`` times as many of the body's."""
     out = []
     last_side: str | None = None
     for clause in clauses:
@@ -46,7 +47,7 @@ def interpret(clauses: list[Clause]) -> list[Interpreted]:
                 item.fixed = {k: v for k, v in item.fixed.items() if k != "show"}
                 if not any(k == "side" for k, _ in item.mods):
                     item.mods += [(k, v) for k, v in arm_items[0].mods if k in ("side", "plural")]
-            for entry in _entries(item, Params.of(item), last_side):
+            for entry in _entries(item, Params.of(item).in_body(metre), last_side):
                 entries.append((entry, item))
                 side = getattr(entry, "side", None)
                 if side in ("left", "right"):

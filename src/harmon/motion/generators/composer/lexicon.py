@@ -18,6 +18,7 @@ from harmon.motion.generators.composer.grammar import (
 from harmon.motion.generators.composer.kinds import KINDS
 from harmon.motion.generators.composer.spelling import COUNT_WORDS, IRREGULAR, NUMBER_WORDS, PHRASES, TYPOS  # noqa: F401
 from harmon.motion.generators.composer.words import (  # noqa: F401
+    ACROSS,
     ALTERNATING,
     ARM_WORDS,
     BODY_PARTS,
@@ -38,6 +39,7 @@ from harmon.motion.generators.composer.words import (  # noqa: F401
     PLACES,
     QUARTER,
     QUARTER_OF,
+    RADIUS,
     ROUNDS,
     SECONDS,
     SIDE_WORDS,
@@ -76,6 +78,7 @@ def vocabulary() -> frozenset[str]:
     words |= set(DIRECTIONS) | set(SPEEDS) | set(SIZES) | set(SIDES) | set(COUNT_WORDS) | set(NUMBER_WORDS)
     words |= ARM_WORDS | LEG_WORDS | BODY_PARTS | NOUNS | COUNT_NOUNS | STEP_NOUNS | set(DISTANCE_UNITS)
     words |= SECONDS | INTENSIFIERS | SEQUENCE_WORDS | SIMULTANEOUS_WORDS | NEGATIONS | FILLER | STOPWORDS
+    words |= set(PLACES) | RADIUS | ACROSS
     return frozenset(words | EXTRA_WORDS)
 
 

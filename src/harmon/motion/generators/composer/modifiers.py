@@ -65,7 +65,7 @@ def _modifier_at(toks: list[Token], i: int) -> Found | None:
     nxt = toks[i + 1] if i + 1 < len(toks) else None
     nxt2 = toks[i + 2] if i + 2 < len(toks) else None
     if t.number is not None:
-        return _number_modifier(t.number, nxt, nxt2)
+        return _size(toks, i) or _number_modifier(t.number, nxt, nxt2)
     if lem in lx.COUNT_WORDS:
         return 1, [("count", lx.COUNT_WORDS[lem], None)]
     found = _turn_fraction(lem, nxt)
@@ -91,7 +91,8 @@ def _modifier_at(toks: list[Token], i: int) -> Found | None:
     if lem == "in" and nxt is not None and nxt.lemma == "front":
         return 2, [("direction", "forward", None)]
     if lem in lx.DIRECTIONS:
-        return 1, [("direction", lx.DIRECTIONS[lem], None)]
+        back: list[Mod] = [("back", True, None)] if t.text == "back" else []
+        return 1, [("direction", lx.DIRECTIONS[lem], None), *back]
     if lem in lx.HORIZONTAL:
         return 1, [("direction", "side", None)]
     return _manner(lem, nxt, t)
@@ -158,6 +159,28 @@ def _manner(lem: str, nxt: Token | None, t: Token) -> Found | None:
     return None
 
 
+def _size(toks: list[Token], i: int) -> Found | None:
+    """ "3 meters wide", "2 m across", "1 meter in diameter", "a radius of 2 meters": a path's size."""
+    unit = toks[i + 1].lemma if i + 1 < len(toks) else ""
+    value = toks[i].number
+    if unit not in lx.DISTANCE_UNITS or value is None:
+        return None
+    metres = value * lx.DISTANCE_UNITS[unit]
+    after = [t.lemma for t in toks[i + 2 : i + 4]]
+    before = {t.lemma for t in toks[max(0, i - 3) : i]}
+    if after[:1] and after[0] in lx.RADIUS:
+        return 3, [("size", 2.0 * metres, None)]
+    if after[:1] and after[0] in lx.ACROSS:
+        return 3, [("size", metres, None)]
+    if after[:2] == ["in", "diameter"]:
+        return 4, [("size", metres, None)]
+    if before & lx.RADIUS:
+        return 2, [("size", 2.0 * metres, None)]
+    if before & lx.ACROSS:
+        return 2, [("size", metres, None)]
+    return None
+
+
 def _number_modifier(value: float, nxt: Token | None, nxt2: Token | None) -> Found:
     unit = nxt.lemma if nxt is not None else ""
     if unit in lx.STEP_NOUNS:
@@ -169,7 +192,7 @@ def _number_modifier(value: float, nxt: Token | None, nxt2: Token | None) -> Fou
     if unit in lx.SECONDS:
         return 2, [("hold", value, None)]
     if unit == "time":
-        return 2, [("count", int(round(value)), None)]
+        return 2, [("count", int(round(value)), None), ("times", value, None)]
     if unit in lx.ROUNDS:
         return 2, [("angle", 360.0 * value, None), ("circle", True, None)]
     if unit == lx.QUARTER:

@@ -16,8 +16,10 @@ class Params:
     sides: list[str] = field(default_factory=list)
     dirs: list[str] = field(default_factory=list)
     count: int | None = None
+    times: float | None = None  # "one and a half times": the count as said (circles walked)
     steps: int | None = None
-    distance: float | None = None
+    distance: float | None = None  # [m]
+    size: float | None = None  # [m] across the path ("3 meters wide", "a radius of 1 meter": 2)
     angle: float | None = None
     speed: float = 1.0
     scale: float = 1.0
@@ -28,6 +30,7 @@ class Params:
     in_place: bool = False
     plural: bool = False
     circle: bool = False
+    back: bool = False  # the word "back": back where the body came from, after travelling
     limb: str | None = None
 
     @classmethod
@@ -42,10 +45,12 @@ class Params:
                 m.speed *= float(value)
             elif key == "scale":
                 m.scale *= float(value)
-            elif key in ("count", "steps", "distance", "angle", "hold", "target", "style", "source", "limb"):
+            elif key in ("count", "times", "steps", "distance", "size", "angle", "hold", "target", "style", "source"):
                 if getattr(m, key) is None:
                     setattr(m, key, value)
-            elif key in ("in_place", "plural", "circle"):
+            elif key == "limb" and m.limb is None:
+                m.limb = value
+            elif key in ("in_place", "plural", "circle", "back"):
                 setattr(m, key, True)
         fixed = item.fixed
         if "speed" in fixed:
@@ -55,6 +60,14 @@ class Params:
         m.speed = float(min(max(m.speed, 0.4), 2.0))
         m.scale = float(min(max(m.scale, 0.4), 1.8))
         return m
+
+    def in_body(self, metre: float) -> Params:
+        """These parameters with the distance and size said (metres on the robot) in metres of the body."""
+        if self.distance is not None:
+            self.distance = float(self.distance) * metre
+        if self.size is not None:
+            self.size = float(self.size) * metre
+        return self
 
     def side(self, default: str | None, previous: str | None = None) -> str | None:
         named = set(self.sides)

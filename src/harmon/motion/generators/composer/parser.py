@@ -25,7 +25,7 @@ def parse(text: str) -> list[Clause]:
         attach_modifiers(clause)
         limbs = any(t.lemma in lx.ARM_WORDS or t.lemma in lx.LEG_WORDS for t in clause.tokens)
         carry = not clause.items and out and out[-1].items and _modifiers_only(clause)
-        mergeable = limbs or not carry
+        mergeable = limbs or not carry or clause.relation == "comma"  # "walks in a circle, clockwise"
         if (
             not clause.items
             and out

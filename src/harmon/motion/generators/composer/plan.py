@@ -4,7 +4,8 @@ A plan is built by the parser (what to do) and the scheduler (when), and read by
 (how). ``MotionPlan.to_dict()`` is what ``plan.json`` holds; ``MotionPlan.from_dict`` reads it back.
 
 Conventions: times in seconds from the first frame; ``angle`` in degrees, positive to the left
-(counter-clockwise seen from above); ``distance`` in metres; ``speed`` and ``scale`` are factors
+(counter-clockwise seen from above); ``distance`` and ``size`` in metres of the composer's body
+(``MotionPlan.metre`` of them make a metre on the robot the plan is for); ``speed`` and ``scale`` are factors
 around 1 (normal tempo, normal size). Head and hand cues are ``harmon.cues`` values (head angles in
 the head agent's convention: pitch + looks down, yaw + looks left, roll + tilts toward the right
 shoulder); the editing stage receives them.
@@ -36,7 +37,8 @@ class Action:
     side: str | None = None  # "left" | "right" | "both": the limb that moves
     direction: str | None = None  # "forward" | "backward" | "left" | "right" | "up" | "down" | "side" ...
     count: int | None = None  # repetitions (waves, claps, jumps, ...)
-    distance: float | None = None  # [m] travel of locomotion
+    distance: float | None = None  # [m] travel of locomotion (a zigzag: the way gained)
+    size: float | None = None  # [m] across a path: circle or spiral diameter, figure-eight length, zigzag width
     steps: int | None = None  # number of steps of locomotion
     angle: float | None = None  # [deg] turn or arc, + = to the left
     speed: float = 1.0  # tempo factor (0.7 slow ... 1.4 fast)
@@ -64,6 +66,7 @@ class MotionPlan:
     idle: bool = False  # True when nothing was understood: the motion is an idle stance
     fit: str = "natural"  # how the timeline met the requested duration: natural/stretched/padded/compressed/trimmed
     notes: tuple[str, ...] = ()
+    metre: float = 1.0  # the body's metres making one metre on the robot (a distance said is drawn this much longer)
     extra: dict[str, Any] = field(default_factory=dict, compare=False)
 
     def to_dict(self) -> dict[str, Any]:
@@ -78,6 +81,7 @@ class MotionPlan:
             "hands": [_clean(asdict(c)) for c in self.hands],
             "unparsed": list(self.unparsed),
             "notes": list(self.notes),
+            "metre": round(self.metre, 4),
             **({"extra": dict(self.extra)} if self.extra else {}),
         }
 
@@ -96,6 +100,7 @@ class MotionPlan:
                 idle=bool(data.get("idle", False)),
                 fit=str(data.get("fit", "natural")),
                 notes=tuple(str(n) for n in data.get("notes", ())),
+                metre=float(data.get("metre", 1.0)),
                 extra=dict(data.get("extra", {})),
             )
         except (KeyError, TypeError, ValueError) as exc:

@@ -14,6 +14,8 @@ if TYPE_CHECKING:
     from harmon.motion.generators.composer.clauses import Item
 
 ROUND = frozenset({"circle", "around", "clockwise", "counterclockwise"})
+SHAPES = ("spiral", "figure_eight", "zigzag")  # path shapes named by a direction word
+START, BACK = "start", "back"  # walking back to the start; "back" where it came from (after travelling)
 OPPOSITE = {"forward": "backward", "backward": "forward", "left": "right", "right": "left"}
 IN_PLACE_KIND = "step_in_place"
 SIDESTEP_KIND = "walk"  # "walks left and right": side steps whatever the gait
@@ -31,68 +33,84 @@ def _sign(dirs: set[str]) -> float:
 def gait_path(kind: Kind, item: Item, p: Params, previous: str | None) -> list[Action]:
     """Walking, jogging or running: the path from the direction words, a distance or a number of steps."""
     dirs = _dirs(item, p)
-    style = style_of(kind, item, p)
-    common: dict[str, Any] = {"speed": p.speed, "scale": p.scale, "style": style}
-    name = kind.name
+    common: dict[str, Any] = {"speed": p.speed, "scale": p.scale, "style": style_of(kind, item, p)}
     if p.in_place:
-        return [
-            Action(
-                kind=IN_PLACE_KIND,
-                style=kind.in_place or style,
-                count=p.steps or p.count,
-                speed=p.speed,
-                scale=p.scale,
-            )
-        ]
+        style = kind.in_place or common["style"]
+        return [Action(kind=IN_PLACE_KIND, style=style, count=p.steps or p.count, speed=p.speed, scale=p.scale)]
+    for path in (_there_and_back, _shaped, _turning):
+        found = path(kind.name, item, p, dirs, common)
+        if found:
+            return found
+    return [_straight(kind.name, item, p, dirs, common)]
+
+
+def _there_and_back(name: str, item: Item, p: Params, dirs: set[str], common: dict[str, Any]) -> list[Action]:
+    """ "back and forth": forward and back the same way; "left and right": a side step each way."""
     if "back_and_forth" in dirs:
         d = p.distance or 1.4
-        return [
-            Action(kind=name, direction="forward", distance=d, **common),
-            Action(kind=name, direction="backward", distance=d, **common),
-        ]
+        return [Action(kind=name, direction=way, distance=d, **common) for way in ("forward", "backward")]
     if "left_and_right" in dirs:
         d = p.distance or 0.6
-        return [
-            Action(kind=SIDESTEP_KIND, direction="left", distance=d, **common),
-            Action(kind=SIDESTEP_KIND, direction="right", distance=d, **common),
-        ]
+        return [Action(kind=SIDESTEP_KIND, direction=way, distance=d, **common) for way in ("left", "right")]
+    return []
+
+
+def _shaped(name: str, item: Item, p: Params, dirs: set[str], common: dict[str, Any]) -> list[Action]:
+    """A path of its own shape: circles (a count or "one and a half" of them), spirals, figure eights,
+    zigzags, curves; the size named ("a radius of 2 meters", "3 meters wide") when there is one."""
     sign = _sign(dirs)
+    turns = p.times if p.times is not None else (p.count or 1)
+    shape = next((d for d in SHAPES if d in dirs), None)
+    if shape == "spiral":
+        angle = sign * abs(p.angle if p.angle is not None else 360.0 * (turns if p.times or p.count else 2))
+        way = "spiral_out" if "outward" in dirs else "spiral"
+        return [Action(kind=name, direction=way, angle=angle, size=p.size, **common)]
+    if shape in ("zigzag", "figure_eight"):
+        angle = sign * 360.0 if shape == "figure_eight" else None  # the way of the first loop
+        return [Action(kind=name, direction=shape, angle=angle, distance=p.distance, size=p.size, **common)]
     if dirs & ROUND or p.circle:
-        angle = sign * abs(p.angle if p.angle is not None else 360.0)
-        if p.count and p.angle is None:
-            angle *= max(1, p.count)
-        return [Action(kind=name, direction="circle", angle=angle, distance=p.distance, **common)]
+        angle = sign * abs(p.angle if p.angle is not None else 360.0 * max(turns, 0.25))
+        return [Action(kind=name, direction="circle", angle=angle, distance=p.distance, size=p.size, **common)]
     if "curve" in dirs:
         angle = sign * abs(p.angle if p.angle is not None else 90.0)
         return [Action(kind=name, direction="curve", angle=angle, distance=p.distance, steps=p.steps, **common)]
-    if item.fixed.get("curve_from_turn"):
-        angle = sign * abs(p.angle if p.angle is not None else (180.0 if dirs & {"around", "backward"} else 90.0))
-        if dirs & {"forward", "straight"} or p.steps or p.distance:
-            walk = Action(kind=name, direction="forward", distance=p.distance, steps=p.steps, **common)
-            return [walk, Action(kind="turn", angle=angle, direction="left" if angle > 0 else "right", speed=p.speed)]
-        return [Action(kind=name, direction="curve", angle=angle, **common)]
+    return []
+
+
+def _turning(name: str, item: Item, p: Params, dirs: set[str], common: dict[str, Any]) -> list[Action]:
+    """ "walks a right turn": a curve; "walks forward and turns around": the walk, then the turn."""
+    if not item.fixed.get("curve_from_turn"):
+        return []
+    sign = _sign(dirs)
+    angle = sign * abs(p.angle if p.angle is not None else (180.0 if dirs & {"around", "backward"} else 90.0))
+    if dirs & {"forward", "straight"} or p.steps or p.distance:
+        walk = Action(kind=name, direction="forward", distance=p.distance, steps=p.steps, **common)
+        return [walk, Action(kind="turn", angle=angle, direction="left" if angle > 0 else "right", speed=p.speed)]
+    return [Action(kind=name, direction="curve", angle=angle, **common)]
+
+
+def _straight(name: str, item: Item, p: Params, dirs: set[str], common: dict[str, Any]) -> Action:
+    """Forward, backward, sideways or diagonally; a gentle curve for a bare "left" or "right"; back to
+    the start for "back to the starting point" ("walks back" after walking somewhere: see ``returns``)."""
     stepping = bool(item.fixed.get("stepping"))
-    steps = p.steps
-    direction = "forward"
-    if "backward" in dirs:
-        direction = "backward"
+    told = p.distance is not None or p.steps is not None
+    if p.target == START or item.fixed.get("returning") or (p.back and not stepping and not told):
+        return Action(kind=name, direction="backward", target=START if p.target == START else BACK, **common)
+    direction = "backward" if "backward" in dirs else "forward"
     lateral = dirs & {"left", "right"}
-    if lateral:
+    if lateral and direction == "forward":
         lr = "left" if "left" in lateral else "right"
-        if direction == "backward":
-            pass
-        elif stepping or "side" in dirs or item.fixed.get("lateral"):
+        if stepping or "side" in dirs or item.fixed.get("lateral"):
             direction = lr
         elif "diagonal" in dirs or "forward" in dirs:
             direction = f"forward_{lr}"
         else:
-            angle = sign * abs(p.angle or 90.0)
-            return [Action(kind=name, direction="curve", angle=angle, distance=p.distance, steps=steps, **common)]
-    elif "side" in dirs:
+            angle = _sign(dirs) * abs(p.angle or 90.0)
+            return Action(kind=name, direction="curve", angle=angle, distance=p.distance, steps=p.steps, **common)
+    elif "side" in dirs and not lateral:
         direction = "left"
-    if stepping and steps is None and p.distance is None and direction in ("forward", "backward"):
-        steps = 2
-    return [Action(kind=name, direction=direction, distance=p.distance, steps=steps, **common)]
+    steps = 2 if stepping and not told and direction in ("forward", "backward") else p.steps
+    return Action(kind=name, direction=direction, distance=p.distance, steps=steps, **common)
 
 
 def turn_on_spot(kind: Kind, item: Item, p: Params, previous: str | None) -> list[Action]:

@@ -12,6 +12,7 @@ from harmon.motion.generators.composer.interpret import Entry, Interpreted
 from harmon.motion.generators.composer.kinds import behaviour, head_behaviour, kind_of
 from harmon.motion.generators.composer.limits import MAX_DURATION, MAX_IN_A_ROW, Caps
 from harmon.motion.generators.composer.plan import Action, MotionPlan
+from harmon.motion.generators.composer.returns import resolve_returns
 
 LEAD_IN = 0.35  # [s] standing before the first action (room for anticipation)
 TAIL = 0.5  # [s] settling after the last one
@@ -26,7 +27,7 @@ def schedule(text: str, clauses: list[Interpreted], duration: float | None, caps
     """The timed plan: natural length (at most ``MAX_DURATION``), or fitted to ``duration`` [s]."""
     caps = caps if caps is not None else Caps()
     unparsed = tuple(p for c in clauses for p in c.unparsed)
-    blocks = _repeated(blocks_of([_capped(c, caps) for c in clauses]), caps)
+    blocks = resolve_returns(_repeated(blocks_of([_capped(c, caps) for c in clauses]), caps), caps)
     if not blocks:
         return _idle(text, duration, unparsed, caps)
     for b in blocks:

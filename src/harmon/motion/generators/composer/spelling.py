@@ -57,7 +57,15 @@ TYPOS: dict[str, str] = {
 # multi-word phrases joined into one token before matching (order matters: longer first)
 PHRASES: list[tuple[str, str]] = _phrases(
     "counter clockwise > counterclockwise; anti clockwise > counterclockwise; counter clock wise > "
-    "counterclockwise; clock wise > clockwise; back and forth > back_and_forth; forth and back > "
+    "counterclockwise; clock wise > clockwise; figure of eight > figure_eight; figure eight > figure_eight; "
+    "figure of 8 > figure_eight; figure 8 > figure_eight; zig zag > zigzag; zig zagging > zigzag; starting "
+    "point > start_point; starting position > start_point; start position > start_point; starting place > "
+    "start_point; starting spot > start_point; starting line > start_point; start point > start_point; "
+    "original position > start_point; original spot > start_point; original place > start_point; where he "
+    "started > start_point; where she started > start_point; where they started > start_point; where it "
+    "started > start_point; where he began > start_point; where she began > start_point; where they began > "
+    "start_point; to the start > to start_point; back to start > back to start_point; to the beginning > to "
+    "start_point; back and forth > back_and_forth; forth and back > "
     "back_and_forth; to and fro > back_and_forth; forward and backward > back_and_forth; forwards and "
     "backwards > back_and_forth; backward and forward > back_and_forth; backwards and forwards > "
     "back_and_forth; left and right > left_and_right; right and left > left_and_right; side to side > "

@@ -46,7 +46,9 @@ TARGET_ALIASES: dict[str, str] = _pairs(
 )
 BOTH_HANDS_TARGETS = frozenset({"hips", "waist", "face", "eyes", "ear", "head_top", "knees"})  # both hands by default
 # places a hand goes to (wiping, picking up) -> the place meant
-PLACES: dict[str, str] = _pairs("table:table window:window wall:wall desk:table shelf:table counter:table")
+PLACES: dict[str, str] = _pairs(
+    "table:table window:window wall:wall desk:table shelf:table counter:table start_point:start"
+)  # "start": where the motion began (``spelling.PHRASES`` joins "starting point", "where he started" ...)
 CLIMBING = frozenset("stair staircase stairs hill slope ramp platform stool step_up".split())  # style "climb"
 WEARY = frozenset("drunk drunken intoxicated dizzy tired exhausted injured hurt old".split())  # slower
 WEARY_SPEED = 0.7
@@ -84,7 +86,8 @@ DIRECTIONS: dict[str, str] = _pairs(
     "curve:curve arc:curve semicircle:curve bend:curve corner:curve clockwise:clockwise "
     "counterclockwise:counterclockwise anticlockwise:counterclockwise diagonal:diagonal "
     "diagonally:diagonal back_and_forth:back_and_forth left_and_right:left_and_right "
-    "side_to_side:left_and_right up_and_down:up_and_down zigzag:forward "
+    "side_to_side:left_and_right up_and_down:up_and_down zigzag:zigzag zigzagging:zigzag spiral:spiral "
+    "figure_eight:figure_eight outward:outward outwards:outward inward:inward inwards:inward "
 )
 # where a push comes from: "from the left", "in the back", "on the right shoulder"
 SOURCES: dict[str, str] = _pairs(
@@ -93,6 +96,8 @@ SOURCES: dict[str, str] = _pairs(
 HIT_PLACES: dict[str, str] = _pairs("back:backward rear:backward front:forward chest:forward")
 HIT_PARTS = frozenset({"shoulder", "side", "arm", "hip"})
 HORIZONTAL = frozenset({"horizontally", "horizontal"})  # direction "side"
+RADIUS = frozenset({"radius"})  # "a radius of 2 meters": the size is twice the distance
+ACROSS = frozenset({"wide", "across", "diameter", "width", "broad", "long", "length"})  # "3 meters wide": the size
 IN_PLACE = frozenset({"place", "spot"})  # "on the spot", "in place"
 CLOCKWISE = frozenset({"clockwise", "right"})
 
@@ -135,6 +140,6 @@ RAISING = frozenset({"raise", "lift"})  # "raises both hands over the head"
 PATH_DIRECTIONS = frozenset(
     (
         "forward backward left right side diagonal circle around curve clockwise counterclockwise "
-        "back_and_forth left_and_right"
+        "back_and_forth left_and_right zigzag figure_eight spiral"
     ).split()
 )  # the directions that make a weak travel verb ("moves", "goes") a walk

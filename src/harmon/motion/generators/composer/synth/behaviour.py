@@ -11,9 +11,15 @@ from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.gait import StepWindow
 
+Moves = tuple[float, float, float]  # (x, y, heading change) [m, m, rad] in the frame of the action's start
+
 
 def _keep(action: Action, duration: float) -> Action:
     return replace(action, end=action.start + duration)
+
+
+def _stays(action: Action) -> Moves:
+    return 0.0, 0.0, 0.0
 
 
 @dataclass(frozen=True)
@@ -25,6 +31,7 @@ class Behaviour:
     resolve: Callable[[Action, float], Action] = _keep  # fills defaults for a window of that duration
     flexible: Callable[[Action], bool] = lambda action: False  # may repeat/extend to fill time
     min_duration: float = 0.4  # [s]
+    moves: Callable[[Action], Moves] = _stays  # where the body ends up, at the action's natural parameters
 
 
 @dataclass

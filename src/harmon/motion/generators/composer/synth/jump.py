@@ -131,4 +131,17 @@ def _feet(
         plan.add(move)
 
 
-JUMP = Behaviour(_natural, _apply, _resolve, lambda a: a.count is None and a.style == "jack", 0.9)
+def _moves(a: Action) -> tuple[float, float, float]:
+    """Each jump covers its step along the direction of the jump and turns its share of the angle."""
+    n = _count(a)
+    direction = a.direction if a.direction in HEADING else None
+    step = (a.distance or DEFAULT_DISTANCE.get(direction or "", 0.0)) if direction else 0.0
+    turn = np.deg2rad(a.angle or 0.0) / n
+    x = y = yaw = 0.0
+    for _ in range(n):
+        heading = yaw + HEADING.get(direction or "forward", 0.0)
+        x, y, yaw = x + step * np.cos(heading), y + step * np.sin(heading), yaw + turn
+    return x, y, yaw
+
+
+JUMP = Behaviour(_natural, _apply, _resolve, lambda a: a.count is None and a.style == "jack", 0.9, _moves)

@@ -14,9 +14,16 @@ from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
 from harmon.motion.generators.composer.synth.buffer import LEFT, RIGHT, PoseBuffer
 from harmon.motion.generators.composer.synth.gait import GAITS, Gait, StepWindow, step_time, take_steps
+from harmon.motion.generators.composer.synth.paths import PathShape, end_pose, straight, write_shape
 from harmon.motion.generators.composer.synth.timing import envelope, ramp
 
 CIRCLE_RADIUS = 0.9  # [m] of a circle walked at normal size
+LOOP_RADIUS = 0.75  # [m] of each loop of a figure eight at normal size
+SPIRAL_RADIUS = 1.3  # [m] outer radius of a spiral at normal size
+SPIRAL_INNER = 0.3  # inner radius of a spiral / its outer radius
+SPIRAL_TURNS = 720.0  # [deg] turned along a spiral when not told
+ZIGZAG_LEGS = 4  # straight legs of a zigzag when not told
+ZIGZAG_SWING = 40.0  # [deg] each leg off the zigzag's direction when no width is told
 DEFAULT_DISTANCE = {
     "walk": 2.6,
     "jog": 4.5,
@@ -38,7 +45,9 @@ HEADING = {  # direction of travel relative to the body's heading [rad]
     "backward_right": -3 * np.pi / 4,
 }
 CURVED = ("circle", "around", "curve")
+SHAPED = ("zigzag", "figure_eight", "spiral", "spiral_out")  # paths of their own shape
 CLOSE_GAP = 0.35  # [s] a following locomotion starting sooner continues the stepping
+RETURN = "start"  # the target of a walk back to where the motion started
 
 
 def curved(a: Action) -> bool:
@@ -65,18 +74,64 @@ def arc_angle(a: Action) -> float:
         return 360.0
     if a.direction == "curve":
         return 90.0
+    if a.direction in ("spiral", "spiral_out"):
+        return SPIRAL_TURNS
     return 0.0
+
+
+def _size(a: Action) -> float:
+    return float(np.clip(a.scale, 0.5, 2.0))
+
+
+def _shape(a: Action, g: Gait) -> PathShape:
+    """The path of a walk (its length in metres of the body)."""
+    turn = np.deg2rad(arc_angle(a))
+    if a.direction in ("circle", "around"):
+        radius = a.size / 2.0 if a.size else CIRCLE_RADIUS * _size(a)
+        return PathShape("arc", a.distance or abs(turn) * radius, turn=turn)
+    if a.direction == "figure_eight":
+        radius = a.size / 4.0 if a.size else LOOP_RADIUS * _size(a)
+        return PathShape("figure_eight", a.distance or 4.0 * np.pi * radius, turn=np.sign(a.angle or 1.0))
+    if a.direction in ("spiral", "spiral_out"):
+        outer = a.size / 2.0 if a.size else SPIRAL_RADIUS * _size(a)
+        ratio = SPIRAL_INNER if a.direction == "spiral" else 1.0 / SPIRAL_INNER
+        start = outer if a.direction == "spiral" else outer * SPIRAL_INNER
+        return PathShape("spiral", abs(turn) * start * (1.0 + ratio) / 2.0, turn=turn, ratio=ratio)
+    if a.direction == "zigzag":
+        return _zigzag(a, g)
+    length = _length(a, g)
+    if curved(a):
+        return PathShape("arc", length, turn=turn)
+    return straight(length)
+
+
+def _zigzag(a: Action, g: Gait) -> PathShape:
+    """Legs of equal length swinging to either side of the way ahead: ``distance`` is the way gained,
+    ``size`` the width from side to side, ``count`` the legs."""
+    legs = int(a.count) if a.count and a.count >= 2 else ZIGZAG_LEGS
+    ahead = a.distance or DEFAULT_DISTANCE[g.name] * float(np.clip(a.scale, 0.4, 2.5))
+    swing = np.arctan(a.size * legs / ahead) if a.size else np.deg2rad(ZIGZAG_SWING)
+    swing = float(np.clip(swing, np.deg2rad(15.0), np.deg2rad(70.0)))
+    return PathShape("zigzag", ahead / np.cos(swing), legs=legs, swing=swing)
+
+
+def _length(a: Action, g: Gait) -> float:
+    if a.distance is not None:
+        return float(a.distance)
+    if a.steps:
+        return a.steps * g.speed * a.speed * step_time(g, a.speed)
+    return DEFAULT_DISTANCE[g.name] * float(np.clip(a.scale, 0.4, 2.5))
 
 
 def travel(a: Action, g: Gait) -> float:
     """[m] path length the action covers in gait ``g``."""
-    if a.distance is not None:
-        return float(a.distance)
-    if a.direction in ("circle", "around"):
-        return np.deg2rad(abs(arc_angle(a))) * CIRCLE_RADIUS * float(np.clip(a.scale, 0.5, 2.0))
-    if a.steps:
-        return a.steps * g.speed * a.speed * step_time(g, a.speed)
-    return DEFAULT_DISTANCE[g.name] * float(np.clip(a.scale, 0.4, 2.5))
+    return _shape(a, g).length
+
+
+def walk_moves(a: Action, g: Gait) -> tuple[float, float, float]:
+    """(x, y, heading change) [m, m, rad] of the walk's end, in the frame of its start."""
+    offset = 0.0 if curved(a) or a.direction in SHAPED else HEADING.get(a.direction or "forward", 0.0)
+    return end_pose(_shape(a, g), offset)
 
 
 def _natural(a: Action, g: Gait) -> float:
@@ -84,15 +139,18 @@ def _natural(a: Action, g: Gait) -> float:
 
 
 def _flexible(a: Action) -> bool:
-    return a.distance is None and a.steps is None and a.direction not in ("circle", "around")
+    fixed = a.direction in ("circle", "around", *SHAPED) or a.target == RETURN
+    return a.distance is None and a.steps is None and not fixed
 
 
 def _resolve(a: Action, duration: float, g: Gait) -> Action:
     if _flexible(a):
         distance = g.speed * float(np.clip(a.speed, 0.3, 2.5)) * max(duration - g.ramp, 0.2)
+    elif a.direction == "zigzag":
+        distance = a.distance or _zigzag(a, g).length * np.cos(_zigzag(a, g).swing)
     else:
         distance = travel(a, g)
-    angle = arc_angle(a) if curved(a) else a.angle
+    angle = arc_angle(a) if curved(a) or a.direction in ("spiral", "spiral_out") else a.angle
     return replace(a, end=a.start + duration, distance=round(float(distance), 3), angle=angle)
 
 
@@ -101,8 +159,8 @@ def _lead(a: Action, ctx: Context) -> int:
         return LEFT
     if a.direction in ("right", "forward_right", "backward_right"):
         return RIGHT
-    if curved(a):
-        return LEFT if arc_angle(a) > 0 else RIGHT
+    if curved(a) or a.direction in SHAPED:
+        return LEFT if arc_angle(a) >= 0 else RIGHT
     return int(ctx.rng(a).integers(2))
 
 
@@ -116,31 +174,24 @@ def write_path(
 ) -> float:
     """Write a root path of ``distance`` [m] travelled at ``heading`` [rad] relative to the body,
     turning the body by ``turn`` [rad] along the way; returns the cruise speed [m/s]."""
-    t = buf.t
-    span = max(end - start, 1e-3)
-    rt = min(ramp_time, span / 2.5)
-    speed = envelope(t, start, end, rt)
-    s = np.concatenate([[0.0], np.cumsum(0.5 * (speed[1:] + speed[:-1]) / buf.fps)])
-    s = s * (distance / s[-1]) if s[-1] > 1e-9 else np.zeros_like(s)
-    i0 = buf.frame(start)
-    xy0, yaw0 = buf.root_xy[i0].copy(), float(buf.root_yaw[i0])
-    s = s - s[i0]
-    s[:i0] = 0.0
-    kappa = turn / distance if distance > 1e-6 else 0.0
-    yaw = yaw0 + kappa * s
-    ds = np.diff(s, prepend=s[0])
-    mid = yaw - 0.5 * kappa * ds + heading
-    xy = xy0 + np.cumsum(ds[:, None] * np.stack([np.cos(mid), np.sin(mid)], axis=-1), axis=0)
-    buf.root_xy[i0:] = xy[i0:]
-    buf.root_yaw[i0:] = yaw[i0:]
-    return distance / max(span - rt, 1e-3)
+    return write_shape(buf, start, end, PathShape("arc", distance, turn=turn), heading, ramp_time)
+
+
+def _to_start(buf: PoseBuffer, start: float) -> tuple[PathShape, float]:
+    """The straight way back to where the motion started, from the root at ``start`` [s]: the path
+    and its direction [rad] relative to the body's heading."""
+    xy, yaw = buf.root_at(start)
+    back = buf.root_xy[0] - xy
+    return straight(float(np.linalg.norm(back))), float(np.arctan2(back[1], back[0]) - yaw)
 
 
 def _walk_apply(a: Action, buf: PoseBuffer, ctx: Context, g: Gait) -> None:
-    distance = travel(a, g)
-    heading = 0.0 if curved(a) else HEADING.get(a.direction or "forward", 0.0)
-    turn = np.deg2rad(arc_angle(a)) if curved(a) else 0.0
-    speed = write_path(buf, a.start, a.end, distance, heading, turn, g.ramp)
+    if a.target == RETURN:
+        shape, offset = _to_start(buf, a.start)
+    else:
+        shape = _shape(a, g)
+        offset = 0.0 if curved(a) or a.direction in SHAPED else HEADING.get(a.direction or "forward", 0.0)
+    speed = write_shape(buf, a.start, a.end, shape, offset, g.ramp)
     window = StepWindow(a.start, a.end, g, float(np.clip(speed / g.speed, 0.4, 2.0)))
     take_steps(buf, window, _lead(a, ctx), _closing(a, ctx))
     ctx.windows.append(window)
@@ -195,10 +246,13 @@ def walking(gait: str | None = None) -> Behaviour:
         resolve=lambda a, duration: _resolve(a, duration, chosen(a)),
         flexible=_flexible,
         min_duration=0.8,
+        moves=lambda a: walk_moves(a, chosen(a)),
     )
 
 
 WALK = walking()
 JOG = walking("jog")
 RUN = walking("run")
-TURN = Behaviour(_turn_natural, _turn_apply, _turn_resolve, min_duration=0.6)
+TURN = Behaviour(
+    _turn_natural, _turn_apply, _turn_resolve, min_duration=0.6, moves=lambda a: (0.0, 0.0, np.deg2rad(_turn_angle(a)))
+)

@@ -1,0 +1,154 @@
+"""The composer's motions as the robot performs them: distances in metres on the robot, the way back
+to the start, path shapes and their sizes, the head level. Measured on the retargeted motion with
+the evaluation signals (``shared/eval/README.md``), not on the plan."""
+
+from __future__ import annotations
+
+import functools
+
+import numpy as np
+import pytest
+
+from harmon.evaluate.signals import Signals
+from harmon.motion.generators.composer import ComposerGenerator
+from harmon.pipeline import generate
+from harmon.retarget import retarget
+from harmon.robots import available, load_robot
+
+BUILT_IN = tuple(available())
+
+
+@functools.cache
+def _model(robot: str):
+    return load_robot(robot)
+
+
+def _signals(text: str, robot: str = "gr1t1") -> Signals:
+    """The composer's motion for ``text``, made for and retargeted onto ``robot``."""
+    model = _model(robot)
+    human = ComposerGenerator().for_robot(model).generate(text).human
+    return Signals(retarget(human, model).motion, robot=model)
+
+
+def _robots(g1_spec) -> list[str]:
+    return [*BUILT_IN, str(g1_spec)]
+
+
+def test_metres_said_are_metres_on_every_robot_whatever_its_size(g1_spec):
+    """The fit scales the body's path by the robot's leg length (0.89 on the GR1, 1.09 on the GR3): two
+    metres in the text still end two metres ahead."""
+    for robot in _robots(g1_spec):
+        s = _signals("a person walks forward two meters", robot)
+        assert s["root.x"][-1] == pytest.approx(2.0, abs=0.1), robot
+        assert abs(s["root.y"][-1]) < 0.1, robot
+
+
+def test_walking_back_to_the_start_returns_there_on_every_robot(g1_spec):
+    for robot in _robots(g1_spec):
+        s = _signals("a person walks forward three meters, turns around and walks back to the start", robot)
+        assert s["root.x"].max() == pytest.approx(3.0, abs=0.15), robot
+        assert np.hypot(s["root.x"][-1], s["root.y"][-1]) < 0.3, robot
+        assert abs(s["root.yaw"][-1]) == pytest.approx(180.0, abs=20.0), robot  # it walked back facing home
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "a person walks four meters and then walks back",  # backward, the whole way out
+        "a person jogs to the left for two meters, then goes back to the starting point",
+        "someone walks in a half circle and returns to where they started",
+    ],
+)
+def test_back_means_back_where_the_body_came_from_however_far_it_went(text):
+    s = _signals(text)
+    assert np.hypot(s["root.x"], s["root.y"]).max() > 1.4  # it went somewhere
+    assert np.hypot(s["root.x"][-1], s["root.y"][-1]) < 0.3
+
+
+def test_walking_backward_with_nothing_to_go_back_to_still_walks_backward():
+    s = _signals("a person walks back")
+    assert s["root.x"][-1] < -0.8
+
+
+def test_a_zigzag_swings_from_side_to_side_on_its_way_forward():
+    s = _signals("a person walks in a zigzag")
+    y = s["root.y"]
+    assert s["root.x"][-1] > 1.5
+    highs = np.flatnonzero((y[1:-1] > y[:-2]) & (y[1:-1] >= y[2:]) & (y[1:-1] > 0.2))
+    assert len(highs) >= 2  # out to one side twice, back between
+    assert np.ptp(s["root.yaw"]) > 50.0
+
+
+def test_a_zigzag_as_wide_as_said():
+    s = _signals("a person walks six meters in a zigzag one meter wide")
+    assert s["root.x"][-1] == pytest.approx(6.0, abs=0.4)
+    assert np.ptp(s["root.y"]) == pytest.approx(1.0, abs=0.2)
+
+
+def test_a_figure_eight_loops_both_ways_and_ends_where_it_began():
+    s = _signals("a person walks in a figure eight")
+    yaw, y = s["root.yaw"], s["root.y"]
+    assert yaw.max() > 300.0 and abs(yaw[-1]) < 20.0  # one loop to the left, then one back to the right
+    assert y.max() > 0.8 and y.min() < -0.8  # a loop on each side of the start
+    assert np.hypot(s["root.x"][-1], y[-1]) < 0.3
+
+
+def test_a_figure_eight_of_the_size_said_and_the_way_said():
+    s = _signals("a person walks clockwise in a figure eight four meters long")
+    assert np.ptp(s["root.y"]) == pytest.approx(4.0, abs=0.3)
+    assert s["root.yaw"].min() < -300.0  # the first loop turns right
+
+
+@pytest.mark.parametrize(
+    ("text", "turn"), [("a person walks one and a half circles", 540.0), ("a person walks two circles", 720.0)]
+)
+def test_circles_counted_with_halves(text, turn):
+    s = _signals(text)
+    assert s["root.yaw"][-1] == pytest.approx(turn, abs=10.0)
+    half = turn % 360.0 == 180.0
+    ends_away = np.hypot(s["root.x"][-1], s["root.y"][-1])
+    assert (ends_away > 1.2) if half else (ends_away < 0.3)  # half a circle more: across the circle
+
+
+def test_a_circle_of_the_radius_said():
+    s = _signals("a person walks in a circle with a radius of two meters")
+    assert np.ptp(s["root.y"]) == pytest.approx(4.0, abs=0.3)
+    assert np.ptp(s["root.x"]) == pytest.approx(4.0, abs=0.3)
+
+
+def test_a_spiral_winds_inward_and_a_spiral_outward_unwinds():
+    inward = _signals("a person walks in a spiral")
+    outward = _signals("a person walks in a spiral outward")
+    for s in (inward, outward):
+        assert abs(s["root.yaw"][-1]) > 600.0
+    half = len(inward["root.x"]) // 2
+
+    def extent(s, part):
+        return np.ptp(s["root.x"][part]) + np.ptp(s["root.y"][part])
+
+    assert extent(inward, slice(half, None)) < 0.75 * extent(inward, slice(None, half))
+    n = len(outward["root.x"]) // 2
+    assert extent(outward, slice(n, None)) > 1.4 * extent(outward, slice(None, n))
+
+
+@pytest.mark.parametrize(
+    "text",
+    [
+        "a person walks forward",
+        "a person waves with the right hand",
+        "a person squats down",
+        "a person bows",
+        "a person jumps",
+        "a person picks up a box from the floor",
+        "a person runs in a circle",
+    ],
+)
+def test_the_head_stays_level_unless_the_text_moves_it(text, tmp_path):
+    """The composer's head sits on its neck the way the robot's head sits on its torso (it was 31 to
+    33 degrees down in every motion), and with no head motion in the text the editing stage holds
+    it level whatever the torso does."""
+    retargeted = _signals(text)["head.pitch"]
+    assert np.abs(retargeted).max() < 8.0  # the retargeted head alone: level up to the IK's compromises
+    motion = generate(text, tmp_path / "out", render=False).motion
+    pitch = Signals(motion, robot=_model("gr1t1"))["head.pitch"]
+    assert np.abs(pitch).max() < 5.0
