@@ -66,8 +66,8 @@ def _shaped(name: str, item: Item, p: Params, dirs: set[str], common: dict[str, 
         way = "spiral_out" if "outward" in dirs else "spiral"
         return [Action(kind=name, direction=way, angle=angle, size=p.size, **common)]
     if shape in ("zigzag", "figure_eight"):
-        angle = sign * 360.0 if shape == "figure_eight" else None  # the way of the first loop
-        return [Action(kind=name, direction=shape, angle=angle, distance=p.distance, size=p.size, **common)]
+        loop = sign * 360.0 if shape == "figure_eight" else None  # the way of the first loop
+        return [Action(kind=name, direction=shape, angle=loop, distance=p.distance, size=p.size, **common)]
     if dirs & ROUND or p.circle:
         angle = sign * abs(p.angle if p.angle is not None else 360.0 * max(turns, 0.25))
         return [Action(kind=name, direction="circle", angle=angle, distance=p.distance, size=p.size, **common)]
