@@ -152,3 +152,60 @@ def test_the_head_stays_level_unless_the_text_moves_it(text, tmp_path):
     motion = generate(text, tmp_path / "out", render=False).motion
     pitch = Signals(motion, robot=_model("gr1t1"))["head.pitch"]
     assert np.abs(pitch).max() < 5.0
+
+
+def _generated(text: str, tmp_path, robot: str = "gr1t1"):
+    """``harmon generate``'s motion (editing included: the head and fingers come from it)."""
+    motion = generate(text, tmp_path / "out", robot=robot, render=False).motion
+    return motion, Signals(motion, robot=_model(robot))
+
+
+def _max_speeds(motion, robot: str, group: str) -> list[tuple[float, float]]:
+    """(fastest [rad/s], URDF limit [rad/s]) of every joint of a group."""
+    model = _model(robot)
+    out = []
+    for joint in model.spec.groups[group]:
+        q = motion.column(joint)
+        out.append((float(np.abs(np.diff(q)).max() * motion.fps), float(model.velocity[model.index(joint)])))
+    return out
+
+
+@pytest.mark.parametrize("robot", ["gr1t1", "gr3"])
+@pytest.mark.parametrize("text", ["a person nods while looking left", "a person nods and looks to the left"])
+def test_a_nod_during_a_look_nods_about_the_held_look(text, robot, tmp_path):
+    """The look is held (not a one-frame jump to 50 degrees and back) and the nods ride on it."""
+    motion, s = _generated(text, tmp_path, robot)
+    yaw, pitch = s["head.yaw"], s["head.pitch"]
+    looking = yaw > 30.0
+    assert looking.sum() / motion.fps > 1.0
+    nodding = pitch[looking]
+    assert nodding.max() - nodding.min() > 8.0  # the nods happen while looking left
+    assert np.abs(np.diff(yaw)).max() * motion.fps < 300.0  # [deg/s] eased into the look
+    for fastest, limit in _max_speeds(motion, robot, "head"):
+        assert fastest <= limit
+
+
+def test_head_circles_swing_pitch_and_roll_a_quarter_turn_apart(tmp_path):
+    motion, s = _generated("a person slowly rolls the head in a circle twice", tmp_path)
+    pitch, roll = s["head.pitch"], s["head.roll"]
+    assert np.ptp(pitch) > 15.0 and np.ptp(roll) > 15.0
+    # a circle, not a nod: when the pitch is at its extremes the head is level sideways, and the reverse
+    down = np.argmin(pitch)
+    assert abs(roll[down]) < 0.5 * np.abs(roll).max()
+    for fastest, limit in _max_speeds(motion, "gr1t1", "head"):
+        assert fastest <= limit
+
+
+@pytest.mark.parametrize(("text", "bows"), [("a person bows the head three times", 3), ("a person bows the head", 1)])
+def test_bows_of_the_head_are_counted(text, bows, tmp_path):
+    _, s = _generated(text, tmp_path)
+    down = s["head.pitch"] < -12.0
+    assert int(np.sum(np.diff(down.astype(int)) == 1)) == bows
+    assert s["torso.pitch"].max() < 10.0  # the head bows, not the body
+
+
+@pytest.mark.parametrize(("text", "nods"), [("a person nods three times", 3), ("a person nods twice", 2)])
+def test_counted_nods(text, nods, tmp_path):
+    _, s = _generated(text, tmp_path)
+    down = s["head.pitch"] < -8.0
+    assert int(np.sum(np.diff(down.astype(int)) == 1)) == nods

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-HEAD_CUES = ("nod", "shake", "look", "tilt")
+HEAD_CUES = ("nod", "shake", "look", "tilt", "circle", "bow")
 GESTURES = (
     "thumbs_up",
     "thumbs_down",
@@ -30,13 +30,15 @@ GESTURES = (
 
 @dataclass(frozen=True)
 class HeadCue:
-    """A head motion: a nod, a shake, a look in a direction, a tilt."""
+    """A head motion: a nod, a shake, a look in a direction, a tilt, circles of the head, bows of it.
+
+    Cues that overlap in time add up (a nod while looking left nods about the look)."""
 
     kind: str  # one of HEAD_CUES
     start: float = 0.0  # [s]
     end: float = 0.0  # [s]
     direction: str | None = None  # look: left/right/up/down/around/back; tilt: left/right
-    count: int | None = None  # nods or shakes
+    count: int | None = None  # nods, shakes, circles or bows
     pitch: float = 0.0  # [deg] peak, + looks down
     yaw: float = 0.0  # [deg] peak, + looks left
     roll: float = 0.0  # [deg] peak, + tilts toward the right shoulder

@@ -1,6 +1,9 @@
 """Offline head: keyframes from the generator's head cues when it gave them, else from head words
 (nod, shake, look left/right/up/down/around, tilt).
 
+Cues are curves added together over their windows (a nod during a held look nods about the look),
+sampled every ``KEY_EVERY`` frames; words give keys per clause.
+
 Angles follow the head role's convention (degrees): pitch + down / - up, yaw + left, roll + right.
 Each action fills its time window (the cue's, or its clause's): a held pose (look, tilt) eases in,
 holds and eases back to neutral at the window's end (or holds to the end of a short motion); a
@@ -11,6 +14,8 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+
+import numpy as np
 
 from harmon.agents.offline.words import clauses, count_in, has, speed_in
 from harmon.cues import HeadCue, MotionCues
@@ -23,6 +28,8 @@ TILT_ROLL = 15.0  # [deg]
 RANGE = {"pitch": 20.0, "yaw": 70.0, "roll": 20.0}  # [deg] the head role's ranges
 NOD_PERIOD = 0.8  # [s] one nod, down and back up
 SHAKE_PERIOD = 0.8  # [s] one shake, left and right
+BOW_PERIOD = 1.5  # [s] one bow of the head: down, held, back up
+KEY_EVERY = 2  # frames between keyframes of the generator's head cues
 EASE = 0.4  # [s] to reach or leave a held pose
 MIN_HOLD_TO_RETURN = 1.6  # [s] a held pose shorter than this stays to the window's end
 
@@ -140,26 +147,72 @@ def _clamped(value: float, axis: str) -> float:
     return max(-RANGE[axis], min(RANGE[axis], value))
 
 
-def _from_cues(cues: tuple[HeadCue, ...], duration: float) -> list[Key]:
-    """Keyframes of the head cues, each in its own window at its peak angles; held poses of the same
-    window ("tilts the head to the left and looks up") are one pose."""
-    keys: list[Key] = []
-    held: dict[tuple[float, float], list[HeadCue]] = {}
+def _from_cues(cues: tuple[HeadCue, ...], duration: float, fps: float) -> list[Key]:
+    """Keyframes of the head cues, each cue a curve over its own window at its peak angles; cues that
+    overlap add up ("nods while looking left" nods about the look), clamped to the role's ranges."""
+    t = np.arange(int(round(duration * fps)) + 1) / fps
+    total = np.zeros((len(t), 3))  # pitch, yaw, roll [deg]
+    active = np.zeros(len(t), dtype=bool)
+    why: list[list[str]] = [[] for _ in t]
     for cue in cues:
         t0, t1 = max(cue.start, 0.0), min(cue.end, duration)
         if t1 <= t0:
             continue
-        if cue.kind in ("nod", "shake"):
-            peak = _clamped(cue.pitch, "pitch") if cue.kind == "nod" else _clamped(cue.yaw, "yaw")
-            keys += _swings(t0, t1, cue.kind, cue.count or 2, peak=peak)
-        elif cue.kind == "look" and cue.direction == "around":
-            keys += _look_around(t0, t1, _clamped(cue.yaw, "yaw"))
+        total += _curve(cue, t, t0, t1, duration)
+        inside = (t >= t0 - EASE) & (t <= t1 + EASE)
+        active |= inside
+        for i in np.flatnonzero(inside):
+            why[i].append(cue.phrase or cue.kind)
+    for axis, name in enumerate(("pitch", "yaw", "roll")):
+        total[:, axis] = np.clip(total[:, axis], -RANGE[name], RANGE[name])
+    frames = [i for i in range(0, len(t), KEY_EVERY) if active[i]] + [len(t) - 1]
+    return [Key(float(t[i]), *map(float, total[i]), "; ".join(dict.fromkeys(why[i])) or "neutral") for i in frames]
+
+
+def _curve(cue: HeadCue, t: np.ndarray, t0: float, t1: float, duration: float) -> np.ndarray:
+    """(T, 3) [deg] pitch, yaw, roll of one cue over its window [t0, t1] [s]."""
+    out = np.zeros((len(t), 3))
+    n = cue.count or (1 if cue.kind in ("circle", "bow") else 2)
+    if cue.kind in ("nod", "shake", "bow"):
+        period = {"nod": NOD_PERIOD, "shake": SHAKE_PERIOD, "bow": BOW_PERIOD}[cue.kind]
+        period = min(period, (t1 - t0) / n)
+        begin = t0 + 0.5 * (t1 - t0 - n * period)
+        u = np.clip((t - begin) / period, 0.0, float(n))  # cycles done
+        cycle = u - np.floor(np.minimum(u, n - 1e-9))
+        if cue.kind == "nod":
+            out[:, 0] = _clamped(cue.pitch, "pitch") * 0.5 * (1.0 - np.cos(2.0 * np.pi * cycle))
+        elif cue.kind == "shake":
+            out[:, 1] = _clamped(cue.yaw, "yaw") * np.sin(2.0 * np.pi * cycle)
         else:
-            held.setdefault((t0, t1), []).append(cue)
-    for (t0, t1), same in held.items():
-        pose = tuple(_clamped(sum(getattr(c, axis) for c in same), axis) for axis in ("pitch", "yaw", "roll"))
-        keys += _held(", ".join(c.phrase or c.kind for c in same), t0, t1, (pose[0], pose[1], pose[2]))
-    return keys
+            out[:, 0] = _clamped(cue.pitch, "pitch") * np.interp(cycle, [0.0, 0.3, 0.65, 0.95, 1.0], [0, 1, 1, 0, 0])
+        out[(t < begin) | (t > begin + n * period)] = 0.0
+    elif cue.kind == "circle":  # toward the left shoulder, down, right, up
+        w = _window(t, t0, t1, min(EASE, 0.2 * (t1 - t0)))
+        phase = 2.0 * np.pi * n * np.clip((t - t0) / (t1 - t0), 0.0, 1.0)
+        out[:, 0] = w * cue.pitch * np.sin(phase)
+        out[:, 1] = w * cue.yaw * np.cos(phase)
+        out[:, 2] = -w * cue.roll * np.cos(phase)
+    elif cue.kind == "look" and cue.direction == "around":
+        span = t1 - t0
+        times = [t0, t0 + 0.25 * span, t0 + 0.65 * span, t1]
+        out[:, 1] = np.interp(t, times, [0.0, cue.yaw, -cue.yaw, 0.0])
+    else:  # a held look or tilt: eased in, held, eased back (held to the end of a motion it ends)
+        ease = min(EASE, 0.3 * (t1 - t0))
+        w = _window(t, t0, t1, ease, fall=ease if t1 < duration - 1e-6 else 0.0)
+        out += w[:, None] * np.array([cue.pitch, cue.yaw, cue.roll])
+    return out
+
+
+def _window(t: np.ndarray, t0: float, t1: float, rise: float, fall: float | None = None) -> np.ndarray:
+    """(T,) 0 outside [t0, t1], 1 inside after ``rise`` [s] and before ``fall`` [s] (smooth steps)."""
+    fall = rise if fall is None else fall
+    up = np.clip((t - t0) / max(rise, 1e-6), 0.0, 1.0)
+    down = np.clip((t1 - t) / max(fall, 1e-6), 0.0, 1.0) if fall > 0 else (t >= t0).astype(float)
+    return _smooth(up) * _smooth(down)
+
+
+def _smooth(x: np.ndarray) -> np.ndarray:
+    return x * x * (3.0 - 2.0 * x)
 
 
 def head_answer(text: str, num_frames: int, fps: float, cues: MotionCues | None = None) -> list[dict]:
@@ -168,7 +221,7 @@ def head_answer(text: str, num_frames: int, fps: float, cues: MotionCues | None 
     duration = max((num_frames - 1) / fps, 1e-6)
     keys: list[Key] = [Key(0.0, 0.0, 0.0, 0.0, "neutral start")]
     if cues is not None:
-        keys += _from_cues(cues.head, duration)
+        keys += _from_cues(cues.head, duration, fps)
     else:
         keys += _from_words(text, duration, fps)
     out: dict[int, dict] = {}

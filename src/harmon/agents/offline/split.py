@@ -68,7 +68,14 @@ def is_gesture_clause(text: str) -> bool:
     return GESTURE.search(text) is not None
 
 
-HEAD_VERBS = {"nod": "nods", "shake": "shakes the head", "look": "looks", "tilt": "tilts the head"}
+HEAD_VERBS = {
+    "nod": "nods",
+    "shake": "shakes the head",
+    "look": "looks",
+    "tilt": "tilts the head",
+    "circle": "circles the head",
+    "bow": "bows the head",
+}
 
 
 def _said(cue: HeadCue | HandCue) -> str:

@@ -10,7 +10,7 @@ from harmon.motion.generators.composer.kinds.record import hand, head, said
 from harmon.motion.generators.composer.resolve_cues import finger_cue, head_cue, look, tilt
 from harmon.motion.generators.composer.synth import head as neck
 
-NOD = head(name="nod", phrases=(said("nod"),), behaviour=neck.NOD, resolve=head_cue)
+NOD = head(name="nod", phrases=(said("nod"), said("bob head")), behaviour=neck.NOD, resolve=head_cue)
 SHAKE = head(name="shake", phrases=(said("shake head"), said("shake no")), behaviour=neck.SHAKE, resolve=head_cue)
 LOOK = head(
     name="look",
@@ -22,12 +22,24 @@ LOOK = head(
         said("look around", direction="around"),
         said("look over shoulder", direction="back"),
         said("look behind", direction="back"),
-        said("bow|lower|drop|hang head", direction="down"),
+        said("lower|drop|hang head", direction="down"),
         said("raise|lift head", direction="up"),
     ),
     behaviour=neck.LOOK_TO,
     resolve=look,
 )
+CIRCLE = head(
+    name="circle",
+    phrases=(
+        said("roll head|neck"),
+        said("circle|rotate|swirl|turn head|neck circle"),
+        said("circle head|neck"),
+        said("head|neck roll|circle|rotation"),
+    ),
+    behaviour=neck.CIRCLE_HEAD,
+    resolve=head_cue,
+)
+BOW = head(name="bow", phrases=(said("bow head"), said("bow chin")), behaviour=neck.BOW_HEAD, resolve=head_cue)
 TILT = head(
     name="tilt",
     phrases=(said("tilt|cock|incline|tip head"), said("tilt")),

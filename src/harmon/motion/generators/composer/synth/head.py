@@ -1,4 +1,4 @@
-"""Head cues (nod, shake, look, tilt): their natural timing and peak angles, shown by the neck.
+"""Head cues (nod, shake, look, tilt, circles, bows): their natural timing and peak angles, shown by the neck.
 
 Angles follow the head agent's convention: pitch + looks down, yaw + looks left, roll + tilts
 toward the right shoulder; they equal the neck channel's (roll, pitch, yaw) signs.
@@ -17,6 +17,10 @@ from harmon.motion.generators.composer.synth.timing import envelope, keys
 
 NOD_PERIOD = 0.55  # [s]
 SHAKE_PERIOD = 0.65  # [s]
+CIRCLE_PERIOD = 2.0  # [s] one circle of the head
+CIRCLE = (14.0, 8.0, 14.0)  # [deg] (pitch, yaw, roll) swing of a head circle
+BOW_PERIOD = 1.5  # [s] one bow of the head: down, held, up
+BOW = 20.0  # [deg] pitch of a bow of the head
 LOOK = {"left": (0.0, 50.0), "right": (0.0, -50.0), "up": (-20.0, 0.0), "down": (25.0, 0.0), "back": (0.0, 65.0)}
 LOOK_AROUND = 50.0  # [deg] yaw to each side
 TILT = 16.0  # [deg]
@@ -30,12 +34,13 @@ class HeadBehaviour:
     peak: Callable[[HeadCue], tuple[float, float, float]]  # (pitch, yaw, roll) [deg] at its peak
     apply: Callable[[HeadCue, PoseBuffer], None]  # adds the cue to the neck channel
     period: float | None = None  # [s] of one repetition; None: a pose held across its block
+    least: int = 2  # repetitions when none are said (fewer when the window is short)
 
     def resolve(self, cue: HeadCue, start: float, end: float) -> HeadCue:
         """The cue placed on [start, end], its repetitions (when unset) and peak angles filled in."""
         count = cue.count
         if self.period is not None and count is None:
-            count = int(np.clip((end - start - 0.5) // self.period, 2, 8))
+            count = int(np.clip((end - start - 0.5) // self.period, self.least, 8))
         pitch, yaw, roll = self.peak(cue)
         return replace(cue, start=start, end=end, count=count, pitch=pitch, yaw=yaw, roll=roll)
 
@@ -87,8 +92,36 @@ def _look_peak(cue: HeadCue) -> tuple[float, float, float]:
     return pitch, yaw, 0.0
 
 
-def _repeats(period: float) -> Callable[[HeadCue], float]:
-    return lambda cue: 0.5 + (cue.count or 2) * period
+def _repeats(period: float, least: int = 2) -> Callable[[HeadCue], float]:
+    return lambda cue: 0.5 + (cue.count or least) * period
+
+
+def circle_phase(t: np.ndarray, start: float, end: float, count: int) -> tuple[np.ndarray, np.ndarray]:
+    """(weight, phase [rad]) over ``t`` of ``count`` head circles on [start, end] [s]: toward the left
+    shoulder at phase 0, down at pi/2, right at pi, up at 3 pi/2; the weight eases in and out."""
+    span = max(end - start, 1e-3)
+    w = envelope(t, start, end, min(0.35, 0.2 * span))
+    return w, 2.0 * np.pi * count * np.clip((t - start) / span, 0.0, 1.0)
+
+
+def _circles(cue: HeadCue, buf: PoseBuffer) -> None:
+    """The head rolls round, ``count`` times: pitch (down +) and roll (right +) a quarter turn apart."""
+    w, phase = circle_phase(buf.t, cue.start, cue.end, cue.count or 1)
+    buf.neck[:, 1] += w * np.deg2rad(cue.pitch) * np.sin(phase)
+    buf.neck[:, 0] -= w * np.deg2rad(cue.roll) * np.cos(phase)
+    buf.neck[:, 2] += w * np.deg2rad(cue.yaw) * np.cos(phase)
+
+
+def _bows(cue: HeadCue, buf: PoseBuffer) -> None:
+    """``count`` bows of the head: down, held a moment, back up."""
+    n = cue.count or 1
+    period = (cue.end - cue.start - 0.2) / n
+    times, values = [cue.start], [0.0]
+    for j in range(n):
+        t0 = cue.start + 0.1 + j * period
+        times += [t0 + 0.32 * period, t0 + 0.6 * period, t0 + 0.92 * period]
+        values += [1.0, 1.0, 0.0]
+    buf.neck[:, 1] += keys(buf.t, times, values) * np.deg2rad(cue.pitch)
 
 
 NOD = HeadBehaviour(
@@ -107,6 +140,20 @@ LOOK_TO = HeadBehaviour(
     natural=lambda cue: 3.2 if cue.direction == "around" else 2.2,
     peak=_look_peak,
     apply=_look,
+)
+CIRCLE_HEAD = HeadBehaviour(
+    natural=_repeats(CIRCLE_PERIOD, 1),
+    peak=lambda cue: CIRCLE,
+    apply=_circles,
+    period=CIRCLE_PERIOD,
+    least=1,
+)
+BOW_HEAD = HeadBehaviour(
+    natural=_repeats(BOW_PERIOD, 1),
+    peak=lambda cue: (BOW, 0.0, 0.0),
+    apply=_bows,
+    period=BOW_PERIOD,
+    least=1,
 )
 TILT_TO = HeadBehaviour(
     natural=lambda cue: 2.2,
