@@ -166,7 +166,13 @@ def _from_cues(cues: tuple[HeadCue, ...], duration: float, fps: float) -> list[K
     for axis, name in enumerate(("pitch", "yaw", "roll")):
         total[:, axis] = np.clip(total[:, axis], -RANGE[name], RANGE[name])
     frames = [i for i in range(0, len(t), KEY_EVERY) if active[i]] + [len(t) - 1]
-    return [Key(float(t[i]), *map(float, total[i]), "; ".join(dict.fromkeys(why[i])) or "neutral") for i in frames]
+    return [
+        Key(float(t[i]), float(total[i, 0]), float(total[i, 1]), float(total[i, 2]), _why(why[i])) for i in frames
+    ]
+
+
+def _why(phrases: list[str]) -> str:
+    return "; ".join(dict.fromkeys(phrases)) or "neutral"
 
 
 def _curve(cue: HeadCue, t: np.ndarray, t0: float, t1: float, duration: float) -> np.ndarray:
