@@ -166,9 +166,7 @@ def _from_cues(cues: tuple[HeadCue, ...], duration: float, fps: float) -> list[K
     for axis, name in enumerate(("pitch", "yaw", "roll")):
         total[:, axis] = np.clip(total[:, axis], -RANGE[name], RANGE[name])
     frames = [i for i in range(0, len(t), KEY_EVERY) if active[i]] + [len(t) - 1]
-    return [
-        Key(float(t[i]), float(total[i, 0]), float(total[i, 1]), float(total[i, 2]), _why(why[i])) for i in frames
-    ]
+    return [Key(float(t[i]), float(total[i, 0]), float(total[i, 1]), float(total[i, 2]), _why(why[i])) for i in frames]
 
 
 def _why(phrases: list[str]) -> str:

@@ -3,6 +3,7 @@ on the spot, raising or spreading the arms, and hands on a body part."""
 
 from __future__ import annotations
 
+from dataclasses import replace
 from typing import TYPE_CHECKING
 
 from harmon.motion.generators.composer.kinds.record import ARM_COMMON, Kind, Resolver
@@ -84,3 +85,24 @@ def hands_on(kind: Kind, item: Item, p: Params, previous: str | None) -> list[Ac
     side = side_of(kind, item, p, previous, default=default)
     values = {name: getattr(p, name) for name in sorted(ARM_COMMON)}
     return [Action(kind=kind.name, side=side, target=target, **values)]
+
+
+LEAD_HAND = "left"  # a jab is thrown with the lead hand (the left, in the usual stance)
+STRIKE_WAYS = {"hook": "across", "uppercut": "up"}  # the way each strike goes when none is named
+TWO_HANDED = frozenset({"box", "crate", "basket", "bag", "chair", "table", "bucket", "barrel", "weight", "bar"})
+
+
+def strike(kind: Kind, item: Item, p: Params, previous: str | None) -> list[Action]:
+    """A punch: a jab with the lead hand, a hook swung across the body, an uppercut upward, unless
+    the text names the hand or the way."""
+    [action] = plain(kind, item, p, previous)
+    named = p.side(None, previous)
+    side = named or (LEAD_HAND if action.style == "jab" else action.side)
+    direction = p.first_dir(*kind.directions) or STRIKE_WAYS.get(action.style or "", action.direction)
+    return [replace(action, side=side, direction=direction)]
+
+
+def pick_up(kind: Kind, item: Item, p: Params, previous: str | None) -> list[Action]:
+    """Picking up: both hands for something big (a box, a bag, a chair), one otherwise."""
+    default = "both" if set(item.matched) & TWO_HANDED else None
+    return [replace(a, side=side_of(kind, item, p, previous, default=default)) for a in plain(kind, item, p, previous)]

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from harmon.motion.generators.composer.kinds.record import ARM_COMMON, arms, said
 from harmon.motion.generators.composer.resolve import plain
+from harmon.motion.generators.composer.resolve_limbs import pick_up, strike
 from harmon.motion.generators.composer.synth import activities, strikes
 from harmon.motion.generators.composer.words import BOXING, INSTRUMENTS, SPORTS
 
@@ -14,15 +15,21 @@ OBJECTS = "something|object|box|ball|thing|item|cup|bottle|glass|bag|stone"
 PUNCH = arms(
     name="punch",
     phrases=(
-        said("punch|jab|uppercut|hook_punch|smash|boxing|spar|karate|kickbox|kickboxing", cue="fist"),
+        said("punch|smash|boxing|spar|karate|kickbox|kickboxing", cue="fist"),
+        said("jab", cue="fist", style="jab"),
+        said("hook|hook_punch", cue="fist", style="hook"),
+        said("uppercut", cue="fist", style="uppercut"),
         said("strike", voice="active", cue="fist"),
-        said("throw punch", cue="fist"),
+        said("throw|land|deliver punch", cue="fist"),
+        said("throw|land|deliver jab", cue="fist", style="jab"),
+        said("throw|land|deliver hook|hook_punch", cue="fist", style="hook"),
+        said("throw|land|deliver uppercut", cue="fist", style="uppercut"),
         said("hit", voice="active", cue="fist", weak=True),
         said("bang", cue="fist", weak=True),
         said("fight|shadowbox", cue="fist", style="boxing"),
     ),
     behaviour=strikes.PUNCH,
-    resolve=plain,
+    resolve=strike,
     keeps_side=False,
     takes=frozenset({"count", "speed", "scale"}),
     directions=("forward", "up", "left", "right", "down"),
@@ -128,7 +135,7 @@ PICK_UP = arms(
         said("pick_up", cue="grab"),
     ),
     behaviour=activities.PICK_UP,
-    resolve=plain,
+    resolve=pick_up,
     takes=HANDLING,
     side_words=True,
 )

@@ -162,6 +162,7 @@ HANDS_ON = arms(
         ),
         said("touch|cover|scratch|pat|rub|tap|clutch|hold|stroke|clasp|cup|grab|massage|wipe|hide|bury @part"),
         said("hand on|over|to @part"),
+        said("bring|raise|lift|move|reach|take|press hand|palm|finger to|toward|towards|against @part"),
         said("akimbo", target="hips"),
     ),
     behaviour=held_poses.HANDS_ON,
@@ -171,6 +172,35 @@ HANDS_ON = arms(
     with_walking=True,
     held=True,
     accept=_touches,
+)
+HANDS_TOGETHER = arms(
+    name="hands_together",
+    phrases=(
+        said("hold|put|bring|press|clasp|join|keep|place|hold hand|palm together"),
+        said("hand|palm together"),
+        said("clasp|join|interlock|fold hand|finger"),
+        said("pray|prayer|namaste"),
+    ),
+    behaviour=held_poses.HANDS_TOGETHER,
+    resolve=plain,
+    side="both",
+    limbs=2,
+    takes=ARM_COMMON | {"target"},
+    directions=("up", "down", "forward"),
+    with_walking=True,
+    held=True,
+)
+BENT_ARMS = arms(
+    name="bent_arms",
+    phrases=(
+        said("arm|elbow bent|bend|bended|flexed|flex|crooked"),
+        said("bent|bend|flex|crook arm|elbow"),
+    ),
+    behaviour=held_poses.BENT_ARMS,
+    resolve=plain,
+    side="both",
+    with_walking=True,
+    held=True,
 )
 SHRUG = arms(
     name="shrug",

@@ -16,6 +16,10 @@ from harmon.motion.generators.composer.synth.reach import reach, reach_landmark
 from harmon.motion.generators.composer.synth.timing import envelope
 
 RISE = 0.6  # [s]
+FLOOR_SQUAT = 0.5  # [m] the pelvis goes down to pick something up from the floor
+FLOOR_PITCH = 35.0  # [deg] the pelvis tips forward then
+TRUNK_PITCH = 45.0  # [deg] and the back bends forward above it
+FLOOR_REACH = (0.52, 0.24, 0.15)  # [m] left wrist on a floor object: ahead of the feet, beside it, above the floor
 DOWN_POLE = (0.0, 0.5, -1.0)
 
 
@@ -112,25 +116,40 @@ def _instrument(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     _oscillate(a, buf, lead, [(0.18, 0.0, -0.14), (0.2, 0.02, -0.28)], 0.4)
 
 
+def _floor_reach(buf: PoseBuffer, side: int) -> tuple[np.ndarray, np.ndarray]:
+    """Arm pose putting the wrist on an object on the floor (``FLOOR_REACH``) in the low pose of a
+    pick-up: the point is taken into the chest frame of that pose (pelvis ``FLOOR_SQUAT`` down and
+    ``FLOOR_PITCH`` forward, the spine adding ``TRUNK_PITCH``)."""
+    s = buf.body.height / 1.72
+    pelvis = np.array([-0.16 * s, 0.0, buf.body.pelvis_height - FLOOR_SQUAT * s])
+    total = np.deg2rad(FLOOR_PITCH + TRUNK_PITCH)
+    along = np.deg2rad(FLOOR_PITCH + 0.5 * TRUNK_PITCH)  # the spine bends on the way up to the chest
+    spine = float(np.linalg.norm(buf.body.in_chest("pelvis")))
+    chest = pelvis + spine * np.array([np.sin(along), 0.0, np.cos(along)])
+    d = mirror(np.array(FLOOR_REACH) * s, side) - chest
+    x_axis = np.array([np.cos(total), 0.0, -np.sin(total)])
+    z_axis = np.array([np.sin(total), 0.0, np.cos(total)])
+    local = np.array([d @ x_axis, d[1], d @ z_axis])
+    return reach(buf.body, side, local, mirror(np.array([0.0, 1.0, 0.2]), side))
+
+
 def _pick_up(a: Action, buf: PoseBuffer, ctx: Context, put_down: bool) -> None:
     """Bend down (or reach a table), take an object and hold it; ``put_down`` the other way round."""
     span = a.duration
     down_t = (a.start + 0.2 * span, a.start + 0.55 * span)
     w = envelope(buf.t, a.start, a.start + 0.75 * span, 0.3 * span, 0.28 * span)
     low = a.target != "table"
-    if low:
-        buf.add_pelvis(w, dz=-0.22, dx=-0.1, pitch=30.0)
-        buf.add_trunk(w, pitch=35.0)
+    s = buf.body.height / 1.72
+    if low:  # down to the floor: knees bent, the back bent forward, the hands beside the object
+        buf.add_pelvis(w, dz=-FLOOR_SQUAT * s, dx=-0.16 * s, pitch=FLOOR_PITCH)
+        buf.add_trunk(w, pitch=TRUNK_PITCH)
     else:
         buf.add_trunk(w, pitch=18.0)
-    arms = limbs(a, "right")
     hold_t = a.start + 0.8 * span
+    arms = limbs(a, "right")
     for side in arms:
-        if low:
-            hang = envelope(buf.t, a.start + 0.1 * span, a.start + 0.62 * span, 0.15 * span)
-            buf.arm_hang[side] = np.maximum(buf.arm_hang[side], hang)
-        reach_pose = _hand(buf, side, (0.45, 0.12, -0.28)) if not low else _hand(buf, side, (0.3, 0.14, -0.3))
-        carry = _hand(buf, side, (0.3, 0.1, -0.08))
+        reach_pose = _floor_reach(buf, side) if low else _hand(buf, side, (0.45, 0.12, -0.28))
+        carry = _hand(buf, side, (0.32, 0.2 if len(arms) == 2 else 0.1, -0.08))  # both: either side of the object
         ks = [(down_t[0], reach_pose), (down_t[1], reach_pose), (hold_t, carry)]
         if put_down:
             ks = [(a.start + 0.15 * span, carry), (down_t[1], reach_pose), (hold_t, reach_pose)]

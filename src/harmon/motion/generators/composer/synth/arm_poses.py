@@ -30,6 +30,8 @@ ARM_POSES: dict[str, tuple[np.ndarray, np.ndarray]] = {
     "forward_down": (unit((0.7, 0.1, -0.7)), unit((0.75, 0.05, -0.65))),
     "back": (unit((-0.5, 0.15, -0.85)), unit((-0.45, 0.1, -0.9))),
     "run": (unit((-0.05, 0.12, -1.0)), unit((0.9, -0.05, 0.35))),
+    "bent": (unit((0.1, 0.14, -1.0)), unit((1.0, 0.05, 0.15))),  # elbow bent at a right angle, forearm ahead
+    "hook": (unit((0.55, 0.65, 0.15)), unit((0.45, -0.85, 0.05))),  # elbow out and bent, the fist swung across
 }
 
 

@@ -108,7 +108,33 @@ def _handshake_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     gesture(buf, side, a.start, a.end, ks)
 
 
+PALMS = 0.05  # [m] each wrist from the middle when the hands are held together (palm to palm)
+
+
+def _together_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
+    """Both wrists meet in front of the body: at the chest (the default), the belly ("down") or
+    above the head ("up")."""
+    k = tempo(a)
+    s = buf.body.height / 1.72
+    height = {"up": 0.62, "down": -0.2}.get(a.direction or "", -0.06)
+    ahead = 0.2 if a.direction == "up" else 0.3
+    pole = np.array([-0.2, 0.8, 0.3]) if a.direction == "up" else np.array([-0.3, 0.7, -1.0])
+    for side in (0, 1):
+        target = mirror(np.array([ahead, PALMS, height]) * s, side)
+        pose = reach(buf.body, side, target, mirror(pole, side))
+        gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, pose, 0.8 * k, 0.7 * k))
+
+
+def _bent_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
+    """The elbows bent at a right angle, forearms ahead, for as long as the action lasts."""
+    k = tempo(a)
+    for side in limbs(a, "both"):
+        gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, named("bent", side), 0.5 * k, 0.5 * k))
+
+
 CROSS_ARMS = Behaviour(_held, _cross_apply, flexible=_holdable, min_duration=1.0)
+HANDS_TOGETHER = Behaviour(_held, _together_apply, flexible=_holdable, min_duration=1.0)
+BENT_ARMS = Behaviour(_held, _bent_apply, flexible=lambda a: True, min_duration=0.8)
 HANDS_ON = Behaviour(_held, _hands_on_apply, flexible=_holdable, min_duration=1.0)
 SHRUG = Behaviour(lambda a: 1.6 * tempo(a), _shrug_apply, min_duration=0.8)
 STRETCH = Behaviour(lambda a: _held(a, 1.0, 0.9), _stretch_apply, flexible=_holdable, min_duration=1.2)

@@ -9,7 +9,7 @@ import numpy as np
 from harmon.geometry import unit
 from harmon.motion.generators.composer.plan import Action
 from harmon.motion.generators.composer.synth.arm_poses import mirror
-from harmon.motion.generators.composer.synth.armkit import fit_count, gesture, limbs, tempo
+from harmon.motion.generators.composer.synth.armkit import fit_count, gesture, limbs, named, tempo
 from harmon.motion.generators.composer.synth.behaviour import Behaviour, Context
 from harmon.motion.generators.composer.synth.buffer import PoseBuffer
 from harmon.motion.generators.composer.synth.reach import reach
@@ -37,6 +37,8 @@ def _punch_resolve(a: Action, duration: float) -> Action:
 
 
 def _strike_direction(direction: str | None, side: int) -> np.ndarray:
+    if direction == "across":  # toward the other side: a hook
+        direction = "left" if side == 1 else "right"
     table = {
         "up": (0.6, -0.05, 0.8),
         "left": (0.55, 0.55, 0.1) if side == 1 else (0.3, 0.95, 0.1),
@@ -62,10 +64,11 @@ def _punch_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         side = arms[j % len(arms)]
         t0 = a.start + rise + j * period
         d = _strike_direction(a.direction, side)
+        hit = named("hook", side) if a.style == "hook" else (d, d)  # a hook lands with the elbow bent
         strikes[side] += [
             (t0 + 0.1 * period, guard_pose[side]),
-            (t0 + 0.38 * period, (d, d)),
-            (t0 + 0.55 * period, (d, d)),
+            (t0 + 0.38 * period, hit),
+            (t0 + 0.55 * period, hit),
         ]
         strikes[side] += [(t0 + 0.95 * period, guard_pose[side])]
         sign = 1.0 if side == 1 else -1.0  # a right punch turns the chest to the left
