@@ -5,6 +5,7 @@ the evaluation signals (``shared/eval/README.md``), not on the plan."""
 from __future__ import annotations
 
 import functools
+import json
 
 import numpy as np
 import pytest
@@ -258,3 +259,52 @@ def test_picking_up_a_box_from_the_floor_takes_both_hands_down_to_it(tmp_path):
     low = (s["pos.left_hand.z"] < 0.3) & (s["pos.right_hand.z"] < 0.3)
     assert low.any()
     assert s["pos.left_hand.z"][-1] > 0.6  # and stands up again
+
+
+def _takeoffs(s: Signals) -> int:
+    feet = np.minimum(s["pos.left_foot.z"], s["pos.right_foot.z"])
+    air = feet > feet[0] + 0.03
+    return int(np.sum(np.diff(air.astype(int)) == 1))
+
+
+@pytest.mark.parametrize(
+    ("text", "jumps", "way"),
+    [
+        ("a person jumps forward three times and backward twice", 5, "root.x"),
+        ("someone jumps three times to the left and then two times to the right", 5, "root.y"),
+        ("a person jumps thre times", 3, None),  # a misspelt number word
+    ],
+)
+def test_counted_jumps_keep_their_counts(text, jumps, way, tmp_path):
+    _, s = _generated(text, tmp_path)
+    assert _takeoffs(s) == jumps
+    if way is not None:
+        out = s[way].max()
+        assert out > 0.6  # three jumps one way (forward, or to the left)
+        assert s[way][-1] < out - 0.3  # then back the other way
+
+
+def test_jumping_jacks_end_complete(tmp_path):
+    _, s = _generated("a person does three jumping jacks", tmp_path)
+    assert _takeoffs(s) == 6  # out and in, three times
+    assert abs(s["pos.left_foot.y"][-1] - s["pos.right_foot.y"][-1]) < 0.35  # feet together again
+    for side in ("left", "right"):
+        z = s[f"pos.{side}_hand.z"]
+        assert z.max() > s["pos.head.z"].max()  # the arms went up
+        assert z[-1] < s[f"pos.{side}_shoulder.z"][-1] - 0.2  # and came down
+
+
+def test_the_starting_point_is_a_place_not_a_pointing_gesture(tmp_path):
+    result = generate(
+        "a person walks forward two meters and then walks back to the starting point", tmp_path / "o", render=False
+    )
+    s = Signals(result.motion, robot=_model("gr1t1"))
+    assert "point" not in [a["kind"] for a in json.loads((tmp_path / "o" / "plan.json").read_text())["plan"]["actions"]]
+    assert s["pos.right_hand.z"].max() < s["pos.right_shoulder.z"].min()  # no arm raised to point
+    assert np.hypot(s["root.x"][-1], s["root.y"][-1]) < 0.3
+
+
+def test_sitting_down_on_a_chair_sits_once(tmp_path):
+    _, s = _generated("a person sits down on a chair", tmp_path)
+    low = s["root.z"] < s["root.z"][0] - 0.2
+    assert int(np.sum(np.diff(low.astype(int)) == 1)) == 1

@@ -83,6 +83,12 @@ def vocabulary() -> frozenset[str]:
 
 
 @lru_cache(maxsize=1)
+def counted() -> frozenset[str]:
+    """Lemmas a number word comes before: "three times", "two steps", "five meters", "two circles"."""
+    return frozenset({"time", "degree"} | COUNT_NOUNS | STEP_NOUNS | set(DISTANCE_UNITS) | SECONDS | ROUNDS)
+
+
+@lru_cache(maxsize=1)
 def surface_forms() -> dict[str, str]:
     """Inflected forms of the content vocabulary -> lemma, for repairing misspellings."""
     out: dict[str, str] = {}

@@ -72,7 +72,9 @@ def _number_value(word: str) -> float | None:
 
 
 def _join_numbers(words: list[str]) -> list[str]:
-    """Number words to numerals: "forty five" -> "45", "three and a half" -> "3.5", "twice" stays."""
+    """Number words to numerals: "forty five" -> "45", "three and a half" -> "3.5", "twice" stays;
+    a misspelt number word before what it counts is read ("thre times" -> "3 times")."""
+    words = [_repaired_number(words, i) or w for i, w in enumerate(words)]
     out: list[str] = []
     i = 0
     while i < len(words):
@@ -84,6 +86,17 @@ def _join_numbers(words: list[str]) -> list[str]:
         out.append(words[i])
         i += 1
     return out
+
+
+def _repaired_number(words: list[str], i: int) -> str | None:
+    """The number word a misspelt word before a counted or measured word stands for ("fiev steps")."""
+    w = words[i]
+    if len(w) < 3 or w in lexicon.NUMBER_WORDS or w in lexicon.vocabulary() or i + 1 >= len(words):
+        return None
+    if lemmatize(words[i + 1]) not in lexicon.counted():
+        return None
+    close = difflib.get_close_matches(w, list(lexicon.NUMBER_WORDS), n=1, cutoff=0.66)
+    return close[0] if close else None
 
 
 def _more_number(words: list[str], i: int) -> bool:

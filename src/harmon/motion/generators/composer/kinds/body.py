@@ -20,7 +20,11 @@ SQUAT = body(
 )
 SIT = body(
     name="sit",
-    phrases=(said("sit|seat|chair"),),
+    phrases=(
+        said("sit|seat|chair"),
+        said("sit|seat|perch|settle chair|seat|bench|stool|sofa|couch|box|step"),  # one sitting, the seat named
+        said("take seat"),
+    ),
     behaviour=whole_body.SIT,
     resolve=plain,
     takes=POSTURE,

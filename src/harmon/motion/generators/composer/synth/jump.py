@@ -26,8 +26,16 @@ TAKEOFF_RISE = 0.04  # [m] pelvis above standing at take-off (legs straight, hee
 DEFAULT_DISTANCE = {"forward": 0.6, "backward": 0.35, "left": 0.35, "right": 0.35}
 
 
+JACKS = 2  # jumping jacks when not counted
+FLIGHT = 0.4  # share of a jump's cycle in the air
+JACK_FLIGHT = 0.28  # share of a jumping jack's cycle in the air
+
+
 def _count(a: Action) -> int:
-    return int(a.count) if a.count else (4 if a.style == "jack" else 1)
+    """Take-offs: a jumping jack is two (out to the wide stance, arms up; back in, arms down)."""
+    if a.style == "jack":
+        return 2 * (int(a.count) if a.count else JACKS)
+    return int(a.count) if a.count else 1
 
 
 def _natural(a: Action) -> float:
@@ -39,7 +47,21 @@ def _resolve(a: Action, duration: float) -> Action:
     if n is None:
         n = max(1, int((duration * float(np.clip(a.speed, 0.6, 1.6)) - PREP - SETTLE) // CYCLE))
         n = min(n, 12)
+        n = max(1, n // 2) if a.style == "jack" else n  # whole jacks
     return replace(a, end=a.start + duration, count=n)
+
+
+def _arm_keys(a: Action, side: int, j: int, t_crouch: float, t_off: float, t_land: float, cycle: float) -> list:
+    """The arms of one take-off: swung up and back down around a jump; a jack's out-jump raises
+    them and holds them up on landing wide, its in-jump brings them down on landing together."""
+    flight = t_land - t_off
+    if a.style != "jack":
+        up, down = named("diagonal_up", side), named("back", side)
+        return [(t_crouch, down), (t_off + 0.3 * flight, up), (t_land + 0.1 * cycle, named("forward_down", side))]
+    up, rest = named("up", side), named("rest", side)
+    if j % 2 == 0:
+        return [(t_crouch, rest), (t_off + 0.45 * flight, up), (t_land + 0.1 * cycle, up)]
+    return [(t_crouch, up), (t_land, rest)]
 
 
 def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
@@ -47,7 +69,8 @@ def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     span = a.duration
     cycle = min(CYCLE, (span - 0.3) / (n + 0.8)) if n else CYCLE
     prep = min(PREP, 0.37 * cycle)
-    flight = 0.4 * cycle * float(np.clip(a.scale, 0.6, 1.3)) ** 0.5 * ctx.jitter(a, 0.04)
+    share = JACK_FLIGHT if a.style == "jack" else FLIGHT  # jumping jacks are low, quick hops
+    flight = share * cycle * float(np.clip(a.scale, 0.6, 1.3)) ** 0.5 * ctx.jitter(a, 0.04)
     height = GRAVITY * flight**2 / 8.0
     direction = a.direction if a.direction in HEADING else None
     step = (a.distance or DEFAULT_DISTANCE.get(direction or "", 0.0)) if direction else 0.0
@@ -66,13 +89,7 @@ def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         dz_v += [TAKEOFF_RISE, -0.1]
         flights.append((t_off, t_land))
         for side in (LEFT, RIGHT):
-            up = named("up" if a.style == "jack" else "diagonal_up", side)
-            down = named("rest", side) if a.style == "jack" else named("back", side)
-            arm_keys[side] += [
-                (t_crouch, down),
-                (t_off + 0.3 * flight, up),
-                (t_land + 0.1 * cycle, named("forward_down", side)),
-            ]
+            arm_keys[side] += _arm_keys(a, side, j, t_crouch, t_off, t_land, cycle)
         _feet(buf, a, j, t_off, t_land, height, step, direction, turn)
     dz_t.append(min(a.end, dz_t[-1] + 0.35))
     dz_v.append(0.0)
