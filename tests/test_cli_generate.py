@@ -121,3 +121,18 @@ def test_bad_options_end_with_one_line_and_no_folder(extra, needle, tmp_path, ca
     code, err = _run(["generate", "a person waves", "--out", str(out), "--no-render", *extra], capsys)
     assert code == 2 and needle in err and len(err.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_every_phrase_is_done_or_named_on_stderr_and_in_the_plan(tmp_path, capsys):
+    out = tmp_path / "o"
+    text = "a person walks forward two meters, then jumps in a figure eight and juggles fire"
+    code, err = _run(["generate", text, "--out", str(out), "--no-render"], capsys)
+    assert code == 0
+    assert 'not done: figure eight path ("jumps figure eight")' in err
+    assert "not understood (left out of the motion): 'fire'" in err
+    plan = json.loads((out / "plan.json").read_text())["plan"]
+    reading = {r["words"]: r for r in plan["reading"]}
+    assert [plan["actions"][int(i.split("/")[1])]["kind"] for i in reading["walks forward 2 meters"]["items"]] == [
+        "walk"
+    ]
+    assert reading["juggles"]["items"] and reading["fire"]["note"] == "not understood"

@@ -25,7 +25,22 @@ def test_plan_dict_names_the_schema_and_leaves_out_unset_fields():
     assert data["schema"] == "harmon.motion_plan/1"
     (jump,) = data["actions"]
     assert jump["kind"] == "jump" and "side" not in jump and "target" not in jump
+    assert jump.pop("refs") == [0]  # the phrase it realises: data["reading"][0]
     assert all(isinstance(v, int | float | str | bool) for v in jump.values())
+    assert data["reading"] == [{"words": "jumps", "items": ["actions/0"], "kind": "jump"}]
+
+
+def test_the_reading_accounts_for_every_phrase_and_the_plan_reads_back():
+    plan = plan_motion("a person walks forward two meters, jumps in a zigzag and juggles fire without looking")
+    data = plan.to_dict()
+    words = {r["words"]: r for r in data["reading"]}
+    assert words["walks forward 2 meters"]["items"] == ["actions/0"]
+    assert words["jumps zigzag"]["items"]  # the jump is done; its path is named in a note
+    assert 'not done: zigzag path ("jumps zigzag")' in data["notes"]
+    assert words["fire"] == {"words": "fire", "items": [], "note": "not understood"}
+    assert words["without looking"]["negated"] and words["without looking"]["items"] == []
+    again = MotionPlan.from_dict(data)
+    assert again.reading == plan.reading and again.actions == plan.actions
 
 
 def test_malformed_plan_is_refused_with_the_reason():

@@ -43,6 +43,7 @@ class HeadCue:
     yaw: float = 0.0  # [deg] peak, + looks left
     roll: float = 0.0  # [deg] peak, + tilts toward the right shoulder
     phrase: str = ""  # the words it came from
+    refs: tuple[int, ...] = ()  # the phrases of the text it realises (indices into the plan's reading)
 
 
 @dataclass(frozen=True)
@@ -55,6 +56,7 @@ class HandCue:
     end: float = 0.0  # [s]
     count: int | None = None  # fingers, for "count" and "fingers"
     phrase: str = ""
+    refs: tuple[int, ...] = ()  # the phrases of the text it realises (indices into the plan's reading)
 
 
 @dataclass(frozen=True)

@@ -117,7 +117,7 @@ def _one_path(block: Block) -> list[Block]:
     walks = [a for a in travel if kind_of(a.kind).path == "gait"]
     turns = [a for a in travel if kind_of(a.kind).path == "turn"]
     if walks and turns and walks[0].direction in (None, "forward"):
-        curved = replace(walks[0], direction="curve", angle=turns[0].angle)
+        curved = replace(walks[0], direction="curve", angle=turns[0].angle, refs=walks[0].refs + turns[0].refs)
         block.body = [curved if a is walks[0] else a for a in block.body if a is not turns[0]]
         return _one_path(block)
     keep = travel[0]
@@ -150,9 +150,10 @@ def _tidy(blocks: list[Block]) -> list[Block]:
     out: list[Block] = []
     for block in split:
         if len(block.body) > 1:
-            block.body = [a for a in block.body if not kind_of(a.kind).still] or block.body[:1]
-            busy = {s for a in block.body if _holds_arm(a) for s in _sides(a)}
-            block.body = [a for a in block.body if not kind_of(a.kind).yields or not set(_sides(a)) & busy]
+            kept = [a for a in block.body if not kind_of(a.kind).still] or block.body[:1]
+            busy = {s for a in kept if _holds_arm(a) for s in _sides(a)}
+            kept = [a for a in kept if not kind_of(a.kind).yields or not set(_sides(a)) & busy]
+            block.body = _absorbing(kept, [a for a in block.body if a not in kept])
         prev = out[-1] if out else None
         if prev is not None and prev.body:
             _drop_redundant(prev, block)
@@ -175,17 +176,26 @@ def _drop_redundant(prev: Block, block: Block) -> None:
     for pose in ("held", "down"):
         now = _kinds(block.body)
         if now and all(k.returns_from == pose for k in now) and any(getattr(k, pose) for k in before):
-            block.body = []
+            prev.body, block.body = _absorbing(prev.body, block.body), []
     lifting = [a for a in block.body if kind_of(a.kind).lifts_arm]
     if lifting and len(prev.body) == 1:
         raised = prev.body[0]
         if raised.kind == RAISE_KIND and raised.direction in (None, "up") and raised.side == lifting[0].side:
-            prev.body = []
+            block.body, prev.body = _absorbing(block.body, prev.body), []
     if any(kind_of(a.kind).path == "turn" and abs(a.angle or 0.0) >= 135.0 for a in prev.body):
         block.body = [
             replace(a, direction="forward") if kind_of(a.kind).path == "gait" and a.direction == "backward" else a
             for a in block.body
         ]
+
+
+def _absorbing(kept: list[Action], dropped: list[Action]) -> list[Action]:
+    """``kept`` realising the phrases of ``dropped`` too (a return that is part of a held pose, standing
+    still beside a real action): the first kept action takes their ``refs``."""
+    refs = tuple(r for a in dropped for r in a.refs)
+    if not kept or not refs:
+        return kept
+    return [replace(kept[0], refs=kept[0].refs + refs), *kept[1:]]
 
 
 def _sides(a: Action) -> tuple[str, ...]:

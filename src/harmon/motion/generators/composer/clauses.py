@@ -22,6 +22,8 @@ class Item:
     gerund: bool = False
     negated: bool = False
     mods: list[tuple[str, Any]] = field(default_factory=list)  # (field, value) in text order
+    spans: list[int] = field(default_factory=list)  # positions in the clause of its words and its modifiers' words
+    ref: int = -1  # its number among the phrases of the text (``MotionPlan.reading``), once interpreted
 
     @property
     def weak(self) -> bool:

@@ -33,10 +33,16 @@ class Caps:
     """The notes of the caps applied to one description (each said once)."""
 
     notes: list[str] = field(default_factory=list)
+    explained: dict[int, str] = field(default_factory=dict)  # phrase -> why nothing realises it (said in a note)
 
     def note(self, line: str) -> None:
         if line not in self.notes:
             self.notes.append(line)
+
+    def explain(self, refs: tuple[int, ...] | list[int], why: str) -> None:
+        """Phrases ``refs`` are left out for a reason a note already says."""
+        for ref in refs:
+            self.explained.setdefault(ref, why)
 
     def text(self, text: str) -> str:
         """The description up to ``MAX_TEXT`` characters (cut at a word)."""

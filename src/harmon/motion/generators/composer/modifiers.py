@@ -23,7 +23,7 @@ def attach_modifiers(clause: Clause) -> None:
     """Read side, direction, count, distance, angle, speed... and give each to the phrase it belongs to."""
     toks = clause.tokens
     used = clause.used if len(clause.used) == len(toks) else [False] * len(toks)
-    mods: list[tuple[int, str, Any, str | None]] = []  # (pos, field, value, limb)
+    mods: list[tuple[int, int, str, Any, str | None]] = []  # (pos, width, field, value, limb)
     n = len(toks)
     i = 0
     while i < n:
@@ -37,7 +37,7 @@ def attach_modifiers(clause: Clause) -> None:
         width, entries = got
         for k in range(i, min(n, i + width)):
             used[k] = True
-        mods += [(i, f, v, limb) for f, v, limb in entries]
+        mods += [(i, min(width, n - i), f, v, limb) for f, v, limb in entries]
         i += width
     for item in clause.items:
         for word in item.matched:
@@ -238,12 +238,13 @@ def _side_or_direction(toks: list[Token], i: int) -> Found:
     return 1, [("either", lem, None)]
 
 
-def _attach(items: list[Item], mods: list[tuple[int, str, Any, str | None]]) -> None:
+def _attach(items: list[Item], mods: list[tuple[int, int, str, Any, str | None]]) -> None:
     live = [it for it in items if not it.negated]
     if not live:
         return
-    for pos, fld, value, limb in mods:
+    for pos, width, fld, value, limb in mods:
         target = _choose(live, pos, fld, limb)
+        target.spans += [k for k in range(pos, pos + width) if k not in target.spans]
         if fld == "either":
             fld = "side" if kind_of(target.kind).side_words else "direction"
         target.mods.append((fld, value))

@@ -36,9 +36,10 @@ def match(clause: Clause) -> None:
             if best is None:
                 break
             *_, kind, phrase, idx = best
-            for k in idx:
+            item = _item(kind, phrase, toks, lemmas, idx)
+            for k in item.spans:  # its words and a negation before them ("without moving")
                 used[k] = True
-            items.append(_item(kind, phrase, toks, lemmas, idx))
+            items.append(item)
     items = sorted(items, key=lambda it: it.pos)
     items = _step_nouns(items, toks, used)
     clause.items = _merge_travel(items)
@@ -59,7 +60,7 @@ def _fits(kind: Kind, phrase: Phrase, toks: list[Token], lemmas: list[str], idx:
 
 
 def _item(kind: Kind, phrase: Phrase, toks: list[Token], lemmas: list[str], idx: list[int]) -> Item:
-    negated = any(toks[j].lemma in NEGATIONS for j in range(max(0, idx[0] - 2), idx[0]))
+    negation = [j for j in range(max(0, idx[0] - 2), idx[0]) if toks[j].lemma in NEGATIONS]
     return Item(
         kind=kind.name,
         family=kind.family,
@@ -68,7 +69,8 @@ def _item(kind: Kind, phrase: Phrase, toks: list[Token], lemmas: list[str], idx:
         fixed=dict(phrase.fixed),
         matched=[lemmas[k] for k in idx],
         gerund=toks[idx[0]].text.endswith("ing"),
-        negated=negated,
+        negated=bool(negation),
+        spans=negation + list(idx),
     )
 
 

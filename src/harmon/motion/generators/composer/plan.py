@@ -20,7 +20,7 @@ from typing import Any
 from harmon.cues import HandCue, HeadCue, MotionCues
 from harmon.errors import InputError
 
-__all__ = ["SCHEMA", "Action", "HandCue", "HeadCue", "MotionPlan"]
+__all__ = ["SCHEMA", "Action", "HandCue", "HeadCue", "MotionPlan", "Reading"]
 
 SCHEMA = "harmon.motion_plan/1"
 SIDES = ("left", "right", "both")
@@ -47,10 +47,22 @@ class Action:
     style: str | None = None  # variant: gait "jog", dance "waltz", instrument "guitar", ...
     hold: float | None = None  # [s] requested hold ("for 3 seconds")
     phrase: str = ""  # the words it came from
+    refs: tuple[int, ...] = ()  # the phrases of the text it realises (indices into ``MotionPlan.reading``)
 
     @property
     def duration(self) -> float:
         return self.end - self.start
+
+
+@dataclass(frozen=True)
+class Reading:
+    """One phrase of the text and what became of it: the plan entries whose ``refs`` name it realise it;
+    a phrase realised by none says why in ``note``."""
+
+    words: str  # the phrase with the words of its modifiers, as read ("walks forward 3 meters")
+    kind: str = ""  # the kind it was read as ("walk", "head:nod"); "" for words not understood
+    negated: bool = False  # "without moving the arms": read, and left out as the text says
+    note: str = ""  # why nothing realises it ("not understood", "not done: ...")
 
 
 @dataclass(frozen=True)
@@ -67,6 +79,7 @@ class MotionPlan:
     fit: str = "natural"  # how the timeline met the requested duration: natural/stretched/padded/compressed/trimmed
     notes: tuple[str, ...] = ()
     metre: float = 1.0  # the body's metres making one metre on the robot (a distance said is drawn this much longer)
+    reading: tuple[Reading, ...] = ()  # every phrase of the text, in order, and what realises it
     extra: dict[str, Any] = field(default_factory=dict, compare=False)
 
     def to_dict(self) -> dict[str, Any]:
@@ -82,6 +95,7 @@ class MotionPlan:
             "unparsed": list(self.unparsed),
             "notes": list(self.notes),
             "metre": round(self.metre, 4),
+            "reading": [self._reading(k) for k in range(len(self.reading))],
             **({"extra": dict(self.extra)} if self.extra else {}),
         }
 
@@ -101,10 +115,24 @@ class MotionPlan:
                 fit=str(data.get("fit", "natural")),
                 notes=tuple(str(n) for n in data.get("notes", ())),
                 metre=float(data.get("metre", 1.0)),
+                reading=tuple(_build(Reading, _reading_fields(r)) for r in data.get("reading", ())),
                 extra=dict(data.get("extra", {})),
             )
         except (KeyError, TypeError, ValueError) as exc:
             raise InputError("motion plan", f"malformed: {exc}") from None
+
+    def realising(self, ref: int) -> list[str]:
+        """The plan entries realising phrase ``ref``, as "actions/2", "head/0", "hands/1"."""
+        out = [f"actions/{k}" for k, a in enumerate(self.actions) if ref in a.refs]
+        out += [f"head/{k}" for k, c in enumerate(self.head) if ref in c.refs]
+        out += [f"hands/{k}" for k, h in enumerate(self.hands) if ref in h.refs]
+        return out
+
+    def _reading(self, ref: int) -> dict[str, Any]:
+        r = self.reading[ref]
+        out: dict[str, Any] = {"words": r.words, "items": self.realising(ref)}
+        out.update({k: v for k, v in (("kind", r.kind), ("negated", r.negated), ("note", r.note)) if v})
+        return out
 
     def cues(self) -> MotionCues:
         """The head and hand cues, for the editing stage."""
@@ -119,14 +147,21 @@ def _clean(values: dict[str, Any]) -> dict[str, Any]:
     """Drop unset optional fields and round times so plan.json stays readable."""
     out: dict[str, Any] = {}
     for key, value in values.items():
-        if value is None or value == "":
+        if value is None or value == "" or (isinstance(value, tuple) and not value):
             continue
         if isinstance(value, numbers.Integral) and not isinstance(value, bool):
             value = int(value)
         elif isinstance(value, numbers.Real) and not isinstance(value, bool):
             value = round(float(value), 4)
+        elif isinstance(value, tuple):
+            value = list(value)
         out[key] = value
     return out
+
+
+def _reading_fields(data: dict[str, Any]) -> dict[str, Any]:
+    """A reading's fields as written (its ``items`` follow from the entries' ``refs``)."""
+    return {k: v for k, v in data.items() if k != "items"}
 
 
 def _build(cls: type, data: dict[str, Any]) -> Any:
@@ -134,4 +169,5 @@ def _build(cls: type, data: dict[str, Any]) -> Any:
     unknown = set(data) - names
     if unknown:
         raise ValueError(f"unknown {cls.__name__} fields {sorted(unknown)}")
-    return cls(**data)
+    values = {k: tuple(v) if k == "refs" else v for k, v in data.items()}
+    return cls(**values)

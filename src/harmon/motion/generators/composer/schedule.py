@@ -3,9 +3,12 @@
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import replace
+from typing import TypeVar
 
 from harmon.cues import HandCue, HeadCue
+from harmon.motion.generators.composer.accounting import account, readings_of
 from harmon.motion.generators.composer.blocks import Block, blocks_of, natural
 from harmon.motion.generators.composer.clauses import Item
 from harmon.motion.generators.composer.interpret import Entry, Interpreted
@@ -14,6 +17,7 @@ from harmon.motion.generators.composer.limits import MAX_DURATION, MAX_IN_A_ROW,
 from harmon.motion.generators.composer.plan import Action, MotionPlan
 from harmon.motion.generators.composer.returns import resolve_returns
 
+E = TypeVar("E", Action, HeadCue, HandCue)
 LEAD_IN = 0.35  # [s] standing before the first action (room for anticipation)
 TAIL = 0.5  # [s] settling after the last one
 GAP = 0.1  # [s] between consecutive blocks
@@ -27,9 +31,12 @@ def schedule(text: str, clauses: list[Interpreted], duration: float | None, caps
     """The timed plan: natural length (at most ``MAX_DURATION``), or fitted to ``duration`` [s]."""
     caps = caps if caps is not None else Caps()
     unparsed = tuple(p for c in clauses for p in c.unparsed)
+    readings = readings_of([r for c in clauses for r in c.readings], unparsed)
+    for note in (n for c in clauses for n in c.notes):
+        caps.note(note)
     blocks = resolve_returns(_repeated(blocks_of([_capped(c, caps) for c in clauses]), caps), caps)
     if not blocks:
-        return _idle(text, duration, unparsed, caps)
+        return account(_idle(text, duration, unparsed, caps), readings, caps)
     for b in blocks:
         b.length = b.natural()
     if duration is None:
@@ -41,12 +48,14 @@ def schedule(text: str, clauses: list[Interpreted], duration: float | None, caps
     end = lead + sum(b.length for b in blocks) + GAP * (len(blocks) - 1) + tail
     total = duration if duration is not None else end
     if fit == "trimmed":
-        actions = [replace(a, end=min(a.end, total)) for a in actions if a.start < total - 0.2]
-        heads = [replace(c, end=min(c.end, total)) for c in heads if c.start < total - 0.2]
-        hands = [replace(c, end=min(c.end, total)) for c in hands if c.start < total - 0.2]
+        actions, heads, hands = (
+            _trimmed(actions, total, caps),
+            _trimmed(heads, total, caps),
+            _trimmed(hands, total, caps),
+        )
     if all(kind_of(a.kind).yields for a in actions) and (heads or hands):
         caps.note("the body stands while the head and hands act")
-    return MotionPlan(
+    plan = MotionPlan(
         text=text,
         duration=float(total) if duration is not None else round(float(total), 4),
         actions=tuple(actions),
@@ -56,6 +65,17 @@ def schedule(text: str, clauses: list[Interpreted], duration: float | None, caps
         fit=fit,
         notes=tuple(caps.notes),
     )
+    return account(plan, readings, caps)
+
+
+def _trimmed(entries: list[E], total: float, caps: Caps) -> list[E]:
+    """The entries that start before the end of a motion of ``total`` [s], cut at it."""
+    kept = [replace(e, end=min(e.end, total)) for e in entries if e.start < total - 0.2]
+    cut = [e for e in entries if e.start >= total - 0.2]
+    if cut:
+        caps.note(f"not done: {_what_of(cut)} (no time left for it in the {total:g} s asked)")
+        caps.explain([r for e in cut for r in e.refs], "not done: no time left for it in the duration asked")
+    return kept
 
 
 def _idle(text: str, duration: float | None, unparsed: tuple[str, ...], caps: Caps) -> MotionPlan:
@@ -97,19 +117,37 @@ def _repeated(blocks: list[Block], caps: Caps) -> list[Block]:
         run = run + 1 if same else 1
         if run <= MAX_IN_A_ROW:
             out.append(block)
+        else:
+            caps.explain(_refs(block), f"the same action said more than {MAX_IN_A_ROW} times in a row")
         if run > MAX_IN_A_ROW and (k + 1 == len(blocks) or not _same(blocks[k + 1], block)):
             caps.in_a_row(run, _what(block))
     return out
 
 
 def _same(a: Block, b: Block) -> bool:
-    return (a.body, a.head, a.hands) == (b.body, b.head, b.hands)
+    """The same entries (whichever phrase each came from)."""
+
+    def plain(block: Block) -> tuple[Entry, ...]:
+        return tuple(replace(e, refs=()) for e in _entries(block))
+
+    return plain(a) == plain(b)
+
+
+def _entries(block: Block) -> list[Entry]:
+    return [*block.body, *block.head, *block.hands]
+
+
+def _refs(block: Block) -> list[int]:
+    return [r for e in _entries(block) for r in e.refs]
 
 
 def _what(block: Block) -> str:
-    entries: list[Action | HeadCue | HandCue] = [*block.body, *block.head, *block.hands]
-    phrases = [e.phrase for e in entries if e.phrase]
-    return f'"{phrases[0]}"' if phrases else "an action"
+    return _what_of(_entries(block))
+
+
+def _what_of(entries: Sequence[Entry]) -> str:
+    phrases = list(dict.fromkeys(e.phrase for e in entries if e.phrase))
+    return ", ".join(f'"{p}"' for p in phrases) if phrases else "an action"
 
 
 def _within_length(blocks: list[Block], caps: Caps) -> tuple[list[Block], float | None]:
@@ -123,6 +161,8 @@ def _within_length(blocks: list[Block], caps: Caps) -> tuple[list[Block], float 
         used += blocks[kept].length + (GAP if kept else 0.0)
         kept += 1
     caps.length(natural, max(kept, 1), len(blocks))
+    for block in blocks[max(kept, 1) :]:
+        caps.explain(_refs(block), f"past the {MAX_DURATION:g} s a motion lasts at most")
     if kept == 0:
         return blocks[:1], MAX_DURATION
     return blocks[:kept], None

@@ -76,6 +76,7 @@ LOWER = arms(
     phrases=(
         said("lower|drop|put|bring|take arm|hand down"),
         said("lower|drop arm|hand"),
+        said("lower|drop them"),
         said("take|put|bring them|it down"),
     ),
     behaviour=gestures.LOWER,
