@@ -142,3 +142,22 @@ def test_all_and_any_combine_children():
     both = evaluate({"type": "all", "preds": around["preds"]}, root__yaw=yaw)
     assert not both.passed and both.measured == 1
     assert both.summary().count("change -170 deg") == 2
+
+
+def test_a_predicate_on_a_missing_part_is_not_applicable_and_decides_nothing():
+    from harmon.evaluate.parse import parse_predicates
+    from harmon.evaluate.predicates import evaluate_on_robot
+
+    class ThreeFingers(ArraySignals):
+        def missing(self, name: str) -> str | None:
+            return "the robot's right hand has no ring finger" if name == "curl.right_ring" else None
+
+    signals = ThreeFingers({"curl.right_ring": np.zeros(10), "curl.right_index": np.ones(10)}, fps=10.0)
+    raw = [
+        {"type": "holds", "lhs": "curl.right_index", "op": ">", "rhs": 0.6, "for": 0.5},
+        {"type": "not", "pred": {"type": "holds", "lhs": "curl.right_ring", "op": "<", "rhs": 0.6, "for": 0.5}},
+    ]
+    index, ring = (evaluate_on_robot(p, signals) for p in parse_predicates(raw, "p", ("pelvis",)))
+    assert index.passed and index.applicable
+    assert not ring.applicable and ring.missing == "the robot's right hand has no ring finger"
+    assert ring.to_dict()["not_applicable"] == ring.missing and "not applicable" in ring.summary()

@@ -139,3 +139,34 @@ def test_unknown_signal_lists_the_valid_grammar():
         s["pos.nose.z"]
     assert "pos.K.x|y|z" in str(info.value) and "left_hand" in str(info.value)
     assert "dist.head.left_hand" in info.value.valid
+
+
+def test_signals_of_parts_a_robot_lacks_say_so(g1_spec):
+    """A finger the hand does not have, a head angle no joint makes, a head that cannot move."""
+    gr1 = Signals(make())
+    assert gr1.missing("curl.left_ring") is None and gr1.missing("head.roll") is None
+    gr3 = load_robot("gr3")
+    s = Signals(
+        gr3.make_motion(FPS, np.zeros((5, len(gr3.joint_names))), np.tile([0, 0, 1.0], (5, 1)), yaw_quat(np.zeros(5)))
+    )
+    assert s.missing("head.yaw") is None and "head roll" in s.missing("head.roll")
+    g1 = load_robot(str(g1_spec))
+    zeros = np.zeros((5, len(g1.joint_names)))
+    s = Signals(g1.make_motion(FPS, zeros, np.tile([0, 0, 0.8], (5, 1)), yaw_quat(np.zeros(5))), robot=g1)
+    assert s.missing("curl.right_ring") == "the robot's right hand has no ring finger"
+    assert s.missing("curl.right_index") is None
+    assert s.missing("head.pitch") == "the robot cannot move its head"
+
+
+def test_a_robot_whose_waist_carries_head_cues_looks_with_its_torso(g1_spec, tmp_path):
+    """head.* of such a robot is its head relative to the pelvis: turning the waist yaw looks left."""
+    waist = tmp_path / "waist.toml"
+    waist.write_text(
+        g1_spec.read_text().replace('head_cues = "none"', 'head_cues = "waist"').replace('name = "g1"', 'name = "g1w"')
+    )
+    robot = load_robot(str(waist))
+    q = np.zeros((5, len(robot.joint_names)))
+    q[:, robot.index("waist_yaw_joint")] = np.radians(30)
+    s = Signals(robot.make_motion(FPS, q, np.tile([0, 0, 0.8], (5, 1)), yaw_quat(np.zeros(5))), robot=robot)
+    assert s.missing("head.yaw") is None
+    assert s["head.yaw"][-1] == pytest.approx(30.0, abs=1.0)

@@ -121,10 +121,18 @@ def run(
         table.add_column(col, overflow="fold")
     for r in run_.results:
         verdict = "[green]pass[/green]" if r.passed else "[red]FAIL[/red]"
-        table.add_row(escape(r.id), escape(r.text), verdict, escape(r.failure()), f"{r.seconds:.1f}")
+        skipped = "; ".join(dict.fromkeys(p.missing for p in r.not_applicable))
+        shown = r.failure() + (f" (not applicable: {skipped})" if skipped else "")
+        table.add_row(escape(r.id), escape(r.text), verdict, escape(shown.strip()), f"{r.seconds:.1f}")
     console.print(table)
     s = run_.summary()
     console.print(
         f"[bold]{s['passed']}/{s['total']} passed[/bold] (predicates {s['predicates_passed']}, contract "
-        f"{s['contract_passed']}, errors {s['errors']}) in {s['seconds']:.1f} s; results: {escape(str(out / 'results.json'))}"
+        f"{s['contract_passed']}, errors {s['errors']}"
+        + (
+            f"; {s['predicates_not_applicable']} predicates not applicable on this robot"
+            if s["predicates_not_applicable"]
+            else ""
+        )
+        + f") in {s['seconds']:.1f} s; results: {escape(str(out / 'results.json'))}"
     )

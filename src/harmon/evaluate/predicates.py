@@ -31,9 +31,16 @@ class PredicateResult:
     label: str = ""  # what ``measured`` is: "longest", "episodes", "reversals", "change", ...
     unit: str = ""  # "s", "m", "deg" or ""
     children: tuple[PredicateResult, ...] = ()
+    missing: str = ""  # why it is not applicable on the robot (a part it does not have); "" when it is
+
+    @property
+    def applicable(self) -> bool:
+        return not self.missing
 
     def summary(self) -> str:
         """One line for a failure table: the predicate and what was measured."""
+        if self.missing:
+            return f"{self.description}: not applicable ({self.missing})"
         if self.type in ("all", "any"):
             return f"{self.type} of [" + "; ".join(c.summary() for c in self.children) + "]"
         if self.type == "not":
@@ -52,6 +59,8 @@ class PredicateResult:
         }
         if self.children:
             out["children"] = [c.to_dict() for c in self.children]
+        if self.missing:
+            out["not_applicable"] = self.missing
         return out
 
 
@@ -274,3 +283,32 @@ class Any_:
         inner = tuple(p.evaluate(signals) for p in self.preds)
         held = sum(r.passed for r in inner)
         return _result(self, held >= 1, held, "held", f"of {len(inner)}", inner)
+
+
+def signals_read(pred: Predicate | Condition) -> list[str]:
+    """The signal names a predicate reads (its conditions' sides, its signal, its children's)."""
+    out: list[str] = []
+    for name in ("lhs", "rhs", "signal"):
+        value = getattr(pred, name, None)
+        if isinstance(value, str):
+            out.append(value)
+    for name in ("condition", "when", "pred"):
+        inner = getattr(pred, name, None)
+        if inner is not None:
+            out += signals_read(inner)
+    for inner in getattr(pred, "preds", ()):
+        out += signals_read(inner)
+    return out
+
+
+def evaluate_on_robot(pred: Predicate, signals: SignalSource) -> PredicateResult:
+    """``pred`` on ``signals``; not applicable when it reads a signal that tells nothing on the robot
+    (``Signals.missing``): no motion of that robot could meet it or fail it."""
+    missing = getattr(signals, "missing", None)
+    if missing is not None:
+        reasons = [r for r in dict.fromkeys(missing(name) for name in signals_read(pred)) if r]
+        if reasons:
+            return PredicateResult(
+                pred.type, pred.describe(), False, None, "not applicable", missing="; ".join(reasons)
+            )
+    return pred.evaluate(signals)

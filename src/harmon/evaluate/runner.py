@@ -21,7 +21,7 @@ from typing import Any
 from harmon.errors import HarmonError
 from harmon.evaluate.contract import ContractResult, check_contract
 from harmon.evaluate.kinematics import MotionKinematics
-from harmon.evaluate.predicates import PredicateResult
+from harmon.evaluate.predicates import PredicateResult, evaluate_on_robot
 from harmon.evaluate.prompts import EvalPrompt, load_prompts
 from harmon.evaluate.signals import Signals
 from harmon.interrupts import interrupted
@@ -70,7 +70,12 @@ class PromptResult:
 
     @property
     def predicates_passed(self) -> bool:
-        return self.error is None and all(r.passed for r in self.predicates)
+        """Every predicate applicable on the robot holds (one needing a part it lacks decides nothing)."""
+        return self.error is None and all(r.passed or not r.applicable for r in self.predicates)
+
+    @property
+    def not_applicable(self) -> tuple[PredicateResult, ...]:
+        return tuple(r for r in self.predicates if not r.applicable)
 
     @property
     def contract_passed(self) -> bool:
@@ -84,7 +89,7 @@ class PromptResult:
         """One line: the error, the first failing predicate and its measured value, or the contract."""
         if self.error is not None:
             return f"error: {self.error}"
-        failing = [r.summary() for r in self.predicates if not r.passed]
+        failing = [r.summary() for r in self.predicates if not r.passed and r.applicable]
         if not self.contract_passed and self.contract is not None:
             failing.append(f"contract: {self.contract.summary()}")
         return "; ".join(failing)
@@ -126,6 +131,10 @@ class EvalRun:
             "pass_rate": self.passed / n if n else 0.0,
             "predicates_passed": sum(r.predicates_passed for r in self.results),
             "contract_passed": sum(r.contract_passed for r in self.results),
+            "predicates_not_applicable": sum(len(r.not_applicable) for r in self.results),
+            "prompts_with_nothing_applicable": sum(
+                bool(r.predicates) and len(r.not_applicable) == len(r.predicates) for r in self.results
+            ),
             "errors": sum(r.error is not None for r in self.results),
             "seconds": round(self.seconds, 2),
         }
@@ -135,7 +144,7 @@ def evaluate_motion(prompt: EvalPrompt, motion: RobotMotion) -> tuple[tuple[Pred
     """A prompt's predicate results and the contract check on one robot motion (one FK pass)."""
     kin = MotionKinematics.of(motion, load_robot(motion.robot))
     signals = Signals(motion, kinematics=kin)
-    return tuple(p.evaluate(signals) for p in prompt.preds), check_contract(motion, kin.robot, kin)
+    return tuple(evaluate_on_robot(p, signals) for p in prompt.preds), check_contract(motion, kin.robot, kin)
 
 
 def run_prompt(prompt: EvalPrompt, folder: Path, options: EvalOptions) -> PromptResult:

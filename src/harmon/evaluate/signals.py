@@ -8,13 +8,18 @@ once per motion for every keypoint. Names:
 - ``root.x|y`` [m] pelvis displacement since frame 0 in the initial heading frame; ``root.z`` [m]
   pelvis height; ``root.yaw`` [deg] heading change since frame 0, unwrapped, + left
 - ``head.yaw|pitch|roll`` [deg] head relative to torso: + looking left / up / tilting toward the
-  right shoulder (gaze azimuth, gaze elevation, rotation about the gaze)
+  right shoulder (gaze azimuth, gaze elevation, rotation about the gaze); on a robot whose spec has
+  the waist carry head cues (no head joints), the head relative to the pelvis: it looks by turning
+  its torso
 - ``torso.pitch`` [deg] lean of the torso's up axis from vertical toward the torso's front, + forward
 - ``dist.K1.K2`` [m] distance between two keypoints
 - ``curl.S_F`` [0..1] the finger's first joint in the robot spec (its proximal joint; the thumb's
   pitch joint) over its curl range in the closing direction (on the Fourier hands: the joint angle
   over its limit farther from zero); 0 for a finger the robot's hand does not have
 - ``time`` [s] since frame 0
+
+``Signals.missing(name)`` says why a signal tells nothing on the robot (a finger its hands lack, a
+head angle no joint makes, a head that cannot move); predicates reading it are not applicable there.
 """
 
 from __future__ import annotations
@@ -155,8 +160,26 @@ class Signals:
         disp = (rot_z(-yaw[0]) @ (pelvis - pelvis[0]).T).T  # (T, 3) in the initial heading frame
         return disp[:, AXES[rest]]
 
+    def missing(self, name: str) -> str | None:
+        """Why signal ``name`` tells nothing on this robot (None: it does)."""
+        group, _, rest = name.partition(".")
+        if group == "curl":
+            found = _split_finger(rest)
+            if found is not None and not self.robot.spec.finger(*found):
+                return f"the robot's {found[0]} hand has no {found[1]} finger"
+        if group == "head":
+            from harmon.edit.head import head_mapping
+
+            mapping = head_mapping(self.robot)
+            if not mapping.joints:
+                return "the robot cannot move its head"
+            if rest not in mapping.joints:
+                return f"no joint of the robot's {mapping.carrier} makes head {rest}"
+        return None
+
     def _head(self, rest: str) -> np.ndarray:
-        rel = self.kin.rotation("torso").transpose(0, 2, 1) @ self.kin.rotation("head")  # (T, 3, 3)
+        base = "pelvis" if self.robot.spec.editing.head_cues == "waist" else "torso"
+        rel = self.kin.rotation(base).transpose(0, 2, 1) @ self.kin.rotation("head")  # (T, 3, 3)
         if rest == "yaw":
             angle = np.arctan2(rel[:, 1, 0], rel[:, 0, 0])
         elif rest == "pitch":  # elevation of the gaze (head x axis) above the torso's horizontal

@@ -33,6 +33,11 @@ def _cross_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, pose, 0.8 * k, 0.7 * k))
 
 
+RAISED_MARKS = frozenset({"head", "head_top", "forehead", "ear"})  # marks a hand reaches with the elbow raised
+VIA = (0.32, 0.12, 0.12)  # [m] chest-frame wrist point a raised mark is reached through (reference body)
+VIA_POLE = np.array([0.0, 0.3, -1.0])  # elbow down on the way
+
+
 def _hands_on_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     k = tempo(a)
     name = TARGET_ALIASES.get(a.target or "hips", a.target or "hips")
@@ -48,7 +53,11 @@ def _hands_on_apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         if name == "head" and len(arms) == 1:
             offset = mirror(np.array([0.0, -0.02, 0.02]), side)
         pose = reach_landmark(buf.body, side, name, offset)
-        gesture(buf, side, a.start, a.end, hold_keys(a.start, a.end, pose, 0.8 * k, 0.7 * k))
+        keys_ = hold_keys(a.start, a.end, pose, 0.8 * k, 0.7 * k)
+        if name in RAISED_MARKS:  # up by way of the front, elbow down, then out to the mark
+            via = reach(buf.body, side, mirror(np.array(VIA) * buf.body.height / 1.72, side), mirror(VIA_POLE, side))
+            keys_ = [(a.start + 0.45 * (keys_[0][0] - a.start), via), *keys_]
+        gesture(buf, side, a.start, a.end, keys_)
     if name in ("face", "eyes") and len(arms) == 2:
         buf.neck[:, 1] += np.deg2rad(10.0) * w  # the head bows into the hands
 
