@@ -22,7 +22,7 @@ from harmon.agents.prompts import PROMPT_DIR
 
 ROLE_MARKERS = {
     role: (PROMPT_DIR / f"{role}.txt").read_text()[:60]
-    for role in ("split", "head", "fingers", "classify", "judge", "adjust")
+    for role in ("split", "head", "fingers", "classify", "judge", "adjust", "plan")
 }
 
 

@@ -98,7 +98,10 @@ def test_generate_with_a_model_endpoint_edits_head_and_fingers_and_hides_the_key
         )
         roles = server.roles()
     assert code == 0, err
-    assert {"split", "head", "fingers", "classify", "judge"} <= set(roles)
+    assert {"plan", "split", "head", "fingers", "classify", "judge"} <= set(roles)
+    planned = json.loads((out / "plan.json").read_text())["plan"]
+    assert planned["extra"]["planned_by"].startswith("test-vlm")  # the model read the body too
+    assert [a["kind"] for a in planned["actions"]] == ["raise"] and (out / "agents" / "plan.json").is_file()
     motion = load_robot_motion(out)
     assert np.degrees(motion.column("head_yaw_joint")[10]) == pytest.approx(60.0, abs=2.0)  # looks left
     assert len(list((out / "agents").glob("*.json"))) >= 5

@@ -67,6 +67,14 @@ def script_for(
         {"keyframe": 10, "reasoning": "look left", "head_pitch": 0, "head_yaw": 60, "head_roll": 0},
     ]
     fingers = [{"frame": [i, i + 1], "reasoning": "", **_fingers(i < 2)} for i in range(3)]
+    plan = {  # the composer's plan of the same description (``--llm`` with the composer)
+        "steps": [
+            {"phrase": "raises the right hand to the side", "kind": "raise", "side": "right", "direction": "side"},
+            {"phrase": "gives a thumbs up", "kind": "hand:thumbs_up", "side": "right", "with_previous": True},
+            {"phrase": "looks to the left", "kind": "head:look", "direction": "left", "with_previous": True},
+        ],
+        "not_done": [],
+    }
 
     def script(role, body, n):
         reply = _answer(role, n)
@@ -96,6 +104,8 @@ def script_for(
             )
         if role == "adjust":
             return Reply(_adjust(adjust_cmds))
+        if role == "plan":
+            return Reply(json.dumps(plan))
         return Reply(status=400)
 
     return script

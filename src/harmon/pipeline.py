@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from harmon.agents.ask import HeldRecorder
 from harmon.agents.backend import LlmOptions, make_backend
 from harmon.agents.commands import PRIMITIVE_MODES
 from harmon.choices import EditMode, Primitives
@@ -29,7 +30,7 @@ from harmon.io.config import write_config
 from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
 from harmon.limits import MAX_DURATION_S
-from harmon.motion.generators.base import MotionGenerator, fitted_to
+from harmon.motion.generators.base import MotionGenerator, fitted_to, read_with
 from harmon.retarget import RetargetResult, retarget
 from harmon.robots import RobotSpec, load_robot
 from harmon.robots.registry import spec_reference
@@ -289,6 +290,15 @@ def _write_plan(tmp: Path, text: str, generator: str, generated: Any) -> Path:
     return path
 
 
+def _model_reading(edit: EditOptions) -> HeldRecorder | None:
+    """A recorder for the generator's own exchange with the model when ``--llm`` names one (a model or
+    a replay of one); None offline."""
+    from harmon.agents.backend import backend_kind
+
+    kind, _ = backend_kind(edit.llm)
+    return None if kind == "offline" else HeldRecorder(None, backend=edit.llm)
+
+
 def _checked(text: str, generator: str, robot: str, edit: EditOptions, execute: ExecuteOptions | None) -> RobotSpec:
     """Every option checked before the first stage runs; the robot's spec."""
     edit.check()
@@ -330,6 +340,9 @@ def generate(
     options.update(robot=robot, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
     spec = _checked(text, generator, robot, edit, execute)
     backend = fitted_to(motion_generator or get_generator(generator, **(generator_options or {})), load_robot(robot))
+    held = _model_reading(edit)
+    if held is not None:  # a language model also reads the description into the generator's plan
+        backend = read_with(backend, make_backend(LlmOptions(llm=edit.llm, base_url=edit.base_url)), held)
     report = Report()
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)
@@ -347,6 +360,8 @@ def generate(
     if render:
         _prewarm_renderers(robot)
     with atomic_output_dir(out, force=force) as tmp:
+        if held is not None:
+            held.save(tmp / "agents")  # beside the editing agents' exchanges
         result = _retarget_stage(human, robot, report, progress)
         notes += result.notes
         _tell(notify, list(result.notes))

@@ -58,6 +58,26 @@ class Recorder:
         tmp.replace(path)
 
 
+@dataclass
+class HeldRecorder(Recorder):
+    """A recorder for exchanges made before their run's folder exists: it keeps them until ``save``."""
+
+    held: list[tuple[str, dict[str, Any]]] = field(default_factory=list)
+
+    def write(self, name: str, record: dict[str, Any]) -> None:
+        if self.directory is None:
+            self.held.append((name, record))
+            return
+        super().write(name, record)
+
+    def save(self, directory: Path) -> None:
+        """Write what was held into ``directory`` (the run's ``agents/``) and go on writing there."""
+        self.directory = directory
+        held, self.held = self.held, []
+        for name, record in held:
+            super().write(name, record)
+
+
 def _problem(exc: Exception) -> str:
     if isinstance(exc, ValidationError):
         parts = []

@@ -10,6 +10,8 @@ from harmon.limits import MAX_DURATION_S
 from harmon.types import HumanMotion
 
 if TYPE_CHECKING:
+    from harmon.agents.ask import Recorder
+    from harmon.agents.backend import ModelBackend
     from harmon.robots.model import RobotModel
 
 # [s] the longest motion a generator makes, from a description or a requested duration (one limit for all)
@@ -50,3 +52,17 @@ class FitsRobot(Protocol):
 def fitted_to(generator: MotionGenerator, robot: RobotModel) -> MotionGenerator:
     """``generator`` making its motions for ``robot`` when it can, else ``generator`` itself."""
     return generator.for_robot(robot) if isinstance(generator, FitsRobot) else generator
+
+
+@runtime_checkable
+class ReadsWithModel(Protocol):
+    """A generator whose reading of a description a language model can do (the composer's plan)."""
+
+    def with_model(self, model: ModelBackend, recorder: Recorder | None = None) -> MotionGenerator:
+        """This generator, with ``model`` reading each description (exchanges to ``recorder``)."""
+        ...
+
+
+def read_with(generator: MotionGenerator, model: ModelBackend, recorder: Recorder | None = None) -> MotionGenerator:
+    """``generator`` with ``model`` reading its descriptions when it can, else ``generator`` itself."""
+    return generator.with_model(model, recorder) if isinstance(generator, ReadsWithModel) else generator

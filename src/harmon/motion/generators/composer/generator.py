@@ -20,6 +20,8 @@ from harmon.motion.generators.composer.synthesis import synthesize
 from harmon.types import HumanMotion
 
 if TYPE_CHECKING:
+    from harmon.agents.ask import Recorder
+    from harmon.agents.backend import ModelBackend
     from harmon.robots.model import RobotModel
 
 log = logging.getLogger(__name__)
@@ -34,11 +36,37 @@ def plan_motion(text: str, duration: float | None = None, metre: float = 1.0) ->
     return replace(plan, metre=float(metre))
 
 
+def planned_motion(
+    text: str, duration: float | None, metre: float, model: ModelBackend, recorder: Recorder | None = None
+) -> MotionPlan:
+    """The timed plan of a description as a language model read it, in the composer's vocabulary
+    (``vocabulary.py``, validated by ``planned.py``); when its answer cannot be used, the composer's
+    own reading, with a note saying so."""
+    from harmon.agents.errors import AgentAnswerError, LlmRequestError
+    from harmon.agents.roles import plan as ask_plan
+    from harmon.motion.generators.composer.planned import ModelPlan, interpreted
+    from harmon.motion.generators.composer.vocabulary import plan_schema, vocabulary_table
+
+    caps = Caps()
+    read = caps.text(text)
+    try:
+        answer = ask_plan(model, read, ModelPlan, vocabulary_table(), plan_schema(), recorder)
+    except (AgentAnswerError, LlmRequestError) as exc:
+        caps.note(f"the model's plan could not be used ({exc}); the composer read the description itself")
+        return replace(schedule(text, interpret(parse(read), metre), duration, caps), metre=float(metre))
+    clauses, notes = interpreted(answer, metre)
+    for note in notes:
+        caps.note(note)
+    plan = schedule(text, clauses, duration, caps)
+    return replace(plan, metre=float(metre), extra={"planned_by": model.label})
+
+
 class ComposerGenerator:
     """Built-in motion composer: parses the description into a plan and synthesises it.
 
     Options: ``fps`` [Hz] of the output (default 30), ``height`` [m] of the body (default 1.72).
-    Made for a robot (:meth:`for_robot`), a distance said in metres is that many metres on the robot.
+    Made for a robot (:meth:`for_robot`), a distance said in metres is that many metres on the robot;
+    with a language model (:meth:`with_model`), the model reads the description into the plan.
     """
 
     name = "composer"
@@ -54,6 +82,8 @@ class ComposerGenerator:
         self.fps = float(fps)
         self.body = Body(height=float(height))
         self.metre = 1.0  # the body's metres per metre on the robot the motions are for
+        self.model: ModelBackend | None = None  # a language model that reads the descriptions, if any
+        self.recorder: Recorder | None = None  # where its exchanges are recorded
 
     def for_robot(self, robot: RobotModel) -> ComposerGenerator:
         """This composer making motions for ``robot``: retargeting scales the body's path by the robot's
@@ -64,8 +94,17 @@ class ComposerGenerator:
         fitted.metre = self.body.leg / robot_leg_length(robot)
         return fitted
 
+    def with_model(self, model: ModelBackend, recorder: Recorder | None = None) -> ComposerGenerator:
+        """This composer with a language model reading each description into a plan in its vocabulary."""
+        reading = copy.copy(self)
+        reading.model, reading.recorder = model, recorder
+        return reading
+
     def plan(self, text: str, duration: float | None = None) -> MotionPlan:
-        return plan_motion(_check_text(text), _check_duration(duration), self.metre)
+        text, duration = _check_text(text), _check_duration(duration)
+        if self.model is not None:
+            return planned_motion(text, duration, self.metre, self.model, self.recorder)
+        return plan_motion(text, duration, self.metre)
 
     def generate(self, text: str, duration: float | None = None, seed: int = 0) -> GeneratedMotion:
         plan = self.plan(text, duration)
