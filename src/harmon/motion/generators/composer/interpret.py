@@ -12,6 +12,7 @@ from harmon.cues import HandCue, HeadCue
 from harmon.motion.generators.composer import lexicon as lx
 from harmon.motion.generators.composer.clauses import Clause, Item
 from harmon.motion.generators.composer.kinds import kind_of
+from harmon.motion.generators.composer.modifiers import attach_modifiers
 from harmon.motion.generators.composer.params import Params
 from harmon.motion.generators.composer.plan import Action, Reading
 from harmon.motion.generators.composer.words import PATH_DIRECTIONS
@@ -70,12 +71,12 @@ def interpret(clauses: list[Clause], metre: float = 1.0) -> list[Interpreted]:
                 side = getattr(entry, "side", None)
                 if side in ("left", "right"):
                     last_side = side
+        unparsed = clause.unparsed
         if not strong and not entries and any(t.lemma in PATH_SHAPES for t in clause.tokens):
-            entries.append(_path_alone(clause, ref + len(readings), metre))
-            readings.append(Reading(words=clause.text, kind=CIRCLING))
-        out.append(
-            Interpreted(clause.relation, entries, clause.unparsed, clause.repeat, clause.text, readings, ref, notes)
-        )
+            walk, unparsed = _path_alone(clause, ref + len(readings), metre)
+            entries.append(walk)
+            readings.append(Reading(words=clause.text.replace("_", " "), kind=CIRCLING))
+        out.append(Interpreted(clause.relation, entries, unparsed, clause.repeat, clause.text, readings, ref, notes))
         ref += len(readings)
     return out
 
@@ -101,14 +102,16 @@ def _words(clause: Clause, item: Item) -> str:
     return words.replace("_", " ")
 
 
-def _path_alone(clause: Clause, ref: int, metre: float) -> tuple[Entry, Item]:
-    """A clause naming only a path ("in a circle, clockwise", "then in a zigzag") walks it."""
+def _path_alone(clause: Clause, ref: int, metre: float) -> tuple[tuple[Entry, Item], list[str]]:
+    """A clause naming only a path ("in a circle, clockwise", "zigzags for five meters") walks it, with
+    the clause's modifiers."""
     item = Item(kind=CIRCLING, family="travel", pos=0, words=[], fixed={}, matched=[], ref=ref)
-    item.mods = [("direction", lx.DIRECTIONS[t.lemma]) for t in clause.tokens if t.lemma in lx.DIRECTIONS]
-    if not any(v in PATH_DIRECTIONS - {"left", "right"} for _, v in item.mods):
+    alone = Clause(clause.tokens, clause.relation, items=[item])
+    attach_modifiers(alone)
+    if not any(k == "direction" and v in PATH_DIRECTIONS - {"left", "right"} for k, v in item.mods):
         item.mods.append(("direction", "circle"))
     walks = [e for e in _entries(item, Params.of(item).in_body(metre), None) if isinstance(e, Action)]
-    return replace(walks[0], phrase=clause.text), item
+    return (replace(walks[0], phrase=clause.text), item), alone.unparsed
 
 
 def _weak_travel_rejected(item: Item, clause: Clause) -> bool:

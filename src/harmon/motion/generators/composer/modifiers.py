@@ -17,6 +17,7 @@ from harmon.motion.generators.composer.text import Token
 Mod = tuple[str, Any, str | None]  # (field, value, limb)
 Found = tuple[int, list[Mod]]  # (words used, the modifiers read)
 POSSESSIVES = frozenset({"the", "his", "her"})
+PATH_SHAPES = frozenset({"zigzag", "figure_eight", "spiral"})  # directions only a walk follows
 
 
 def attach_modifiers(clause: Clause) -> None:
@@ -243,7 +244,7 @@ def _attach(items: list[Item], mods: list[tuple[int, int, str, Any, str | None]]
     if not live:
         return
     for pos, width, fld, value, limb in mods:
-        target = _choose(live, pos, fld, limb)
+        target = _choose(live, pos, fld, limb, value)
         target.spans += [k for k in range(pos, pos + width) if k not in target.spans]
         if fld == "either":
             fld = "side" if kind_of(target.kind).side_words else "direction"
@@ -252,10 +253,12 @@ def _attach(items: list[Item], mods: list[tuple[int, int, str, Any, str | None]]
             target.mods.append(("limb", limb))
 
 
-def _choose(items: list[Item], pos: int, fld: str, limb: str | None) -> Item:
+def _choose(items: list[Item], pos: int, fld: str, limb: str | None, value: Any = None) -> Item:
     def fits(it: Item) -> bool:
         if limb is not None:
             return limb in kind_of(it.kind).limb_words
+        if fld == "direction" and value in PATH_SHAPES:  # "traces a figure eight by walking": the walk's
+            return kind_of(it.kind).path == "gait"
         if fld in ("steps", "distance", "in_place", "circle"):
             return it.family in ("travel", "legs") and not it.weak
         if fld == "source":
