@@ -27,7 +27,7 @@ DEFAULT_DISTANCE = {"forward": 0.6, "backward": 0.35, "left": 0.35, "right": 0.3
 
 
 JACKS = 2  # jumping jacks when not counted
-FLIGHT = 0.33  # share of a jump's cycle in the air (a flight well under the retargeter's longest)
+FLIGHT = 0.36  # share of a jump's cycle in the air (a flight well under the retargeter's longest)
 JACK_FLIGHT = 0.28  # share of a jumping jack's cycle in the air
 
 
