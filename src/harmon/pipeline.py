@@ -93,10 +93,12 @@ def _stage_progress(progress: Progress | None, stage: str) -> Callable[[int, int
     return lambda done, total: progress(stage, done, total)
 
 
-def _write_core(tmp: Path, motion: RobotMotion, human: HumanMotion) -> dict[str, Path]:
+def _write_core(tmp: Path, motion: RobotMotion, human: HumanMotion, report: Report) -> dict[str, Path]:
+    """motion.npz and human_motion.npy, and the quality of what was written (``_quality_stage``)."""
     files = {"motion": save_robot_motion(motion, tmp / "motion.npz")}
     files["human_motion"] = tmp / "human_motion.npy"
     np.save(files["human_motion"], human.joints.astype(np.float32))
+    _quality_stage(files, report)
     return files
 
 
@@ -189,8 +191,7 @@ def retarget_file(
     report.set("robot", spec.name)
     report.set("robot_spec", spec_reference(spec))
     with atomic_output_dir(out, force=force) as tmp:
-        files = _write_core(tmp, result.motion, human)
-        _quality_stage(files, report)
+        files = _write_core(tmp, result.motion, human, report)
         files.update(_finish(tmp, report, "retarget", {**options, "fps": fps}, notes))
     return RunResult(Path(out), result.motion, human, report.to_dict(), _moved(files, tmp, Path(out)), tuple(notes))
 
@@ -290,13 +291,16 @@ def _write_plan(tmp: Path, text: str, generator: str, generated: Any) -> Path:
     return path
 
 
-def _model_reading(edit: EditOptions) -> HeldRecorder | None:
-    """A recorder for the generator's own exchange with the model when ``--llm`` names one (a model or
-    a replay of one); None offline."""
+def _generator_for(backend: MotionGenerator, robot: str, edit: EditOptions) -> tuple[MotionGenerator, HeldRecorder]:
+    """The generator making its motions for ``robot`` and, when ``--llm`` names a model (or a replay of
+    one), with that model reading the description; the recorder holding that exchange (empty offline)."""
     from harmon.agents.backend import backend_kind
 
-    kind, _ = backend_kind(edit.llm)
-    return None if kind == "offline" else HeldRecorder(None, backend=edit.llm)
+    backend = fitted_to(backend, load_robot(robot))
+    held = HeldRecorder(None, backend=edit.llm)
+    if backend_kind(edit.llm)[0] == "offline":
+        return backend, held
+    return read_with(backend, make_backend(LlmOptions(llm=edit.llm, base_url=edit.base_url)), held), held
 
 
 def _checked(text: str, generator: str, robot: str, edit: EditOptions, execute: ExecuteOptions | None) -> RobotSpec:
@@ -339,10 +343,8 @@ def generate(
     options: dict[str, Any] = dict(text=text, generator=generator, generator_options=given)
     options.update(robot=robot, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
     spec = _checked(text, generator, robot, edit, execute)
-    backend = fitted_to(motion_generator or get_generator(generator, **(generator_options or {})), load_robot(robot))
-    held = _model_reading(edit)
-    if held is not None:  # a language model also reads the description into the generator's plan
-        backend = read_with(backend, make_backend(LlmOptions(llm=edit.llm, base_url=edit.base_url)), held)
+    built = motion_generator or get_generator(generator, **(generator_options or {}))
+    backend, held = _generator_for(built, robot, edit)
     report = Report()
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)
@@ -352,23 +354,19 @@ def generate(
     if edit.mode != "none" and not human.text.strip():
         raise InputError("TEXT", "the description is empty; editing needs one (or pass --mode none)")
     _tell(notify, notes)
-    report.set("text", text)
-    report.set("generator", generator)
-    report.set("seed", seed)
-    report.set("robot", spec.name)
+    for key, value in dict(text=text, generator=generator, seed=seed, robot=spec.name).items():
+        report.set(key, value)
     report.set("robot_spec", spec_reference(spec))
     if render:
         _prewarm_renderers(robot)
     with atomic_output_dir(out, force=force) as tmp:
-        if held is not None:
-            held.save(tmp / "agents")  # beside the editing agents' exchanges
+        held.save(tmp / "agents")  # the generator's exchange with a model, beside the editing agents' ones
         result = _retarget_stage(human, robot, report, progress)
         notes += result.notes
         _tell(notify, list(result.notes))
         motion, edit_notes = _edit_stage(tmp, result, human.text, edit, report, progress, generated.cues)
         _tell(notify, edit_notes)
-        files = {**_write_core(tmp, motion, human), "plan": _write_plan(tmp, text, generator, generated)}
-        _quality_stage(files, report)
+        files = {**_write_core(tmp, motion, human, report), "plan": _write_plan(tmp, text, generator, generated)}
         if render:
             files.update(_render_stage(tmp, motion, report, progress, plan=generated.plan))
         if execute is not None:
