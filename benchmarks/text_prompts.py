@@ -4,13 +4,15 @@ evaluated on each robot, and the two distance checks on every built-in robot (an
     python benchmarks/text_prompts.py [--robot NAME_OR_SPEC ...] [--out DIR]
 
 Prints, per robot, prompts passed / total for both files (with the predicates not applicable there:
-a finger or head the robot does not have), and where "walks forward two meters" ends and how far
+a finger or head the robot does not have), the largest head pitch [deg] of the motions whose text
+moves no head (the plan has no head cue), and where "walks forward two meters" ends and how far
 from the start "walks forward three meters, turns around and walks back to the start" ends.
 """
 
 from __future__ import annotations
 
 import argparse
+import json
 import tempfile
 from pathlib import Path
 
@@ -35,6 +37,21 @@ def _distances(robot: str, out: Path) -> tuple[float, float]:
     return float(ahead["root.x"][-1]), float(np.hypot(back["root.x"][-1], back["root.y"][-1]))
 
 
+def _head_pitch(folder: Path, robot: str) -> float:
+    """[deg] the largest |head pitch| over the prompts of an eval folder whose plan has no head cue."""
+    from harmon.io.motion_file import load_robot_motion
+
+    model = load_robot(robot)
+    worst = 0.0
+    for plan_file in folder.glob("*/plan.json"):
+        if json.loads(plan_file.read_text())["plan"].get("head"):
+            continue
+        signals = Signals(load_robot_motion(plan_file.parent), robot=model)
+        if signals.missing("head.pitch") is None:
+            worst = max(worst, float(abs(signals["head.pitch"]).max()))
+    return worst
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--robot", action="append", help="built-in name or spec.toml (default: every built-in)")
@@ -49,11 +66,12 @@ def main() -> None:
             for prompts in FILES:
                 if not prompts.is_file():
                     continue
-                run = run_eval(
-                    prompts, out / name / prompts.stem, EvalOptions(robot=robot, edit=EditOptions()), force=True
-                )
+                folder = out / name / prompts.stem
+                run = run_eval(prompts, folder, EvalOptions(robot=robot, edit=EditOptions()), force=True)
                 s = run.summary()
+                level = _head_pitch(folder, robot)
                 cells.append(f"{prompts.stem} {s['passed']}/{s['total']} ({s['predicates_not_applicable']} n/a)")
+                cells.append(f"head pitch without head cues <= {level:.1f} deg")
             ahead, home = _distances(robot, out / name / "distances")
             print(f"{name:12s} {'; '.join(cells)}; two meters -> {ahead:.3f} m; back to the start -> {home:.3f} m off")
 
