@@ -32,8 +32,8 @@ BACK = "a person walks forward three meters, turns around and walks back to the 
 def _distances(robot: str, out: Path) -> tuple[float, float]:
     """(root x [m] at the end of AHEAD, distance [m] from the start at the end of BACK)."""
     model = load_robot(robot)
-    ahead = Signals(generate(AHEAD, out / "ahead", robot=robot, render=False).motion, robot=model)
-    back = Signals(generate(BACK, out / "back", robot=robot, render=False).motion, robot=model)
+    ahead = Signals(generate(AHEAD, out / "ahead", robot=model, render=False).motion, robot=model)
+    back = Signals(generate(BACK, out / "back", robot=model, render=False).motion, robot=model)
     return float(ahead["root.x"][-1]), float(np.hypot(back["root.x"][-1], back["root.y"][-1]))
 
 
@@ -67,7 +67,8 @@ def main() -> None:
                 if not prompts.is_file():
                     continue
                 folder = out / name / prompts.stem
-                run = run_eval(prompts, folder, EvalOptions(robot=robot, edit=EditOptions()), force=True)
+                options = EvalOptions(robot=robot, edit=EditOptions())
+                run = run_eval(prompts, folder, options, robot=load_robot(robot), force=True)
                 s = run.summary()
                 level = _head_pitch(folder, robot)
                 cells.append(f"{prompts.stem} {s['passed']}/{s['total']} ({s['predicates_not_applicable']} n/a)")

@@ -45,7 +45,8 @@ def test_generate_writes_the_output_folder_and_same_seed_gives_same_motion(tmp_p
 def test_the_quality_reported_is_that_of_the_edited_motion_the_user_gets(tmp_path, capsys):
     """Editing changes the head and fingers after retargeting: report.json and the terminal give the
     figures ``harmon check`` gives for the motion.npz written, not those of the motion before editing."""
-    from harmon.quality import assess_file
+    from harmon.quality import assess_saved
+    from harmon.robots.saved import open_motion
 
     out = tmp_path / "edited"
     text = "a person nods and makes a fist with the left hand"
@@ -53,7 +54,9 @@ def test_the_quality_reported_is_that_of_the_edited_motion_the_user_gets(tmp_pat
     assert code == 0
     report = json.loads((out / "report.json").read_text())
     assert "quality" not in report["retarget"]
-    checked, motion, _ = assess_file(out)
+    saved = open_motion(out)  # what `harmon check DIR` reads
+    checked, _ = assess_saved(saved)
+    motion = saved.motion
     reported = {c["metric"]: c for c in report["quality"]["checks"]}
     assert set(reported) == {c.threshold.metric for c in checked.checks}
     for check in checked.checks:

@@ -150,14 +150,14 @@ def test_the_head_stays_level_unless_the_text_moves_it(text, tmp_path):
     it level whatever the torso does."""
     retargeted = _signals(text)["head.pitch"]
     assert np.abs(retargeted).max() < 15.0  # the retargeted head alone: level up to the IK's compromises
-    motion = generate(text, tmp_path / "out", render=False).motion
+    motion = generate(text, tmp_path / "out", robot=_model("gr1t1"), render=False).motion
     pitch = Signals(motion, robot=_model("gr1t1"))["head.pitch"]
     assert np.abs(pitch).max() < 5.0
 
 
 def _generated(text: str, tmp_path, robot: str = "gr1t1"):
     """``harmon generate``'s motion (editing included: the head and fingers come from it)."""
-    motion = generate(text, tmp_path / "out", robot=robot, render=False).motion
+    motion = generate(text, tmp_path / "out", robot=_model(robot), render=False).motion
     return motion, Signals(motion, robot=_model(robot))
 
 
@@ -244,7 +244,7 @@ def test_arms_bent_bend_the_arms_not_the_torso(tmp_path):
 
 def test_jabs_come_from_the_lead_hand_and_the_hook_from_the_right(tmp_path):
     text = "a person throws a jab jab then a right hook"
-    result = generate(text, tmp_path / "out", render=False)
+    result = generate(text, tmp_path / "out", robot=_model("gr1t1"), render=False)
     s = Signals(result.motion, robot=_model("gr1t1"))
     jabs = s["pos.left_hand.x"] > 0.35
     assert int(np.sum(np.diff(jabs.astype(int)) == 1)) == 2  # two jabs with the left
@@ -295,9 +295,8 @@ def test_jumping_jacks_end_complete(tmp_path):
 
 
 def test_the_starting_point_is_a_place_not_a_pointing_gesture(tmp_path):
-    result = generate(
-        "a person walks forward two meters and then walks back to the starting point", tmp_path / "o", render=False
-    )
+    text = "a person walks forward two meters and then walks back to the starting point"
+    result = generate(text, tmp_path / "o", robot=_model("gr1t1"), render=False)
     s = Signals(result.motion, robot=_model("gr1t1"))
     assert "point" not in [a["kind"] for a in json.loads((tmp_path / "o" / "plan.json").read_text())["plan"]["actions"]]
     assert s["pos.right_hand.z"].max() < s["pos.right_shoulder.z"].min()  # no arm raised to point

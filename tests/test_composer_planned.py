@@ -35,7 +35,7 @@ def _generate(tmp_path, answers: list[str], text: str = TEXT, robot: str = "gr1t
 
     with ChatServer(script) as server:
         edit = EditOptions(mode="none", llm="test-model", base_url=server.base_url)
-        result = generate(text, tmp_path / "out", robot=robot, render=False, edit=edit)
+        result = generate(text, tmp_path / "out", robot=load_robot(robot), render=False, edit=edit)
     return result, server
 
 

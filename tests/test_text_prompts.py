@@ -24,6 +24,8 @@ def test_the_prompt_file_holds_at_least_forty_checkable_prompts():
 
 @pytest.mark.slow
 def test_every_prompt_does_what_it_says_on_the_gr1(tmp_path):
-    run = run_eval(PROMPTS, tmp_path / "eval", EvalOptions(robot="gr1t1", edit=EditOptions()))
+    run = run_eval(
+        PROMPTS, tmp_path / "eval", EvalOptions(robot="gr1t1", edit=EditOptions()), robot=load_robot("gr1t1")
+    )
     failed = {r.id: r.failure() for r in run.results if not r.passed}
     assert not failed

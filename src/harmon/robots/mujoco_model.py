@@ -24,7 +24,7 @@ os.environ.setdefault("MUJOCO_GL", "egl")  # offscreen; must precede the first `
 import mujoco
 
 from harmon.errors import InputError, UnknownNameError
-from harmon.robots.model import RobotModel, load_robot
+from harmon.robots.model import RobotModel
 from harmon.types import RobotMotion
 
 log = logging.getLogger(__name__)
@@ -174,11 +174,18 @@ def arm_bodies(spec: mujoco.MjSpec, robot: RobotModel) -> dict[str, str]:
 
 
 def _add_scene(spec: mujoco.MjSpec) -> None:
-    """Floor with a grid, lights, a plain light background and offscreen quality settings.
+    """Floor with a grid, lights, a plain light background and offscreen quality settings."""
+    _add_floor(spec)
+    _add_lights(spec)
+    spec.visual.quality.shadowsize = 1024
+    spec.visual.quality.offsamples = 0  # MSAA costs more than it shows at 480 px on a CPU
+    spec.visual.map.znear = 0.01
+    spec.visual.map.zfar = 60.0
+    spec.visual.map.shadowscale = 0.8
 
-    No light casts shadows: on a CPU the shadow pass costs twice the rest of a frame, and an arm's
-    shadow on the floor reads like another arm. Set ``model.light_castshadow[0] = 1`` to get them.
-    """
+
+def _add_floor(spec: mujoco.MjSpec) -> None:
+    """A checkered floor plane at z = 0 and a plain light background."""
     spec.add_texture(
         name="floor_grid",
         type=mujoco.mjtTexture.mjTEXTURE_2D,
@@ -210,6 +217,14 @@ def _add_scene(spec: mujoco.MjSpec) -> None:
         material="floor",
         group=0,
     )
+
+
+def _add_lights(spec: mujoco.MjSpec) -> None:
+    """A key and a fill light and a soft headlight.
+
+    No light casts shadows: on a CPU the shadow pass costs twice the rest of a frame, and an arm's
+    shadow on the floor reads like another arm. Set ``model.light_castshadow[0] = 1`` to get them.
+    """
     spec.worldbody.add_light(
         name="key",
         pos=[2.5, -1.5, 4.0],
@@ -231,15 +246,10 @@ def _add_scene(spec: mujoco.MjSpec) -> None:
     spec.visual.headlight.ambient = [0.3, 0.3, 0.3]
     spec.visual.headlight.diffuse = [0.25, 0.25, 0.25]
     spec.visual.headlight.specular = [0.1, 0.1, 0.1]
-    spec.visual.quality.shadowsize = 1024
-    spec.visual.quality.offsamples = 0  # MSAA costs more than it shows at 480 px on a CPU
-    spec.visual.map.znear = 0.01
-    spec.visual.map.zfar = 60.0
-    spec.visual.map.shadowscale = 0.8
 
 
 def build_mjspec(
-    robot: RobotModel | str = "gr1t1",
+    robot: RobotModel,
     *,
     colored: bool = True,
     scene: bool = True,
@@ -252,8 +262,6 @@ def build_mjspec(
     ``triangles``: budget of visual-mesh triangles, shared among the meshes by surface area (None =
     the URDF meshes unchanged); collision geoms are the URDF's primitives and never change.
     """
-    if isinstance(robot, str):
-        robot = load_robot(robot)
     if triangles is not None and triangles < 1:
         raise InputError("triangles", f"triangle budget must be positive, got {triangles}")
     spec = mujoco.MjSpec.from_string(urdf_for_mujoco(robot.urdf_text))
@@ -278,7 +286,7 @@ def build_mjspec(
 
 
 def build_model(
-    robot: RobotModel | str = "gr1t1",
+    robot: RobotModel,
     *,
     colored: bool = True,
     scene: bool = True,

@@ -8,9 +8,11 @@ import math
 from dataclasses import replace
 from typing import TYPE_CHECKING, Any
 
+from harmon.configs import configured
 from harmon.errors import InputError
 from harmon.motion.generators.base import MAX_DURATION, GeneratedMotion
 from harmon.motion.generators.composer.body import Body
+from harmon.motion.generators.composer.config import ComposerConfig
 from harmon.motion.generators.composer.interpret import interpret
 from harmon.motion.generators.composer.limits import Caps
 from harmon.motion.generators.composer.parser import parse
@@ -64,23 +66,18 @@ def planned_motion(
 class ComposerGenerator:
     """Built-in motion composer: parses the description into a plan and synthesises it.
 
-    Options: ``fps`` [Hz] of the output (default 30), ``height`` [m] of the body (default 1.72).
-    Made for a robot (:meth:`for_robot`), a distance said in metres is that many metres on the robot;
-    with a language model (:meth:`with_model`), the model reads the description into the plan.
+    Options: :class:`ComposerConfig` (``fps`` [Hz] of the output, ``height`` [m] of the body), or
+    the same as keywords. Made for a robot (:meth:`for_robot`), a distance said in metres is that many
+    metres on the robot; with a language model (:meth:`with_model`), the model reads the description
+    into the plan.
     """
 
     name = "composer"
-    OPTIONS = ("fps", "height")
 
-    def __init__(self, fps: float = 30.0, height: float = 1.72, **options: Any) -> None:
-        if options:
-            raise InputError("composer", f"unknown option(s) {sorted(options)}; valid: {', '.join(self.OPTIONS)}")
-        if not (isinstance(fps, int | float) and math.isfinite(fps) and 5.0 <= fps <= 240.0):
-            raise InputError("composer fps", f"must be between 5 and 240 Hz, got {fps!r}")
-        if not (isinstance(height, int | float) and math.isfinite(height) and 1.0 <= height <= 2.3):
-            raise InputError("composer height", f"must be between 1.0 and 2.3 m, got {height!r}")
-        self.fps = float(fps)
-        self.body = Body(height=float(height))
+    def __init__(self, config: ComposerConfig | None = None, /, **options: Any) -> None:
+        self.config = configured(ComposerConfig, config, options, self.name)
+        self.fps = float(self.config.fps)
+        self.body = Body(height=float(self.config.height))
         self.metre = 1.0  # the body's metres per metre on the robot the motions are for
         self.model: ModelBackend | None = None  # a language model that reads the descriptions, if any
         self.recorder: Recorder | None = None  # where its exchanges are recorded
