@@ -26,7 +26,8 @@ class EditConfig:
     llm: str = option(
         "offline",
         help="Editing agents: offline (rules, no model), replay:DIR/agents, or a model name at an OpenAI-compatible "
-        "endpoint, also written openai:MODEL (key from HARMON_LLM_API_KEY or OPENAI_API_KEY).",
+        "endpoint, also written openai:MODEL (key from HARMON_LLM_API_KEY or OPENAI_API_KEY); a model also reads "
+        "the description into the composer's plan.",
         metavar="offline|replay:DIR|MODEL",
         when=When("mode", test=lambda mode: mode != "none", text="when editing (not with --mode none)"),
     )
