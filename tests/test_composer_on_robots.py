@@ -171,7 +171,7 @@ def _max_speeds(motion, robot: str, group: str) -> list[tuple[float, float]]:
     return out
 
 
-@pytest.mark.parametrize("robot", ["gr1t1", "gr3"])
+@pytest.mark.parametrize("robot", ["gr1t1", "gr1t2", "gr3"])
 @pytest.mark.parametrize("text", ["a person nods while looking left", "a person nods and looks to the left"])
 def test_a_nod_during_a_look_nods_about_the_held_look(text, robot, tmp_path):
     """The look is held (not a one-frame jump to 50 degrees and back) and the nods ride on it."""

@@ -35,11 +35,11 @@ from harmon.cues import MotionCues
 from harmon.edit.capabilities import finger_report, head_report
 from harmon.edit.compose import compose, t_pose_start
 from harmon.edit.fingers import finger_trajectory
-from harmon.edit.head import head_trajectory
+from harmon.edit.head import HeadTrajectory, head_trajectory
 from harmon.edit.loop import MAX_ROUNDS, Dress, LoopResult, adjust_loop
 from harmon.edit.modes import get_mode
 from harmon.edit.waves import FirstWave, Frames, SecondWave, Session, first_wave, is_nothing, second_wave
-from harmon.errors import InputError, UnknownNameError
+from harmon.errors import HarmonError, InputError, UnknownNameError
 from harmon.retarget import RetargetResult
 from harmon.robots import RobotModel
 from harmon.types import RobotMotion
@@ -174,10 +174,21 @@ def _dresser(session: Session, second: SecondWave, body: RobotMotion) -> Dress:
     """body -> body with the head and fingers (Q_b -> Q*)."""
     n, robot, mode = body.num_frames, session.robot, session.mode
     sampled = sample_frames(n, session.frames)
-    keyframes = second.keyframes or (list(LEVEL) if session.level_head else [])
-    head = head_trajectory(keyframes, n, session.fps, robot) if keyframes else None
+    head = head_trajectory(second.keyframes, n, session.fps, robot) if second.keyframes else None
+    if not second.keyframes and session.level_head:
+        head = _level(n, session.fps, robot)
     fingers = finger_trajectory(second.intervals, sampled, n, session.fps, robot) if second.intervals else None
     return lambda motion: compose(motion, robot, head, fingers, zero_head_and_fingers=not mode.head_and_fingers)
+
+
+def _level(num_frames: int, fps: float, robot: RobotModel) -> HeadTrajectory | None:
+    """The head held level throughout; None (the body's own head kept) on a robot whose head joints
+    the mapping cannot read (it says why in the log; head cues would fail there with that reason)."""
+    try:
+        return head_trajectory(list(LEVEL), num_frames, fps, robot)
+    except HarmonError as exc:
+        log.warning("head not held level: %s", exc)
+        return None
 
 
 def _edit(
