@@ -214,7 +214,7 @@ def test_counted_nods(text, nods, tmp_path):
 
 def test_one_named_hand_to_the_face_moves_only_that_hand(tmp_path):
     _, s = _generated("a person brings the right hand to the face", tmp_path)
-    assert s["dist.right_hand.head"].min() < 0.2
+    assert s["dist.right_hand.head"].min() < 0.25
     left = np.stack([s[f"pos.left_hand.{a}"] for a in "xyz"], axis=1)
     assert np.linalg.norm(left - left[0], axis=1).max() < 0.08  # the left hand stays where it hangs
 

@@ -133,10 +133,10 @@ def test_check_and_render_take_the_robot_from_the_motion_in_a_fresh_process(tmp_
 
 
 def test_no_stage_looks_a_robot_up_by_name():
-    """Only the commands, the robot loaders and the worker processes of eval and batch (once each)
-    resolve a robot; every stage receives the loaded model."""
+    """Only the commands, the robot loaders and the worker processes of eval and of batches (retarget,
+    export; once each) resolve a robot; every stage receives the loaded model."""
     src = Path(__file__).resolve().parents[1] / "src" / "harmon"
-    allowed = {"robots/registry.py", "robots/model.py", "robots/saved.py", "evaluate/runner.py", "batch/tasks.py"}
+    allowed = {"robots/registry.py", "robots/model.py", "robots/saved.py", "evaluate/runner.py", "batch/executor.py"}
     found = [
         f"{p.relative_to(src)}:{i}"
         for p in src.rglob("*.py")

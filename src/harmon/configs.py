@@ -18,7 +18,8 @@ Adding an option is adding one field: the flag is ``--`` and the field name with
 on/off pair). ``when`` makes it apply only when another option has some value (``--fps`` only with
 a video); a command refuses it, in one line, when it is given where it does not apply. A field
 made with ``dataclasses.field`` is an option of the library only (no flag), still validated by
-its own code and still written to ``config.json``.
+its own code and still written to ``config.json``. ``option(REQUIRED, ...)`` is an option without a
+default: the command line must give it (``harmon export --format``), and so must a library caller.
 
 Light to import: ``harmon --help`` reads every config.
 """
@@ -38,6 +39,7 @@ from harmon.errors import InputError
 
 C = TypeVar("C")
 METADATA_KEY = "harmon.option"
+REQUIRED: Any = dataclasses.MISSING  # the default of an option that must be given (the field has none)
 
 
 @dataclass(frozen=True)
@@ -214,6 +216,7 @@ def read_paths(config: Any) -> list[Path]:
 
 
 __all__ = [
+    "REQUIRED",
     "Declared",
     "Option",
     "When",

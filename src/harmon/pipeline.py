@@ -63,26 +63,32 @@ def _stage_progress(progress: Progress | None, stage: str) -> Callable[[int, int
 
 
 def _write_core(
-    tmp: Path, motion: RobotMotion, human: HumanMotion, robot: RobotModel, report: Report
+    tmp: Path,
+    motion: RobotMotion,
+    human: HumanMotion,
+    robot: RobotModel,
+    report: Report,
+    touching: dict[str, np.ndarray],
 ) -> dict[str, Path]:
     """motion.npz and human_motion.npy, and the quality of what was written (``_quality_stage``)."""
     files = {"motion": save_robot_motion(motion, tmp / "motion.npz", robot.record)}
     files["human_motion"] = tmp / "human_motion.npy"
     np.save(files["human_motion"], human.joints.astype(np.float32))
-    _quality_stage(files, robot, report)
+    _quality_stage(files, robot, report, touching)
     return files
 
 
-def _quality_stage(files: dict[str, Path], robot: RobotModel, report: Report) -> None:
-    """The quality of ``motion.npz`` as written, beside its ``human_motion.npy``: what ``harmon check``
-    says of the motion the user gets (after editing, not before)."""
+def _quality_stage(files: dict[str, Path], robot: RobotModel, report: Report, touching: dict[str, np.ndarray]) -> None:
+    """The quality of ``motion.npz`` as written, beside its ``human_motion.npy``, the contacts the
+    description asks for (``touching``, as report.json records them) not counted as collisions: what
+    ``harmon check`` says of the motion the user gets (after editing, not before)."""
     from harmon.io.motion_file import load_robot_motion
-    from harmon.quality import assess_saved
+    from harmon.quality import assess, human_beside
     from harmon.robots.saved import SavedMotion
 
     with report.stage("quality"):
         saved = SavedMotion(files["motion"], load_robot_motion(files["motion"]), robot)
-        quality, _ = assess_saved(saved)
+        quality = assess(saved.motion, human_beside(saved), robot=robot, touching=touching)
     report.set("quality", quality.as_dict())
 
 
@@ -92,15 +98,22 @@ def _moved(files: dict[str, Path], tmp: Path, out: Path) -> dict[str, Path]:
 
 
 def _retarget_stage(
-    human: HumanMotion, model: RobotModel, report: Report, progress: Progress | None, smpl_model: Path | None = None
+    human: HumanMotion,
+    model: RobotModel,
+    report: Report,
+    progress: Progress | None,
+    smpl_model: Path | None = None,
+    cues: MotionCues | None = None,
 ) -> RetargetResult:
+    """Retargeting and its quality metrics; the body contacts ``cues`` asks for may touch."""
+    contacts = cues.contacts if cues is not None else ()
     with report.stage("retarget"):
         fit = None
         if smpl_model is not None and human.smpl is not None:
             from harmon.retarget.smpl_fit import fit_smpl_motion
 
             fit = fit_smpl_motion(human, smpl_model, model)
-        result = retarget(human, model, fit=fit, progress=_stage_progress(progress, "retarget"))
+        result = retarget(human, model, fit=fit, progress=_stage_progress(progress, "retarget"), contacts=contacts)
     report.set("frames", result.motion.num_frames)
     report.set("fps", result.motion.fps)
     report.set("retarget", result.report)
@@ -175,7 +188,7 @@ def retarget_file(
     report.set("source", str(path))
     _set_robot(report, robot)
     with atomic_output_dir(out, force=force) as tmp:
-        files = _write_core(tmp, result.motion, human, robot, report)
+        files = _write_core(tmp, result.motion, human, robot, report, result.targets.touching)
         options.update(fps=fps, ik=result.report.get("ik_config"))
         files.update(_finish(tmp, report, "retarget", options, notes))
     return RunResult(Path(out), result.motion, human, report.to_dict(), _moved(files, tmp, Path(out)), tuple(notes))
@@ -358,12 +371,13 @@ def generate(
         _prewarm_renderers(robot)
     with atomic_output_dir(out, force=force) as tmp:
         held.save(tmp / "agents")  # the generator's exchange with a model, beside the editing agents' ones
-        result = _retarget_stage(human, robot, report, progress)
+        result = _retarget_stage(human, robot, report, progress, cues=generated.cues)
         notes += result.notes
         _tell(notify, list(result.notes))
         motion, edit_notes = _edit_stage(tmp, result, robot, human.text, edit, report, progress, generated.cues)
         _tell(notify, edit_notes)
-        files = {**_write_core(tmp, motion, human, robot, report), "plan": _write_plan(tmp, text, generator, generated)}
+        files = _write_core(tmp, motion, human, robot, report, result.targets.touching)
+        files["plan"] = _write_plan(tmp, text, generator, generated)
         if render:
             files.update(_render_stage(tmp, motion, robot, report, progress, plan=generated.plan))
         if execute is not None:

@@ -4,12 +4,11 @@ record every input in the index as it finishes."""
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterator
-from concurrent.futures import ProcessPoolExecutor, as_completed
+from collections.abc import Callable
 from dataclasses import dataclass
-from multiprocessing import get_context
 from pathlib import Path
 
+from harmon.batch.executor import run_tasks
 from harmon.batch.index import Index, Record
 from harmon.batch.inputs import content_hash, expand_inputs, output_name
 from harmon.batch.tasks import BatchOptions, Task, retarget_one
@@ -90,16 +89,6 @@ def plan(spec: str | Path, out: Path, options: BatchOptions) -> tuple[list[Task]
     return todo, kept, order
 
 
-def _local(tasks: list[Task], jobs: int) -> Iterator[Record]:
-    if jobs <= 1:
-        yield from (retarget_one(t) for t in tasks)
-        return
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=get_context("spawn")) as pool:
-        futures = [pool.submit(retarget_one, t) for t in tasks]
-        for future in as_completed(futures):
-            yield future.result()
-
-
 def run_batch(
     spec: str | Path,
     out: Path,
@@ -114,13 +103,7 @@ def run_batch(
     out = Path(out)
     start = time.perf_counter()
     todo, kept, order = plan(spec, out, options)  # no inputs, or no cluster: nothing is written
-    if ray_address is not None:
-        from harmon.batch.ray_backend import connect, ray_records
-
-        connect(ray_address)
-        records: Iterator[Record] = ray_records(todo)
-    else:
-        records = _local(todo, jobs)
+    records = run_tasks(retarget_one, todo, jobs=jobs, ray_address=ray_address)  # joins Ray before writing
     out.mkdir(parents=True, exist_ok=True)
     index = Index(out)
     latest = {r.input: r for r in kept}

@@ -1,8 +1,11 @@
-"""``harmon retarget DIR_OR_GLOB --out OUT``: a dataset, with a progress bar and an ETA."""
+"""Datasets on the command line: ``harmon retarget DIR_OR_GLOB --out OUT`` and the progress bar with an
+ETA that it and a dataset ``harmon export`` show."""
 
 from __future__ import annotations
 
+import contextlib
 import sys
+from collections.abc import Callable, Iterator
 from pathlib import Path
 
 import typer
@@ -15,6 +18,27 @@ from harmon.motion.importers.config import ImportConfig
 MOST_FAILED = 5  # checks named in the summary
 
 
+@contextlib.contextmanager
+def batch_progress(label: str) -> Iterator[Callable[[int, int, str, float], None]]:
+    """A progress bar with an ETA on stderr; yields ``update(done, total, what, seconds)``. Without a
+    terminal (the logs of a cluster job) each update is one line instead."""
+    err = console(stderr=True)
+    columns = (TextColumn(label), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TextColumn("ETA"))
+    with Progress(
+        *columns, TimeRemainingColumn(), console=err, transient=True, disable=not sys.stderr.isatty()
+    ) as bars:
+        task = bars.add_task(label, total=None)
+
+        def update(done: int, total: int, what: str, seconds: float) -> None:
+            bars.update(task, completed=done, total=total)
+            if not sys.stderr.isatty():
+                eta = bars.tasks[0].time_remaining
+                left = f", ETA {eta:.0f} s" if eta is not None else ""
+                err.print(f"[{done}/{total}] {what} ({seconds:.1f} s{left})", markup=False)
+
+        yield update
+
+
 def run_batch_command(spec: Path, out: Path, robot: str, source: ImportConfig, batch: BatchConfig) -> None:
     """Retarget every input of ``spec`` into ``out``; exit code 1 when an input failed."""
     err = console(stderr=True)
@@ -22,20 +46,10 @@ def run_batch_command(spec: Path, out: Path, robot: str, source: ImportConfig, b
         robot=robot,  # RobotModel.reference: a built-in name or the spec's absolute path (workers may run elsewhere)
         source=source.absolute(),
     )
-    columns = (TextColumn("retarget"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(), TextColumn("ETA"))
-    with Progress(
-        *columns, TimeRemainingColumn(), console=err, transient=True, disable=not sys.stderr.isatty()
-    ) as bars:
-        task = bars.add_task("retarget", total=None)
+    with batch_progress("retarget") as update:
 
         def progress(done: int, total: int, record: Record) -> None:
-            bars.update(task, completed=done, total=total)
-            if not sys.stderr.isatty():  # logs of a cluster job: one line per input
-                eta = bars.tasks[0].time_remaining
-                left = f", ETA {eta:.0f} s" if eta is not None else ""
-                err.print(
-                    f"[{done}/{total}] {record.status} {record.output} ({record.seconds:.1f} s{left})", markup=False
-                )
+            update(done, total, f"{record.status} {record.output}", record.seconds)
 
         result = run_batch(spec, out, options, jobs=batch.jobs, ray_address=batch.ray, progress=progress)
     console().print(summary(result), markup=False)
@@ -64,4 +78,4 @@ def summary(result: BatchResult) -> str:
     return line + f"; index: {result.out / 'index.jsonl'}"
 
 
-__all__ = ["run_batch_command", "summary"]
+__all__ = ["batch_progress", "run_batch_command", "summary"]
