@@ -212,11 +212,19 @@ def test_counted_nods(text, nods, tmp_path):
     assert int(np.sum(np.diff(down.astype(int)) == 1)) == nods
 
 
-def test_one_named_hand_to_the_face_moves_only_that_hand(tmp_path):
-    _, s = _generated("a person brings the right hand to the face", tmp_path)
-    assert s["dist.right_hand.head"].min() < 0.25
-    left = np.stack([s[f"pos.left_hand.{a}"] for a in "xyz"], axis=1)
-    assert np.linalg.norm(left - left[0], axis=1).max() < 0.08  # the left hand stays where it hangs
+@pytest.mark.parametrize(
+    ("text", "moved", "still"),
+    [
+        ("a person brings the right hand to the face", "right", "left"),
+        ("she brings the left hand up to the face", "left", "right"),  # up to the face: not raised above it
+    ],
+)
+def test_one_named_hand_to_the_face_moves_only_that_hand(text, moved, still, tmp_path):
+    _, s = _generated(text, tmp_path)
+    assert s[f"dist.{moved}_hand.head"].min() < 0.25
+    assert s[f"pos.{moved}_hand.z"].max() < s["pos.head.z"].max() + 0.1  # at the face, not overhead
+    other = np.stack([s[f"pos.{still}_hand.{a}"] for a in "xyz"], axis=1)
+    assert np.linalg.norm(other - other[0], axis=1).max() < 0.08  # the other hand stays where it hangs
 
 
 @pytest.mark.parametrize("text", ["a person holds the hands together in front of the chest", "a person prays"])

@@ -9,13 +9,15 @@ from harmon.motion.generators.composer.synth import gestures, held_poses
 from harmon.motion.generators.composer.words import ABOVE, RAISING
 
 POINTING = ("forward", "left", "right", "up", "down", "backward", "side")
+TOWARD = frozenset({"to", "toward", "towards"})  # "up to the face": the way to the part
 
 
 def _touches(lemmas: list[str], idx: list[int]) -> bool:
     """A hand on a body part, unless it goes up above it or is raised over it."""
     between = lemmas[idx[0] : idx[-1]]
-    if any(w in ABOVE for w in between):
-        return False  # "puts a hand up above the head" raises it, touches nothing
+    after = [*between[1:], lemmas[idx[-1]]]
+    if any(w in ABOVE and nxt not in TOWARD for w, nxt in zip(between, after, strict=True)):
+        return False  # "puts a hand up above the head" raises it, touches nothing; "up to the face" reaches it
     raised = any(w in RAISING for w in lemmas[max(0, idx[0] - 3) : idx[0]])
     return not ("over" in between and raised)  # "raises both hands over the head" raises them
 
