@@ -15,7 +15,7 @@ TOWARD = frozenset({"to", "toward", "towards"})  # "up to the face": the way to 
 def _touches(lemmas: list[str], idx: list[int]) -> bool:
     """A hand on a body part, unless it goes up above it or is raised over it."""
     between = lemmas[idx[0] : idx[-1]]
-    after = [*between[1:], lemmas[idx[-1]]]
+    after = lemmas[idx[0] + 1 : idx[-1] + 1]  # the word after each of ``between``
     if any(w in ABOVE and nxt not in TOWARD for w, nxt in zip(between, after, strict=True)):
         return False  # "puts a hand up above the head" raises it, touches nothing; "up to the face" reaches it
     raised = any(w in RAISING for w in lemmas[max(0, idx[0] - 3) : idx[0]])
