@@ -63,7 +63,7 @@ class Task:
 
 def _quality(report: dict) -> dict[str, Any]:
     """The record's ``metrics`` (every checked metric and ``passed``) and ``failed_checks``."""
-    quality = report.get("retarget", {}).get("quality")
+    quality = report.get("quality")
     if not quality:
         return {}
     metrics = {**{c["metric"]: c["value"] for c in quality["checks"]}, "passed": quality["passed"]}

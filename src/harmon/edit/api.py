@@ -35,11 +35,11 @@ from harmon.cues import MotionCues
 from harmon.edit.capabilities import finger_report, head_report
 from harmon.edit.compose import compose, t_pose_start
 from harmon.edit.fingers import finger_trajectory
-from harmon.edit.head import head_trajectory
+from harmon.edit.head import HeadTrajectory, head_trajectory
 from harmon.edit.loop import MAX_ROUNDS, Dress, LoopResult, adjust_loop
 from harmon.edit.modes import get_mode
 from harmon.edit.waves import FirstWave, Frames, SecondWave, Session, first_wave, is_nothing, second_wave
-from harmon.errors import InputError, UnknownNameError
+from harmon.errors import HarmonError, InputError, UnknownNameError
 from harmon.retarget import RetargetResult
 from harmon.robots import RobotModel
 from harmon.types import RobotMotion
@@ -47,6 +47,10 @@ from harmon.types import RobotMotion
 log = logging.getLogger(__name__)
 
 AGENTS_DIR = "agents"
+# the head of a generated motion whose generator read no head motion in the text: level throughout
+LEVEL = (
+    HeadKeyframe(keyframe=0, reasoning="no head motion asked: level", head_pitch=0.0, head_yaw=0.0, head_roll=0.0),
+)
 
 
 @dataclass(frozen=True)
@@ -89,7 +93,8 @@ def edit_motion(
     it the arms are left as they are. ``renderer`` a ``harmon.render.scene.MotionRenderer`` to
     reuse; one is made (and closed) when the backend needs pictures and none is given.
     ``progress(done, total)`` is called after each agent step (total: the most steps there can be).
-    ``cues``: the head and hand cues the generator read from ``text`` (the offline agents use them).
+    ``cues``: the head and hand cues the generator read from ``text`` (the offline agents use them);
+    with cues and no head keyframes, the head is held level (the generator read no head motion).
     """
     started = time.perf_counter()
     _check(text, primitives, frames)
@@ -110,6 +115,7 @@ def edit_motion(
             frames=frames,
             max_rounds=max_rounds,
             render=render,
+            level_head=cues is not None,
         )
         return _edit(session, motion, text, retarget, _Steps(progress, 2 + 2 * max_rounds), started)
     finally:
@@ -169,8 +175,20 @@ def _dresser(session: Session, second: SecondWave, body: RobotMotion) -> Dress:
     n, robot, mode = body.num_frames, session.robot, session.mode
     sampled = sample_frames(n, session.frames)
     head = head_trajectory(second.keyframes, n, session.fps, robot) if second.keyframes else None
+    if not second.keyframes and session.level_head:
+        head = _level(n, session.fps, robot)
     fingers = finger_trajectory(second.intervals, sampled, n, session.fps, robot) if second.intervals else None
     return lambda motion: compose(motion, robot, head, fingers, zero_head_and_fingers=not mode.head_and_fingers)
+
+
+def _level(num_frames: int, fps: float, robot: RobotModel) -> HeadTrajectory | None:
+    """The head held level throughout; None (the body's own head kept) on a robot whose head joints
+    the mapping cannot read (it says why in the log; head cues would fail there with that reason)."""
+    try:
+        return head_trajectory(list(LEVEL), num_frames, fps, robot)
+    except HarmonError as exc:
+        log.warning("head not held level: %s", exc)
+        return None
 
 
 def _edit(

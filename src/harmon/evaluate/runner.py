@@ -22,7 +22,7 @@ from typing import Any
 from harmon.errors import HarmonError
 from harmon.evaluate.config import EvalOptions
 from harmon.evaluate.contract import ContractResult, check_contract
-from harmon.evaluate.predicates import PredicateResult
+from harmon.evaluate.predicates import PredicateResult, evaluate_on_robot
 from harmon.evaluate.prompts import EvalPrompt, load_prompts
 from harmon.evaluate.signals import Signals
 from harmon.interrupts import interrupted
@@ -58,7 +58,12 @@ class PromptResult:
 
     @property
     def predicates_passed(self) -> bool:
-        return self.error is None and all(r.passed for r in self.predicates)
+        """Every predicate applicable on the robot holds (one needing a part it lacks decides nothing)."""
+        return self.error is None and all(r.passed or not r.applicable for r in self.predicates)
+
+    @property
+    def not_applicable(self) -> tuple[PredicateResult, ...]:
+        return tuple(r for r in self.predicates if not r.applicable)
 
     @property
     def contract_passed(self) -> bool:
@@ -72,7 +77,7 @@ class PromptResult:
         """One line: the error, the first failing predicate and its measured value, or the contract."""
         if self.error is not None:
             return f"error: {self.error}"
-        failing = [r.summary() for r in self.predicates if not r.passed]
+        failing = [r.summary() for r in self.predicates if not r.passed and r.applicable]
         if not self.contract_passed and self.contract is not None:
             failing.append(f"contract: {self.contract.summary()}")
         return "; ".join(failing)
@@ -114,6 +119,10 @@ class EvalRun:
             "pass_rate": self.passed / n if n else 0.0,
             "predicates_passed": sum(r.predicates_passed for r in self.results),
             "contract_passed": sum(r.contract_passed for r in self.results),
+            "predicates_not_applicable": sum(len(r.not_applicable) for r in self.results),
+            "prompts_with_nothing_applicable": sum(
+                bool(r.predicates) and len(r.not_applicable) == len(r.predicates) for r in self.results
+            ),
             "errors": sum(r.error is not None for r in self.results),
             "seconds": round(self.seconds, 2),
         }
@@ -125,7 +134,7 @@ def evaluate_motion(
     """A prompt's predicate results and the contract check on one robot motion (one FK pass)."""
     kin = MotionKinematics.of(motion, robot)
     signals = Signals(motion, robot, kinematics=kin)
-    return tuple(p.evaluate(signals) for p in prompt.preds), check_contract(motion, robot, kin)
+    return tuple(evaluate_on_robot(p, signals) for p in prompt.preds), check_contract(motion, robot, kin)
 
 
 def run_prompt(prompt: EvalPrompt, folder: Path, options: EvalOptions, robot: RobotModel) -> PromptResult:

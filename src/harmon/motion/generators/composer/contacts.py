@@ -1,4 +1,5 @@
-"""The body's own contacts a plan asks for: clapping hands, a hand on the hips or the face, folded arms.
+"""The body's own contacts a plan asks for: clapping hands, hands held together, a hand on the hips or
+the face, folded arms.
 
 Each becomes a ``ContactCue`` over the action's interval, naming robot body parts
 (``harmon.robots.parts``), so that the retargeter lets that pair touch and the collision check does
@@ -40,7 +41,7 @@ def _sides(action: Action) -> tuple[str, ...]:
 
 
 def _pairs(action: Action) -> Iterable[tuple[str, str]]:
-    if action.kind == "clap":
+    if action.kind in ("clap", "hands_together"):
         yield ("left_hand", "right_hand")
     elif action.kind == "cross_arms":
         yield from CROSSED

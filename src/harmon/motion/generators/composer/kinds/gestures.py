@@ -9,13 +9,15 @@ from harmon.motion.generators.composer.synth import gestures, held_poses
 from harmon.motion.generators.composer.words import ABOVE, RAISING
 
 POINTING = ("forward", "left", "right", "up", "down", "backward", "side")
+TOWARD = frozenset({"to", "toward", "towards"})  # "up to the face": the way to the part
 
 
 def _touches(lemmas: list[str], idx: list[int]) -> bool:
     """A hand on a body part, unless it goes up above it or is raised over it."""
     between = lemmas[idx[0] : idx[-1]]
-    if any(w in ABOVE for w in between):
-        return False  # "puts a hand up above the head" raises it, touches nothing
+    after = lemmas[idx[0] + 1 : idx[-1] + 1]  # the word after each of ``between``
+    if any(w in ABOVE and nxt not in TOWARD for w, nxt in zip(between, after, strict=True)):
+        return False  # "puts a hand up above the head" raises it, touches nothing; "up to the face" reaches it
     raised = any(w in RAISING for w in lemmas[max(0, idx[0] - 3) : idx[0]])
     return not ("over" in between and raised)  # "raises both hands over the head" raises them
 
@@ -76,6 +78,7 @@ LOWER = arms(
     phrases=(
         said("lower|drop|put|bring|take arm|hand down"),
         said("lower|drop arm|hand"),
+        said("lower|drop them"),
         said("take|put|bring them|it down"),
     ),
     behaviour=gestures.LOWER,
@@ -162,6 +165,7 @@ HANDS_ON = arms(
         ),
         said("touch|cover|scratch|pat|rub|tap|clutch|hold|stroke|clasp|cup|grab|massage|wipe|hide|bury @part"),
         said("hand on|over|to @part"),
+        said("bring|raise|lift|move|reach|take|press hand|palm|finger to|toward|towards|against @part"),
         said("akimbo", target="hips"),
     ),
     behaviour=held_poses.HANDS_ON,
@@ -171,6 +175,35 @@ HANDS_ON = arms(
     with_walking=True,
     held=True,
     accept=_touches,
+)
+HANDS_TOGETHER = arms(
+    name="hands_together",
+    phrases=(
+        said("hold|put|bring|press|clasp|join|keep|place|hold hand|palm together"),
+        said("hand|palm together"),
+        said("clasp|join|interlock|fold hand|finger"),
+        said("pray|prayer|namaste"),
+    ),
+    behaviour=held_poses.HANDS_TOGETHER,
+    resolve=plain,
+    side="both",
+    limbs=2,
+    takes=ARM_COMMON | {"target"},
+    directions=("up", "down", "forward"),
+    with_walking=True,
+    held=True,
+)
+BENT_ARMS = arms(
+    name="bent_arms",
+    phrases=(
+        said("arm|elbow bent|bend|bended|flexed|flex|crooked"),
+        said("bent|bend|flex|crook arm|elbow"),
+    ),
+    behaviour=held_poses.BENT_ARMS,
+    resolve=plain,
+    side="both",
+    with_walking=True,
+    held=True,
 )
 SHRUG = arms(
     name="shrug",
