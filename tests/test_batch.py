@@ -87,7 +87,7 @@ def test_the_summary_counts_quality_and_what_this_run_did(clips, tmp_path):
     assert f"3 done (0 unchanged, skipped), 1 failed; {passing} of 3 pass every quality check" in line
     for record in records:  # the index names the checks each motion fails, as its report.json does
         report = json.loads((out / record.output / "report.json").read_text())
-        failed = [c["metric"] for c in report["retarget"]["quality"]["checks"] if c["passed"] is False]
+        failed = [c["metric"] for c in report["quality"]["checks"] if c["passed"] is False]
         assert record.failed_checks == failed
     failing = first.failing_checks()
     if failing:

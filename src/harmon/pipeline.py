@@ -18,6 +18,7 @@ from typing import Any
 
 import numpy as np
 
+from harmon.agents.ask import HeldRecorder
 from harmon.cues import MotionCues
 from harmon.dynamics import DynamicsConfig
 from harmon.edit.config import EditConfig
@@ -28,7 +29,7 @@ from harmon.io.config import write_config
 from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
 from harmon.limits import MAX_DURATION_S
-from harmon.motion.generators.base import MotionGenerator
+from harmon.motion.generators.base import MotionGenerator, fitted_to, read_with
 from harmon.motion.generators.config import generator_config
 from harmon.retarget import RetargetResult, retarget
 from harmon.robots import RobotModel
@@ -62,11 +63,37 @@ def _stage_progress(progress: Progress | None, stage: str) -> Callable[[int, int
     return lambda done, total: progress(stage, done, total)
 
 
-def _write_core(tmp: Path, motion: RobotMotion, human: HumanMotion, robot: RobotModel) -> dict[str, Path]:
+def _write_core(
+    tmp: Path,
+    motion: RobotMotion,
+    human: HumanMotion,
+    robot: RobotModel,
+    report: Report,
+    touching: dict[str, np.ndarray],
+) -> dict[str, Path]:
+    """motion.npz and human_motion.npy, and the quality of what was written (``_quality_stage``)."""
     files = {"motion": save_robot_motion(motion, tmp / "motion.npz", robot.record)}
     files["human_motion"] = tmp / "human_motion.npy"
     np.save(files["human_motion"], human.joints.astype(np.float32))
+    _quality_stage(files, robot, report, touching)
     return files
+
+
+def _quality_stage(files: dict[str, Path], robot: RobotModel, report: Report, touching: dict[str, np.ndarray]) -> None:
+    """The quality of ``motion.npz`` as written, beside its ``human_motion.npy``, the contacts the
+    description asks for (``touching``, as report.json records them) not counted as collisions, the
+    checks the dynamics filter's record waives shown, not judged: what ``harmon check`` says of the
+    motion the user gets (after editing, not before)."""
+    from harmon.io.motion_file import load_robot_motion
+    from harmon.quality import assess, human_beside
+    from harmon.quality.waivers import waived_by_dynamics
+    from harmon.robots.saved import SavedMotion
+
+    waived = waived_by_dynamics(report.sections.get("retarget", {}).get("dynamics"))
+    with report.stage("quality"):
+        saved = SavedMotion(files["motion"], load_robot_motion(files["motion"]), robot)
+        quality = assess(saved.motion, human_beside(saved), robot=robot, touching=touching, waived=waived)
+    report.set("quality", quality.as_dict())
 
 
 def _moved(files: dict[str, Path], tmp: Path, out: Path) -> dict[str, Path]:
@@ -83,8 +110,8 @@ def _retarget_stage(
     cues: MotionCues | None = None,
     dynamics: DynamicsConfig | None = None,
 ) -> RetargetResult:
-    """Retargeting, the dynamics filter (unless ``dynamics`` turns it off) and the quality metrics; the
-    body contacts ``cues`` asks for may touch."""
+    """Retargeting and the dynamics filter (unless ``dynamics`` turns it off); the body contacts
+    ``cues`` asks for may touch."""
     contacts = cues.contacts if cues is not None else ()
     with report.stage("retarget"):
         fit = None
@@ -99,13 +126,9 @@ def _retarget_stage(
 
         with report.stage("dynamics"):
             result = filter_result(result, model, dynamics)
-    from harmon.quality import assess
-
-    with report.stage("quality"):
-        quality = assess(result.motion, human, targets=result.targets, robot=model, touching=result.targets.touching)
     report.set("frames", result.motion.num_frames)
     report.set("fps", result.motion.fps)
-    report.set("retarget", {**result.report, "quality": quality.as_dict()})
+    report.set("retarget", result.report)
     return result
 
 
@@ -180,7 +203,7 @@ def retarget_file(
     report.set("source", str(path))
     _set_robot(report, robot)
     with atomic_output_dir(out, force=force) as tmp:
-        files = _write_core(tmp, result.motion, human, robot)
+        files = _write_core(tmp, result.motion, human, robot, report, result.targets.touching)
         options.update(fps=fps, ik=result.report.get("ik_config"))
         files.update(_finish(tmp, report, "retarget", options, notes))
     return RunResult(Path(out), result.motion, human, report.to_dict(), _moved(files, tmp, Path(out)), tuple(notes))
@@ -290,6 +313,22 @@ def _write_plan(tmp: Path, text: str, generator: str, generated: Any) -> Path:
     return path
 
 
+def _generator_for(
+    given: MotionGenerator | None, config: Any, robot: RobotModel, edit: EditConfig, progress: Progress | None
+) -> tuple[MotionGenerator, HeldRecorder]:
+    """The generator (``given``, else made from ``config``) making its motions for ``robot`` and, when
+    ``--llm`` names a model (or a replay of one), with that model reading the description; the
+    recorder holding that exchange (empty offline)."""
+    from harmon.agents.backend import LlmOptions, backend_kind, make_backend
+    from harmon.motion.generators import make_generator
+
+    backend = fitted_to(given or make_generator(config, _stage_progress(progress, "generate")), robot)
+    held = HeldRecorder(None, backend=edit.llm)
+    if backend_kind(edit.llm)[0] == "offline":
+        return backend, held
+    return read_with(backend, make_backend(LlmOptions(llm=edit.llm, base_url=edit.base_url)), held), held
+
+
 def _checked(text: str, generator: str, edit: EditConfig, execute: ExecuteConfig | None) -> None:
     """Every option checked before the first stage runs."""
     edit.check()
@@ -327,8 +366,6 @@ def generate(
     its options by name (``{"library": PATH}``; one it does not take is refused).
     ``motion_generator``: the generator already built from that config (one model, many texts).
     """
-    from harmon.motion.generators import make_generator
-
     edit = edit or EditConfig()
     dynamics = dynamics or DynamicsConfig()
     config = generator_config(generator, generator_options)
@@ -336,7 +373,7 @@ def generate(
     options.update(robot=robot.reference, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
     options["dynamics"] = dynamics
     _checked(text, generator, edit, execute)
-    backend = motion_generator or make_generator(config, progress=_stage_progress(progress, "generate"))
+    backend, held = _generator_for(motion_generator, config, robot, edit, progress)
     report = Report()
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)
@@ -352,12 +389,14 @@ def generate(
     if render:
         _prewarm_renderers(robot)
     with atomic_output_dir(out, force=force) as tmp:
+        held.save(tmp / "agents")  # the generator's exchange with a model, beside the editing agents' ones
         result = _retarget_stage(human, robot, report, progress, cues=generated.cues, dynamics=dynamics)
         notes += result.notes
         _tell(notify, list(result.notes))
         motion, edit_notes = _edit_stage(tmp, result, robot, human.text, edit, report, progress, generated.cues)
         _tell(notify, edit_notes)
-        files = {**_write_core(tmp, motion, human, robot), "plan": _write_plan(tmp, text, generator, generated)}
+        files = _write_core(tmp, motion, human, robot, report, result.targets.touching)
+        files["plan"] = _write_plan(tmp, text, generator, generated)
         if render:
             files.update(_render_stage(tmp, motion, robot, report, progress, plan=generated.plan))
         if execute is not None:

@@ -12,7 +12,7 @@ from harmon.pipeline import RunResult
 
 
 def quality_line(quality: dict[str, Any]) -> str:
-    """ "quality: 9 / 10 checks pass, 1 skipped; failed: ..." from report.json's ``retarget.quality``."""
+    """ "quality: 9 / 10 checks pass, 1 skipped; failed: ..." from report.json's ``quality``."""
     checks = quality["checks"]
     ran = [c for c in checks if c["passed"] is not None]
     failed = [c for c in ran if c["passed"] is False]
@@ -32,7 +32,7 @@ def print_summary(result: RunResult) -> None:
         f" on {escape(result.motion.robot)}; keypoint error mean {err.get('mean_cm', float('nan')):.1f} cm,"
         f" max {err.get('max_cm', float('nan')):.1f} cm; {stages}"
     )
-    quality = report.get("retarget", {}).get("quality")
+    quality = report.get("quality")
     if quality:
         shown.print("  " + escape(quality_line(quality)))
     for name, path in sorted(result.files.items()):

@@ -11,17 +11,26 @@ from __future__ import annotations
 
 import json
 from pathlib import Path
+from typing import Any
 
 GLOBAL_KEYPOINTS = "tracking.keypoint_mean_cm"
 
 
 def waived_by_report(report: Path) -> dict[str, str]:
     """Metric -> reason for the checks ``report`` (a motion folder's ``report.json``) waives; empty
-    when there is no report or it records no dynamics filter that moved the pelvis."""
+    when there is no readable report."""
     try:
-        dynamics = json.loads(report.read_text()).get("retarget", {}).get("dynamics") or {}
+        return waived_by_dynamics(json.loads(report.read_text()).get("retarget", {}).get("dynamics"))
+    except (OSError, ValueError, AttributeError):
+        return {}
+
+
+def waived_by_dynamics(dynamics: Any) -> dict[str, str]:
+    """Metric -> reason for the checks that what the dynamics filter did (``report.json`` ->
+    ``retarget.dynamics``) waives; empty when it did not move the pelvis."""
+    try:
         shift = float(dynamics.get("pelvis_shift_max_cm") or 0.0) if dynamics.get("applied") else 0.0
-    except (OSError, ValueError, TypeError, AttributeError):
+    except (TypeError, ValueError, AttributeError):
         return {}
     if shift <= 0.0:
         return {}
@@ -32,4 +41,4 @@ def waived_by_report(report: Path) -> dict[str, str]:
     return {GLOBAL_KEYPOINTS: reason}
 
 
-__all__ = ["GLOBAL_KEYPOINTS", "waived_by_report"]
+__all__ = ["GLOBAL_KEYPOINTS", "waived_by_dynamics", "waived_by_report"]
