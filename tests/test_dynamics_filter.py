@@ -96,7 +96,7 @@ def test_a_motion_the_legs_cannot_follow_is_left_as_it_was_and_said_so(robot):
     lift = 0.06 * (smoothstep((t - 20) / 6.0) - smoothstep((t - 26) / 6.0))
     motion = moving(robot, robot.neutral_joint_pos(), start + np.outer(lift, [0.0, 0.0, 1.0]))
     filtered = filter_motion(motion, robot, np.zeros((60, 2), dtype=bool))
-    assert "sink into the floor" in filtered.skipped
+    assert "sink" in filtered.skipped and "into the floor" in filtered.skipped
     assert filtered.motion is motion
     assert filtered.summary()["applied"] is False
 

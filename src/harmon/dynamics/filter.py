@@ -28,6 +28,7 @@ from harmon.dynamics.contacts import detect_contacts, runs
 from harmon.dynamics.derivatives import derivatives, velocities
 from harmon.dynamics.feet import FootPaths, foot_paths
 from harmon.dynamics.flight import ballistic_correction
+from harmon.dynamics.harm import depth_harm, flight_harm
 from harmon.dynamics.legs import legs_of, solve_legs
 from harmon.dynamics.pelvis import MOVED, realise
 from harmon.dynamics.preview import preview_gains, track
@@ -273,10 +274,15 @@ def _foot_faults(height: np.ndarray, speed: np.ndarray) -> tuple[float, float]:
 def foot_harm(robot: RobotModel, body: Body, soles: tuple[np.ndarray, np.ndarray], q: np.ndarray, fps: float) -> str:
     """Why the filtered configurations (T, nq) would be worse for the feet than the motion with the
     sole heights and speeds ``soles`` ((T, 2) each), or "" if they are not: the filter keeps a motion
-    whose steps it cannot make consistent as it was rather than make its soles slide or sink."""
+    whose steps it cannot make consistent as it was rather than make its soles slide or sink, or break
+    its flights apart (``harmon.dynamics.harm``)."""
     pos, rot = foot_placements(body, q)
+    heights = _soles(robot, pos, rot, fps)
+    broken = flight_harm(soles[0], heights[0]) or depth_harm(soles[0], heights[0])
+    if broken:
+        return broken
     before = _foot_faults(*soles)
-    after = _foot_faults(*_soles(robot, pos, rot, fps))
+    after = _foot_faults(*heights)
     if after[0] > before[0] + HARM:
         return (
             f"its soles would slide on {100 * after[0]:.0f} % of foot-frames instead of {100 * before[0]:.0f} %"
