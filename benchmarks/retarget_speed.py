@@ -2,8 +2,11 @@
 
     pip install -e ".[bench]"   # pin-pink, for the baseline
     python benchmarks/retarget_speed.py [--data ../shared/data] [--robot gr1t1] [--clips bandai|all] [--no-baseline]
+                                        [--dynamics on|off|both]
 
-For every clip (the fastest of ``--repeat`` runs): this retargeter (``harmon.retarget.retarget``) and a plain per-frame pink IK on the
+For every clip (the fastest of ``--repeat`` runs): this retargeter (``harmon.retarget.retarget``,
+followed by the dynamics filter ``harmon.dynamics.filter_result`` as ``harmon retarget`` runs it;
+``--dynamics both`` also times it without the filter, "harmon-ik", in the same run) and a plain per-frame pink IK on the
 same fitted targets (9 frame tasks: pelvis, elbows, wrists, knees, ankles; configuration and
 velocity limits; 3 iterations per frame, warm-started from the previous frame). Prints frames/s
 (CPU time of this process, shape fitting included for both), mean keypoint error [cm], mean limb
@@ -108,14 +111,18 @@ def pink_baseline(human, robot):
 
 
 def measure(human, robot, method: str, repeat: int = 1) -> dict:
+    """``method``: "harmon" (retargeting and the dynamics filter), "harmon-ik" (retargeting alone) or "pink"."""
+    from harmon.dynamics import filter_result
     from harmon.quality import assess
     from harmon.retarget import retarget
 
     seconds = np.inf
     for _ in range(repeat):  # the fastest of ``repeat`` runs: other work on the machine only slows
         cpu = time.process_time()
-        if method == "harmon":
+        if method.startswith("harmon"):
             result = retarget(human, robot)
+            if method == "harmon":
+                result = filter_result(result, robot)
             motion, targets = result.motion, result.targets
         else:
             motion, targets = pink_baseline(human, robot)
@@ -144,11 +151,14 @@ def _parse() -> argparse.Namespace:
     parser.add_argument("--clips", choices=["bandai", "all"], default="bandai")
     parser.add_argument("--repeat", type=int, default=3, help="timed runs per clip and method; the fastest counts")
     parser.add_argument("--no-baseline", action="store_true", help="time this retargeter only (no pink needed)")
+    parser.add_argument(
+        "--dynamics", choices=["on", "off", "both"], default="on", help="the dynamics filter after retargeting"
+    )
     return parser.parse_args()
 
 
 def _row(name: str, row: dict[str, dict]) -> str:
-    h = row["harmon"]
+    h = next(iter(row.values()))  # this retargeter, the first method of the run
     line = f"{name[:40]:40s} {h['frames']:6d} | {h['frames'] / h['seconds']:10.0f} {h['keypoint_cm']:5.2f} {h['limb_deg']:5.2f}"
     if "pink" in row:
         p = row["pink"]
@@ -167,7 +177,8 @@ def _add(total: dict, r: dict) -> None:
 
 def main() -> int:
     args = _parse()
-    methods = ("harmon",) if args.no_baseline else ("harmon", "pink")
+    ours = {"on": ("harmon",), "off": ("harmon-ik",), "both": ("harmon", "harmon-ik")}[args.dynamics]
+    methods = ours if args.no_baseline else (*ours, "pink")
     if "pink" in methods and importlib.util.find_spec("pink") is None:
         print(f"retarget_speed: {PINK_MISSING}", file=sys.stderr)
         return 2
@@ -183,7 +194,7 @@ def main() -> int:
     for method in methods:
         measure(humans[0], robot, method)  # warm-up: model building, imports
     totals = {m: {"frames": 0, "seconds": 0.0, "kp": [], "limb": [], "slide": 0.0, "contact": 0} for m in methods}
-    header = f"{'clip':40s} {'frames':>6s} | {'harmon f/s':>10s} {'cm':>5s} {'deg':>5s}"
+    header = f"{'clip':40s} {'frames':>6s} | {ours[0] + ' f/s':>10s} {'cm':>5s} {'deg':>5s}"
     print(header + (f" | {'pink f/s':>8s} {'cm':>5s} {'deg':>5s}" if "pink" in methods else ""))
     for path, human in zip(paths, humans, strict=True):
         row = {m: measure(human, robot, m, args.repeat) for m in methods}
@@ -193,10 +204,13 @@ def main() -> int:
     print()
     for m, t in totals.items():
         print(
-            f"{m:7s}: {t['frames']} frames in {t['seconds']:.2f} CPU s = {t['frames'] / t['seconds']:.0f} frames/s on one core;"
+            f"{m:9s}: {t['frames']} frames in {t['seconds']:.2f} CPU s = {t['frames'] / t['seconds']:.0f} frames/s on one core;"
             f" keypoint error {np.mean(t['kp']):.2f} cm, limb direction error {np.mean(t['limb']):.2f} deg (clip means),"
             f" sliding {100 * t['slide'] / max(t['contact'], 1):.1f} % of contact frames"
         )
+    if args.dynamics == "both":
+        on, off = totals["harmon"], totals["harmon-ik"]
+        print(f"with the dynamics filter: {off['seconds'] / on['seconds']:.2f} x the speed of retargeting alone")
     return 0
 
 

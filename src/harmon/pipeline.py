@@ -20,6 +20,7 @@ import numpy as np
 
 from harmon.agents.ask import HeldRecorder
 from harmon.cues import MotionCues
+from harmon.dynamics import DynamicsConfig
 from harmon.edit.config import EditConfig
 from harmon.errors import InputError
 from harmon.execute.config import ExecuteConfig
@@ -80,15 +81,18 @@ def _write_core(
 
 def _quality_stage(files: dict[str, Path], robot: RobotModel, report: Report, touching: dict[str, np.ndarray]) -> None:
     """The quality of ``motion.npz`` as written, beside its ``human_motion.npy``, the contacts the
-    description asks for (``touching``, as report.json records them) not counted as collisions: what
-    ``harmon check`` says of the motion the user gets (after editing, not before)."""
+    description asks for (``touching``, as report.json records them) not counted as collisions, the
+    checks the dynamics filter's record waives shown, not judged: what ``harmon check`` says of the
+    motion the user gets (after editing, not before)."""
     from harmon.io.motion_file import load_robot_motion
     from harmon.quality import assess, human_beside
+    from harmon.quality.waivers import waived_by_dynamics
     from harmon.robots.saved import SavedMotion
 
+    waived = waived_by_dynamics(report.sections.get("retarget", {}).get("dynamics"))
     with report.stage("quality"):
         saved = SavedMotion(files["motion"], load_robot_motion(files["motion"]), robot)
-        quality = assess(saved.motion, human_beside(saved), robot=robot, touching=touching)
+        quality = assess(saved.motion, human_beside(saved), robot=robot, touching=touching, waived=waived)
     report.set("quality", quality.as_dict())
 
 
@@ -104,8 +108,10 @@ def _retarget_stage(
     progress: Progress | None,
     smpl_model: Path | None = None,
     cues: MotionCues | None = None,
+    dynamics: DynamicsConfig | None = None,
 ) -> RetargetResult:
-    """Retargeting and its quality metrics; the body contacts ``cues`` asks for may touch."""
+    """Retargeting and the dynamics filter (unless ``dynamics`` turns it off); the body contacts
+    ``cues`` asks for may touch."""
     contacts = cues.contacts if cues is not None else ()
     with report.stage("retarget"):
         fit = None
@@ -114,6 +120,12 @@ def _retarget_stage(
 
             fit = fit_smpl_motion(human, smpl_model, model)
         result = retarget(human, model, fit=fit, progress=_stage_progress(progress, "retarget"), contacts=contacts)
+    dynamics = dynamics or DynamicsConfig()
+    if dynamics.enabled:
+        from harmon.dynamics import filter_result
+
+        with report.stage("dynamics"):
+            result = filter_result(result, model, dynamics)
     report.set("frames", result.motion.num_frames)
     report.set("fps", result.motion.fps)
     report.set("retarget", result.report)
@@ -174,16 +186,19 @@ def retarget_file(
     fps: float | None = None,
     progress: Progress | None = None,
     force: bool = False,
+    dynamics: DynamicsConfig | None = None,
 ) -> RunResult:
-    """Import a human motion file and retarget it onto ``robot``; writes motion.npz, report.json."""
+    """Import a human motion file and retarget it onto ``robot`` (then the dynamics filter, unless
+    ``dynamics`` turns it off); writes motion.npz, report.json."""
     from harmon.motion import load_motion
 
+    dynamics = dynamics or DynamicsConfig()
     options: dict[str, Any] = {"source": path, "robot": robot.reference, "format": format, "sample": sample}
-    options.update(smpl_model=smpl_model, bvh_map=bvh_map)
+    options.update(smpl_model=smpl_model, bvh_map=bvh_map, dynamics=dynamics)
     report = Report()
     with report.stage("import"):
         human = load_motion(path, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map, fps=fps)
-    result = _retarget_stage(human, robot, report, progress, smpl_model=smpl_model)
+    result = _retarget_stage(human, robot, report, progress, smpl_model=smpl_model, dynamics=dynamics)
     notes = list(result.notes)
     report.set("source", str(path))
     _set_robot(report, robot)
@@ -341,8 +356,10 @@ def generate(
     progress: Progress | None = None,
     force: bool = False,
     notify: Callable[[str], None] | None = None,
+    dynamics: DynamicsConfig | None = None,
 ) -> RunResult:
-    """Language to robot motion: generate, fit, retarget, edit, (render), (execute); writes ``out``.
+    """Language to robot motion: generate, fit, retarget (and the dynamics filter), edit, (render),
+    (execute); writes ``out``.
 
     ``notify(note)`` is called with each note as soon as it is known (also in ``RunResult.notes``
     and report.json). ``generator_options``: the generator's config (a ``LibraryConfig``, ...) or
@@ -350,9 +367,11 @@ def generate(
     ``motion_generator``: the generator already built from that config (one model, many texts).
     """
     edit = edit or EditConfig()
+    dynamics = dynamics or DynamicsConfig()
     config = generator_config(generator, generator_options)
     options: dict[str, Any] = dict(text=text, generator=generator, generator_options=config)
     options.update(robot=robot.reference, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
+    options["dynamics"] = dynamics
     _checked(text, generator, edit, execute)
     backend, held = _generator_for(motion_generator, config, robot, edit, progress)
     report = Report()
@@ -371,7 +390,7 @@ def generate(
         _prewarm_renderers(robot)
     with atomic_output_dir(out, force=force) as tmp:
         held.save(tmp / "agents")  # the generator's exchange with a model, beside the editing agents' ones
-        result = _retarget_stage(human, robot, report, progress, cues=generated.cues)
+        result = _retarget_stage(human, robot, report, progress, cues=generated.cues, dynamics=dynamics)
         notes += result.notes
         _tell(notify, list(result.notes))
         motion, edit_notes = _edit_stage(tmp, result, robot, human.text, edit, report, progress, generated.cues)

@@ -13,6 +13,7 @@ from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, T
 
 from harmon.batch import BatchConfig, BatchOptions, BatchResult, Record, run_batch
 from harmon.commands.common import console
+from harmon.dynamics.config import DynamicsConfig
 from harmon.motion.importers.config import ImportConfig
 
 MOST_FAILED = 5  # checks named in the summary
@@ -39,12 +40,20 @@ def batch_progress(label: str) -> Iterator[Callable[[int, int, str, float], None
         yield update
 
 
-def run_batch_command(spec: Path, out: Path, robot: str, source: ImportConfig, batch: BatchConfig) -> None:
+def run_batch_command(
+    spec: Path,
+    out: Path,
+    robot: str,
+    source: ImportConfig,
+    batch: BatchConfig,
+    dynamics: DynamicsConfig | None = None,
+) -> None:
     """Retarget every input of ``spec`` into ``out``; exit code 1 when an input failed."""
     err = console(stderr=True)
     options = BatchOptions(
         robot=robot,  # RobotModel.reference: a built-in name or the spec's absolute path (workers may run elsewhere)
         source=source.absolute(),
+        dynamics=dynamics or DynamicsConfig(),
     )
     with batch_progress("retarget") as update:
 

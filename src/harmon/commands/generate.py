@@ -13,6 +13,7 @@ from harmon.commands.flags import Configs, Part, takes
 from harmon.commands.parts import EDIT, GENERATION, GENERATOR_CONFIGS, ROBOT, RobotChoice
 from harmon.commands.progress import stage_progress
 from harmon.configs import When, option
+from harmon.dynamics.config import DynamicsConfig
 from harmon.edit.config import EditConfig
 from harmon.execute.config import ExecuteConfig
 from harmon.motion.generators.config import GenerationConfig
@@ -37,7 +38,7 @@ EXECUTE = Part(
 )
 
 
-@takes(*GENERATION, ROBOT, EDIT, STAGES, EXECUTE)
+@takes(*GENERATION, ROBOT, EDIT, Part(DynamicsConfig, "Dynamics"), STAGES, EXECUTE)
 def run(
     text: Annotated[
         str,
@@ -70,6 +71,7 @@ def run(
             generator_options=configs.first(GENERATOR_CONFIGS),
             progress=progress,
             edit=configs.get(EditConfig),
+            dynamics=configs.get(DynamicsConfig),
             execute=configs.optional(ExecuteConfig),
             force=force,
             notify=lambda note: print_notes([note]),

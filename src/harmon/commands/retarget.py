@@ -13,6 +13,7 @@ from harmon.commands.flags import Configs, Part, takes
 from harmon.commands.parts import ROBOT, RobotChoice
 from harmon.commands.progress import stage_progress
 from harmon.configs import When
+from harmon.dynamics.config import DynamicsConfig
 from harmon.motion.importers.config import ImportConfig
 
 
@@ -28,7 +29,7 @@ BATCH = Part(
 )
 
 
-@takes(ROBOT, Part(ImportConfig, "Input"), BATCH)
+@takes(ROBOT, Part(ImportConfig, "Input"), Part(DynamicsConfig, "Dynamics"), BATCH)
 def run(
     input: Annotated[
         Path,
@@ -55,10 +56,13 @@ def run(
         from harmon.commands.batch import run_batch_command
 
         out = output_dir(out, force, in_place=True)  # a batch adds to OUT (resumable); its folders are its own
-        run_batch_command(input, out, model.reference, source, batch)
+        run_batch_command(input, out, model.reference, source, batch, configs.get(DynamicsConfig))
         return
     out = output_dir(out, force, inputs=[input, *configs.inputs()])
     with stage_progress() as progress:
-        result = retarget_file(input, out, robot=model, **source.keywords(), progress=progress, force=force)
+        dynamics = configs.get(DynamicsConfig)
+        result = retarget_file(
+            input, out, robot=model, **source.keywords(), progress=progress, force=force, dynamics=dynamics
+        )
     print_summary(result)
     print_notes(result.notes)
