@@ -36,3 +36,23 @@ def test_a_sole_pushed_past_two_centimetres_is_harm_and_one_already_there_is_not
     assert depth_harm(after, after) == ""  # as deep as it was
     after[4, 1] = -0.015
     assert depth_harm(before, after) == ""  # within the contract
+
+
+def test_a_knee_driven_past_its_velocity_limit_is_harm_and_one_within_it_is_not():
+    from harmon.dynamics.harm import speed_harm
+    from harmon.robots import load_robot
+    from tests.dynamics_motions import held
+
+    robot = load_robot("gr1t1")
+    still = held(robot, robot.neutral_joint_pos(), frames=30)
+    knee = robot.indices(["left_knee_pitch_joint"])[0]
+    limit = float(robot.velocity[knee])  # [rad/s]
+    for share, harmful in ((1.2, True), (0.9, False)):
+        joints = still.joint_pos.copy()
+        col = list(still.joint_names).index("left_knee_pitch_joint")
+        joints[15:, col] += share * limit / still.fps  # one frame's step at that share of the limit
+        bent = robot.make_motion(still.fps, joints, still.root_pos, still.root_quat)
+        reason = speed_harm(robot, still, bent)
+        assert bool(reason) is harmful
+        if harmful:
+            assert "left_knee_pitch_joint" in reason and f"{1.2 * limit:.2f} rad/s" in reason

@@ -28,7 +28,7 @@ from harmon.dynamics.contacts import detect_contacts, runs
 from harmon.dynamics.derivatives import derivatives, velocities
 from harmon.dynamics.feet import FootPaths, foot_paths
 from harmon.dynamics.flight import ballistic_correction
-from harmon.dynamics.harm import depth_harm, flight_harm
+from harmon.dynamics.harm import depth_harm, flight_harm, speed_harm
 from harmon.dynamics.legs import legs_of, solve_legs
 from harmon.dynamics.pelvis import MOVED, realise
 from harmon.dynamics.preview import preview_gains, track
@@ -242,8 +242,7 @@ def filter_motion(
             return Filtered(motion, schedule, np.zeros((len(q), 3)), com, com, error, feet, done.failed)
     harm = foot_harm(robot, body, (height, speed), q2, fps)
     if harm:
-        log.info("dynamics filter: motion left as it was (%s)", harm)
-        return Filtered(motion, schedule, np.zeros((len(q), 3)), com, com, np.zeros((len(q), 2)), feet, harm)
+        return _left(motion, schedule, com, feet, harm)
     # a motion starts with the pelvis where it was (over the origin): everything moves with it
     offset = np.r_[q2[0, :2] - q[0, :2], 0.0]
     q2, reached = q2 - np.r_[offset, np.zeros(q2.shape[1] - 3)], reached - offset
@@ -251,8 +250,18 @@ def filter_motion(
     joint_pos = body.joint_pos(motion, q2)
     quat = xyzw_to_wxyz(q2[:, 3:7])  # the pelvis may have tilted
     out = robot.make_motion(fps, joint_pos, q2[:, :3], quat, text=motion.text, source=motion.source)
+    harm = speed_harm(robot, motion, out)
+    if harm:
+        return _left(motion, schedule, com, feet, harm)
     log.debug("dynamics filter: pelvis moved by up to %.1f cm", 100 * np.abs(q2[:, :3] - q[:, :3]).max())
     return Filtered(out, schedule, q2[:, :3] - q[:, :3], com, reached, error, feet)
+
+
+def _left(motion: RobotMotion, schedule: ContactSchedule, com: np.ndarray, feet: FootPaths, harm: str) -> Filtered:
+    """``motion`` as it was, because filtering it would do ``harm``."""
+    log.info("dynamics filter: motion left as it was (%s)", harm)
+    n = motion.num_frames
+    return Filtered(motion, schedule, np.zeros((n, 3)), com, com, np.zeros((n, 2)), feet, harm)
 
 
 def _unfiltered(motion: RobotMotion, reason: str) -> Filtered:
