@@ -18,6 +18,7 @@ from typing import Any
 from harmon.batch.executor import worker_robot
 from harmon.batch.index import Record
 from harmon.configs import check_fields, option
+from harmon.dynamics.config import DynamicsConfig
 from harmon.motion.importers.config import ImportConfig
 
 
@@ -41,11 +42,13 @@ class BatchOptions:
 
     robot: str = "gr1t1"  # the robot's reference (RobotModel.reference): a built-in name or a spec's absolute path
     source: ImportConfig = field(default_factory=ImportConfig)
+    dynamics: DynamicsConfig = field(default_factory=DynamicsConfig)
 
     def digest(self) -> str:
         """A short digest: an input retargeted with other options is done again."""
         s = self.source
-        keys = {"robot": self.robot, "format": s.format, "sample": s.sample, "fps": s.fps}
+        keys: dict[str, Any] = {"robot": self.robot, "format": s.format, "sample": s.sample, "fps": s.fps}
+        keys["dynamics"] = self.dynamics.as_dict()
         keys.update(
             smpl_model=str(s.smpl_model) if s.smpl_model else None, bvh_map=str(s.bvh_map) if s.bvh_map else None
         )
@@ -63,7 +66,7 @@ class Task:
 
 def _quality(report: dict) -> dict[str, Any]:
     """The record's ``metrics`` (every checked metric and ``passed``) and ``failed_checks``."""
-    quality = report.get("retarget", {}).get("quality")
+    quality = report.get("quality")
     if not quality:
         return {}
     metrics = {**{c["metric"]: c["value"] for c in quality["checks"]}, "passed": quality["passed"]}
@@ -102,6 +105,7 @@ def retarget_one(task: Task) -> Record:
             smpl_model=s.smpl_model if "smpl_model" in used else None,
             bvh_map=s.bvh_map if "bvh_map" in used else None,
             fps=s.fps,
+            dynamics=o.dynamics,
         )
     except HarmonError as exc:
         return record("failed", error=str(exc))

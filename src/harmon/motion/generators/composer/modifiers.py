@@ -17,13 +17,14 @@ from harmon.motion.generators.composer.text import Token
 Mod = tuple[str, Any, str | None]  # (field, value, limb)
 Found = tuple[int, list[Mod]]  # (words used, the modifiers read)
 POSSESSIVES = frozenset({"the", "his", "her"})
+PATH_SHAPES = frozenset({"zigzag", "figure_eight", "spiral"})  # directions only a walk follows
 
 
 def attach_modifiers(clause: Clause) -> None:
     """Read side, direction, count, distance, angle, speed... and give each to the phrase it belongs to."""
     toks = clause.tokens
     used = clause.used if len(clause.used) == len(toks) else [False] * len(toks)
-    mods: list[tuple[int, str, Any, str | None]] = []  # (pos, field, value, limb)
+    mods: list[tuple[int, int, str, Any, str | None]] = []  # (pos, width, field, value, limb)
     n = len(toks)
     i = 0
     while i < n:
@@ -37,7 +38,7 @@ def attach_modifiers(clause: Clause) -> None:
         width, entries = got
         for k in range(i, min(n, i + width)):
             used[k] = True
-        mods += [(i, f, v, limb) for f, v, limb in entries]
+        mods += [(i, min(width, n - i), f, v, limb) for f, v, limb in entries]
         i += width
     for item in clause.items:
         for word in item.matched:
@@ -65,7 +66,7 @@ def _modifier_at(toks: list[Token], i: int) -> Found | None:
     nxt = toks[i + 1] if i + 1 < len(toks) else None
     nxt2 = toks[i + 2] if i + 2 < len(toks) else None
     if t.number is not None:
-        return _number_modifier(t.number, nxt, nxt2)
+        return _size(toks, i) or _number_modifier(t.number, nxt, nxt2)
     if lem in lx.COUNT_WORDS:
         return 1, [("count", lx.COUNT_WORDS[lem], None)]
     found = _turn_fraction(lem, nxt)
@@ -91,7 +92,8 @@ def _modifier_at(toks: list[Token], i: int) -> Found | None:
     if lem == "in" and nxt is not None and nxt.lemma == "front":
         return 2, [("direction", "forward", None)]
     if lem in lx.DIRECTIONS:
-        return 1, [("direction", lx.DIRECTIONS[lem], None)]
+        back: list[Mod] = [("back", True, None)] if t.text == "back" else []
+        return 1, [("direction", lx.DIRECTIONS[lem], None), *back]
     if lem in lx.HORIZONTAL:
         return 1, [("direction", "side", None)]
     return _manner(lem, nxt, t)
@@ -158,6 +160,28 @@ def _manner(lem: str, nxt: Token | None, t: Token) -> Found | None:
     return None
 
 
+def _size(toks: list[Token], i: int) -> Found | None:
+    """ "3 meters wide", "2 m across", "1 meter in diameter", "a radius of 2 meters": a path's size."""
+    unit = toks[i + 1].lemma if i + 1 < len(toks) else ""
+    value = toks[i].number
+    if unit not in lx.DISTANCE_UNITS or value is None:
+        return None
+    metres = value * lx.DISTANCE_UNITS[unit]
+    after = [t.lemma for t in toks[i + 2 : i + 4]]
+    before = {t.lemma for t in toks[max(0, i - 3) : i]}
+    if after[:1] and after[0] in lx.RADIUS:
+        return 3, [("size", 2.0 * metres, None)]
+    if after[:1] and after[0] in lx.ACROSS:
+        return 3, [("size", metres, None)]
+    if after[:2] == ["in", "diameter"]:
+        return 4, [("size", metres, None)]
+    if before & lx.RADIUS:
+        return 2, [("size", 2.0 * metres, None)]
+    if before & lx.ACROSS:
+        return 2, [("size", metres, None)]
+    return None
+
+
 def _number_modifier(value: float, nxt: Token | None, nxt2: Token | None) -> Found:
     unit = nxt.lemma if nxt is not None else ""
     if unit in lx.STEP_NOUNS:
@@ -169,7 +193,7 @@ def _number_modifier(value: float, nxt: Token | None, nxt2: Token | None) -> Fou
     if unit in lx.SECONDS:
         return 2, [("hold", value, None)]
     if unit == "time":
-        return 2, [("count", int(round(value)), None)]
+        return 2, [("count", int(round(value)), None), ("times", value, None)]
     if unit in lx.ROUNDS:
         return 2, [("angle", 360.0 * value, None), ("circle", True, None)]
     if unit == lx.QUARTER:
@@ -215,12 +239,13 @@ def _side_or_direction(toks: list[Token], i: int) -> Found:
     return 1, [("either", lem, None)]
 
 
-def _attach(items: list[Item], mods: list[tuple[int, str, Any, str | None]]) -> None:
+def _attach(items: list[Item], mods: list[tuple[int, int, str, Any, str | None]]) -> None:
     live = [it for it in items if not it.negated]
     if not live:
         return
-    for pos, fld, value, limb in mods:
-        target = _choose(live, pos, fld, limb)
+    for pos, width, fld, value, limb in mods:
+        target = _choose(live, pos, fld, limb, value)
+        target.spans += [k for k in range(pos, pos + width) if k not in target.spans]
         if fld == "either":
             fld = "side" if kind_of(target.kind).side_words else "direction"
         target.mods.append((fld, value))
@@ -228,10 +253,12 @@ def _attach(items: list[Item], mods: list[tuple[int, str, Any, str | None]]) -> 
             target.mods.append(("limb", limb))
 
 
-def _choose(items: list[Item], pos: int, fld: str, limb: str | None) -> Item:
+def _choose(items: list[Item], pos: int, fld: str, limb: str | None, value: Any = None) -> Item:
     def fits(it: Item) -> bool:
         if limb is not None:
             return limb in kind_of(it.kind).limb_words
+        if fld == "direction" and value in PATH_SHAPES:  # "traces a figure eight by walking": the walk's
+            return kind_of(it.kind).path == "gait"
         if fld in ("steps", "distance", "in_place", "circle"):
             return it.family in ("travel", "legs") and not it.weak
         if fld == "source":
