@@ -43,6 +43,8 @@ from harmon.robots.spec_parts import (
     Retarget,
     Sole,
     ThumbRotation,
+    Walking,
+    WholeBody,
     _Part,
     exact_keys,
     known_keys,
@@ -63,6 +65,8 @@ __all__ = [
     "RobotSpec",
     "SpecError",
     "ThumbRotation",
+    "Walking",
+    "WholeBody",
     "validate_spec",
 ]
 

@@ -177,11 +177,54 @@ class JointSettings(_Part):
     armature: Annotated[float, Field(ge=0.0)] | None = None  # [kg m^2] reflected rotor inertia
 
 
+class Walking(_Part):
+    """What the walking pattern generator of ``harmon execute --sim`` may ask of the robot.
+
+    Steps are measured from the support foot to the new foot, in the support foot's frame.
+    """
+
+    step_length: PositiveFloat = 0.25  # [m] longest step forward
+    step_back: PositiveFloat = 0.12  # [m] longest step backward
+    step_width: PositiveFloat = 0.10  # [m] widest sideways step beyond the feet spacing
+    step_yaw: PositiveFloat = 0.35  # [rad] largest turn of one step
+    step_height: PositiveFloat = 0.06  # [m] swing foot apex above the floor
+    single_support_s: PositiveFloat = 0.40  # [s] one foot on the floor
+    double_support_s: Annotated[float, Field(ge=0.0)] = 0.10  # [s] both feet down between steps
+    start_s: PositiveFloat = 0.8  # [s] double support before the first and after the last step
+    feet_spacing: PositiveFloat | None = None  # [m] sole centre to sole centre; None: as the robot stands
+    com_drop: Annotated[float, Field(ge=0.0)] = 0.03  # [m] centre of mass lowered below standing to walk
+
+
+class WholeBody(_Part):
+    """Gains and weights of the whole-body controller of ``harmon execute --sim`` (placo tasks).
+
+    A task asks for ``kp * error + 2 sqrt(kp) * velocity error + feed-forward`` acceleration;
+    weights rank the soft tasks against each other (the stance feet are hard constraints).
+    """
+
+    com_kp: PositiveFloat = 100.0  # [1/s^2] centre of mass
+    com_weight: PositiveFloat = 10.0
+    trunk_kp: PositiveFloat = 100.0  # [1/s^2] root link orientation
+    trunk_weight: PositiveFloat = 1.0
+    swing_kp: PositiveFloat = 400.0  # [1/s^2] a foot off the floor
+    stance_kp: Annotated[float, Field(ge=0.0)] = 50.0  # [1/s^2] a standing foot's tilt back to flat
+    swing_weight: PositiveFloat = 10.0
+    joint_kp: PositiveFloat = 400.0  # [1/s^2] waist, head and arms following their targets
+    joint_weight: PositiveFloat = 1.0
+    posture_kp: PositiveFloat = 100.0  # [1/s^2] legs toward their posture
+    posture_weight: PositiveFloat = 1e-3  # while walking
+    posture_weight_standing: PositiveFloat = 0.05  # standing: the motion's own leg joints
+    friction: PositiveFloat = 0.8  # [-] friction coefficient the controller counts on
+    support_margin: Annotated[float, Field(gt=0.0, le=1.0)] = 0.8  # [-] share of the sole the ZMP may use
+
+
 class Execution(_Part):
     acceleration: PositiveFloat  # [rad/s^2] for joints their group and own settings leave open
     finger_velocity: PositiveFloat  # [rad/s] for joints whose URDF velocity limit is 0
     groups: dict[str, JointSettings] = Field(default_factory=dict)  # group (GROUPS) -> settings
     joints: dict[Name, JointSettings] = Field(default_factory=dict)
+    walking: Walking = Walking()  # walking pattern generator limits (physics simulation)
+    whole_body: WholeBody = WholeBody()  # whole-body controller gains (physics simulation)
 
     @field_validator("groups")
     @classmethod

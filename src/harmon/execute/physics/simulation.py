@@ -1,0 +1,253 @@
+"""The simulation loop: MuJoCo steps the robot, the whole-body controller drives it.
+
+Standing segments of the plan follow the motion's own lower body
+(:mod:`~harmon.execute.physics.standing`); walking segments follow the walking pattern generator
+driven by the locomotion commands (:mod:`~harmon.execute.physics.walking`); the waist, head and
+arms follow the upper-body targets throughout, linearly interpolated between control ticks, the
+fingers their servo targets. A walk starts from where the robot stands when its segment begins;
+a standing segment is anchored on where the feet are when it begins. Every physics step runs one
+QP; every control tick is recorded and checked for a fall.
+"""
+
+from __future__ import annotations
+
+import logging
+import time
+
+import mujoco
+import numpy as np
+
+from harmon.execute.locomotion import Segment, integrate_commands
+from harmon.execute.physics.config import PhysicsConfig
+from harmon.execute.physics.control_model import FOOT_FRAMES, SOLE_FRAMES, ControlModel, build_control_model
+from harmon.execute.physics.controller import FootTarget, Targets, WholeBodyController
+from harmon.execute.physics.falls import Fall, FallDetector
+from harmon.execute.physics.footsteps import plan_footsteps, relative
+from harmon.execute.physics.gates import ContactGate
+from harmon.execute.physics.motion_reference import SIDES, motion_reference
+from harmon.execute.physics.recording import Recording
+from harmon.execute.physics.scene import build_scene
+from harmon.execute.physics.single_support import Load, one_foot_stance
+from harmon.execute.physics.standing import StandingPlan, anchor_between, planar
+from harmon.execute.physics.walking import WalkPlan
+from harmon.execute.plan import ExecutionPlan
+from harmon.geometry import matrix_heading, quat_heading, rot_z
+from harmon.robots.model import RobotModel
+from harmon.robots.soles import lowest_point
+
+log = logging.getLogger(__name__)
+
+
+def flat(frame: np.ndarray) -> np.ndarray:
+    """(4, 4) ``frame`` with its heading kept and its roll and pitch removed."""
+    out = frame.copy()
+    out[:3, :3] = rot_z(float(matrix_heading(frame[:3, :3])))
+    return out
+
+
+DESCEND_M = 0.01  # [m] a landing foot that has not touched yet is aimed this far below the floor
+DESCEND_SPEED = 0.1  # [m/s]
+
+
+class PhysicsSimulation:
+    """One run of ``plan`` on ``robot`` (module docstring); :meth:`run` plays it."""
+
+    def __init__(
+        self, plan: ExecutionPlan, robot: RobotModel, config: PhysicsConfig, control: ControlModel | None = None
+    ) -> None:
+        self.plan, self.robot, self.config = plan, robot, config
+        self.control = control or build_control_model(robot)
+        self.scene = build_scene(robot, self.control, config)
+        self.data = mujoco.MjData(self.scene.model)
+        self.ref = motion_reference(robot, self.control, plan.whole_body_motion(), config)
+        self.controller = WholeBodyController(self.control, robot.spec.execution.whole_body, config)
+        self.gate = ContactGate(self.control, config)
+        self.rate, self.ticks = plan.rate, len(plan.joints.targets)
+        self.end_time = (self.ticks - 1) / self.rate
+        legs = {j for leg in self.control.legs for j in leg.joints}
+        self.upper = tuple(j for j in self.control.joints if j not in legs)
+        self._upper_cols = robot.indices(self.upper)
+        self.walks: list[Segment] = [s for s in plan.locomotion.segments if s.mode == "walk"]
+        self.walk: WalkPlan | None = None
+        self.stand: StandingPlan | None = None
+        self.walk_plans: list[WalkPlan] = []
+        self._walk_posture: dict[str, float] = {}
+        self._stance_loads: dict[str, Load] = {}
+        self._place_start()
+        bodies = tuple(
+            mujoco.mj_name2id(self.scene.model, mujoco.mjtObj.mjOBJ_BODY, leg.foot) for leg in self.control.legs
+        )
+        self.recording = Recording(self.scene, (bodies[0], bodies[1]))
+        torso = robot.spec.keypoints["torso"]
+        self.falls = FallDetector(self.scene, torso, float(self.data.qpos[self.scene.root_qadr + 2]), config)
+
+    def _place_start(self) -> None:
+        """The robot at the plan's first pose, its lowest sole on the floor, at rest."""
+        scene, data, plan = self.scene, self.data, self.plan
+        first = plan.whole_body_motion()
+        pos, rot = self.robot.motion_frames(first, [leg.foot for leg in self.control.legs])
+        lowest = min(
+            float(lowest_point(self.robot, leg.foot, pos[:1, i], rot[:1, i])[0])
+            for i, leg in enumerate(self.control.legs)
+        )
+        r = scene.root_qadr
+        data.qpos[r : r + 3] = plan.root_pos[0] - np.array([0.0, 0.0, lowest])
+        data.qpos[r + 3 : r + 7] = plan.root_quat[0]
+        data.qpos[scene.joint_qadr] = plan.joints.targets[0]
+        data.qvel[:] = 0.0
+        mujoco.mj_forward(scene.model, data)
+
+    def run(self) -> tuple[Recording, Fall | None, float]:
+        """Play the plan: (recording, the fall if any, wall-clock seconds)."""
+        substeps = max(int(round(1.0 / (self.rate * self.config.timestep))), 1)
+        wall, fall, k = time.perf_counter(), None, 0
+        while True:
+            t = k / self.rate
+            self._supervise(t)
+            q, qd = self.scene.placo_state(self.data)
+            self._record(t, q, qd)
+            fall = fall or self.falls.check(self.data, t)
+            if self._done(t, fall):
+                break
+            for s in range(substeps):
+                self._step(t + s * self.config.timestep)
+            k += 1
+        return self.recording, fall, time.perf_counter() - wall
+
+    def _done(self, t: float, fall: Fall | None) -> bool:
+        if fall is not None:
+            return t >= fall.time + self.config.after_fall_s
+        walking = self.walk is not None and t < self.walk.end
+        return (t >= self.end_time and not walking) or t >= self.end_time + self.config.finish_s
+
+    def _supervise(self, t: float) -> None:
+        """Start and end walks and standing segments at ``t``."""
+        placo = self.control.placo
+        placo.state.q, placo.state.qd = self.scene.placo_state(self.data)
+        placo.update_kinematics()
+        if self.walk is not None and t >= self.walk.end:
+            self.walk = None
+        if self.walk is None and self.walks and t >= self.walks[0].start - 1e-9:
+            self._start_walk(t, self.walks.pop(0))
+        elif self.walk is None and self.stand is None:
+            self._start_stand(t)
+
+    def _start_walk(self, t: float, segment: Segment) -> None:
+        placo = self.control.placo
+        root = self.scene.root_pose(self.data)
+        pelvis = np.array([root[0], root[1], float(quat_heading(root[3:]))])
+        first, last = (int(round(x * self.rate)) for x in (segment.start, segment.end))
+        poses = integrate_commands(self.plan.locomotion.commands[first : last + 1], self.rate, pelvis)
+        duration = (len(poses) - 1) / self.rate
+
+        def path(tau: float) -> np.ndarray:
+            x = float(np.clip(tau * self.rate, 0, len(poses) - 1))
+            i = min(int(x), len(poses) - 2) if len(poses) > 1 else 0
+            a = x - i
+            return poses[i] if len(poses) == 1 else (1 - a) * poses[i] + a * poses[i + 1]
+
+        feet = {side: planar(np.asarray(placo.get_T_world_frame(FOOT_FRAMES[side]))) for side in SIDES}
+        limits = self.robot.spec.execution.walking
+        spacing = limits.feet_spacing or abs(relative(feet["right"], feet["left"])[1])
+        steps = plan_footsteps(path, duration, feet, pelvis, limits, spacing, self.config.max_extra_steps)
+        self.walk = WalkPlan(self.control, limits, steps, t, np.asarray(placo.com_world()))
+        self.walk_plans.append(self.walk)
+        legs = [j for leg in self.control.legs for j in leg.joints]
+        self._walk_posture = {j: float(placo.get_joint(j)) for j in legs}
+        self.stand = None
+        log.debug("walk at %.2f s: %d steps until %.2f s", t, self.walk.steps, self.walk.end)
+
+    def _start_stand(self, t: float) -> None:
+        tick = min(int(round(t * self.rate)), self.ticks - 1)
+        last = self.ticks - 1
+        if self.walks:
+            last = max(tick, min(last, int(round(self.walks[0].start * self.rate)) - 1))
+        placo = self.control.placo
+        sim_feet = {side: np.asarray(placo.get_T_world_frame(FOOT_FRAMES[side])) for side in SIDES}
+        motion_feet = {side: self.ref.feet[tick, i] for i, side in enumerate(SIDES)}
+        down = {side: bool(self.gate.standing[side]) for side in SIDES}
+        anchor = anchor_between(motion_feet, sim_feet, down)
+        com = np.asarray(placo.com_world())
+        com_velocity = np.asarray(placo.com_jacobian()) @ placo.state.qd
+        self.stand = StandingPlan(self.ref, self.control, anchor, tick, max(last, tick), self.config, com, com_velocity)
+        for lifted, start in self.stand.lift_phases():  # a lift the motors cannot hold is not tried
+            load = self._stance_load("right" if lifted == "left" else "left")
+            if load.ratio > 1.0:
+                self.stand.hold(lifted, start, com, com_velocity)
+                self.gate.refused.append((start, load))
+
+    def _stance_load(self, side: str) -> Load:
+        """What standing on foot ``side`` takes (from the posture at the first standing segment)."""
+        if side not in self._stance_loads:
+            self._stance_loads[side] = one_foot_stance(self.control, side)
+        return self._stance_loads[side]
+
+    def _upper_targets(self, t: float) -> tuple[dict[str, tuple[float, float]], np.ndarray]:
+        """Waist, head and arm (position, velocity) targets, and the finger servo targets, at ``t``."""
+        targets = self.plan.joints.targets
+        x = float(np.clip(t * self.rate, 0.0, self.ticks - 1))
+        i = min(int(x), self.ticks - 2) if self.ticks > 1 else 0
+        j, a = min(i + 1, self.ticks - 1), x - i
+        now = (1 - a) * targets[i] + a * targets[j]
+        speed = (targets[j] - targets[i]) * self.rate if x < self.ticks - 1 else np.zeros_like(now)
+        upper = {n: (float(now[c]), float(speed[c])) for n, c in zip(self.upper, self._upper_cols, strict=True)}
+        return upper, now[self.scene.servo_cols]
+
+    def _step(self, t: float) -> None:
+        q, qd = self.scene.placo_state(self.data)
+        targets, servo = self._targets(t, q, qd)
+        tau = self.controller.torques(q, qd, targets)
+        self.recording.torques(tau, self.control.efforts)
+        self.data.ctrl[: len(tau)] = tau
+        self.data.ctrl[len(tau) :] = servo
+        mujoco.mj_step(self.scene.model, self.data)
+
+    def _targets(self, t: float, q: np.ndarray, qd: np.ndarray) -> tuple[Targets, np.ndarray]:
+        placo = self.control.placo
+        placo.state.q, placo.state.qd = q, qd
+        placo.update_kinematics()
+        upper, servo = self._upper_targets(t)
+        sample = self.walk.sample(t) if self.walk is not None else self.stand.sample(t)  # type: ignore[union-attr]
+        com = np.asarray(placo.com_world())
+        feet = {}
+        for side in SIDES:
+            other = "right" if side == "left" else "left"
+            actual = np.asarray(placo.get_T_world_frame(FOOT_FRAMES[side]))
+            wait_for = None if self.walk is not None else np.asarray(placo.get_T_world_frame(FOOT_FRAMES[other]))
+            refusals = len(self.gate.refused)
+            standing, descending = self.gate.decide(side, sample.standing[side], t, actual[2, 3], com, wait_for)
+            if len(self.gate.refused) > refusals and self.stand is not None:  # that foot stays down
+                self.stand.hold(side, t, com, np.asarray(placo.com_jacobian()) @ placo.state.qd)
+            pose = sample.feet[side] @ self.control.sole_in_foot(side)
+            velocity = np.asarray(sample.feet_velocity[side], dtype=float)
+            if descending:
+                pose = pose.copy()
+                pose[2, 3] = min(pose[2, 3], actual[2, 3]) - DESCEND_M
+                velocity = np.array([0.0, 0.0, -DESCEND_SPEED])
+            if standing:  # where it is, flat on the floor
+                pose = flat(np.asarray(placo.get_T_world_frame(SOLE_FRAMES[side])))
+            feet[side] = FootTarget(pose, velocity, standing)
+        walking = self.walk is not None
+        gains = self.robot.spec.execution.whole_body
+        targets = Targets(
+            com=sample.com,
+            com_velocity=sample.com_velocity,
+            com_acceleration=sample.com_acceleration,
+            trunk=sample.trunk,
+            feet=feet,
+            joints=upper,
+            posture=self._walk_posture if walking else sample.posture,  # type: ignore[union-attr]
+            posture_weight=gains.posture_weight if walking else gains.posture_weight_standing,
+        )
+        return targets, servo
+
+    def _record(self, t: float, q: np.ndarray, qd: np.ndarray) -> None:
+        placo = self.control.placo
+        placo.state.q, placo.state.qd = q, qd
+        placo.update_kinematics()
+        if self.walk is None and self.stand is not None:
+            sample = self.stand.sample(t)
+            wanted, legs = sample.com_wanted, np.array([sample.posture[j] for j in self.ref.leg_joints])
+        else:
+            wanted, legs = np.full(3, np.nan), np.full(len(self.ref.leg_joints), np.nan)
+        self.recording.tick(self.data, t, np.asarray(placo.com_world()), self.walk is not None, wanted, legs)
