@@ -24,6 +24,14 @@ def run(
     no_video: Annotated[
         bool, typer.Option("--no-video", help="With --sim: skip the simulation video.", metavar="")
     ] = False,
+    sim_base: Annotated[
+        str,
+        typer.Option(
+            "--sim-base",
+            help="With --sim: 'free' (on its own feet, whole-body controller) or 'welded' (kinematic playback).",
+            metavar="free|welded",
+        ),
+    ] = "free",
     robot_backend: BackendOpt = "dry-run",
     grx_server: Annotated[
         str, typer.Option(help="IP address of the robot's grx server (grx backend).", metavar="HOST")
@@ -37,11 +45,13 @@ def run(
     """Split a motion into walking commands and upper-body targets inside the safety envelope; write DIR/execute/."""
     from harmon.commands.progress import stage_progress
     from harmon.execute import execute_motion
+    from harmon.execute.simulate import SimConfig
     from harmon.execute.stage import EXECUTE_DIR, check_options
     from harmon.io.motion_file import load_robot_motion, resolve_motion_path
     from harmon.robots.registry import recall_robot
 
-    only_with(ctx, sim, "with --sim", "no_video")
+    only_with(ctx, sim, "with --sim", "no_video", "sim_base")
+    sim_config = SimConfig(base=sim_base)
     only_with(ctx, robot_backend == "grx", "with --robot-backend grx", "grx_server", "grx_namespace")
     check_options(robot_backend, rate)
     motion = load_robot_motion(motion_dir)
@@ -60,6 +70,7 @@ def run(
             backend_options=options,
             progress=progress,
             force=force,
+            sim_config=sim_config,
         )
     _print(result)
 
@@ -82,6 +93,8 @@ def _print(result: Any) -> None:
         f" exported violations {len(safety['exported_violations'])};"
         f" self-collision frames {rep['self_collisions']['frames_in_collision']}/{rep['self_collisions']['frames_checked']}"
     )
+    if "sim" in rep:
+        console.print(f"  simulation ({rep['sim']['base']} base): {escape(rep['sim']['outcome'])}")
     if "simulation" in rep:
         rms = rep["simulation"]["tracking_rms_deg"]
         console.print("  simulation tracking RMS (deg): " + ", ".join(f"{g} {v:.2f}" for g, v in rms.items()))

@@ -1,4 +1,6 @@
-"""Physics check in MuJoCo: the exported targets played on the simulated robot.
+"""Kinematic playback in MuJoCo (``--sim-base welded``): the exported targets played on the
+simulated robot with its root link held on the planned path. The default, ``--sim-base free``,
+puts the robot on its own feet instead (:mod:`harmon.execute.physics`).
 
 The model is :func:`harmon.robots.mujoco_model.build_mjspec` with, added here:
 
@@ -25,6 +27,8 @@ from pathlib import Path
 
 import numpy as np
 
+from harmon.errors import UnknownNameError
+from harmon.execute.physics.config import PhysicsConfig
 from harmon.execute.plan import ExecutionPlan
 from harmon.robots.model import RobotModel, load_robot
 from harmon.types import RobotMotion
@@ -57,8 +61,19 @@ GENERIC_ARMATURE = {
 REPORT_GROUPS = ("waist", "head", "left_arm", "right_arm", "left_hand", "right_hand", "legs")
 
 
+SIM_BASES = ("free", "welded")
+
+
 @dataclass(frozen=True)
 class SimConfig:
+    base: str = "free"
+    """``free``: the robot stands on its own feet under the whole-body controller
+    (:mod:`harmon.execute.physics`); ``welded``: kinematic playback, the root link welded to the
+    planned path and the joints PD-tracked (this module)."""
+
+    physics: PhysicsConfig = field(default_factory=PhysicsConfig)
+    """Options of the free-base simulation."""
+
     timestep: float = 0.002  # [s]
     kp: dict[str, float] = field(default_factory=dict)  # group -> [N m/rad], overriding the spec
     damping_ratio: float = 1.0  # [-] kd = 2 * ratio * sqrt(kp * (inertia + armature))
@@ -66,6 +81,10 @@ class SimConfig:
     weld_solref: tuple[float, float] = (0.01, 1.0)  # MuJoCo solref of the base weld
     video_fps: float = 30.0  # [Hz]
     video_size: int = 480  # [px]
+
+    def __post_init__(self) -> None:
+        if self.base not in SIM_BASES:
+            raise UnknownNameError("simulation base", self.base, SIM_BASES)
 
     def value(self, robot: RobotModel, joint: str, group: str, key: str) -> float:
         """kp or armature of ``joint`` (in ``group``): this config, the spec, the generic table."""

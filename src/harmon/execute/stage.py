@@ -1,8 +1,10 @@
 """``execute_motion``: the execution stage, from a robot motion to ``OUT/execute/``.
 
 Plan (one clock, walking commands, enveloped joint targets) -> self-collision check -> balance
-while standing -> optional MuJoCo simulation with a video -> exports -> stream to a robot backend
-(``dry-run`` by default, or ``grx``) -> ``report.json``. The folder ``OUT/execute`` appears whole or not at all.
+while standing -> optional MuJoCo simulation (the robot on its own feet under the whole-body
+controller, or kinematic playback with ``base="welded"``) with ``sim/motion.npz`` and a video ->
+exports -> stream to a robot backend (``dry-run`` by default, or ``grx``) -> ``report.json``.
+The folder ``OUT/execute`` appears whole or not at all.
 """
 
 from __future__ import annotations
@@ -19,10 +21,13 @@ from harmon.execute.adapters import ADAPTERS, RobotAdapter, make_adapter, stream
 from harmon.execute.balance import balance_report
 from harmon.execute.collisions import CollisionReport, check_self_collisions
 from harmon.execute.exporters import export_plan
+from harmon.execute.physics import PhysicsResult, simulate_physics
+from harmon.execute.physics.run import resample
 from harmon.execute.plan import ExecutionPlan, PlanConfig, plan_execution
-from harmon.execute.simulate import SimResult, simulate_plan
+from harmon.execute.simulate import SimConfig, SimResult, simulate_plan
 from harmon.io.atomic import atomic_output_dir
 from harmon.io.config import CONFIG_FILE, write_config
+from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
 from harmon.robots.model import RobotModel, load_robot
 from harmon.types import RobotMotion
@@ -32,6 +37,7 @@ log = logging.getLogger(__name__)
 EXECUTE_DIR = "execute"
 REPORT_FILE = "report.json"
 SIM_DIR = "sim"
+SIM_MOTION = "motion.npz"
 MIN_RATE, MAX_RATE = 1.0, 1000.0  # [Hz] control rates accepted
 
 Progress = Callable[[str, int, int], None]  # (stage, done, total)
@@ -42,7 +48,7 @@ class ExecuteResult:
     out_dir: Path  # OUT/execute
     plan: ExecutionPlan
     collisions: CollisionReport
-    simulation: SimResult | None
+    simulation: SimResult | PhysicsResult | None
     files: dict[str, Path]
     report: dict
 
@@ -92,6 +98,7 @@ def execute_motion(
     config: PlanConfig | None = None,
     progress: Progress | None = None,
     force: bool = False,
+    sim_config: SimConfig | None = None,
 ) -> ExecuteResult:
     """Run the execution stage on ``motion``; writes ``out_dir/execute/`` (see the module docstring).
 
@@ -99,7 +106,15 @@ def execute_motion(
     hardware; the dry-run backend paced also measures how late each tick was sent).
     """
     check_options(backend, rate)
-    settings = dict(rate=rate, sim=sim, backend=backend, video=video, backend_options=backend_options or {})
+    sim_config = sim_config or SimConfig()
+    settings = dict(
+        rate=rate,
+        sim=sim,
+        sim_base=sim_config.base,
+        backend=backend,
+        video=video,
+        backend_options=backend_options or {},
+    )
     config = replace(config or PlanConfig(), rate=float(rate))
     robot = load_robot(motion.robot)
     if backend == "grx":
@@ -117,7 +132,7 @@ def execute_motion(
         adapter.check_plan(plan)
         collisions = _checks(report, robot, executed, plan)
         step()
-        simulation = _simulate(report, plan, robot, tmp, video) if sim else None
+        simulation = _simulate(report, plan, robot, tmp, video, sim_config, motion.fps) if sim else None
         step()
         with report.stage("export"):
             files = export_plan(plan, robot, tmp)
@@ -174,11 +189,38 @@ def _checks(report: Report, robot: RobotModel, executed: RobotMotion, plan: Exec
     return collisions
 
 
-def _simulate(report: Report, plan: ExecutionPlan, robot: RobotModel, tmp: Path, video: bool) -> SimResult:
+def _simulate(
+    report: Report, plan: ExecutionPlan, robot: RobotModel, tmp: Path, video: bool, config: SimConfig, fps: float
+) -> SimResult | PhysicsResult:
+    """The simulation of ``config.base``; writes ``sim/`` (the motion at ``fps``, the video)."""
+    folder = tmp / SIM_DIR
     with report.stage("simulate"):
-        simulation = simulate_plan(plan, robot, out_dir=tmp / SIM_DIR, video=video)
-    report.set("simulation", simulation.summary())
-    return simulation
+        if config.base == "welded":
+            welded = simulate_plan(plan, robot, out_dir=folder, config=config, video=video)
+            report.set("simulation", welded.summary())
+            summary: dict = {"base": "welded", "outcome": "kinematic playback: the root link follows the planned path"}
+            result: SimResult | PhysicsResult = welded
+            motion = welded.motion
+        else:
+            physics = simulate_physics(plan, robot, config=config.physics)
+            motion, summary = physics.motion, dict(physics.report)
+            if video:
+                from harmon.render import render_motion
+
+                rendered = render_motion(motion, folder, fps=config.video_fps, size=config.video_size)
+                physics = replace(physics, video=rendered.video)
+            result = physics
+        folder.mkdir(parents=True, exist_ok=True)
+        save_robot_motion(replace(resample(motion, fps), text=plan_text(report)), folder / SIM_MOTION)
+    summary["motion"] = f"{SIM_DIR}/{SIM_MOTION}"
+    summary["video"] = f"{SIM_DIR}/{result.video.name}" if result.video else None
+    report.set("sim", summary)
+    return result
+
+
+def plan_text(report: Report) -> str:
+    """The source motion's text (kept in the simulated motion)."""
+    return str(report.sections.get("source_motion", {}).get("text", ""))
 
 
 def _stream(report: Report, adapter: RobotAdapter, plan: ExecutionPlan, paced: bool) -> None:
@@ -199,12 +241,14 @@ def _exports_summary(plan: ExecutionPlan, files: dict[str, Path]) -> dict:
 
 
 def _written(
-    final: Path, files: dict[str, Path], adapter: RobotAdapter, simulation: SimResult | None
+    final: Path, files: dict[str, Path], adapter: RobotAdapter, simulation: SimResult | PhysicsResult | None
 ) -> dict[str, Path]:
     """Where the files will be once the temporary folder became ``final``."""
     written = {k: final / p.name for k, p in files.items()}
     written["report"] = final / REPORT_FILE
     written["config"] = final / CONFIG_FILE
+    if simulation is not None:
+        written["sim_motion"] = final / SIM_DIR / SIM_MOTION
     if adapter.log_file:
         written[f"{adapter.name.replace('-', '_')}_log"] = final / adapter.log_file
     if simulation is not None and simulation.video is not None:

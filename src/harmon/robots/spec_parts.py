@@ -203,7 +203,7 @@ class WholeBody(_Part):
     """
 
     com_kp: PositiveFloat = 100.0  # [1/s^2] centre of mass
-    com_weight: PositiveFloat = 10.0
+    com_weight: PositiveFloat = 100.0
     trunk_kp: PositiveFloat = 100.0  # [1/s^2] root link orientation
     trunk_weight: PositiveFloat = 1.0
     swing_kp: PositiveFloat = 400.0  # [1/s^2] a foot off the floor
@@ -215,6 +215,7 @@ class WholeBody(_Part):
     posture_weight: PositiveFloat = 1e-3  # while walking
     posture_weight_standing: PositiveFloat = 0.05  # standing: the motion's own leg joints
     friction: PositiveFloat = 0.8  # [-] friction coefficient the controller counts on
+    tangential_weight: Annotated[float, Field(ge=0.0)] = 1e-5  # [1/N^2] cost of sideways contact forces
     support_margin: Annotated[float, Field(gt=0.0, le=1.0)] = 0.8  # [-] share of the sole the ZMP may use
 
 

@@ -5,8 +5,8 @@ through placo's walking pattern generator (``harmon execute --sim``, the default
 Entry point: :func:`simulate_physics`.
 """
 
-from harmon.execute.physics.config import PhysicsConfig
+from harmon.execute.physics.config import PhysicsConfig, Push
 from harmon.execute.physics.legs import UnsupportedRobotError
 from harmon.execute.physics.run import PhysicsResult, simulate_physics
 
-__all__ = ["PhysicsConfig", "PhysicsResult", "UnsupportedRobotError", "simulate_physics"]
+__all__ = ["PhysicsConfig", "PhysicsResult", "Push", "UnsupportedRobotError", "simulate_physics"]

@@ -12,6 +12,19 @@ from harmon.errors import InputError
 
 
 @dataclass(frozen=True)
+class Push:
+    """An external force on the root link, to test balance: ``force`` [N] (world x, y, z) from
+    ``start_s`` for ``duration_s`` [s] of execution time."""
+
+    start_s: float
+    duration_s: float
+    force: tuple[float, float, float]
+
+    def active(self, t: float) -> bool:
+        return self.start_s <= t < self.start_s + self.duration_s
+
+
+@dataclass(frozen=True)
 class PhysicsConfig:
     """How ``harmon execute --sim`` runs the robot on its own feet."""
 
@@ -58,6 +71,9 @@ class PhysicsConfig:
 
     departure_legs_deg: float = 10.0
     """[deg] likewise for the RMS gap between the simulated and the motion's leg joints."""
+
+    pushes: tuple[Push, ...] = ()
+    """External forces on the root link during the run (balance tests); none by default."""
 
     def __post_init__(self) -> None:
         if not 1e-4 <= self.timestep <= 0.01:

@@ -4,7 +4,8 @@ Each control step solves one QP for the joint accelerations and the contact wren
 ``tau = M qdd + h - J_c^T f`` go to the motors. Constraints (hard): the floating base is unactuated,
 each standing foot keeps a zero acceleration and pushes on the floor through a unilateral planar
 contact (its centre of pressure inside the contact rectangle, the force inside the friction
-pyramid), the torques stay inside the URDF efforts, the joints brake before their limits. Tasks
+pyramid), the torques stay inside the URDF efforts, the joint speeds inside the URDF velocity
+limits, the joints brake before their position limits. Tasks
 (soft, weighted; gains from the spec's ``[execution.whole_body]``):
 
 - the centre of mass follows its reference (position, velocity, feed-forward acceleration);
@@ -15,8 +16,8 @@ pyramid), the torques stay inside the URDF efforts, the joints brake before thei
 - the legs are drawn toward a posture (weakly while walking; standing, the motion's own legs).
 
 Where the QP has no solution (a joint already past its braking curve), it is solved again without
-the joint-limit braking, then without the torque limits (the torques are then clipped); each
-fallback is counted in :attr:`WholeBodyController.fallbacks`.
+the joint-limit braking, then without any limit (the torques are then clipped); each fallback is
+counted in :attr:`WholeBodyController.fallbacks`.
 """
 
 from __future__ import annotations
@@ -30,6 +31,7 @@ from harmon.execute.physics.config import PhysicsConfig
 from harmon.execute.physics.control_model import SOLE_FRAMES, TRUNK_FRAME, ControlModel
 from harmon.robots.spec_parts import WholeBody
 
+LIMIT_MARGIN = 1e-3  # [rad] a joint within this of its limit is seen on it
 MOMENT_WEIGHT = 1e-3  # contact moments cost a little: the centre of pressure prefers the middle
 
 
@@ -70,6 +72,7 @@ class WholeBodyController:
         solver.mask_fbase(False)
         solver.enable_torque_limits(True)
         solver.enable_joint_limits(True)
+        solver.enable_velocity_limits(True)
         for joint in self.control.joints:
             solver.set_qdd_safe(joint, self.config.qdd_safe)
         g = self.gains
@@ -90,6 +93,7 @@ class WholeBodyController:
             contact.length, contact.width = rect.length, rect.width
             contact.mu = g.friction
             contact.weight_moments = MOMENT_WEIGHT
+            contact.weight_tangentials = g.tangential_weight  # the feet do not squeeze the floor
             self._feet[side], self._contacts[side] = task, contact
             self._set_standing(side, True)
         self._upper = solver.add_joints_task()
@@ -101,6 +105,9 @@ class WholeBodyController:
         self._posture_weight = g.posture_weight
         self.solver = solver
         self._last = np.zeros(len(self.control.joints))
+        model = robot.model
+        margin = LIMIT_MARGIN
+        self._limits = (model.lowerPositionLimit[7:] + margin, model.upperPositionLimit[7:] - margin)
 
     def _set_standing(self, side: str, standing: bool) -> None:
         """A standing foot: hard, no feedback (zero acceleration); a swinging one: soft tracking."""
@@ -124,7 +131,7 @@ class WholeBodyController:
     def torques(self, q: np.ndarray, qd: np.ndarray, targets: Targets) -> np.ndarray:
         """(A,) [N m] motor torques for the state ``(q, qd)`` (placo layout) and ``targets``."""
         robot = self.control.placo
-        robot.state.q, robot.state.qd = q, qd
+        robot.state.q, robot.state.qd = self._inside_limits(q, qd)
         robot.update_kinematics()
         self._com.target_world = targets.com
         self._com.dtarget_world = targets.com_velocity
@@ -144,6 +151,20 @@ class WholeBodyController:
         self._last = self._solve()
         return self._last
 
+    def _inside_limits(self, q: np.ndarray, qd: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+        """A joint resting on its stop (MuJoCo lets it press a hair past) is seen at the limit, not
+        moving further: placo's braking would otherwise demand a push back it may not have torque for."""
+        lower, upper = self._limits
+        joints = q[7:]
+        over, under = joints > upper, joints < lower
+        if not (over.any() or under.any()):
+            return q, qd
+        q, qd = q.copy(), qd.copy()
+        q[7:] = np.clip(joints, lower, upper)
+        speed = qd[6:]
+        speed[(over & (speed > 0)) | (under & (speed < 0))] = 0.0
+        return q, qd
+
     def _solve(self) -> np.ndarray:
         solver, efforts = self.solver, self.control.efforts
         result = solver.solve(False)
@@ -157,9 +178,11 @@ class WholeBodyController:
             return result.tau[6:]
         solver.enable_torque_limits(False)
         solver.enable_joint_limits(False)
+        solver.enable_velocity_limits(False)
         result = solver.solve(False)
         solver.enable_torque_limits(True)
         solver.enable_joint_limits(True)
+        solver.enable_velocity_limits(True)
         if result.success:
             self.fallbacks["no_torque_limits"] += 1
             return np.clip(result.tau[6:], -efforts, efforts)

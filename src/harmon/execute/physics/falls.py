@@ -42,12 +42,10 @@ class FallDetector:
         if tilt > self.max_tilt:
             return Fall(t, "torso tilt", f"torso tilted {np.rad2deg(tilt):.0f} deg")
         model, floor = self.scene.model, self.scene.floor_geom
-        for contact in data.contact[: data.ncon]:
-            if floor not in (contact.geom1, contact.geom2):
-                continue
-            other = contact.geom2 if contact.geom1 == floor else contact.geom1
-            body = int(model.geom_bodyid[other])
-            if body not in self.scene.foot_bodies:
-                name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, body)
+        pairs = data.contact.geom[: data.ncon]  # (C, 2)
+        other = np.where(pairs[:, 0] == floor, pairs[:, 1], pairs[:, 0])[(pairs == floor).any(axis=1)]
+        for body in model.geom_bodyid[other]:
+            if int(body) not in self.scene.foot_bodies:
+                name = mujoco.mj_id2name(model, mujoco.mjtObj.mjOBJ_BODY, int(body))
                 return Fall(t, "body on the floor", f"{name} touched the floor")
         return None

@@ -45,15 +45,10 @@ class Recording:
 
     def _touching(self, data: mujoco.MjData) -> np.ndarray:
         model, floor = self.scene.model, self.scene.floor_geom
-        out = np.zeros(2, dtype=bool)
-        for contact in data.contact[: data.ncon]:
-            if floor in (contact.geom1, contact.geom2):
-                other = contact.geom2 if contact.geom1 == floor else contact.geom1
-                body = int(model.geom_bodyid[other])
-                for side, foot in enumerate(self.foot_bodies):
-                    if body == foot:
-                        out[side] = True
-        return out
+        pairs = data.contact.geom[: data.ncon]  # (C, 2)
+        other = np.where(pairs[:, 0] == floor, pairs[:, 1], pairs[:, 0])[(pairs == floor).any(axis=1)]
+        bodies = model.geom_bodyid[other]
+        return np.array([np.any(bodies == foot) for foot in self.foot_bodies])
 
     def arrays(self) -> dict[str, np.ndarray]:
         return {

@@ -11,7 +11,8 @@
   motion in flight (a jump the controller keeps on the floor);
 - ``foot_slip_cm``: the largest horizontal drift of a foot during one uninterrupted floor contact;
 - ``torque_ratio_max``: per group, the largest motor torque over its URDF effort;
-- ``real_time_factor``: simulated seconds per wall-clock second.
+- ``real_time_factor``: simulated seconds per wall-clock second; ``cpu_real_time_factor`` per CPU
+  second of the process (the speed on one free core, whatever else the machine runs).
 """
 
 from __future__ import annotations
@@ -36,6 +37,7 @@ class RunFacts:
 
     fall: Fall | None
     wall_s: float
+    cpu_s: float  # CPU seconds of this process (what one core gave the run, whatever else runs)
     steps: int  # footsteps taken by all walks
     walks: int
     liftoff_delays: tuple[float, ...]  # [s]
@@ -79,10 +81,15 @@ def physics_report(
         "departure": _departure(arrays, standing, facts, config, n),
         "foot_slip_cm": round(_foot_slip(arrays), 2),
         "torque_ratio_max": _torque_groups(robot, facts.controlled, torque_ratio),
-        "real_time_factor": round(float(times[-1]) / facts.wall_s, 3) if facts.wall_s > 0 and len(times) else None,
+        "real_time_factor": _ratio(float(times[-1]) if len(times) else 0.0, facts.wall_s),
+        "cpu_real_time_factor": _ratio(float(times[-1]) if len(times) else 0.0, facts.cpu_s),
     }
     report["outcome"] = outcome_line(report, config)
     return report
+
+
+def _ratio(simulated: float, seconds: float) -> float | None:
+    return round(simulated / seconds, 3) if seconds > 0 and simulated > 0 else None
 
 
 def _path(arrays: dict[str, np.ndarray], plan: ExecutionPlan) -> dict[str, float]:

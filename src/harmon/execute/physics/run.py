@@ -42,11 +42,12 @@ def simulate_physics(
     """Run ``plan`` on ``robot`` in MuJoCo with a free base under the whole-body controller."""
     config = config or PhysicsConfig()
     sim = PhysicsSimulation(plan, robot, config, control)
-    recording, fall, wall = sim.run()
+    recording, fall, wall, cpu = sim.run()
     arrays = recording.arrays()
     facts = RunFacts(
         fall=fall,
         wall_s=wall,
+        cpu_s=cpu,
         steps=sum(w.steps for w in sim.walk_plans),
         walks=len(sim.walk_plans),
         liftoff_delays=tuple(sim.gate.liftoff_delays),

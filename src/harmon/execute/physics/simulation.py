@@ -31,7 +31,7 @@ from harmon.execute.physics.single_support import Load, one_foot_stance
 from harmon.execute.physics.standing import StandingPlan, anchor_between, planar
 from harmon.execute.physics.walking import WalkPlan
 from harmon.execute.plan import ExecutionPlan
-from harmon.geometry import matrix_heading, quat_heading, rot_z
+from harmon.geometry import quat_heading
 from harmon.robots.model import RobotModel
 from harmon.robots.soles import lowest_point
 
@@ -41,7 +41,9 @@ log = logging.getLogger(__name__)
 def flat(frame: np.ndarray) -> np.ndarray:
     """(4, 4) ``frame`` with its heading kept and its roll and pitch removed."""
     out = frame.copy()
-    out[:3, :3] = rot_z(float(matrix_heading(frame[:3, :3])))
+    heading = np.arctan2(frame[1, 0], frame[0, 0])
+    c, s = np.cos(heading), np.sin(heading)
+    out[:3, :3] = ((c, -s, 0.0), (s, c, 0.0), (0.0, 0.0, 1.0))
     return out
 
 
@@ -73,6 +75,8 @@ class PhysicsSimulation:
         self.walk_plans: list[WalkPlan] = []
         self._walk_posture: dict[str, float] = {}
         self._stance_loads: dict[str, Load] = {}
+        self._sole_in_foot = {side: self.control.sole_in_foot(side) for side in SIDES}
+        self._root_body = mujoco.mj_name2id(self.scene.model, mujoco.mjtObj.mjOBJ_BODY, robot.spec.root_frame)
         self._place_start()
         bodies = tuple(
             mujoco.mj_name2id(self.scene.model, mujoco.mjtObj.mjOBJ_BODY, leg.foot) for leg in self.control.legs
@@ -97,10 +101,10 @@ class PhysicsSimulation:
         data.qvel[:] = 0.0
         mujoco.mj_forward(scene.model, data)
 
-    def run(self) -> tuple[Recording, Fall | None, float]:
-        """Play the plan: (recording, the fall if any, wall-clock seconds)."""
+    def run(self) -> tuple[Recording, Fall | None, float, float]:
+        """Play the plan: (recording, the fall if any, wall-clock seconds, CPU seconds of this process)."""
         substeps = max(int(round(1.0 / (self.rate * self.config.timestep))), 1)
-        wall, fall, k = time.perf_counter(), None, 0
+        wall, cpu, fall, k = time.perf_counter(), time.process_time(), None, 0
         while True:
             t = k / self.rate
             self._supervise(t)
@@ -112,7 +116,7 @@ class PhysicsSimulation:
             for s in range(substeps):
                 self._step(t + s * self.config.timestep)
             k += 1
-        return self.recording, fall, time.perf_counter() - wall
+        return self.recording, fall, time.perf_counter() - wall, time.process_time() - cpu
 
     def _done(self, t: float, fall: Fall | None) -> bool:
         if fall is not None:
@@ -200,6 +204,9 @@ class PhysicsSimulation:
         self.recording.torques(tau, self.control.efforts)
         self.data.ctrl[: len(tau)] = tau
         self.data.ctrl[len(tau) :] = servo
+        self.data.xfrc_applied[self._root_body, :3] = sum(
+            (np.asarray(p.force, dtype=float) for p in self.config.pushes if p.active(t)), np.zeros(3)
+        )
         mujoco.mj_step(self.scene.model, self.data)
 
     def _targets(self, t: float, q: np.ndarray, qd: np.ndarray) -> tuple[Targets, np.ndarray]:
@@ -218,7 +225,7 @@ class PhysicsSimulation:
             standing, descending = self.gate.decide(side, sample.standing[side], t, actual[2, 3], com, wait_for)
             if len(self.gate.refused) > refusals and self.stand is not None:  # that foot stays down
                 self.stand.hold(side, t, com, np.asarray(placo.com_jacobian()) @ placo.state.qd)
-            pose = sample.feet[side] @ self.control.sole_in_foot(side)
+            pose = sample.feet[side] @ self._sole_in_foot[side]
             velocity = np.asarray(sample.feet_velocity[side], dtype=float)
             if descending:
                 pose = pose.copy()
