@@ -87,3 +87,36 @@ def wave(side: str = "right", seconds: float = 3.0, fps: float = 30.0, frequency
     q[:, robot.index(f"{side}_shoulder_pitch_joint")] = -0.4 * up
     q[:, robot.index(f"{side}_elbow_pitch_joint")] = -(1.0 + 0.5 * np.sin(2 * np.pi * frequency * t)) * up
     return make_motion(q, fps=fps)
+
+
+def forward_lean(degrees: float = 30.0, seconds: float = 2.0, fps: float = 30.0) -> RobotMotion:
+    """The whole body leaning forward by ``degrees`` about the ankles, legs straight, soles flat."""
+    robot = load_robot("gr1t1")
+    n = int(seconds * fps)
+    lean = np.deg2rad(degrees)
+    q = np.zeros((n, len(robot.joint_names)))
+    for side in ("left", "right"):  # the ankles bend back so that the soles stay flat
+        q[:, robot.index(f"{side}_ankle_pitch_joint")] = -lean
+    q = robot.clip(q)
+    quat = np.tile([np.cos(lean / 2), 0.0, np.sin(lean / 2), 0.0], (n, 1))
+    probe = robot.make_motion(fps, q, np.zeros((n, 3)), quat)
+    feet, _ = robot.motion_frames(probe, list(robot.spec.foot_frames))
+    root = np.column_stack([np.zeros((n, 2)), robot.spec.sole_offset - feet[:, :, 2].min(axis=1)])
+    return robot.make_motion(fps, q, root, quat, text="lean forward")
+
+
+def one_leg(seconds: float = 5.0, fps: float = 30.0, robot: str = "gr1t1") -> RobotMotion:
+    """Standing on the right foot from 1.6 s to 3.4 s, the left knee raised; the pelvis stays centred
+    (as generated one-leg stands do: their centre of mass off the standing sole)."""
+    model = load_robot(robot)
+    t = np.arange(int(seconds * fps)) / fps
+    q = standing_joints(len(t))
+    lift = smoothstep(t, 1.0, 1.6) - smoothstep(t, 3.4, 4.0)
+    for joint, amount in (
+        ("left_hip_pitch_joint", -0.5),
+        ("left_knee_pitch_joint", 1.0),
+        ("left_ankle_pitch_joint", -0.5),
+    ):
+        q[:, model.index(joint)] += amount * lift
+    motion = make_motion(q, fps=fps)
+    return RobotMotion(model.spec.name, fps, motion.joint_names, motion.joint_pos, motion.root_pos, motion.root_quat)

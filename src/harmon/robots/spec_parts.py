@@ -180,19 +180,38 @@ class JointSettings(_Part):
 class Walking(_Part):
     """What the walking pattern generator of ``harmon execute --sim`` may ask of the robot.
 
-    Steps are measured from the support foot to the new foot, in the support foot's frame.
+    Steps are measured from the support foot to the new foot, in the support foot's frame. Lengths
+    left unset scale with the leg length ``L`` (hip roll joint to sole, standing straight; 0.90 m
+    on the GR1, 0.69 m on the G1): see :data:`WALKING_PER_LEG` and :meth:`for_leg`.
     """
 
-    step_length: PositiveFloat = 0.25  # [m] longest step forward
-    step_back: PositiveFloat = 0.12  # [m] longest step backward
-    step_width: PositiveFloat = 0.10  # [m] widest sideways step beyond the feet spacing
+    step_length: PositiveFloat | None = None  # [m] longest step forward (0.27 L)
+    step_back: PositiveFloat | None = None  # [m] longest step backward (0.13 L)
+    step_width: PositiveFloat | None = None  # [m] widest sideways step beyond the feet spacing (0.11 L)
     step_yaw: PositiveFloat = 0.35  # [rad] largest turn of one step
-    step_height: PositiveFloat = 0.06  # [m] swing foot apex above the floor
+    step_height: PositiveFloat | None = None  # [m] swing foot apex above the floor (0.055 L)
     single_support_s: PositiveFloat = 0.40  # [s] one foot on the floor
     double_support_s: Annotated[float, Field(ge=0.0)] = 0.10  # [s] both feet down between steps
     start_s: PositiveFloat = 0.8  # [s] double support before the first and after the last step
     feet_spacing: PositiveFloat | None = None  # [m] sole centre to sole centre; None: as the robot stands
-    com_drop: Annotated[float, Field(ge=0.0)] = 0.03  # [m] centre of mass lowered below standing to walk
+    knee_bend: PositiveFloat = 0.7  # [rad] knees of the walking height: the CoM of the robot with its
+    # knees bent this much (hips and ankles half of it the other way) is the pendulum's height
+
+    def for_leg(self, length: float) -> Walking:
+        """These limits with every unset length filled in for a leg of ``length`` [m]."""
+        filled = {k: share * length for k, share in WALKING_PER_LEG.items() if getattr(self, k) is None}
+        return self.model_copy(update=filled)
+
+    def length(self, key: str) -> float:
+        """[m] a length of :meth:`for_leg`'s result (never None there)."""
+        value = getattr(self, key)
+        if value is None:
+            raise ValueError(f"walking.{key} is unset; use Walking.for_leg first")
+        return float(value)
+
+
+# unset walking lengths as shares of the leg length
+WALKING_PER_LEG = {"step_length": 0.27, "step_back": 0.13, "step_width": 0.11, "step_height": 0.055}
 
 
 class WholeBody(_Part):

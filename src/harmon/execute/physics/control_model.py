@@ -26,10 +26,12 @@ from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
+import pinocchio as pin
 
-from harmon.execute.physics.legs import Leg, legs_of
+from harmon.execute.physics.legs import Leg, joint_axis, legs_of
 from harmon.execute.physics.support import FootSupport, foot_support
 from harmon.robots.model import RobotModel
+from harmon.robots.spec_parts import Walking
 
 log = logging.getLogger(__name__)
 
@@ -48,6 +50,10 @@ class ControlModel:
     legs: tuple[Leg, Leg]
     supports: dict[str, FootSupport]  # side -> support of that foot
     mass: float  # [kg]
+    leg_length: float  # [m] hip roll joint to sole, standing straight
+    walking: Walking  # the spec's walking limits, unset lengths filled for ``leg_length``
+    walk_height: float  # [m] centre of mass above the soles with the knees at ``walking.knee_bend``
+    walk_posture: dict[str, float]  # leg joint -> [rad] the legs of ``walk_height``
 
     def sole_in_foot(self, side: str) -> np.ndarray:
         """(4, 4) the sole frame (contact centre) in the foot frame (ZMP region centre)."""
@@ -82,8 +88,57 @@ def build_control_model(robot: RobotModel) -> ControlModel:
         wrapper.set_rotor_inertia(joint, _armature(robot, joint))
         wrapper.set_gear_ratio(joint, 1.0)
     efforts = np.array([wrapper.model.effortLimit[wrapper.get_joint_v_offset(j)] for j in joints])
-    log.debug("control model: %d joints, %.1f kg", len(joints), mass)
-    return ControlModel(wrapper, joints, efforts, legs, supports, mass)
+    length = leg_length(robot, legs[0], supports[legs[0].side])
+    log.debug("control model: %d joints, %.1f kg, legs %.2f m", len(joints), mass, length)
+    walking = robot.spec.execution.walking.for_leg(length)
+    height = bent_com_height(robot, legs, supports, walking.knee_bend)
+    posture = bent_legs(robot, legs, walking.knee_bend)
+    return ControlModel(wrapper, joints, efforts, legs, supports, mass, length, walking, height, posture)
+
+
+def bent_legs(robot: RobotModel, legs: tuple[Leg, Leg], knee: float) -> dict[str, float]:
+    """Leg joint -> [rad]: each leg's pitch joints at -knee/2, knee, -knee/2 (hip, knee, ankle: its
+    three pitch joints in order, the knee bending the way its range allows), the others at zero."""
+    out = {j: 0.0 for leg in legs for j in leg.joints}
+    for leg in legs:
+        pitch = [j for j in leg.joints if _pitches(robot, j)][:3]
+        if len(pitch) == 3:
+            i = robot.index(pitch[1])
+            sign = 1.0 if robot.upper[i] >= -robot.lower[i] else -1.0
+            out.update(zip(pitch, (-0.5 * sign * knee, sign * knee, -0.5 * sign * knee), strict=True))
+    return out
+
+
+def bent_com_height(robot: RobotModel, legs: tuple[Leg, Leg], supports: dict[str, FootSupport], knee: float) -> float:
+    """[m] centre of mass above the lower sole with the legs :func:`bent_legs`, the rest at zero."""
+    model, data = robot.model, robot.data
+    q = pin.neutral(model)
+    for joint, value in bent_legs(robot, legs, knee).items():
+        q[model.joints[model.getJointId(joint)].idx_q] = value
+    com = pin.centerOfMass(model, data, q)
+    pin.updateFramePlacements(model, data)
+    soles = [data.oMf[robot.frame_id(leg.foot)].act(np.array([0.0, 0.0, supports[leg.side].sole_z]))[2] for leg in legs]
+    return float(com[2] - min(soles))
+
+
+def _pitches(robot: RobotModel, joint: str) -> bool:
+    """Whether ``joint`` turns about the robot's lateral (y) axis at the neutral pose."""
+    model, data = robot.model, robot.data
+    pin.forwardKinematics(model, data, pin.neutral(model))
+    jid = model.getJointId(joint)
+    axis = data.oMi[jid].rotation @ joint_axis(model, jid)
+    return abs(axis[1]) > 0.9
+
+
+def leg_length(robot: RobotModel, leg: Leg, support: FootSupport) -> float:
+    """[m] height of the leg's first joint above its sole, every joint at zero."""
+    model, data = robot.model, robot.data
+    pin.forwardKinematics(model, data, pin.neutral(model))
+    pin.updateFramePlacements(model, data)
+    hip = data.oMi[model.getJointId(leg.joints[0])].translation
+    foot = data.oMf[robot.frame_id(leg.foot)]
+    sole = foot.act(np.array([0.0, 0.0, support.sole_z]))
+    return float(hip[2] - sole[2])
 
 
 def _armature(robot: RobotModel, joint: str) -> float:

@@ -52,10 +52,11 @@ def _wrap(angle: float) -> float:
 
 
 def clip_step(step: np.ndarray, side: str, spacing: float, limits: Walking) -> np.ndarray:
-    """``step`` (x, y, yaw) of foot ``side`` in the other foot's frame, clipped to the limits."""
+    """``step`` (x, y, yaw) of foot ``side`` in the other foot's frame, clipped to the limits
+    (:meth:`Walking.for_leg` filled)."""
     sign = 1.0 if side == "left" else -1.0
-    x = float(np.clip(step[0], -limits.step_back, limits.step_length))
-    lateral = float(np.clip(sign * step[1], spacing - CROSS_MARGIN, spacing + limits.step_width))
+    x = float(np.clip(step[0], -limits.length("step_back"), limits.length("step_length")))
+    lateral = float(np.clip(sign * step[1], spacing - CROSS_MARGIN, spacing + limits.length("step_width")))
     yaw = float(np.clip(step[2], -limits.step_yaw, limits.step_yaw))
     return np.array([x, sign * lateral, yaw])
 

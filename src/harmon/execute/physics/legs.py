@@ -76,7 +76,7 @@ def _ankles(robot: RobotModel, foot: str, joints: list[str]) -> tuple[Ankle, ...
     for name in joints:
         jid = model.getJointId(name)
         placement = foot_pose.inverse() * data.oMi[jid]  # joint frame in the foot frame
-        axis = placement.rotation @ _axis(model, jid)
+        axis = placement.rotation @ joint_axis(model, jid)
         kind = "roll" if abs(axis[0]) > 0.9 else "pitch" if abs(axis[1]) > 0.9 else None
         if kind is not None:
             effort = float(model.effortLimit[model.joints[jid].idx_v])
@@ -84,7 +84,7 @@ def _ankles(robot: RobotModel, foot: str, joints: list[str]) -> tuple[Ankle, ...
     return tuple(out)
 
 
-def _axis(model: pin.Model, jid: int) -> np.ndarray:
+def joint_axis(model: pin.Model, jid: int) -> np.ndarray:
     """(3,) unit axis of a revolute joint in its own frame."""
     joint = model.joints[jid]
     short = joint.shortname()

@@ -151,13 +151,12 @@ class PhysicsSimulation:
             return poses[i] if len(poses) == 1 else (1 - a) * poses[i] + a * poses[i + 1]
 
         feet = {side: planar(np.asarray(placo.get_T_world_frame(FOOT_FRAMES[side]))) for side in SIDES}
-        limits = self.robot.spec.execution.walking
+        limits = self.control.walking
         spacing = limits.feet_spacing or abs(relative(feet["right"], feet["left"])[1])
         steps = plan_footsteps(path, duration, feet, pelvis, limits, spacing, self.config.max_extra_steps)
         self.walk = WalkPlan(self.control, limits, steps, t, np.asarray(placo.com_world()))
         self.walk_plans.append(self.walk)
-        legs = [j for leg in self.control.legs for j in leg.joints]
-        self._walk_posture = {j: float(placo.get_joint(j)) for j in legs}
+        self._walk_posture = dict(self.control.walk_posture)
         self.stand = None
         log.debug("walk at %.2f s: %d steps until %.2f s", t, self.walk.steps, self.walk.end)
 

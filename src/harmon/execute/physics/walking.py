@@ -13,8 +13,8 @@ Two things placo's plan leaves to the controller, handled in :meth:`WalkPlan.sam
 - the ZMP of the plan leaves the old support foot at the first pendulum sample after lift-off, not
   at the lift-off itself; a foot therefore stays down until the planned ZMP is inside the other
   foot's region (at most one pendulum step, 0.04 s);
-- the CoM height: lowered by ``com_drop`` during the first double support and raised back during the
-  last one.
+- the CoM height: lowered to the walking height (the robot's CoM with its knees at the spec's
+  ``walking.knee_bend``) during the first double support and raised back during the last one.
 """
 
 from __future__ import annotations
@@ -58,14 +58,14 @@ class WalkPlan:
 
         self.control, self.limits, self.start = control, limits, start
         self.com_stand = float(com[2])
-        self.com_walk = self.com_stand - limits.com_drop
+        self.com_walk = min(self.com_stand, control.walk_height)
         params = placo.HumanoidParameters()
         params.single_support_duration = limits.single_support_s
         params.single_support_timesteps = PENDULUM_STEPS
         params.double_support_ratio = limits.double_support_s / limits.single_support_s
         params.startend_double_support_ratio = limits.start_s / limits.single_support_s
         params.walk_com_height = self.com_walk
-        params.walk_foot_height = limits.step_height
+        params.walk_foot_height = limits.length("step_height")
         params.walk_trunk_pitch = 0.0
         params.walk_foot_rise_ratio = 0.2
         zmp = control.supports["left"].zmp

@@ -1,0 +1,103 @@
+"""The robot on its own feet in MuJoCo under the whole-body controller: standing, pushed, asked the
+impossible, standing on one leg, walking; and what ``execute --sim`` writes."""
+
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from harmon.cli import main
+from harmon.evaluate.contract import check_contract
+from harmon.execute import execute_motion
+from harmon.execute.physics import PhysicsConfig, Push, simulate_physics
+from harmon.execute.plan import plan_execution
+from harmon.io.motion_file import load_robot_motion, save_robot_motion
+from harmon.robots import load_robot
+from harmon.types import RobotMotion
+from tests.robot_motions import forward_lean, make_motion, one_leg, standing_joints, straight_walk, wave
+
+GR1 = load_robot("gr1t1")
+WEIGHT = 53.71 * 9.81  # [N]
+
+
+def _standing(seconds: float) -> RobotMotion:
+    return make_motion(standing_joints(int(30 * seconds)))
+
+
+def test_standing_still_10_s_stays_up_with_the_pelvis_within_1_cm():
+    plan = plan_execution(_standing(10.0), GR1)
+    result = simulate_physics(plan, GR1)
+    report = result.report
+    assert report["outcome"] == "stood" and not report["fell"]
+    drift = np.linalg.norm(result.motion.root_pos - plan.root_pos[: result.motion.num_frames], axis=1)
+    assert drift.max() < 0.01  # [m]
+    assert report["duration_s"] == pytest.approx(10.0, abs=0.05) and report["foot_slip_cm"] < 1.0
+
+
+def test_a_two_second_sideways_push_of_a_tenth_of_the_weight_is_survived():
+    push = Push(start_s=0.5, duration_s=2.0, force=(0.0, 0.1 * WEIGHT, 0.0))
+    result = simulate_physics(plan_execution(_standing(3.5), GR1), GR1, config=PhysicsConfig(pushes=(push,)))
+    assert not result.report["fell"], result.report["outcome"]
+    sway = result.motion.root_pos[:, 1]
+    assert 0.003 < sway.max() < 0.08  # [m] it gave way a little, toward the push
+
+
+def test_a_statically_impossible_lean_is_a_fall_or_a_departure_never_stood():
+    report = simulate_physics(plan_execution(forward_lean(30.0, seconds=2.0), GR1), GR1).report
+    assert report["outcome"] != "stood"
+    assert report["fell"] or report["outcome"].startswith("departed from the motion")
+
+
+def test_a_one_leg_stand_the_gr1t1_hip_cannot_hold_keeps_the_foot_down_and_says_why():
+    report = simulate_physics(plan_execution(one_leg(seconds=4.5), GR1), GR1).report
+    assert not report["fell"]
+    refused = report["departure"]["liftoffs_refused"]
+    assert refused and refused[0]["joint"] == "right_hip_roll_joint" and refused[0]["ratio"] > 1.0
+    assert "kept the left foot down" in report["outcome"]
+
+
+@pytest.mark.slow
+def test_the_gr1t2_stands_on_one_leg_with_its_centre_of_mass_moved_over_the_standing_sole():
+    robot = load_robot("gr1t2")
+    result = simulate_physics(plan_execution(one_leg(robot="gr1t2"), robot), robot)
+    assert not result.report["fell"], result.report["outcome"]
+    assert result.report["departure"]["com_max_cm"] > 8  # the motion kept its pelvis centred; the robot could not
+    left = result.motion.root_pos  # the left foot really left the floor
+    feet, _ = robot.motion_frames(result.motion, list(robot.spec.foot_frames))
+    assert feet[:, 0, 2].max() - feet[0, 0, 2] > 0.1 and left.shape[0] > 100
+
+
+@pytest.mark.slow
+def test_the_gr1t2_walks_two_metres_from_the_locomotion_commands_within_20_cm():
+    source = straight_walk(0.4, seconds=5.0)
+    robot = load_robot("gr1t2")
+    motion = RobotMotion("gr1t2", source.fps, source.joint_names, source.joint_pos, source.root_pos, source.root_quat)
+    report = simulate_physics(plan_execution(motion, robot), robot).report
+    assert not report["fell"] and report["steps"] >= 6
+    assert report["walked_m"] > 1.5 and report["path_error_cm"]["final"] < 20
+
+
+def test_execute_sim_writes_a_simulated_motion_that_meets_the_output_contract(tmp_path):
+    result = execute_motion(wave(seconds=2.0), tmp_path, sim=True, video=False)
+    report = json.loads(result.files["report"].read_text())
+    sim = report["sim"]
+    assert sim["base"] == "free" and sim["outcome"] == "stood" and sim["motion"] == "sim/motion.npz"
+    assert sim["upper_body_rms_deg"]["right_arm"] < 3.0 and set(sim["torque_ratio_max"]) >= {"legs", "right_arm"}
+    assert max(sim["torque_ratio_max"].values()) <= 1.0 + 1e-6  # torques inside the URDF efforts
+    motion = load_robot_motion(result.files["sim_motion"])
+    assert motion.fps == 30.0 and check_contract(motion, GR1).passed, check_contract(motion, GR1).summary()
+    assert "simulation" not in report  # the kinematic playback's section
+
+
+def test_sim_base_welded_is_the_kinematic_playback_and_a_bad_base_ends_in_one_line(tmp_path, capsys):
+    save_robot_motion(wave(seconds=1.0), tmp_path / "motion.npz")
+    code = main(["execute", str(tmp_path), "--out", str(tmp_path), "--sim", "--sim-base", "welded", "--no-video"])
+    out = capsys.readouterr().out
+    assert code == 0 and "simulation (welded base): kinematic playback" in out
+    report = json.loads((tmp_path / "execute" / "report.json").read_text())
+    assert report["sim"]["base"] == "welded" and report["simulation"]["base_error_cm"] < 2.0
+    code = main(["execute", str(tmp_path), "--out", str(tmp_path / "b"), "--sim", "--sim-base", "floating"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 2 and len(err) == 1 and "floating" in err[0] and "free" in err[0]
