@@ -24,6 +24,7 @@ import numpy as np
 from harmon.execute import execute_motion
 from harmon.execute.exporters import read_locomotion
 from harmon.execute.locomotion import integrate_commands, path_error
+from harmon.execute.simulate import SimConfig
 from harmon.pipeline import generate
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -33,7 +34,8 @@ def _row(prompt: dict, out: Path, rate: float, video: bool) -> dict:
     start = time.perf_counter()
     run = generate(prompt["text"], out, render=False)
     t_gen = time.perf_counter() - start
-    result = execute_motion(run.motion, out, rate=rate, sim=True, video=video)
+    # the kinematic playback: arm tracking with the pelvis on its path (benchmarks/physics.py runs the robot on its feet)
+    result = execute_motion(run.motion, out, rate=rate, sim=True, video=video, sim_config=SimConfig(base="welded"))
     t_exec = time.perf_counter() - start - t_gen
     # the check reads the exported file, as a user of locomotion.json would
     file_rate, commands, begin, segments = read_locomotion(result.files["locomotion"])

@@ -193,7 +193,7 @@ class Walking(_Part):
     single_support_s: PositiveFloat = 0.40  # [s] one foot on the floor
     double_support_s: Annotated[float, Field(ge=0.0)] = 0.10  # [s] both feet down between steps
     start_s: PositiveFloat = 0.8  # [s] double support before the first and after the last step
-    feet_spacing: PositiveFloat | None = None  # [m] sole centre to sole centre; None: as the robot stands
+    feet_spacing: PositiveFloat | None = None  # [m] between the feet while walking; None: with every joint at zero
     knee_bend: PositiveFloat = 0.7  # [rad] knees of the walking height: the CoM of the robot with its
     # knees bent this much (hips and ankles half of it the other way) is the pendulum's height
 

@@ -43,10 +43,10 @@ class PhysicsConfig:
     after_fall_s: float = 0.5
     """[s] the simulation runs on this long after a fall, then stops."""
 
-    finish_s: float = 6.0
+    finish_s: float = 12.0
     """[s] at most this long after the plan's end for a walk to place its last steps."""
 
-    max_extra_steps: int = 12
+    max_extra_steps: int = 24
     """Steps a walk may add after its commands end, to reach the commanded end pose."""
 
     contact_height: float = 0.025

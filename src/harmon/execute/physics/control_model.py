@@ -40,6 +40,7 @@ FOOT_FRAMES = {"left": "left_foot", "right": "right_foot"}  # names placo's huma
 SOLE_FRAMES = {"left": "left_sole", "right": "right_sole"}
 TRUNK_FRAME = "trunk"
 GENERIC_ARMATURE = 0.01  # [kg m^2] for a joint the spec gives none
+TOP_KNEE = 0.25  # [rad] knees never straighter than this under a centre-of-mass reference (no singular legs)
 
 
 @dataclass(frozen=True)
@@ -54,6 +55,8 @@ class ControlModel:
     walking: Walking  # the spec's walking limits, unset lengths filled for ``leg_length``
     walk_height: float  # [m] centre of mass above the soles with the knees at ``walking.knee_bend``
     walk_posture: dict[str, float]  # leg joint -> [rad] the legs of ``walk_height``
+    top_height: float  # [m] highest centre of mass the controller asks for: knees bent TOP_KNEE
+    stance_width: float  # [m] between the feet's ZMP-region centres, every joint at zero
 
     def sole_in_foot(self, side: str) -> np.ndarray:
         """(4, 4) the sole frame (contact centre) in the foot frame (ZMP region centre)."""
@@ -93,7 +96,18 @@ def build_control_model(robot: RobotModel) -> ControlModel:
     walking = robot.spec.execution.walking.for_leg(length)
     height = bent_com_height(robot, legs, supports, walking.knee_bend)
     posture = bent_legs(robot, legs, walking.knee_bend)
-    return ControlModel(wrapper, joints, efforts, legs, supports, mass, length, walking, height, posture)
+    top = bent_com_height(robot, legs, supports, TOP_KNEE)
+    width = stance_width(robot, legs, supports)
+    return ControlModel(wrapper, joints, efforts, legs, supports, mass, length, walking, height, posture, top, width)
+
+
+def stance_width(robot: RobotModel, legs: tuple[Leg, Leg], supports: dict[str, FootSupport]) -> float:
+    """[m] lateral distance of the two feet's ZMP-region centres with every joint at zero."""
+    model, data = robot.model, robot.data
+    pin.forwardKinematics(model, data, pin.neutral(model))
+    pin.updateFramePlacements(model, data)
+    y = [data.oMf[robot.frame_id(leg.foot)].act(np.array([*supports[leg.side].zmp.center, 0.0]))[1] for leg in legs]
+    return float(abs(y[0] - y[1]))
 
 
 def bent_legs(robot: RobotModel, legs: tuple[Leg, Leg], knee: float) -> dict[str, float]:

@@ -5,9 +5,13 @@ give the pelvis pose the walking controller is asked to reach at each time: ``pa
 ``(x, y, yaw)``. Steps alternate at a fixed period ``T`` (single + double support). Step ``i``
 lands at ``t_i`` and is aimed where its foot would be under the commanded pelvis half a period
 later (when the body passes over it): ``path(t_i + T / 2)`` composed with that foot's offset from
-the pelvis at the start. The aim is expressed in the frame of the other (standing) foot and
-clipped there: forward ``step_length``, backward ``step_back``, sideways no closer than the feet
-spacing and no wider than ``step_width`` beyond it, turn ``step_yaw``. After the commands end, steps
+the pelvis at the start, set ``spacing`` apart sideways. A step is measured in the frame of the other (standing) foot turned back
+by that foot's own yaw off the pelvis (the walking heading there: a toed-out foot is not the
+direction of travel), the new foot's own toe-out taken out, and clipped there: forward
+``step_length``, backward ``step_back``, sideways no closer than the feet spacing and no wider than
+``step_width`` beyond it, turn ``step_yaw``. Where the commands run faster than the steps can, the
+aim is instead the latest point of the path one unclipped step reaches: the robot follows the
+commanded path at its own pace rather than cutting across it. After the commands end, steps
 continue toward the final commanded pose until both feet are within 2 cm and 3 degrees of it (at
 most ``max_extra`` steps), the last one bringing the feet side by side.
 """
@@ -75,27 +79,67 @@ def plan_footsteps(
     ``feet``: side -> (3,) where each foot stands at the start; ``pelvis``: (3,) the pelvis then.
     """
     offsets = {side: relative(pelvis, feet[side]) for side in SIDES}
+    for side, sign in zip(SIDES, (1.0, -1.0), strict=True):  # the feet walk ``spacing`` apart
+        offsets[side][1] = sign * 0.5 * spacing
     period = limits.single_support_s + limits.double_support_s
     last = {side: feet[side].copy() for side in SIDES}
     side = _first_side(path, duration, pelvis)
     # the starting pair ends with the foot that stays: placo pairs consecutive footsteps into supports
     steps = [Footstep(s, feet[s].copy(), 0.0) for s in (side, "right" if side == "left" else "left")]
-    t = limits.start_s + limits.single_support_s  # first landing
-    extra = 0
+    t, reached, extra = limits.start_s + limits.single_support_s, 0.0, 0  # first landing
     while True:
-        moving = t + 0.5 * period < duration
-        aim = compose(path(min(t + 0.5 * period, duration)), offsets[side])
         other = "right" if side == "left" else "left"
-        step = clip_step(relative(last[other], aim), side, spacing, limits)
-        last[side] = compose(last[other], step)
-        steps.append(Footstep(side, last[side].copy(), t))
-        if not moving:
+        nominal = min(t + 0.5 * period, duration)
+        reached = _reachable(path, reached, nominal, offsets, last[other], side, spacing, limits)
+        step = _step(compose(path(reached), offsets[side]), offsets, last[other], side, spacing, limits)
+        last[side] = step
+        steps.append(Footstep(side, step.copy(), t))
+        if t + 0.5 * period >= duration:
             extra += 1
             final = {s: compose(path(duration), offsets[s]) for s in SIDES}
             if (_arrived(last, final) and extra >= 2) or extra >= max_extra:
                 break
         side, t = other, t + period
     return steps
+
+
+def _step(
+    aim: np.ndarray, offsets: dict[str, np.ndarray], standing: np.ndarray, side: str, spacing: float, limits: Walking
+) -> np.ndarray:
+    """Where foot ``side`` lands aiming at ``aim``, the other standing at ``standing``: the step is
+    measured along the walking heading there (the standing foot turned back by its own yaw off the
+    pelvis; a toed-out foot would turn a sideways offset into a longer forward step)."""
+    other = "right" if side == "left" else "left"
+    frame = compose(standing, np.array([0.0, 0.0, -offsets[other][2]]))
+    wanted = compose(relative(frame, aim), np.array([0.0, 0.0, -offsets[side][2]]))
+    step = clip_step(wanted, side, spacing, limits)
+    return compose(compose(frame, step), np.array([0.0, 0.0, offsets[side][2]]))
+
+
+def _reachable(
+    path: Callable[[float], np.ndarray],
+    start: float,
+    nominal: float,
+    offsets: dict[str, np.ndarray],
+    standing: np.ndarray,
+    side: str,
+    spacing: float,
+    limits: Walking,
+) -> float:
+    """The latest time in [start, nominal] whose aim one step can reach unclipped (a walker slower
+    than its commands follows their path at its own pace instead of cutting across it)."""
+
+    def fits(tau: float) -> bool:
+        aim = compose(path(tau), offsets[side])
+        return bool(np.allclose(_step(aim, offsets, standing, side, spacing, limits), aim, atol=1e-3))
+
+    if nominal <= start or fits(nominal):
+        return nominal
+    low, high = start, nominal
+    for _ in range(20):
+        mid = 0.5 * (low + high)
+        low, high = (mid, high) if fits(mid) else (low, mid)
+    return low
 
 
 def _arrived(feet: dict[str, np.ndarray], aims: dict[str, np.ndarray]) -> bool:

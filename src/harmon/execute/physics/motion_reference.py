@@ -22,6 +22,8 @@ from harmon.robots.soles import lowest_point
 from harmon.types import RobotMotion
 
 SIDES = ("left", "right")
+STEP_M = 0.1  # [m] a foot moved this far on the floor has stepped
+STEP_RAD = np.deg2rad(20.0)
 
 
 @dataclass(frozen=True)
@@ -34,9 +36,26 @@ class MotionReference:
     legs: np.ndarray  # (N, L) [rad] leg joints, in ``leg_joints`` order
     leg_joints: tuple[str, ...]
     flight_share: float  # share of ticks the motion has both feet off the floor
+    flight: np.ndarray  # (N,) bool: ticks the motion has both feet off the floor (``down`` fills them)
 
     def __len__(self) -> int:
         return len(self.com)
+
+    def steps_during(self, start: float, end: float) -> bool:
+        """Whether a foot of the motion stands in two places between ``start`` and ``end`` [s]:
+        its positions while down spread over more than ``STEP_M`` or turn more than ``STEP_RAD``
+        (a kick lifts a foot and puts it back: no step)."""
+        first, last = (int(np.clip(round(t * self.rate), 0, len(self) - 1)) for t in (start, end))
+        for side in range(2):
+            down = self.down[first : last + 1, side] & ~self.flight[first : last + 1]
+            feet = self.feet[first : last + 1, side][down]
+            if len(feet) < 2:
+                continue
+            shift = np.linalg.norm(feet[:, :2, 3] - feet[0, :2, 3], axis=1).max()
+            heading = np.unwrap(np.arctan2(feet[:, 1, 0], feet[:, 0, 0]))
+            if shift > STEP_M or np.ptp(heading) > STEP_RAD:
+                return True
+        return False
 
 
 def motion_reference(
@@ -62,4 +81,5 @@ def motion_reference(
         legs=robot.reorder(motion)[:, robot.indices(legs)],
         leg_joints=legs,
         flight_share=flight_share(heights, config.contact_height),
+        flight=np.all(heights > config.contact_height, axis=1),
     )

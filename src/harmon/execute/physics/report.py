@@ -40,6 +40,7 @@ class RunFacts:
     cpu_s: float  # CPU seconds of this process (what one core gave the run, whatever else runs)
     steps: int  # footsteps taken by all walks
     walks: int
+    kept_standing: int  # walk segments of the plan whose motion never steps, run as standing
     liftoff_delays: tuple[float, ...]  # [s]
     refused: tuple[tuple[float, dict], ...]  # (time [s], load) of lift-offs the motors could not hold
     flight_share: float
@@ -73,6 +74,7 @@ def physics_report(
         "fall": facts.fall.as_dict() if facts.fall else None,
         "duration_s": round(float(times[-1]), 3) if len(times) else 0.0,
         "walks": facts.walks,
+        "walk_segments_kept_standing": facts.kept_standing,
         "steps": facts.steps,
         "walked_m": round(path["walked"], 3),
         "path_error_cm": {"final": round(path["final"], 2), "worst": round(path["worst"], 2)},

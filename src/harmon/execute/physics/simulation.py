@@ -2,7 +2,9 @@
 
 Standing segments of the plan follow the motion's own lower body
 (:mod:`~harmon.execute.physics.standing`); walking segments follow the walking pattern generator
-driven by the locomotion commands (:mod:`~harmon.execute.physics.walking`); the waist, head and
+driven by the locomotion commands (:mod:`~harmon.execute.physics.walking`), except those where the
+motion's own feet never step (a bow or a kick shifting the pelvis far enough to be planned as a walk:
+:meth:`MotionReference.steps_during`), which stay standing segments; the waist, head and
 arms follow the upper-body targets throughout, linearly interpolated between control ticks, the
 fingers their servo targets. A walk starts from where the robot stands when its segment begins;
 a standing segment is anchored on where the feet are when it begins. Every physics step runs one
@@ -16,13 +18,14 @@ import time
 
 import mujoco
 import numpy as np
+from scipy.ndimage import gaussian_filter1d
 
 from harmon.execute.locomotion import Segment, integrate_commands
 from harmon.execute.physics.config import PhysicsConfig
 from harmon.execute.physics.control_model import FOOT_FRAMES, SOLE_FRAMES, ControlModel, build_control_model
 from harmon.execute.physics.controller import FootTarget, Targets, WholeBodyController
 from harmon.execute.physics.falls import Fall, FallDetector
-from harmon.execute.physics.footsteps import plan_footsteps, relative
+from harmon.execute.physics.footsteps import plan_footsteps
 from harmon.execute.physics.gates import ContactGate
 from harmon.execute.physics.motion_reference import SIDES, motion_reference
 from harmon.execute.physics.recording import Recording
@@ -69,7 +72,9 @@ class PhysicsSimulation:
         legs = {j for leg in self.control.legs for j in leg.joints}
         self.upper = tuple(j for j in self.control.joints if j not in legs)
         self._upper_cols = robot.indices(self.upper)
-        self.walks: list[Segment] = [s for s in plan.locomotion.segments if s.mode == "walk"]
+        walks = [s for s in plan.locomotion.segments if s.mode == "walk"]
+        self.walks: list[Segment] = [s for s in walks if self.ref.steps_during(s.start, s.end)]
+        self.kept_standing = len(walks) - len(self.walks)  # walk segments whose motion never steps
         self.walk: WalkPlan | None = None
         self.stand: StandingPlan | None = None
         self.walk_plans: list[WalkPlan] = []
@@ -143,6 +148,9 @@ class PhysicsSimulation:
         first, last = (int(round(x * self.rate)) for x in (segment.start, segment.end))
         poses = integrate_commands(self.plan.locomotion.commands[first : last + 1], self.rate, pelvis)
         duration = (len(poses) - 1) / self.rate
+        period = self.control.walking.single_support_s + self.control.walking.double_support_s
+        if len(poses) > 2:  # the commands still sway with the human gait; steps follow the path, not the sway
+            poses = gaussian_filter1d(poses, period * self.rate, axis=0, mode="nearest")
 
         def path(tau: float) -> np.ndarray:
             x = float(np.clip(tau * self.rate, 0, len(poses) - 1))
@@ -152,7 +160,7 @@ class PhysicsSimulation:
 
         feet = {side: planar(np.asarray(placo.get_T_world_frame(FOOT_FRAMES[side]))) for side in SIDES}
         limits = self.control.walking
-        spacing = limits.feet_spacing or abs(relative(feet["right"], feet["left"])[1])
+        spacing = limits.feet_spacing or self.control.stance_width
         steps = plan_footsteps(path, duration, feet, pelvis, limits, spacing, self.config.max_extra_steps)
         self.walk = WalkPlan(self.control, limits, steps, t, np.asarray(placo.com_world()))
         self.walk_plans.append(self.walk)

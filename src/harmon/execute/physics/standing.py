@@ -12,7 +12,8 @@ Then, tick by tick:
   hull of their ``zmp`` regions), tracking the motion's own centre of mass clamped into that
   polygon shrunk to ``com_support_share`` about its middle (a reference on the very edge leaves
   nothing to correct a disturbance with). The pendulum sees a lift-off coming and moves over the
-  standing foot before it;
+  standing foot before it; its height is the motion's, up to that of the robot with its knees
+  bent ``TOP_KNEE`` (a jump's rise, which would need the feet to leave the floor, is cut);
 - root orientation and leg posture: the motion's.
 
 Where the clamp moves the centre of mass, the motion asked for more than balance allows; the gap is
@@ -137,7 +138,7 @@ class StandingPlan:
         self.wanted = anchor.points(ref.com[ticks])  # (n, 3)
         self.trunk = anchor.rotation() @ ref.trunk[ticks]
         dt = 1.0 / ref.rate
-        self.com_z = self.wanted[:, 2]
+        self.com_z = np.minimum(self.wanted[:, 2], control.top_height)  # a jump's rise stays on the floor
         self.com_z_velocity = np.gradient(self.com_z, dt) if len(ticks) > 1 else np.zeros(1)
         self.feet_velocity = np.gradient(self.feet[:, :, :3, 3], dt, axis=0) if len(ticks) > 1 else np.zeros((1, 2, 3))
         self._plan(0, com, com_velocity)

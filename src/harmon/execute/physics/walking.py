@@ -58,7 +58,7 @@ class WalkPlan:
 
         self.control, self.limits, self.start = control, limits, start
         self.com_stand = float(com[2])
-        self.com_walk = min(self.com_stand, control.walk_height)
+        self.com_walk = control.walk_height
         params = placo.HumanoidParameters()
         params.single_support_duration = limits.single_support_s
         params.single_support_timesteps = PENDULUM_STEPS
