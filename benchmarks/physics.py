@@ -97,17 +97,18 @@ def _sim_row(report: dict) -> dict:
 def dev_rows(label: str, robot: str, out: Path, limit: int | None) -> list[dict]:
     from harmon.pipeline import generate
 
-    keypoints = tuple(load_robot(robot).spec.keypoints)
+    model = load_robot(robot)
+    keypoints = tuple(model.spec.keypoints)
     prompts = load_prompts(SHARED / "eval" / "dev_prompts.jsonl", keypoints)[:limit]
     rows = []
     for prompt in prompts:
         folder = out / label / prompt.id
         start = time.perf_counter()
-        run = generate(prompt.text, folder, robot=robot, render=False, force=True)
-        result = execute_motion(run.motion, folder, sim=True, video=False, force=True)
+        run = generate(prompt.text, folder, robot=model, render=False, force=True)
+        result = execute_motion(run.motion, folder, robot=model, sim=True, video=False, force=True)
         sim_motion = load_robot_motion(result.files["sim_motion"])
-        preds, contract = evaluate_motion(prompt, sim_motion)
-        kinematic, _ = evaluate_motion(prompt, run.motion)
+        preds, contract = evaluate_motion(prompt, sim_motion, model)
+        kinematic, _ = evaluate_motion(prompt, run.motion, model)
         row = {
             "robot": label,
             "id": prompt.id,
@@ -132,12 +133,13 @@ def bandai_rows(out: Path, limit: int | None) -> list[dict]:
     from harmon.pipeline import retarget_file
 
     clips = sorted((SHARED / "data" / "bandai").glob("*.bvh"))[:limit]
+    model = load_robot("gr1t1")
     rows = []
     for clip in clips:
         name = clip.stem.replace("_normal_001", "")
         folder = out / "bandai" / name
-        run = retarget_file(clip, folder, robot="gr1t1", force=True)
-        result = execute_motion(run.motion, folder, sim=True, video=False, force=True)
+        run = retarget_file(clip, folder, robot=model, force=True)
+        result = execute_motion(run.motion, folder, robot=model, sim=True, video=False, force=True)
         row = {"clip": name, "walks": any(w in name for w in WALKS), **_sim_row(result.report)}
         rows.append(row)
         upper = row["upper_rms_deg"]

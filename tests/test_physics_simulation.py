@@ -80,7 +80,7 @@ def test_the_gr1t2_walks_two_metres_from_the_locomotion_commands_within_20_cm():
 
 
 def test_execute_sim_writes_a_simulated_motion_that_meets_the_output_contract(tmp_path):
-    result = execute_motion(wave(seconds=2.0), tmp_path, sim=True, video=False)
+    result = execute_motion(wave(seconds=2.0), tmp_path, robot=GR1, sim=True, video=False)
     report = json.loads(result.files["report"].read_text())
     sim = report["sim"]
     assert sim["base"] == "free" and sim["outcome"] == "stood" and sim["motion"] == "sim/motion.npz"

@@ -12,4 +12,7 @@ EditModeName = Literal["harmon", "retarget-only", "vlm-only", "no-head-finger"]
 EditMode = Literal[EditModeName, "none"]  # "none": no editing stage at all
 Primitives = Literal["fixed", "flexible"]  # wrist primitives with the paper's distances, or each its own
 BackendName = Literal["dry-run", "grx"]  # robot backends of the execution stage
+SimBase = Literal["free", "welded"]  # the simulation's root link: on its own feet, or held on the planned path
 LlmKind = Literal["offline", "replay", "openai"]  # how the editing agents are answered
+GeneratorName = Literal["composer", "library", "file", "mdm", "momask"]  # human-motion generators
+MotionFormat = Literal["auto", "bvh", "humanml3d", "hml263", "mdm", "amass"]  # input formats of harmon retarget

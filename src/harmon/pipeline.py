@@ -18,21 +18,19 @@ from typing import Any
 
 import numpy as np
 
-from harmon.agents.backend import LlmOptions, make_backend
-from harmon.agents.commands import PRIMITIVE_MODES
-from harmon.choices import EditMode, Primitives
 from harmon.cues import MotionCues
-from harmon.edit.modes import EDIT_MODES
-from harmon.errors import InputError, UnknownNameError
+from harmon.edit.config import EditConfig
+from harmon.errors import InputError
+from harmon.execute.config import ExecuteConfig
 from harmon.io.atomic import atomic_output_dir
 from harmon.io.config import write_config
 from harmon.io.motion_file import save_robot_motion
 from harmon.io.report import Report
 from harmon.limits import MAX_DURATION_S
 from harmon.motion.generators.base import MotionGenerator
+from harmon.motion.generators.config import generator_config
 from harmon.retarget import RetargetResult, retarget
-from harmon.robots import RobotSpec, load_robot
-from harmon.robots.registry import spec_reference
+from harmon.robots import RobotModel
 from harmon.types import HumanMotion, RobotMotion, SmplParams
 
 log = logging.getLogger(__name__)
@@ -53,37 +51,8 @@ class RunResult:
     notes: tuple[str, ...] = ()  # one line each, also in report.json
 
 
-@dataclass(frozen=True)
-class EditOptions:
-    """The editing stage's options (``mode`` "none" skips it)."""
-
-    mode: EditMode = "harmon"
-    llm: str = "offline"  # offline | replay:DIR/agents | a model name at an OpenAI-compatible endpoint
-    base_url: str | None = None
-    primitives: Primitives = "fixed"
-
-    def check(self) -> None:
-        """Refuse a bad option before any stage runs (the LLM backend is made once to check it)."""
-        if self.mode not in EDIT_MODES:
-            raise UnknownNameError("editing mode", self.mode, EDIT_MODES)
-        if self.primitives not in PRIMITIVE_MODES:
-            raise UnknownNameError("primitives", self.primitives, PRIMITIVE_MODES)
-        if self.mode != "none":
-            make_backend(LlmOptions(llm=self.llm, base_url=self.base_url))
-
-
-@dataclass(frozen=True)
-class ExecuteOptions:
-    """The execution stage's options, for ``harmon generate --execute``."""
-
-    rate: float = 50.0  # [Hz]
-    sim: bool = False
-    backend: str = "dry-run"  # a name in harmon.execute.adapters.ADAPTERS
-
-    def check(self) -> None:
-        from harmon.execute.stage import check_options
-
-        check_options(self.backend, self.rate)
+EditOptions = EditConfig  # the names of earlier releases
+ExecuteOptions = ExecuteConfig
 
 
 def _stage_progress(progress: Progress | None, stage: str) -> Callable[[int, int], None] | None:
@@ -92,8 +61,8 @@ def _stage_progress(progress: Progress | None, stage: str) -> Callable[[int, int
     return lambda done, total: progress(stage, done, total)
 
 
-def _write_core(tmp: Path, motion: RobotMotion, human: HumanMotion) -> dict[str, Path]:
-    files = {"motion": save_robot_motion(motion, tmp / "motion.npz")}
+def _write_core(tmp: Path, motion: RobotMotion, human: HumanMotion, robot: RobotModel) -> dict[str, Path]:
+    files = {"motion": save_robot_motion(motion, tmp / "motion.npz", robot.record)}
     files["human_motion"] = tmp / "human_motion.npy"
     np.save(files["human_motion"], human.joints.astype(np.float32))
     return files
@@ -105,9 +74,8 @@ def _moved(files: dict[str, Path], tmp: Path, out: Path) -> dict[str, Path]:
 
 
 def _retarget_stage(
-    human: HumanMotion, robot: str, report: Report, progress: Progress | None, smpl_model: Path | None = None
+    human: HumanMotion, model: RobotModel, report: Report, progress: Progress | None, smpl_model: Path | None = None
 ) -> RetargetResult:
-    model = load_robot(robot)
     with report.stage("retarget"):
         fit = None
         if smpl_model is not None and human.smpl is not None:
@@ -125,26 +93,38 @@ def _retarget_stage(
     return result
 
 
-def _prewarm_renderers(robot: str) -> None:
+def _prewarm_renderers(robot: RobotModel) -> None:
     """The render threads set up their GL contexts while retargeting and editing run on the other core."""
     from harmon.render.pool import shared_pool
     from harmon.render.scene import DEFAULT_SIZE
 
-    shared_pool(load_robot(robot), DEFAULT_SIZE).prewarm()
+    shared_pool(robot, DEFAULT_SIZE).prewarm()
 
 
 def _render_stage(
-    tmp: Path, motion: RobotMotion, report: Report, progress: Progress | None, plan: dict[str, Any] | None = None
+    tmp: Path,
+    motion: RobotMotion,
+    robot: RobotModel,
+    report: Report,
+    progress: Progress | None,
+    plan: dict[str, Any] | None = None,
 ) -> dict[str, Path]:
     from harmon.render import render_motion
 
     with report.stage("render"):  # the sampled frames go to the plan's actions
-        rendered = render_motion(motion, tmp, progress=_stage_progress(progress, "render"), plan=plan)
+        rendered = render_motion(motion, tmp, robot=robot, progress=_stage_progress(progress, "render"), plan=plan)
     report.set("render", rendered.summary())
     files = {"frames": rendered.grid}
     if rendered.video is not None:
         files["video"] = rendered.video
     return files
+
+
+def _set_robot(report: Report, robot: RobotModel) -> None:
+    """Which robot made the run: its name, its spec file (a user's robot) and its content hash."""
+    report.set("robot", robot.spec.name)
+    report.set("robot_spec", robot.record.spec or None)
+    report.set("robot_hash", robot.identity)
 
 
 def _finish(tmp: Path, report: Report, command: str, options: dict[str, Any], notes: list[str]) -> dict[str, Path]:
@@ -159,7 +139,7 @@ def retarget_file(
     path: Path,
     out: Path,
     *,
-    robot: str = "gr1t1",
+    robot: RobotModel,
     format: str = "auto",
     sample: int | None = None,
     smpl_model: Path | None = None,
@@ -171,19 +151,19 @@ def retarget_file(
     """Import a human motion file and retarget it onto ``robot``; writes motion.npz, report.json."""
     from harmon.motion import load_motion
 
-    options = dict(source=path, robot=robot, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map)
+    options: dict[str, Any] = {"source": path, "robot": robot.reference, "format": format, "sample": sample}
+    options.update(smpl_model=smpl_model, bvh_map=bvh_map)
     report = Report()
-    spec = load_robot(robot).spec  # an unknown robot fails before any work
     with report.stage("import"):
         human = load_motion(path, format=format, sample=sample, smpl_model=smpl_model, bvh_map=bvh_map, fps=fps)
     result = _retarget_stage(human, robot, report, progress, smpl_model=smpl_model)
     notes = list(result.notes)
     report.set("source", str(path))
-    report.set("robot", spec.name)
-    report.set("robot_spec", spec_reference(spec))
+    _set_robot(report, robot)
     with atomic_output_dir(out, force=force) as tmp:
-        files = _write_core(tmp, result.motion, human)
-        files.update(_finish(tmp, report, "retarget", {**options, "fps": fps}, notes))
+        files = _write_core(tmp, result.motion, human, robot)
+        options.update(fps=fps, ik=result.report.get("ik_config"))
+        files.update(_finish(tmp, report, "retarget", options, notes))
     return RunResult(Path(out), result.motion, human, report.to_dict(), _moved(files, tmp, Path(out)), tuple(notes))
 
 
@@ -217,6 +197,7 @@ def _generator_notes(generated: Any) -> list[str]:
 def _edit_stage(
     tmp: Path,
     result: RetargetResult,
+    robot: RobotModel,
     text: str,
     edit: EditOptions,
     report: Report,
@@ -238,6 +219,7 @@ def _edit_stage(
             mode=edit.mode,
             primitives=edit.primitives,
             retarget=result,
+            robot=robot,
             progress=_stage_progress(progress, "edit"),
             cues=cues,
         )
@@ -246,18 +228,27 @@ def _edit_stage(
 
 
 def _execute_stage(
-    tmp: Path, motion: RobotMotion, options: ExecuteOptions, report: Report, progress: Progress | None
+    tmp: Path,
+    motion: RobotMotion,
+    robot: RobotModel,
+    options: ExecuteConfig,
+    report: Report,
+    progress: Progress | None,
 ) -> Path:
     from harmon.execute import execute_motion
+    from harmon.execute.simulate import SimConfig
 
     with report.stage("execute"):
         executed = execute_motion(
             motion,
             tmp,
+            robot=robot,
             rate=options.rate,
             sim=options.sim,
             backend=options.backend,
+            video=options.video,
             progress=progress,  # execute_motion reports its own stage name
+            sim_config=SimConfig(base=options.sim_base),
         )
     report.set("execute", executed.report)
     return tmp / executed.out_dir.name
@@ -282,14 +273,15 @@ def _write_plan(tmp: Path, text: str, generator: str, generated: Any) -> Path:
     return path
 
 
-def _checked(text: str, generator: str, robot: str, edit: EditOptions, execute: ExecuteOptions | None) -> RobotSpec:
-    """Every option checked before the first stage runs; the robot's spec."""
+def _checked(text: str, generator: str, edit: EditConfig, execute: ExecuteConfig | None) -> None:
+    """Every option checked before the first stage runs."""
     edit.check()
     if execute is not None:
-        execute.check()
+        from harmon.execute.stage import check_options
+
+        check_options(execute.backend, execute.rate)
     if generator != "file" and not text.strip():  # only a motion file brings its own description
         raise InputError("TEXT", "the description is empty")
-    return load_robot(robot).spec
 
 
 def generate(
@@ -297,32 +289,33 @@ def generate(
     out: Path,
     *,
     generator: str = "composer",
-    robot: str = "gr1t1",
+    robot: RobotModel,
     seed: int = 0,
     duration: float | None = None,
     render: bool = True,
-    generator_options: dict[str, Any] | None = None,
+    generator_options: Any = None,
     motion_generator: MotionGenerator | None = None,
-    edit: EditOptions | None = None,
-    execute: ExecuteOptions | None = None,
+    edit: EditConfig | None = None,
+    execute: ExecuteConfig | None = None,
     progress: Progress | None = None,
     force: bool = False,
     notify: Callable[[str], None] | None = None,
 ) -> RunResult:
     """Language to robot motion: generate, fit, retarget, edit, (render), (execute); writes ``out``.
 
-    ``notify(note)`` is called with each note as soon as it is known (the notes are also in
-    ``RunResult.notes`` and report.json). ``motion_generator``, when given, is the generator already
-    built from ``generator`` and ``generator_options`` (one loaded model serving many texts).
+    ``notify(note)`` is called with each note as soon as it is known (also in ``RunResult.notes``
+    and report.json). ``generator_options``: the generator's config (a ``LibraryConfig``, ...) or
+    its options by name (``{"library": PATH}``; one it does not take is refused).
+    ``motion_generator``: the generator already built from that config (one model, many texts).
     """
-    from harmon.motion.generators import get_generator
+    from harmon.motion.generators import make_generator
 
-    edit = edit or EditOptions()
-    given = {k: v for k, v in (generator_options or {}).items() if not callable(v)}  # not a progress callback
-    options: dict[str, Any] = dict(text=text, generator=generator, generator_options=given)
-    options.update(robot=robot, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
-    spec = _checked(text, generator, robot, edit, execute)
-    backend = motion_generator or get_generator(generator, **(generator_options or {}))
+    edit = edit or EditConfig()
+    config = generator_config(generator, generator_options)
+    options: dict[str, Any] = dict(text=text, generator=generator, generator_options=config)
+    options.update(robot=robot.reference, seed=seed, duration=duration, render=render, edit=edit, execute=execute)
+    _checked(text, generator, edit, execute)
+    backend = motion_generator or make_generator(config, progress=_stage_progress(progress, "generate"))
     report = Report()
     with report.stage("generate"):
         generated = backend.generate(text, duration=duration, seed=seed)
@@ -332,23 +325,22 @@ def generate(
     if edit.mode != "none" and not human.text.strip():
         raise InputError("TEXT", "the description is empty; editing needs one (or pass --mode none)")
     _tell(notify, notes)
-    report.set("text", text)
-    report.set("generator", generator)
-    report.set("seed", seed)
-    report.set("robot", spec.name)
-    report.set("robot_spec", spec_reference(spec))
+    for key, value in (("text", text), ("generator", generator), ("seed", seed)):
+        report.set(key, value)
+    _set_robot(report, robot)
     if render:
         _prewarm_renderers(robot)
     with atomic_output_dir(out, force=force) as tmp:
         result = _retarget_stage(human, robot, report, progress)
         notes += result.notes
         _tell(notify, list(result.notes))
-        motion, edit_notes = _edit_stage(tmp, result, human.text, edit, report, progress, generated.cues)
+        motion, edit_notes = _edit_stage(tmp, result, robot, human.text, edit, report, progress, generated.cues)
         _tell(notify, edit_notes)
-        files = {**_write_core(tmp, motion, human), "plan": _write_plan(tmp, text, generator, generated)}
+        files = {**_write_core(tmp, motion, human, robot), "plan": _write_plan(tmp, text, generator, generated)}
         if render:
-            files.update(_render_stage(tmp, motion, report, progress, plan=generated.plan))
+            files.update(_render_stage(tmp, motion, robot, report, progress, plan=generated.plan))
         if execute is not None:
-            files["execute"] = _execute_stage(tmp, motion, execute, report, progress)
+            files["execute"] = _execute_stage(tmp, motion, robot, execute, report, progress)
+        options["ik"] = result.report.get("ik_config")
         files.update(_finish(tmp, report, "generate", options, notes + edit_notes))
     return RunResult(Path(out), motion, human, report.to_dict(), _moved(files, tmp, Path(out)), (*notes, *edit_notes))

@@ -26,12 +26,12 @@ from harmon.errors import UnknownNameError
 from harmon.io.plan_file import plan_entries
 from harmon.render.grid import sample_frame_indices
 from harmon.robots.model import RobotModel
+from harmon.robots.spec import HAND_GROUPS
 from harmon.types import RobotMotion
 
 SAMPLINGS: tuple[str, ...] = ("action", "equal")
 MIN_MOTION = np.radians(3.0)  # [rad] a group moving less than this is not an action
 HEAD_GROUPS = ("head",)
-HAND_GROUPS = ("left_hand", "right_hand")
 
 
 @dataclass(frozen=True)
@@ -128,17 +128,13 @@ def select_frames(
     *,
     sampling: str = "action",
     plan: dict[str, Any] | None = None,
-    robot: RobotModel | None = None,
+    robot: RobotModel,
 ) -> Keyframes:
     """``n`` frames of ``motion`` chosen by ``sampling`` (see the module docstring)."""
     check_sampling(sampling)
     equal = sample_frame_indices(motion.num_frames, n)
     if sampling == "equal" or motion.num_frames <= n:
         return Keyframes(tuple(equal), tuple("even spacing" for _ in equal), "equal", "equal")
-    if robot is None:
-        from harmon.robots import load_robot
-
-        robot = load_robot(motion.robot)
     min_gap = max(1, motion.num_frames // (3 * n))
     planned = _plan_candidates(motion, robot, plan) if plan else []
     source = "plan" if planned else "joint-peaks"
