@@ -22,3 +22,28 @@ def test_a_flight_keeps_both_feet_on_the_floor():
     heights[:20] = heights[80:] = 0.0
     down = contact_schedule(heights, 50.0, contact_height=0.025, min_phase_s=0.1)
     assert down.all()
+
+
+def test_a_kick_is_not_a_step_but_a_foot_put_down_elsewhere_is():
+    from harmon.execute.physics.motion_reference import MotionReference
+
+    n = 100
+    feet = np.tile(np.eye(4), (n, 2, 1, 1))
+    feet[:, 1, 1, 3] = -0.2
+    down = np.ones((n, 2), dtype=bool)
+    down[30:60, 0] = False
+    feet[30:60, 0, 0, 3] = 0.4  # the left foot kicks forward in the air and comes back
+    ref = MotionReference(
+        50.0,
+        np.zeros((n, 3)),
+        feet,
+        down,
+        np.tile(np.eye(3), (n, 1, 1)),
+        np.zeros((n, 12)),
+        (),
+        0.0,
+        np.zeros(n, dtype=bool),
+    )
+    assert not ref.steps_during(0.0, 1.98)
+    feet[60:, 0, 0, 3] = 0.25  # ... and lands 25 cm ahead
+    assert ref.steps_during(0.0, 1.98)

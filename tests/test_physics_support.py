@@ -48,3 +48,12 @@ def test_standing_on_one_foot_needs_more_than_the_gr1t1_hip_roll_has_but_not_the
         loads[name] = one_foot_stance(control, "right")
     assert loads["gr1t1"].joint == "right_hip_roll_joint" and loads["gr1t1"].ratio > 1.0  # 48 N m effort
     assert loads["gr1t2"].ratio < 0.8  # 84 N m
+
+
+def test_walking_numbers_come_from_the_legs_unless_the_spec_sets_them():
+    control = build_control_model(GR1)
+    assert control.leg_length == pytest.approx(0.896, abs=0.005)  # hip roll joint to sole
+    assert control.stance_width == pytest.approx(0.212, abs=0.005)  # the feet under the hips
+    assert control.walking.length("step_length") == pytest.approx(0.12)  # the GR1T1 spec's own
+    assert control.walking.length("step_height") == pytest.approx(0.055 * control.leg_length)
+    assert 0.78 < control.walk_height < 0.83 < control.top_height < 0.85  # knees 0.7 and 0.25 rad

@@ -108,14 +108,8 @@ def execute_motion(
     """
     check_options(backend, rate)
     sim_config = sim_config or SimConfig()
-    settings = dict(
-        rate=rate,
-        sim=sim,
-        sim_base=sim_config.base,
-        backend=backend,
-        video=video,
-        backend_options=backend_options or {},
-    )
+    options = backend_options or {}
+    settings = dict(rate=rate, sim=sim, sim_base=sim_config.base, backend=backend, video=video, backend_options=options)
     config = replace(config or PlanConfig(), rate=float(rate))
     if backend == "grx":
         from harmon.execute.adapters.grx import streamed_joints
