@@ -88,7 +88,10 @@ class PhysicsSimulation:
         )
         self.recording = Recording(self.scene, (bodies[0], bodies[1]))
         torso = robot.spec.keypoints["torso"]
-        self.falls = FallDetector(self.scene, torso, float(self.data.qpos[self.scene.root_qadr + 2]), config)
+        _, rotations = robot.motion_frames(plan.whole_body_motion(), [torso])
+        tilt = np.arccos(np.clip(rotations[:, 0, 2, 2], -1.0, 1.0))  # (N,) [rad] the motion's own
+        height = float(self.data.qpos[self.scene.root_qadr + 2])
+        self.falls = FallDetector(self.scene, torso, height, tilt, self.rate, config)
 
     def _place_start(self) -> None:
         """The robot at the plan's first pose, its lowest sole on the floor, at rest."""

@@ -8,7 +8,9 @@ hull in double support) and close to its centre, ending at rest over the last do
 preview control (Kajita et al. 2003) written as a finite-horizon QP on the pendulum's jerk. Swing
 feet follow cubic trajectories up to ``step_height``.
 
-Two things placo's plan leaves to the controller, handled in :meth:`WalkPlan.sample`:
+Where no pendulum keeps its ZMP inside every support (a walk starting with the centre of mass far
+off), the plan is made again with placo's soft ZMP constraints. Two things placo's plan leaves to
+the controller, handled in :meth:`WalkPlan.sample`:
 
 - the ZMP of the plan leaves the old support foot at the first pendulum sample after lift-off, not
   at the lift-off itself; a foot therefore stays down until the planned ZMP is inside the other
@@ -19,6 +21,7 @@ Two things placo's plan leaves to the controller, handled in :meth:`WalkPlan.sam
 
 from __future__ import annotations
 
+import logging
 from dataclasses import dataclass
 
 import numpy as np
@@ -27,6 +30,8 @@ from harmon.execute.physics.control_model import ControlModel
 from harmon.execute.physics.footsteps import Footstep
 from harmon.geometry import rot_z
 from harmon.robots.spec_parts import Walking
+
+log = logging.getLogger(__name__)
 
 GRAVITY = 9.81  # [m/s^2]
 PENDULUM_STEPS = 10  # pendulum samples per single support
@@ -77,7 +82,13 @@ class WalkPlan:
             steps.append(_placo_footstep(placo, step, zmp.width, zmp.length))
         supports = placo.FootstepsPlanner.make_supports(steps, start, True, params.has_double_support(), True)
         self._generator = placo.WalkPatternGenerator(control.placo, params)
-        self.trajectory = self._generator.plan(supports, np.array([com[0], com[1], self.com_walk]), start)
+        start_com = np.array([com[0], com[1], self.com_walk])
+        try:
+            self.trajectory = self._generator.plan(supports, start_com, start)
+        except RuntimeError:  # no pendulum keeps its ZMP inside every support: let it leave them a little
+            self._generator.soft = True
+            self.trajectory = self._generator.plan(supports, start_com, start)
+            log.info("walk at %.2f s planned with soft ZMP supports", start)
         self.end = float(self.trajectory.t_end)
         self.omega = np.sqrt(GRAVITY / self.com_walk)
         self.steps = len(footsteps) - 2
