@@ -2,9 +2,9 @@
 
 One QP over the segment, in pendulum steps of ``balance_dt``: the pendulum starts at the measured
 centre of mass and velocity; at every step its ZMP ``p = c - c'' / omega^2`` stays inside that
-step's support polygon (hard) and so does its centre of mass (soft, ``SOFT_POLYGON_WEIGHT``: this
-keeps a long horizon from drifting off on the pendulum's unstable mode, which the solver's accuracy
-may otherwise let through), its centre of mass tracks the balanced reference (soft, weight 1),
+step's support polygon (hard) and its centre of mass inside the hull of both feet (soft,
+``SOFT_POLYGON_WEIGHT``: this keeps a long horizon from drifting off on the pendulum's unstable
+mode, which the solver's accuracy may otherwise let through), its centre of mass tracks the balanced reference (soft, weight 1),
 its ZMP stays near the reference too (soft, ``ZMP_WEIGHT``: no bang-bang between polygon edges),
 and it comes to rest at the end. This is ZMP preview control (Kajita et al. 2003) as a
 finite-horizon QP on the pendulum's jerk, the same formulation as placo's walking pattern generator.
@@ -27,7 +27,6 @@ log = logging.getLogger(__name__)
 
 GRAVITY = 9.81  # [m/s^2]
 ZMP_WEIGHT = 0.1
-VELOCITY_WEIGHT = 0.01  # a little damping: standing, the centre of mass has no reason to hurry
 REST_WEIGHT = 10.0
 SOFT_POLYGON_WEIGHT = 1e3
 VALID_ZMP_M = 0.05  # [m] a plan whose ZMP leaves its polygons by more is not used
@@ -55,16 +54,19 @@ def plan_balance(
     rate: float,
     height: float,
     config: PhysicsConfig,
+    bounds: list[np.ndarray] | None = None,
 ) -> Pendulum:
     """Pendulum from ``com`` / ``com_velocity`` (3,) tracking ``reference`` (n, 2) [m] sampled at
-    ``rate`` [Hz], ZMP inside ``polygons`` (n of (K, 2) counter-clockwise), at ``height`` [m]."""
+    ``rate`` [Hz], ZMP inside ``polygons`` (n of (K, 2) counter-clockwise), at ``height`` [m];
+    the centre of mass kept inside ``bounds`` (the same form; default ``polygons``)."""
+    bounds = bounds if bounds is not None else polygons
     duration = (len(reference) - 1) / rate
     steps = max(int(np.ceil(duration / config.balance_dt)), 1)
     dt = max(duration, config.balance_dt) / steps
     omega2 = GRAVITY / max(height, 0.1)
     for hard in (True, False):
         try:
-            trajectory = _solve(com, com_velocity, reference, polygons, rate, steps, dt, omega2, hard)
+            trajectory = _solve(com, com_velocity, reference, polygons, bounds, rate, steps, dt, omega2, hard)
         except RuntimeError as error:  # placo's QPError
             log.debug("standing balance plan (hard supports %s) failed: %s", hard, error)
             continue
@@ -121,7 +123,7 @@ def _static(reference: np.ndarray, rate: float) -> Pendulum:
     return Pendulum(_Reference(reference, rate), (len(reference) - 1) / rate)
 
 
-def _solve(com, com_velocity, reference, polygons, rate, steps, dt, omega2, hard: bool):
+def _solve(com, com_velocity, reference, polygons, bounds, rate, steps, dt, omega2, hard: bool):
     import placo
 
     problem = placo.Problem()
@@ -134,10 +136,10 @@ def _solve(com, com_velocity, reference, polygons, rate, steps, dt, omega2, hard
         inside = problem.add_constraint(placo.PolygonConstraint.in_polygon_xy(lipm.zmp(k, omega2), clockwise, 0.0))
         if not hard:
             inside.configure("soft", SOFT_POLYGON_WEIGHT)
-        bounded = problem.add_constraint(placo.PolygonConstraint.in_polygon_xy(lipm.pos(k), clockwise, 0.0))
+        around = [np.asarray(p, float) for p in bounds[i][::-1]]
+        bounded = problem.add_constraint(placo.PolygonConstraint.in_polygon_xy(lipm.pos(k), around, 0.0))
         bounded.configure("soft", SOFT_POLYGON_WEIGHT)
         problem.add_constraint(lipm.pos(k) == reference[i]).configure("soft", 1.0)
-        problem.add_constraint(lipm.vel(k) == np.zeros(2)).configure("soft", VELOCITY_WEIGHT)
         problem.add_constraint(lipm.zmp(k, omega2) == reference[i]).configure("soft", ZMP_WEIGHT)
     problem.add_constraint(lipm.vel(steps) == np.zeros(2)).configure("soft", REST_WEIGHT)
     problem.add_constraint(lipm.acc(steps) == np.zeros(2)).configure("soft", REST_WEIGHT)

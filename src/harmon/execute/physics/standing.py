@@ -149,7 +149,11 @@ class StandingPlan:
         inner = [_shrunk(p, self.config.com_support_share) for p in polygons]
         clamped = np.array([clamp_to_polygon(c[:2], p) for c, p in zip(self.wanted[start:], inner, strict=True)])
         height = float(self.wanted[start:, 2].mean())
-        self.pendulum = plan_balance(com, com_velocity, clamped, polygons, self.ref.rate, height, self.config)
+        both = np.ones(2, dtype=bool)
+        bounds = [self._polygon(self.feet[i], both) for i in range(start, len(self.down))]  # both feet's hull
+        self.pendulum = plan_balance(
+            com, com_velocity, clamped, polygons, self.ref.rate, height, self.config, bounds=bounds
+        )
         self.t0 = (self.first + start) / self.ref.rate
 
     def hold(self, side: str, t: float, com: np.ndarray, com_velocity: np.ndarray) -> None:
