@@ -139,7 +139,12 @@ def bandai_rows(out: Path, limit: int | None) -> list[dict]:
         name = clip.stem.replace("_normal_001", "")
         folder = out / "bandai" / name
         run = retarget_file(clip, folder, robot=model, force=True)
-        result = execute_motion(run.motion, folder, robot=model, sim=True, video=False, force=True)
+        try:
+            result = execute_motion(run.motion, folder, robot=model, sim=True, video=False, force=True)
+        except Exception as error:  # a measurement: record it and go on
+            rows.append({"clip": name, "error": f"{type(error).__name__}: {error}"})
+            print(f"bandai {name:40s} ERROR {error}", flush=True)
+            continue
         row = {"clip": name, "walks": any(w in name for w in WALKS), **_sim_row(result.report)}
         rows.append(row)
         upper = row["upper_rms_deg"]
@@ -196,7 +201,7 @@ def summary(results: dict) -> None:
             f"contract {sum(r['contract_sim'] for r in rows)}/{len(rows)}, "
             f"standing arms RMS max {max(arms, default=0):.2f} deg"
         )
-    clips = results.get("bandai", [])
+    clips = [r for r in results.get("bandai", []) if "error" not in r]
     if clips:
         walks = [r for r in clips if r["walks"]]
         print(

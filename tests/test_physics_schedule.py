@@ -34,15 +34,16 @@ def test_a_kick_is_not_a_step_but_a_foot_put_down_elsewhere_is():
     down[30:60, 0] = False
     feet[30:60, 0, 0, 3] = 0.4  # the left foot kicks forward in the air and comes back
     ref = MotionReference(
-        50.0,
-        np.zeros((n, 3)),
-        feet,
-        down,
-        np.tile(np.eye(3), (n, 1, 1)),
-        np.zeros((n, 12)),
-        (),
-        0.0,
-        np.zeros(n, dtype=bool),
+        rate=50.0,
+        com=np.zeros((n, 3)),
+        feet=feet,
+        down=down,
+        trunk=np.tile(np.eye(3), (n, 1, 1)),
+        root_z=np.full(n, 0.9),
+        legs=np.zeros((n, 12)),
+        leg_joints=(),
+        flight_share=0.0,
+        flight=np.zeros(n, dtype=bool),
     )
     assert not ref.steps_during(0.0, 1.98)
     feet[60:, 0, 0, 3] = 0.25  # ... and lands 25 cm ahead

@@ -41,6 +41,7 @@ class RunFacts:
     steps: int  # footsteps taken by all walks
     walks: int
     kept_standing: int  # walk segments of the plan whose motion never steps, run as standing
+    unplanned: int  # walks placo could not plan, stood through
     liftoff_delays: tuple[float, ...]  # [s]
     refused: tuple[tuple[float, dict], ...]  # (time [s], load) of lift-offs the motors could not hold
     flight_share: float
@@ -75,6 +76,7 @@ def physics_report(
         "duration_s": round(float(times[-1]), 3) if len(times) else 0.0,
         "walks": facts.walks,
         "walk_segments_kept_standing": facts.kept_standing,
+        "walks_not_planned": facts.unplanned,
         "steps": facts.steps,
         "walked_m": round(path["walked"], 3),
         "path_error_cm": {"final": round(path["final"], 2), "worst": round(path["worst"], 2)},
@@ -196,6 +198,8 @@ def outcome_line(report: dict, config: PhysicsConfig) -> str:
     parts = []
     if report["walks"]:
         parts.append(f"walked {report['walked_m']:.1f} m, path error {report['path_error_cm']['final']:.0f} cm")
+    if report["walks_not_planned"]:
+        parts.append(f"stood through {report['walks_not_planned']} walk(s) the pattern generator could not plan")
     why = departed(report, config)
     if why:
         parts.append(f"departed from the motion: {why}")

@@ -51,6 +51,7 @@ def simulate_physics(
         steps=sum(w.steps for w in sim.walk_plans),
         walks=len(sim.walk_plans),
         kept_standing=sim.kept_standing,
+        unplanned=sim.unplanned,
         liftoff_delays=tuple(sim.gate.liftoff_delays),
         refused=tuple((t, load.as_dict()) for t, load in sim.gate.refused),
         flight_share=sim.ref.flight_share,

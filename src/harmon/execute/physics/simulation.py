@@ -75,6 +75,7 @@ class PhysicsSimulation:
         walks = [s for s in plan.locomotion.segments if s.mode == "walk"]
         self.walks: list[Segment] = [s for s in walks if self.ref.steps_during(s.start, s.end)]
         self.kept_standing = len(walks) - len(self.walks)  # walk segments whose motion never steps
+        self.unplanned = 0  # walks placo could not plan, stood through
         self.walk: WalkPlan | None = None
         self.stand: StandingPlan | None = None
         self.walk_plans: list[WalkPlan] = []
@@ -165,7 +166,13 @@ class PhysicsSimulation:
         limits = self.control.walking
         spacing = limits.feet_spacing or self.control.stance_width
         steps = plan_footsteps(path, duration, feet, pelvis, limits, spacing, self.config.max_extra_steps)
-        self.walk = WalkPlan(self.control, limits, steps, t, np.asarray(placo.com_world()))
+        try:
+            self.walk = WalkPlan(self.control, limits, steps, t, np.asarray(placo.com_world()))
+        except RuntimeError as error:  # placo found no pendulum even with soft supports: stand instead
+            log.warning("walk at %.2f s could not be planned (%s); the robot stands through it", t, error)
+            self.unplanned += 1
+            self._start_stand(t)
+            return
         self.walk_plans.append(self.walk)
         self._walk_posture = dict(self.control.walk_posture)
         self.stand = None
