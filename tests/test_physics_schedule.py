@@ -39,7 +39,6 @@ def test_a_kick_is_not_a_step_but_a_foot_put_down_elsewhere_is():
         feet=feet,
         down=down,
         trunk=np.tile(np.eye(3), (n, 1, 1)),
-        root_z=np.full(n, 0.9),
         legs=np.zeros((n, 12)),
         leg_joints=(),
         flight_share=0.0,

@@ -55,8 +55,7 @@ class ControlModel:
     walking: Walking  # the spec's walking limits, unset lengths filled for ``leg_length``
     walk_height: float  # [m] centre of mass above the soles with the knees at ``walking.knee_bend``
     walk_posture: dict[str, float]  # leg joint -> [rad] the legs of ``walk_height``
-    top_height: float  # [m] centre of mass with the knees bent TOP_KNEE (the rest at zero)
-    top_pelvis: float  # [m] root link height above the soles then: the highest the controller asks for
+    top_height: float  # [m] highest centre of mass the controller asks for: knees bent TOP_KNEE
     stance_width: float  # [m] between the feet's ZMP-region centres, every joint at zero
 
     def sole_in_foot(self, side: str) -> np.ndarray:
@@ -98,11 +97,8 @@ def build_control_model(robot: RobotModel) -> ControlModel:
     height = bent_com_height(robot, legs, supports, walking.knee_bend)
     posture = bent_legs(robot, legs, walking.knee_bend)
     top = bent_com_height(robot, legs, supports, TOP_KNEE)
-    pelvis = bent_com_height(robot, legs, supports, TOP_KNEE, point="root")
     width = stance_width(robot, legs, supports)
-    return ControlModel(
-        wrapper, joints, efforts, legs, supports, mass, length, walking, height, posture, top, pelvis, width
-    )
+    return ControlModel(wrapper, joints, efforts, legs, supports, mass, length, walking, height, posture, top, width)
 
 
 def stance_width(robot: RobotModel, legs: tuple[Leg, Leg], supports: dict[str, FootSupport]) -> float:
@@ -127,16 +123,13 @@ def bent_legs(robot: RobotModel, legs: tuple[Leg, Leg], knee: float) -> dict[str
     return out
 
 
-def bent_com_height(
-    robot: RobotModel, legs: tuple[Leg, Leg], supports: dict[str, FootSupport], knee: float, point: str = "com"
-) -> float:
-    """[m] centre of mass (``point="root"``: the root link) above the lower sole with the legs
-    :func:`bent_legs`, the rest at zero."""
+def bent_com_height(robot: RobotModel, legs: tuple[Leg, Leg], supports: dict[str, FootSupport], knee: float) -> float:
+    """[m] centre of mass above the lower sole with the legs :func:`bent_legs`, the rest at zero."""
     model, data = robot.model, robot.data
     q = pin.neutral(model)
     for joint, value in bent_legs(robot, legs, knee).items():
         q[model.joints[model.getJointId(joint)].idx_q] = value
-    com = pin.centerOfMass(model, data, q) if point == "com" else q[:3]
+    com = pin.centerOfMass(model, data, q)
     pin.updateFramePlacements(model, data)
     soles = [data.oMf[robot.frame_id(leg.foot)].act(np.array([0.0, 0.0, supports[leg.side].sole_z]))[2] for leg in legs]
     return float(com[2] - min(soles))

@@ -33,7 +33,6 @@ class MotionReference:
     feet: np.ndarray  # (N, 2, 4, 4) left / right foot frame in the motion's world
     down: np.ndarray  # (N, 2) bool: contact schedule
     trunk: np.ndarray  # (N, 3, 3) root link orientation
-    root_z: np.ndarray  # (N,) [m] root link height
     legs: np.ndarray  # (N, L) [rad] leg joints, in ``leg_joints`` order
     leg_joints: tuple[str, ...]
     flight_share: float  # share of ticks the motion has both feet off the floor
@@ -79,7 +78,6 @@ def motion_reference(
         feet=feet,
         down=contact_schedule(heights, motion.fps, config.contact_height, config.min_phase_s),
         trunk=quat_to_matrix(motion.root_quat),
-        root_z=motion.root_pos[:, 2].copy(),
         legs=robot.reorder(motion)[:, robot.indices(legs)],
         leg_joints=legs,
         flight_share=flight_share(heights, config.contact_height),

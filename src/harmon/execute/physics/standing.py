@@ -12,9 +12,8 @@ Then, tick by tick:
   hull of their ``zmp`` regions), tracking the motion's own centre of mass clamped into that
   polygon shrunk to ``com_support_share`` about its middle (a reference on the very edge leaves
   nothing to correct a disturbance with). The pendulum sees a lift-off coming and moves over the
-  standing foot before it; its height is the motion's, but never with the pelvis higher than with
-  the knees bent ``TOP_KNEE`` (straight knees are singular), and through a flight (a jump), whose
-  rise would need the feet off the floor, at its take-off height;
+  standing foot before it; its height is the motion's, up to that of the robot with its knees bent
+  ``TOP_KNEE`` (straight knees are singular; a jump's rise would need the feet off the floor);
 - root orientation and leg posture: the motion's.
 
 Where the clamp moves the centre of mass, the motion asked for more than balance allows; the gap is
@@ -97,19 +96,6 @@ def clamp_to_polygon(point: np.ndarray, polygon: np.ndarray) -> np.ndarray:
     return best
 
 
-def _grounded_height(height: np.ndarray, flight: np.ndarray) -> np.ndarray:
-    """(n,) [m] ``height`` with its rise through a flight cut to the height at take-off (the feet
-    stay on the floor)."""
-    out = np.asarray(height, dtype=float).copy()
-    take_off = out[0]
-    for k in range(len(out)):
-        if not flight[k]:
-            take_off = out[k]
-        else:
-            out[k] = min(out[k], take_off)
-    return out
-
-
 def _shrunk(polygon: np.ndarray, share: float) -> np.ndarray:
     """(K, 2) ``polygon`` scaled by ``share`` about its vertex mean (still convex, same order)."""
     centre = polygon.mean(axis=0)
@@ -152,10 +138,7 @@ class StandingPlan:
         self.wanted = anchor.points(ref.com[ticks])  # (n, 3)
         self.trunk = anchor.rotation() @ ref.trunk[ticks]
         dt = 1.0 / ref.rate
-        # never higher than with the knees bent TOP_KNEE, counted at the pelvis (arms raised lift the
-        # centre of mass, not the pelvis), and a jump's rise cut
-        cap = control.top_pelvis + self.wanted[:, 2] - ref.root_z[ticks]
-        self.com_z = _grounded_height(np.minimum(self.wanted[:, 2], cap), ref.flight[ticks])
+        self.com_z = np.minimum(self.wanted[:, 2], control.top_height)  # no straight knees, no jump's rise
         self.com_z_velocity = np.gradient(self.com_z, dt) if len(ticks) > 1 else np.zeros(1)
         self.feet_velocity = np.gradient(self.feet[:, :, :3, 3], dt, axis=0) if len(ticks) > 1 else np.zeros((1, 2, 3))
         self._plan(0, com, com_velocity)
