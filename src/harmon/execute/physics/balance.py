@@ -29,6 +29,7 @@ GRAVITY = 9.81  # [m/s^2]
 ZMP_WEIGHT = 0.1
 REST_WEIGHT = 10.0
 SOFT_POLYGON_WEIGHT = 1e3
+BOUND_EVERY = 1  # pendulum steps between two centre-of-mass bounds
 VALID_ZMP_M = 0.05  # [m] a plan whose ZMP leaves its polygons by more is not used
 VALID_COM_M = 0.3  # [m] nor one whose centre of mass strays this far from the reference
 
@@ -136,9 +137,10 @@ def _solve(com, com_velocity, reference, polygons, bounds, rate, steps, dt, omeg
         inside = problem.add_constraint(placo.PolygonConstraint.in_polygon_xy(lipm.zmp(k, omega2), clockwise, 0.0))
         if not hard:
             inside.configure("soft", SOFT_POLYGON_WEIGHT)
-        around = [np.asarray(p, float) for p in bounds[i][::-1]]
-        bounded = problem.add_constraint(placo.PolygonConstraint.in_polygon_xy(lipm.pos(k), around, 0.0))
-        bounded.configure("soft", SOFT_POLYGON_WEIGHT)
+        if k % BOUND_EVERY == 0 or k == steps:  # every few steps is enough to stop a drift, and cheap
+            around = [np.asarray(p, float) for p in bounds[i][::-1]]
+            bounded = problem.add_constraint(placo.PolygonConstraint.in_polygon_xy(lipm.pos(k), around, 0.0))
+            bounded.configure("soft", SOFT_POLYGON_WEIGHT)
         problem.add_constraint(lipm.pos(k) == reference[i]).configure("soft", 1.0)
         problem.add_constraint(lipm.zmp(k, omega2) == reference[i]).configure("soft", ZMP_WEIGHT)
     problem.add_constraint(lipm.vel(steps) == np.zeros(2)).configure("soft", REST_WEIGHT)

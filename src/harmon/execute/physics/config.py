@@ -46,6 +46,10 @@ class PhysicsConfig:
     finish_s: float = 12.0
     """[s] at most this long after the plan's end for a walk to place its last steps."""
 
+    walk_piece_s: float = 30.0
+    """[s] a longer walk segment is walked in pieces of at most this many seconds of commands, each
+    planned on its own (the robot comes to rest between them)."""
+
     max_extra_steps: int = 24
     """Steps a walk may add after its commands end, to reach the commanded end pose."""
 
@@ -61,6 +65,9 @@ class PhysicsConfig:
 
     balance_dt: float = 0.04
     """[s] pendulum step of the standing centre-of-mass plan."""
+
+    balance_horizon_s: float = 4.0
+    """[s] the standing centre-of-mass plan looks this far ahead; it is made again halfway."""
 
     liftoff_wait_s: float = 0.6
     """[s] longest a foot waits on the floor for the centre of mass to reach the other sole."""

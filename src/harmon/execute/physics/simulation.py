@@ -13,6 +13,7 @@ QP; every control tick is recorded and checked for a fall.
 
 from __future__ import annotations
 
+import itertools
 import logging
 import time
 
@@ -39,6 +40,14 @@ from harmon.robots.model import RobotModel
 from harmon.robots.soles import lowest_point
 
 log = logging.getLogger(__name__)
+
+
+def _pieces(segment: Segment, longest: float) -> list[Segment]:
+    """``segment`` cut into walks of at most ``longest`` [s] of commands (each planned on its own:
+    placo's pattern generator solves one QP over a whole walk, and a long one is slow to solve)."""
+    count = max(int(np.ceil((segment.end - segment.start) / longest - 1e-9)), 1)
+    edges = np.linspace(segment.start, segment.end, count + 1)
+    return [Segment("walk", float(a), float(b)) for a, b in itertools.pairwise(edges)]
 
 
 def flat(frame: np.ndarray) -> np.ndarray:
@@ -73,7 +82,8 @@ class PhysicsSimulation:
         self.upper = tuple(j for j in self.control.joints if j not in legs)
         self._upper_cols = robot.indices(self.upper)
         walks = [s for s in plan.locomotion.segments if s.mode == "walk"]
-        self.walks: list[Segment] = [s for s in walks if self.ref.steps_during(s.start, s.end)]
+        stepping = [s for s in walks if self.ref.steps_during(s.start, s.end)]
+        self.walks: list[Segment] = [piece for s in stepping for piece in _pieces(s, config.walk_piece_s)]
         self.kept_standing = len(walks) - len(self.walks)  # walk segments whose motion never steps
         self.unplanned = 0  # walks placo could not plan, stood through
         self.walk: WalkPlan | None = None
@@ -144,6 +154,8 @@ class PhysicsSimulation:
             self._start_walk(t, self.walks.pop(0))
         elif self.walk is None and self.stand is None:
             self._start_stand(t)
+        elif self.stand is not None and self.stand.due(t):
+            self.stand.replan(t, np.asarray(placo.com_world()), np.asarray(placo.com_jacobian()) @ placo.state.qd)
 
     def _start_walk(self, t: float, segment: Segment) -> None:
         placo = self.control.placo

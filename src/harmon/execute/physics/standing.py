@@ -144,17 +144,31 @@ class StandingPlan:
         self._plan(0, com, com_velocity)
 
     def _plan(self, start: int, com: np.ndarray, com_velocity: np.ndarray) -> None:
-        """The pendulum from local tick ``start`` on, from the measured centre of mass."""
-        polygons = [self._polygon(self.feet[i], self.down[i]) for i in range(start, len(self.down))]
+        """The pendulum from local tick ``start`` over the next ``balance_horizon_s``, from the
+        measured centre of mass (a long segment is planned again as it goes: :meth:`due`)."""
+        end = min(len(self.down), start + int(round(self.config.balance_horizon_s * self.ref.rate)) + 1)
+        self._window = (start, end)
+        polygons = [self._polygon(self.feet[i], self.down[i]) for i in range(start, end)]
         inner = [_shrunk(p, self.config.com_support_share) for p in polygons]
-        clamped = np.array([clamp_to_polygon(c[:2], p) for c, p in zip(self.wanted[start:], inner, strict=True)])
-        height = float(self.wanted[start:, 2].mean())
+        clamped = np.array([clamp_to_polygon(c[:2], p) for c, p in zip(self.wanted[start:end], inner, strict=True)])
+        height = float(self.wanted[start:end, 2].mean())
         both = np.ones(2, dtype=bool)
-        bounds = [self._polygon(self.feet[i], both) for i in range(start, len(self.down))]  # both feet's hull
+        bounds = [self._polygon(self.feet[i], both) for i in range(start, end)]  # both feet's hull
         self.pendulum = plan_balance(
             com, com_velocity, clamped, polygons, self.ref.rate, height, self.config, bounds=bounds
         )
         self.t0 = (self.first + start) / self.ref.rate
+
+    def due(self, t: float) -> bool:
+        """Whether the pendulum plan should be made again at ``t`` (it ends before the segment does
+        and half of it has passed)."""
+        start, end = self._window
+        passed = t * self.ref.rate - self.first - start
+        return end < len(self.down) and passed >= 0.5 * (end - start)
+
+    def replan(self, t: float, com: np.ndarray, com_velocity: np.ndarray) -> None:
+        """The pendulum again from ``t``, from the measured centre of mass."""
+        self._plan(self._local(t), com, com_velocity)
 
     def hold(self, side: str, t: float, com: np.ndarray, com_velocity: np.ndarray) -> None:
         """Keep foot ``side`` down from ``t`` until the motion puts it down again; plan again."""
