@@ -16,3 +16,5 @@ SimBase = Literal["free", "welded"]  # the simulation's root link: on its own fe
 LlmKind = Literal["offline", "replay", "openai"]  # how the editing agents are answered
 GeneratorName = Literal["composer", "library", "file", "mdm", "momask"]  # human-motion generators
 MotionFormat = Literal["auto", "bvh", "humanml3d", "hml263", "mdm", "amass"]  # input formats of harmon retarget
+# trainer formats of harmon export (harmon.export.formats.FORMATS)
+ExportFormat = Literal["mjlab", "beyondmimic", "unitree-csv", "holosoma", "protomotions", "sonic", "gmr", "csv"]

@@ -28,7 +28,7 @@ import typer
 from typer._click.core import ParameterSource
 from typer._click.globals import get_current_context
 
-from harmon.configs import Declared, When, check_fields, declared, range_text, read_paths
+from harmon.configs import REQUIRED, Declared, When, check_fields, declared, range_text, read_paths
 from harmon.errors import InputError
 
 C = TypeVar("C")
@@ -131,8 +131,9 @@ def _parameter(flag: _Flag) -> inspect.Parameter:
     decls = [item.spec.flag] if item.spec.flag else ([item.flag] if is_flag else [])
     metavar = "" if is_flag and "/" not in item.spec.flag else item.spec.metavar
     info = typer.Option(*decls, help=_help(item), metavar=metavar, rich_help_panel=flag.panel)
+    default = inspect.Parameter.empty if item.default is REQUIRED else item.default  # typer: a required option
     return inspect.Parameter(
-        item.name, inspect.Parameter.KEYWORD_ONLY, default=item.default, annotation=Annotated[item.type, info]
+        item.name, inspect.Parameter.KEYWORD_ONLY, default=default, annotation=Annotated[item.type, info]
     )
 
 

@@ -20,6 +20,7 @@ from harmon.errors import InputError
 from harmon.execute.adapters import ADAPTERS, RobotAdapter, make_adapter, stream_plan
 from harmon.execute.balance import balance_report
 from harmon.execute.collisions import CollisionReport, check_self_collisions
+from harmon.execute.config import MAX_RATE, MIN_RATE  # [Hz] control rates accepted
 from harmon.execute.exporters import export_plan
 from harmon.execute.physics import PhysicsResult, simulate_physics
 from harmon.execute.physics.run import resample
@@ -37,8 +38,7 @@ log = logging.getLogger(__name__)
 EXECUTE_DIR = "execute"
 REPORT_FILE = "report.json"
 SIM_DIR = "sim"
-SIM_MOTION = "motion.npz"
-from harmon.execute.config import MAX_RATE, MIN_RATE  # noqa: E402  [Hz] control rates accepted
+SIM_MOTION = "motion.npz"  # in SIM_DIR: the simulated motion at the motion's fps
 
 Progress = Callable[[str, int, int], None]  # (stage, done, total)
 
@@ -186,7 +186,8 @@ def _checks(report: Report, robot: RobotModel, executed: RobotMotion, plan: Exec
 def _simulate(
     report: Report, plan: ExecutionPlan, robot: RobotModel, tmp: Path, video: bool, config: SimConfig, fps: float
 ) -> SimResult | PhysicsResult:
-    """The simulation of ``config.base``; writes ``sim/`` (the motion at ``fps``, the video)."""
+    """The simulation of ``config.base``; writes ``sim/``: the simulated motion at ``fps`` (what
+    ``harmon export --source sim`` reads) and the video."""
     folder = tmp / SIM_DIR
     with report.stage("simulate"):
         if config.base == "welded":
@@ -205,7 +206,7 @@ def _simulate(
                 physics = replace(physics, video=rendered.video)
             result = physics
         folder.mkdir(parents=True, exist_ok=True)
-        save_robot_motion(replace(resample(motion, fps), text=plan_text(report)), folder / SIM_MOTION)
+        save_robot_motion(replace(resample(motion, fps), text=plan_text(report)), folder / SIM_MOTION, robot.record)
     summary["motion"] = f"{SIM_DIR}/{SIM_MOTION}"
     summary["video"] = f"{SIM_DIR}/{result.video.name}" if result.video else None
     report.set("sim", summary)
