@@ -230,8 +230,10 @@ class WholeBody(_Part):
     com_weight: PositiveFloat = 100.0
     trunk_kp: PositiveFloat = 100.0  # [1/s^2] root link orientation
     trunk_weight: PositiveFloat = 1.0
+    trunk_roll_weight: Annotated[float, Field(ge=0.0)] = 0.1  # root link roll back to level (walking)
     swing_kp: PositiveFloat = 400.0  # [1/s^2] a foot off the floor
     stance_kp: Annotated[float, Field(ge=0.0)] = 50.0  # [1/s^2] a standing foot's tilt back to flat
+    stance_kd: Annotated[float, Field(ge=0.0)] = 50.0  # [1/s] a standing foot's slip braked (walking)
     swing_weight: PositiveFloat = 10.0
     joint_kp: PositiveFloat = 400.0  # [1/s^2] waist, head and arms following their targets
     joint_weight: PositiveFloat = 1.0

@@ -2,15 +2,16 @@
 
 Each control step solves one QP for the joint accelerations and the contact wrenches, whose torques
 ``tau = M qdd + h - J_c^T f`` go to the motors. Constraints (hard): the floating base is unactuated,
-each standing foot keeps a zero acceleration and pushes on the floor through a unilateral planar
-contact (its centre of pressure inside the contact rectangle, the force inside the friction
-pyramid), the torques stay inside the URDF efforts, the joint speeds inside the URDF velocity
-limits, the joints brake before their position limits. Tasks
+each standing foot keeps a zero acceleration (while walking, less a braking of any slip) and pushes
+on the floor through a unilateral planar contact (its centre of pressure inside the contact
+rectangle, the force inside the friction pyramid), the torques stay inside the URDF efforts, the
+joint speeds inside the URDF velocity limits, the joints brake before their position limits. Tasks
 (soft, weighted; gains from the spec's ``[execution.whole_body]``):
 
 - the centre of mass follows its reference (position, velocity, feed-forward acceleration);
-- the root link keeps its pitch and heading; its roll is left free (to stand on one foot a robot
-  with little hip adduction, the GR1's 5 degrees, must tilt its pelvis);
+- the root link keeps its pitch and heading; its roll is free standing (to stand on one foot a
+  robot with little hip adduction, the GR1's 5 degrees, must tilt its pelvis) and drawn back to
+  level weakly while walking (left free, the tilt builds up step after step in a long walk);
 - a swinging foot follows its trajectory;
 - waist, head and arms follow the upper-body joint targets;
 - the legs are drawn toward a posture (weakly while walking; standing, the motion's own legs).
@@ -52,6 +53,7 @@ class Targets:
     joints: dict[str, tuple[float, float]]  # upper-body joint -> (position [rad], velocity [rad/s])
     posture: dict[str, float]  # leg joint -> [rad]
     posture_weight: float = 1e-3
+    walking: bool = False  # the walking pattern generator drives the legs
 
 
 @dataclass
@@ -83,6 +85,11 @@ class WholeBodyController:
         self._trunk.configure("trunk", "soft", g.trunk_weight)
         self._trunk.kp = g.trunk_kp
         self._trunk.mask.set_axises("yz", "local")  # pitch and heading; the roll is the legs'
+        self._roll = solver.add_orientation_task(TRUNK_FRAME, np.eye(3))
+        self._roll.kp = g.trunk_kp
+        self._roll.mask.set_axises("x", "local")  # the roll, weakly: back to level where the legs allow
+        self._walking_now: bool | None = None
+        self._stance_kd = 0.0
         self._feet: dict[str, Any] = {}
         self._contacts: dict[str, Any] = {}
         self._standing: dict[str, bool] = {}
@@ -118,7 +125,7 @@ class WholeBodyController:
         if standing:
             position.configure(f"{side}_foot_position", "hard", 1.0)
             orientation.configure(f"{side}_foot_orientation", "hard", 1.0)
-            kps = (0.0, g.stance_kp)  # stays where it is; rolls back flat if it tipped
+            kps = (0.0, g.stance_kp)  # stays where it is (a slip braked while walking); rolls back flat
         else:
             position.configure(f"{side}_foot_position", "soft", g.swing_weight)
             orientation.configure(f"{side}_foot_orientation", "soft", g.swing_weight)
@@ -127,6 +134,17 @@ class WholeBodyController:
             sub.kp, sub.kd = kp, 2.0 * np.sqrt(kp)
         self._contacts[side].active = standing
         self._standing[side] = standing
+
+    def _walking(self, walking: bool) -> None:
+        """While walking the root link's roll is drawn back to level and a standing foot's slip is
+        braked (left alone, both build up step after step); standing, neither (a one-leg stance on
+        a narrow sole balances by tilting the pelvis)."""
+        if walking == self._walking_now:
+            return
+        g = self.gains
+        self._roll.configure("trunk_roll", "soft", max(g.trunk_roll_weight if walking else 0.0, 1e-9))
+        self._stance_kd = g.stance_kd if walking else 0.0
+        self._walking_now = walking
 
     def torques(self, q: np.ndarray, qd: np.ndarray, targets: Targets) -> np.ndarray:
         """(A,) [N m] motor torques for the state ``(q, qd)`` (placo layout) and ``targets``."""
@@ -137,8 +155,12 @@ class WholeBodyController:
         self._com.dtarget_world = targets.com_velocity
         self._com.ddtarget_world = targets.com_acceleration
         self._trunk.R_world_frame = targets.trunk
+        self._roll.R_world_frame = targets.trunk
+        self._walking(targets.walking)
         for side, foot in targets.feet.items():
             self._set_standing(side, foot.contact)
+            if foot.contact:
+                self._feet[side].position().kd = self._stance_kd
             task = self._feet[side]
             task.T_world_frame = foot.pose
             task.position().dtarget_world = np.zeros(3) if foot.contact else foot.velocity

@@ -274,6 +274,7 @@ class PhysicsSimulation:
             joints=upper,
             posture=self._walk_posture if walking else sample.posture,  # type: ignore[union-attr]
             posture_weight=gains.posture_weight if walking else gains.posture_weight_standing,
+            walking=walking,
         )
         return targets, servo
 
