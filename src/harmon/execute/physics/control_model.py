@@ -12,7 +12,8 @@ Built from the same prepared URDF as every other stage, changed in a copy:
   link. A URDF link already bearing one of those names is renamed in the copy.
 
 The rotor armature of the spec's ``[execution]`` settings is given to placo as rotor inertia
-(gear ratio 1), as MuJoCo gets it as joint armature, so both count the same inertia.
+(gear ratio 1), as MuJoCo gets it as joint armature, so both count the same inertia. Its joint
+speed limits are ``VELOCITY_SHARE`` of the URDF's.
 """
 
 from __future__ import annotations
@@ -40,6 +41,8 @@ FOOT_FRAMES = {"left": "left_foot", "right": "right_foot"}  # names placo's huma
 SOLE_FRAMES = {"left": "left_sole", "right": "right_sole"}
 TRUNK_FRAME = "trunk"
 GENERIC_ARMATURE = 0.01  # [kg m^2] for a joint the spec gives none
+VELOCITY_SHARE = 0.95  # [-] of the URDF velocity limits the controller asks for (MuJoCo's step may
+# carry a joint a little past what the QP asked: the simulated motion stays inside the limits)
 TOP_KNEE = 0.25  # [rad] knees never straighter than this under a centre-of-mass reference (no singular legs)
 
 
@@ -90,6 +93,8 @@ def build_control_model(robot: RobotModel) -> ControlModel:
     for joint in joints:
         wrapper.set_rotor_inertia(joint, _armature(robot, joint))
         wrapper.set_gear_ratio(joint, 1.0)
+        limit = float(wrapper.model.velocityLimit[wrapper.get_joint_v_offset(joint)])
+        wrapper.set_velocity_limit(joint, VELOCITY_SHARE * limit)
     efforts = np.array([wrapper.model.effortLimit[wrapper.get_joint_v_offset(j)] for j in joints])
     length = leg_length(robot, legs[0], supports[legs[0].side])
     log.debug("control model: %d joints, %.1f kg, legs %.2f m", len(joints), mass, length)

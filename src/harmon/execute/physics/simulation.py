@@ -16,6 +16,7 @@ from __future__ import annotations
 import itertools
 import logging
 import time
+from dataclasses import replace
 
 import mujoco
 import numpy as np
@@ -35,9 +36,10 @@ from harmon.execute.physics.single_support import Load, one_foot_stance
 from harmon.execute.physics.standing import StandingPlan, anchor_between, planar
 from harmon.execute.physics.walking import WalkPlan
 from harmon.execute.plan import ExecutionPlan
-from harmon.geometry import quat_heading
+from harmon.geometry import quat_heading, yaw_quat
 from harmon.robots.model import RobotModel
 from harmon.robots.soles import lowest_point
+from harmon.types import RobotMotion
 
 log = logging.getLogger(__name__)
 
@@ -59,6 +61,7 @@ def flat(frame: np.ndarray) -> np.ndarray:
     return out
 
 
+START_FLAT_DEG = 10.0  # [deg] a foot of the first pose tilted more does not stand (see _start_pose)
 DESCEND_M = 0.01  # [m] a landing foot that has not touched yet is aimed this far below the floor
 DESCEND_SPEED = 0.1  # [m/s]
 
@@ -105,20 +108,39 @@ class PhysicsSimulation:
         self.falls = FallDetector(self.scene, torso, height, tilt, self.rate, config)
 
     def _place_start(self) -> None:
-        """The robot at the plan's first pose, its lowest sole on the floor, at rest."""
-        scene, data, plan = self.scene, self.data, self.plan
-        first = plan.whole_body_motion()
+        """The robot at :meth:`_start_pose`, its lowest sole on the floor, at rest."""
+        scene, data = self.scene, self.data
+        first = self._start_pose()
         pos, rot = self.robot.motion_frames(first, [leg.foot for leg in self.control.legs])
         lowest = min(
             float(lowest_point(self.robot, leg.foot, pos[:1, i], rot[:1, i])[0])
             for i, leg in enumerate(self.control.legs)
         )
         r = scene.root_qadr
-        data.qpos[r : r + 3] = plan.root_pos[0] - np.array([0.0, 0.0, lowest])
-        data.qpos[r + 3 : r + 7] = plan.root_quat[0]
-        data.qpos[scene.joint_qadr] = plan.joints.targets[0]
+        data.qpos[r : r + 3] = first.root_pos[0] - np.array([0.0, 0.0, lowest])
+        data.qpos[r + 3 : r + 7] = first.root_quat[0]
+        data.qpos[scene.joint_qadr] = first.joint_pos[0]
         data.qvel[:] = 0.0
         mujoco.mj_forward(scene.model, data)
+
+    def _start_pose(self) -> RobotMotion:
+        """The plan's first pose as a one-frame motion; where a foot of it is not flat (a clip cut
+        mid-stride, a heel already up), the legs bent as for walking under a level root instead:
+        the robot starts standing on both feet."""
+        plan = self.plan
+        first = plan.whole_body_motion()
+        first = replace(
+            first, joint_pos=first.joint_pos[:1].copy(), root_pos=first.root_pos[:1], root_quat=first.root_quat[:1]
+        )
+        _, rot = self.robot.motion_frames(first, [leg.foot for leg in self.control.legs])
+        tilt = np.degrees(np.arccos(np.clip(rot[0, :, 2, 2], -1.0, 1.0)))  # (2,) [deg]
+        if tilt.max() <= START_FLAT_DEG:
+            return first
+        log.info("the plan starts with a foot tilted %.0f deg; the robot starts on both feet", tilt.max())
+        legs = self.control.walk_posture
+        joints = first.joint_pos.copy()
+        joints[0, self.robot.indices(tuple(legs))] = list(legs.values())
+        return replace(first, joint_pos=joints, root_quat=yaw_quat(float(quat_heading(first.root_quat[0])))[None])
 
     def run(self) -> tuple[Recording, Fall | None, float, float]:
         """Play the plan: (recording, the fall if any, wall-clock seconds, CPU seconds of this process)."""
