@@ -36,6 +36,16 @@ def test_standing_still_10_s_stays_up_with_the_pelvis_within_1_cm():
     assert report["duration_s"] == pytest.approx(10.0, abs=0.05) and report["foot_slip_cm"] < 1.0
 
 
+def test_a_motion_starting_with_a_heel_up_starts_on_both_feet_flat_and_stands():
+    joints = standing_joints(60)
+    joints[:10, GR1.index("left_ankle_pitch_joint")] -= 0.5  # [rad] the clip starts mid-stride
+    result = simulate_physics(plan_execution(make_motion(joints), GR1), GR1)
+    assert not result.report["fell"], result.report["outcome"]
+    _, rotations = GR1.motion_frames(result.motion, list(GR1.spec.foot_frames))
+    tilt = np.degrees(np.arccos(np.clip(rotations[0, :, 2, 2], -1.0, 1.0)))  # (2,) [deg] at the start
+    assert tilt.max() < 2.0
+
+
 def test_a_two_second_sideways_push_of_a_tenth_of_the_weight_is_survived():
     push = Push(start_s=0.5, duration_s=2.0, force=(0.0, 0.1 * WEIGHT, 0.0))
     result = simulate_physics(plan_execution(_standing(3.5), GR1), GR1, config=PhysicsConfig(pushes=(push,)))
