@@ -278,6 +278,7 @@ def _execute_stage(
     progress: Progress | None,
 ) -> Path:
     from harmon.execute import execute_motion
+    from harmon.execute.simulate import SimConfig
 
     with report.stage("execute"):
         executed = execute_motion(
@@ -289,6 +290,7 @@ def _execute_stage(
             backend=options.backend,
             video=options.video,
             progress=progress,  # execute_motion reports its own stage name
+            sim_config=SimConfig(base=options.sim_base),
         )
     report.set("execute", executed.report)
     return tmp / executed.out_dir.name

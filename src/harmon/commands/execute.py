@@ -30,6 +30,7 @@ def run(
     """Split a motion into walking commands and upper-body targets inside the safety envelope; write DIR/execute/."""
     from harmon.commands.progress import stage_progress
     from harmon.execute import execute_motion
+    from harmon.execute.simulate import SimConfig
     from harmon.execute.stage import EXECUTE_DIR
     from harmon.robots.saved import open_motion
 
@@ -51,6 +52,7 @@ def run(
             backend_options=asdict(grx) if grx is not None else {},
             progress=progress,
             force=force,
+            sim_config=SimConfig(base=config.sim_base),
         )
     _print(result)
 
@@ -72,6 +74,8 @@ def _print(result: Any) -> None:
         f" exported violations {len(safety['exported_violations'])};"
         f" self-collision frames {rep['self_collisions']['frames_in_collision']}/{rep['self_collisions']['frames_checked']}"
     )
+    if "sim" in rep:
+        shown.print(f"  simulation ({rep['sim']['base']} base): {escape(rep['sim']['outcome'])}")
     if "simulation" in rep:
         rms = rep["simulation"]["tracking_rms_deg"]
         shown.print("  simulation tracking RMS (deg): " + ", ".join(f"{g} {v:.2f}" for g, v in rms.items()))

@@ -34,7 +34,7 @@ EXECUTE = Part(
     ExecuteConfig,
     "Execution",
     when=When("execute", (True,), text="with --execute"),
-    only=("rate", "sim", "backend"),
+    only=("rate", "sim", "sim_base", "backend"),
 )
 
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from harmon.choices import BackendName
+from harmon.choices import BackendName, SimBase
 from harmon.configs import When, check_fields, option
 
 MIN_RATE, MAX_RATE = 1.0, 1000.0  # [Hz] control rates accepted
@@ -20,6 +20,13 @@ class ExecuteConfig:
     sim: bool = option(False, help="Play the targets in a MuJoCo simulation (physics) and render it.")
     no_video: bool = option(
         False, help="With --sim: skip the simulation video.", when=When("sim", (True,), text="with --sim")
+    )
+    sim_base: SimBase = option(
+        "free",
+        help="With --sim: free (the robot on its own feet under the whole-body controller) or welded "
+        "(kinematic playback: the pelvis held on the planned path).",
+        flag="--sim-base",
+        when=When("sim", (True,), text="with --sim"),
     )
     backend: BackendName = option(
         "dry-run",

@@ -1,8 +1,10 @@
 """``execute_motion``: the execution stage, from a robot motion to ``OUT/execute/``.
 
 Plan (one clock, walking commands, enveloped joint targets) -> self-collision check -> balance
-while standing -> optional MuJoCo simulation with a video -> exports -> stream to a robot backend
-(``dry-run`` by default, or ``grx``) -> ``report.json``. The folder ``OUT/execute`` appears whole or not at all.
+while standing -> optional MuJoCo simulation (the robot on its own feet under the whole-body
+controller, or kinematic playback with ``base="welded"``) with ``sim/motion.npz`` and a video ->
+exports -> stream to a robot backend (``dry-run`` by default, or ``grx``) -> ``report.json``.
+The folder ``OUT/execute`` appears whole or not at all.
 """
 
 from __future__ import annotations
@@ -20,8 +22,10 @@ from harmon.execute.balance import balance_report
 from harmon.execute.collisions import CollisionReport, check_self_collisions
 from harmon.execute.config import MAX_RATE, MIN_RATE  # [Hz] control rates accepted
 from harmon.execute.exporters import export_plan
+from harmon.execute.physics import PhysicsResult, simulate_physics
+from harmon.execute.physics.run import resample
 from harmon.execute.plan import ExecutionPlan, PlanConfig, plan_execution
-from harmon.execute.simulate import SimResult, simulate_plan
+from harmon.execute.simulate import SimConfig, SimResult, simulate_plan
 from harmon.io.atomic import atomic_output_dir
 from harmon.io.config import CONFIG_FILE, write_config
 from harmon.io.motion_file import save_robot_motion
@@ -34,7 +38,7 @@ log = logging.getLogger(__name__)
 EXECUTE_DIR = "execute"
 REPORT_FILE = "report.json"
 SIM_DIR = "sim"
-SIM_MOTION = "motion.npz"  # in SIM_DIR: the simulated motion at the control rate
+SIM_MOTION = "motion.npz"  # in SIM_DIR: the simulated motion at the motion's fps
 
 Progress = Callable[[str, int, int], None]  # (stage, done, total)
 
@@ -44,7 +48,7 @@ class ExecuteResult:
     out_dir: Path  # OUT/execute
     plan: ExecutionPlan
     collisions: CollisionReport
-    simulation: SimResult | None
+    simulation: SimResult | PhysicsResult | None
     files: dict[str, Path]
     report: dict
 
@@ -95,6 +99,7 @@ def execute_motion(
     config: PlanConfig | None = None,
     progress: Progress | None = None,
     force: bool = False,
+    sim_config: SimConfig | None = None,
 ) -> ExecuteResult:
     """Run the execution stage on ``motion`` of ``robot``; writes ``out_dir/execute/`` (see the module docstring).
 
@@ -102,7 +107,9 @@ def execute_motion(
     hardware; the dry-run backend paced also measures how late each tick was sent).
     """
     check_options(backend, rate)
-    settings = dict(rate=rate, sim=sim, backend=backend, video=video, backend_options=backend_options or {})
+    sim_config = sim_config or SimConfig()
+    options = backend_options or {}
+    settings = dict(rate=rate, sim=sim, sim_base=sim_config.base, backend=backend, video=video, backend_options=options)
     config = replace(config or PlanConfig(), rate=float(rate))
     if backend == "grx":
         from harmon.execute.adapters.grx import streamed_joints
@@ -119,7 +126,7 @@ def execute_motion(
         adapter.check_plan(plan)
         collisions = _checks(report, robot, executed, plan)
         step()
-        simulation = _simulate(report, plan, robot, tmp, video) if sim else None
+        simulation = _simulate(report, plan, robot, tmp, video, sim_config, motion.fps) if sim else None
         step()
         with report.stage("export"):
             files = export_plan(plan, robot, tmp)
@@ -176,14 +183,39 @@ def _checks(report: Report, robot: RobotModel, executed: RobotMotion, plan: Exec
     return collisions
 
 
-def _simulate(report: Report, plan: ExecutionPlan, robot: RobotModel, tmp: Path, video: bool) -> SimResult:
-    """Simulate the plan; ``sim/motion.npz`` is the simulated motion (what ``harmon export --source sim`` reads)."""
+def _simulate(
+    report: Report, plan: ExecutionPlan, robot: RobotModel, tmp: Path, video: bool, config: SimConfig, fps: float
+) -> SimResult | PhysicsResult:
+    """The simulation of ``config.base``; writes ``sim/``: the simulated motion at ``fps`` (what
+    ``harmon export --source sim`` reads) and the video."""
+    folder = tmp / SIM_DIR
     with report.stage("simulate"):
-        simulation = simulate_plan(plan, robot, out_dir=tmp / SIM_DIR, video=video)
-        (tmp / SIM_DIR).mkdir(exist_ok=True)
-        save_robot_motion(simulation.motion, tmp / SIM_DIR / SIM_MOTION, robot.record)
-    report.set("simulation", simulation.summary())
-    return simulation
+        if config.base == "welded":
+            welded = simulate_plan(plan, robot, out_dir=folder, config=config, video=video)
+            report.set("simulation", welded.summary())
+            summary: dict = {"base": "welded", "outcome": "kinematic playback: the root link follows the planned path"}
+            result: SimResult | PhysicsResult = welded
+            motion = welded.motion
+        else:
+            physics = simulate_physics(plan, robot, config=config.physics)
+            motion, summary = physics.motion, dict(physics.report)
+            if video:
+                from harmon.render import render_motion
+
+                rendered = render_motion(motion, folder, robot=robot, fps=config.video_fps, size=config.video_size)
+                physics = replace(physics, video=rendered.video)
+            result = physics
+        folder.mkdir(parents=True, exist_ok=True)
+        save_robot_motion(replace(resample(motion, fps), text=plan_text(report)), folder / SIM_MOTION, robot.record)
+    summary["motion"] = f"{SIM_DIR}/{SIM_MOTION}"
+    summary["video"] = f"{SIM_DIR}/{result.video.name}" if result.video else None
+    report.set("sim", summary)
+    return result
+
+
+def plan_text(report: Report) -> str:
+    """The source motion's text (kept in the simulated motion)."""
+    return str(report.sections.get("source_motion", {}).get("text", ""))
 
 
 def _stream(report: Report, adapter: RobotAdapter, plan: ExecutionPlan, paced: bool) -> None:
@@ -204,16 +236,16 @@ def _exports_summary(plan: ExecutionPlan, files: dict[str, Path]) -> dict:
 
 
 def _written(
-    final: Path, files: dict[str, Path], adapter: RobotAdapter, simulation: SimResult | None
+    final: Path, files: dict[str, Path], adapter: RobotAdapter, simulation: SimResult | PhysicsResult | None
 ) -> dict[str, Path]:
     """Where the files will be once the temporary folder became ``final``."""
     written = {k: final / p.name for k, p in files.items()}
     written["report"] = final / REPORT_FILE
     written["config"] = final / CONFIG_FILE
-    if adapter.log_file:
-        written[f"{adapter.name.replace('-', '_')}_log"] = final / adapter.log_file
     if simulation is not None:
         written["sim_motion"] = final / SIM_DIR / SIM_MOTION
+    if adapter.log_file:
+        written[f"{adapter.name.replace('-', '_')}_log"] = final / adapter.log_file
     if simulation is not None and simulation.video is not None:
         written["sim_video"] = final / SIM_DIR / simulation.video.name
     return written

@@ -182,11 +182,76 @@ class JointSettings(_Part):
     armature: Annotated[float, Field(ge=0.0)] | None = None  # [kg m^2] reflected rotor inertia
 
 
+class Walking(_Part):
+    """What the walking pattern generator of ``harmon execute --sim`` may ask of the robot.
+
+    Steps are measured from the support foot to the new foot, in the support foot's frame. Lengths
+    left unset scale with the leg length ``L`` (hip roll joint to sole, standing straight; 0.90 m
+    on the GR1, 0.69 m on the G1): see :data:`WALKING_PER_LEG` and :meth:`for_leg`.
+    """
+
+    step_length: PositiveFloat | None = None  # [m] longest step forward (0.27 L)
+    step_back: PositiveFloat | None = None  # [m] longest step backward (0.13 L)
+    step_width: PositiveFloat | None = None  # [m] widest sideways step beyond the feet spacing (0.11 L)
+    step_yaw: PositiveFloat = 0.35  # [rad] largest turn of one step
+    step_height: PositiveFloat | None = None  # [m] swing foot apex above the floor (0.055 L)
+    single_support_s: PositiveFloat = 0.40  # [s] one foot on the floor
+    double_support_s: Annotated[float, Field(ge=0.0)] = 0.10  # [s] both feet down between steps
+    start_s: PositiveFloat = 0.8  # [s] double support before the first and after the last step
+    feet_spacing: PositiveFloat | None = None  # [m] between the feet while walking; None: with every joint at zero
+    knee_bend: PositiveFloat = 0.7  # [rad] knees of the walking height: the CoM of the robot with its
+    # knees bent this much (hips and ankles half of it the other way) is the pendulum's height
+
+    def for_leg(self, length: float) -> Walking:
+        """These limits with every unset length filled in for a leg of ``length`` [m]."""
+        filled = {k: share * length for k, share in WALKING_PER_LEG.items() if getattr(self, k) is None}
+        return self.model_copy(update=filled)
+
+    def length(self, key: str) -> float:
+        """[m] a length of :meth:`for_leg`'s result (never None there)."""
+        value = getattr(self, key)
+        if value is None:
+            raise ValueError(f"walking.{key} is unset; use Walking.for_leg first")
+        return float(value)
+
+
+# unset walking lengths as shares of the leg length
+WALKING_PER_LEG = {"step_length": 0.27, "step_back": 0.13, "step_width": 0.11, "step_height": 0.055}
+
+
+class WholeBody(_Part):
+    """Gains and weights of the whole-body controller of ``harmon execute --sim`` (placo tasks).
+
+    A task asks for ``kp * error + 2 sqrt(kp) * velocity error + feed-forward`` acceleration;
+    weights rank the soft tasks against each other (the stance feet are hard constraints).
+    """
+
+    com_kp: PositiveFloat = 100.0  # [1/s^2] centre of mass
+    com_weight: PositiveFloat = 100.0
+    trunk_kp: PositiveFloat = 100.0  # [1/s^2] root link orientation
+    trunk_weight: PositiveFloat = 1.0
+    trunk_roll_weight: Annotated[float, Field(ge=0.0)] = 0.1  # root link roll back to level (walking)
+    swing_kp: PositiveFloat = 400.0  # [1/s^2] a foot off the floor
+    stance_kp: Annotated[float, Field(ge=0.0)] = 50.0  # [1/s^2] a standing foot's tilt back to flat
+    stance_kd: Annotated[float, Field(ge=0.0)] = 50.0  # [1/s] a standing foot's slip braked (walking)
+    swing_weight: PositiveFloat = 10.0
+    joint_kp: PositiveFloat = 400.0  # [1/s^2] waist, head and arms following their targets
+    joint_weight: PositiveFloat = 1.0
+    posture_kp: PositiveFloat = 100.0  # [1/s^2] legs toward their posture
+    posture_weight: PositiveFloat = 1e-3  # while walking
+    posture_weight_standing: PositiveFloat = 0.05  # standing: the motion's own leg joints
+    friction: PositiveFloat = 0.8  # [-] friction coefficient the controller counts on
+    tangential_weight: Annotated[float, Field(ge=0.0)] = 1e-5  # [1/N^2] cost of sideways contact forces
+    support_margin: Annotated[float, Field(gt=0.0, le=1.0)] = 0.8  # [-] share of the sole the ZMP may use
+
+
 class Execution(_Part):
     acceleration: PositiveFloat  # [rad/s^2] for joints their group and own settings leave open
     finger_velocity: PositiveFloat  # [rad/s] for joints whose URDF velocity limit is 0
     groups: dict[str, JointSettings] = Field(default_factory=dict)  # group (GROUPS) -> settings
     joints: dict[Name, JointSettings] = Field(default_factory=dict)
+    walking: Walking = Walking()  # walking pattern generator limits (physics simulation)
+    whole_body: WholeBody = WholeBody()  # whole-body controller gains (physics simulation)
 
     @field_validator("groups")
     @classmethod
