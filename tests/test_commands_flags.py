@@ -131,7 +131,13 @@ def test_config_json_holds_the_resolved_tree(tmp_path, capsys):
     args = ["generate", "a person nods", "--out", str(out), "--no-render", "--mode", "none", "--duration", "1"]
     assert main([*args, "--execute", "--rate", "25"]) == 0, capsys.readouterr().err
     config = json.loads((out / "config.json").read_text())
-    assert config["execute"] == {"rate": 25.0, "sim": False, "sim_base": "free", "no_video": False, "backend": "dry-run"}
+    assert config["execute"] == {
+        "rate": 25.0,
+        "sim": False,
+        "sim_base": "free",
+        "no_video": False,
+        "backend": "dry-run",
+    }
     assert config["generator_options"] == {"fps": 30.0, "height": 1.72}  # the composer's, defaults included
     assert config["ik"]["solver"] == "daqp" and config["edit"]["mode"] == "none"
     assert Path(config["ik"]["convergence_tasks"][0]) == Path("pelvis")
