@@ -59,3 +59,25 @@ def test_a_step_towards_the_reference_alone_reaches_it(retargeter):
     task.add_objective(hessian, linear, kin, context(retargeter, q))
     step = np.linalg.solve(hessian, -linear)
     assert np.allclose(pin.integrate(model, q, step)[7:], reference[7:], atol=1e-9)
+
+
+def test_the_trajectory_posture_pulls_towards_the_frame_s_own_configuration(retargeter):
+    from dataclasses import replace
+
+    from harmon.retarget.tasks.posture import TrajectoryPostureTask
+
+    kin, model = retargeter.kinematics, retargeter.model
+    rng = np.random.default_rng(3)
+    trajectory = np.stack([random_q(model, rng) for _ in range(3)])
+    task = TrajectoryPostureTask(model, np.r_[np.zeros(6), np.ones(model.nv - 6)], trajectory)
+    q = trajectory[2].copy()
+    q[7] += np.radians(5.0)
+    kin.update(q)
+    frame = replace(context(retargeter, q), t=2)
+    error = task.compute_error(kin, frame)
+    assert np.degrees(error[6]) == pytest.approx(5.0) and np.allclose(np.delete(error, 6)[6:], 0.0)
+    fast = np.zeros((model.nv, model.nv)), np.zeros(model.nv)
+    slow = np.zeros((model.nv, model.nv)), np.zeros(model.nv)
+    task.add_objective(*fast, kin, frame)
+    Task.add_objective(task, *slow, kin, frame)
+    assert np.allclose(fast[0], slow[0]) and np.allclose(fast[1], slow[1])

@@ -110,6 +110,12 @@ class IkConfig:
     moved along its row) until it may be off by more than this (from how far each joint between the
     links has turned and how far it lies from them), or by more than the pair's distance above
     collision_detection."""
+    separation_distance: float = 0.005
+    """[m] where the upper body is solved again on legs the dynamics filter re-planned
+    (``solve_upper_body(separate=True)``: a thigh can move into a hand), link pairs closer than this
+    are pulled back out to it ..."""
+    separation_cost: float = 10.0
+    """[cost]/[m] ... with this cost (a wrist's position task has 1)."""
     # ---- targets: contacts and feet (``footing``, ``targets``) -------------------------------
     stance_speed: float = 0.3
     """[m/s] horizontal ankle speed below which a human foot may be in contact."""

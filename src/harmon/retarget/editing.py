@@ -1,7 +1,8 @@
 """The editing stage's entry points into the IK: wrist offsets re-solve the upper body, nothing else.
 
-``adjust_wrists`` moves the wrist targets and solves the waist, head and arms again only where an
-offset is non-zero (each edited run continues until it rejoins the motion), with the floating base
+``resolve_upper_body`` solves the waist, head and arms of a motion again on its own base and legs
+(the dynamics filter's re-planned pelvis and legs). ``adjust_wrists`` moves the wrist targets and
+solves the waist, head and arms again only where an offset is non-zero (each edited run continues until it rejoins the motion), with the floating base
 and the legs kept exactly. ``with_upper_body`` gives a result whose upper-body targets are those
 of another upper body (the static T pose of the vlm-only baseline), so that editing starts there.
 """
@@ -9,13 +10,14 @@ of another upper body (the static T pose of the vlm-only baseline), so that edit
 from __future__ import annotations
 
 import time
-from dataclasses import replace
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from harmon.geometry import wxyz_to_xyzw
-from harmon.retarget.ik import Retargeter
+from harmon.retarget.ik import IkSolution, Retargeter
 from harmon.retarget.retarget import RetargetResult, expand, frame_positions, get_retargeter, keypoint_errors
+from harmon.retarget.targets import IkTargets
 from harmon.robots.model import RobotModel
 from harmon.types import RobotMotion
 
@@ -48,21 +50,54 @@ def adjust_wrists(result: RetargetResult, wrist_offsets: dict[str, np.ndarray], 
         targets = targets.offset(SIDES.get(side, side), delta)
         changed |= np.any(np.abs(delta) > MOVED, axis=1)
     retargeter = get_retargeter(model, result.config)  # the config the motion was retargeted with
-    old = result.motion
-    hold = reduced_q(model, retargeter, old)
     start = time.perf_counter()
-    solution = retargeter.solve_upper_body(targets, hold, changed)
+    solved = resolve_upper_body(model, retargeter, result.motion, targets, changed)
     t_ik = time.perf_counter() - start
-    joint_pos = expand(model, solution)
-    keep = np.setdiff1d(np.arange(len(model.joint_names)), model.indices(solution.joint_names))
-    joint_pos[:, keep] = model.reorder(old)[:, keep]  # fingers (locked in IK) as they were
-    motion = model.make_motion(old.fps, joint_pos, old.root_pos, old.root_quat, text=old.text, source=old.source)
     report = dict(result.report)
-    names = list(retargeter.config.position_costs)
-    report["keypoint_error"] = keypoint_errors(frame_positions(retargeter, solution.positions, names), targets)
+    report["keypoint_error"] = solved.keypoint_error(retargeter, targets)
     report["seconds"] = {**report.get("seconds", {}), "ik": t_ik}
     report["edited_frames"] = int(changed.sum())
-    return replace(result, motion=motion, targets=targets, report=report, q0=hold[0])
+    return replace(result, motion=solved.motion, targets=targets, report=report, q0=solved.hold[0])
+
+
+@dataclass(frozen=True)
+class UpperBodySolve:
+    """A motion whose waist, head and arms were solved again on its own base and legs."""
+
+    motion: RobotMotion  # the new motion: base, legs and fingers as they were
+    solution: IkSolution  # the IK's, on its reduced model
+    hold: np.ndarray  # (T, nq) the reduced configurations of the motion it came from
+
+    def keypoint_error(self, retargeter: Retargeter, targets: IkTargets) -> dict:
+        """``keypoint_errors`` of the solution's frames against ``targets`` (report.json's record)."""
+        names = list(retargeter.config.position_costs)
+        return keypoint_errors(frame_positions(retargeter, self.solution.positions, names), targets)
+
+
+def resolve_upper_body(
+    model: RobotModel,
+    retargeter: Retargeter,
+    motion: RobotMotion,
+    targets: IkTargets,
+    changed: np.ndarray | None = None,
+    *,
+    separate: bool = False,
+    stay: float = 0.0,
+) -> UpperBodySolve:
+    """``motion`` with its waist, head and arms solved again for ``targets`` under every limit of the
+    IK (the self-collision limit among them), its floating base and legs kept exactly. With
+    ``changed`` (T,) bool only those frames are solved, each run until it rejoins the motion; the
+    fingers (locked in the IK) keep their angles. On legs the upper body was not solved with,
+    ``separate`` pulls links the legs moved into back out and ``stay`` [cost]/[rad] pulls the body
+    joints towards the motion's own (``Retargeter.solve_upper_body``)."""
+    hold = reduced_q(model, retargeter, motion)
+    solution = retargeter.solve_upper_body(targets, hold, changed, separate=separate, stay=stay)
+    joint_pos = expand(model, solution)
+    keep = np.setdiff1d(np.arange(len(model.joint_names)), model.indices(solution.joint_names))
+    joint_pos[:, keep] = model.reorder(motion)[:, keep]
+    m = motion
+    out = model.make_motion(m.fps, joint_pos, m.root_pos, m.root_quat, text=m.text, source=m.source)
+    return UpperBodySolve(out, solution, hold)
 
 
 def with_upper_body(result: RetargetResult, motion: RobotMotion, *, robot: RobotModel) -> RetargetResult:
@@ -85,4 +120,4 @@ def with_upper_body(result: RetargetResult, motion: RobotMotion, *, robot: Robot
     return replace(result, motion=motion, targets=targets, q0=None)
 
 
-__all__ = ["adjust_wrists", "reduced_q", "with_upper_body"]
+__all__ = ["UpperBodySolve", "adjust_wrists", "reduced_q", "resolve_upper_body", "with_upper_body"]

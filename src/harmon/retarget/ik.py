@@ -28,7 +28,8 @@ from harmon.retarget.solution import IkFailure, IkSolution, Output
 from harmon.retarget.step import Body, HeldBody
 from harmon.retarget.sweep import FrameSolver
 from harmon.retarget.targets import IkTargets
-from harmon.retarget.tasks import DampingTask, FrameTasks, PostureTask, Task
+from harmon.retarget.tasks import DampingTask, FrameTasks, PostureTask, SeparationTask, Task
+from harmon.retarget.tasks.posture import TrajectoryPostureTask
 from harmon.robots.model import RobotModel
 from harmon.robots.self_collision import self_collision_model
 
@@ -85,6 +86,13 @@ class Retargeter:
                     cfg.collision_reuse,
                 ),
             )
+        # a pair held legs moved inside the safety distance is pulled out (``solve_upper_body``)
+        self.held_tasks: tuple[Task, ...] = ()
+        if shapes is not None:
+            collision = self.limit("self-collision")
+            assert isinstance(collision, SelfCollisionLimit)
+            cfg = self.config
+            self.held_tasks = (SeparationTask(collision, cfg.separation_distance, cfg.separation_cost),)
         held = [self.model.names[1], *robot.spec.groups["legs"]]  # the floating base is joint 1
         self._held_q = np.concatenate([self._q_span(j) for j in held])  # base and legs, configuration
         held_v = np.concatenate([self._v_span(j) for j in held])
@@ -138,8 +146,11 @@ class Retargeter:
         q[3:7] = pin.Quaternion(rot).coeffs()  # xyzw
         return q
 
-    def _solver(self, targets: IkTargets, mode: str, body: Body | None = None) -> FrameSolver:
-        return FrameSolver(self, self.frame_tasks.stack(targets), 1.0 / targets.fps, mode, body or Body())
+    def _solver(
+        self, targets: IkTargets, mode: str, body: Body | None = None, tasks: tuple[Task, ...] = ()
+    ) -> FrameSolver:
+        """A solver of ``targets`` with the retargeter's tasks and ``tasks`` besides."""
+        return FrameSolver(self, self.frame_tasks.stack(targets), 1.0 / targets.fps, mode, body or Body(), tasks)
 
     # ---- the three sweeps --------------------------------------------------------------------
     def solve(self, targets: IkTargets, q0: np.ndarray | None = None, progress: Progress | None = None) -> IkSolution:
@@ -154,13 +165,30 @@ class Retargeter:
         solver = self._solver(targets, "resolve")
         return self._runs(solver, Output.of(reference), np.asarray(changed, dtype=bool), q0, self.initial_q(targets))
 
-    def solve_upper_body(self, targets: IkTargets, hold: np.ndarray, changed: np.ndarray | None = None) -> IkSolution:
+    def solve_upper_body(
+        self,
+        targets: IkTargets,
+        hold: np.ndarray,
+        changed: np.ndarray | None = None,
+        *,
+        separate: bool = False,
+        stay: float = 0.0,
+    ) -> IkSolution:
         """Waist, head and arms solved again; floating base and legs follow ``hold`` (T, nq) exactly.
 
         With ``changed`` (T,) bool, only those frames (and the frames after each run until the
-        solution rejoins ``hold``) are solved; the others keep ``hold``.
+        solution rejoins ``hold``) are solved; the others keep ``hold``. For legs that are not those
+        the upper body was solved with (re-planned by the dynamics filter): ``separate`` pulls links
+        the held legs move inside the self-collision limit's safety distance back out
+        (``held_tasks``), ``stay`` [cost]/[rad] pulls every body joint towards ``hold``, so that the
+        motion changes only as much as its targets and limits ask.
         """
-        solver = self._solver(targets, "solve_upper_body", HeldBody(hold, self._held_q, self._upper_v))
+        body = HeldBody(hold, self._held_q, self._upper_v)
+        tasks = self.held_tasks if separate else ()
+        if stay > 0.0:
+            cost = np.r_[np.zeros(6), np.full(self.model.nv - 6, stay)]
+            tasks = (*tasks, TrajectoryPostureTask(self.model, cost, hold))
+        solver = self._solver(targets, "solve_upper_body", body, tasks)
         if changed is None:
             return self._every(solver, hold[0], hold[0])
         return self._runs(solver, Output.of(self.placements(hold)), np.asarray(changed, dtype=bool), hold[0], hold[0])

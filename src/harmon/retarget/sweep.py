@@ -28,7 +28,15 @@ if TYPE_CHECKING:
 class FrameSolver:
     """One motion's frames on ``retargeter.kinematics``, under ``mode`` (named in failures)."""
 
-    def __init__(self, retargeter: Retargeter, targets: StackedTargets, dt: float, mode: str, body: Body) -> None:
+    def __init__(
+        self,
+        retargeter: Retargeter,
+        targets: StackedTargets,
+        dt: float,
+        mode: str,
+        body: Body,
+        tasks: tuple[Task, ...] = (),
+    ) -> None:
         self.ik = retargeter
         self.kinematics = retargeter.kinematics
         self.targets = targets
@@ -36,7 +44,7 @@ class FrameSolver:
         self.mode = mode
         self.body = body
         self.config = retargeter.config
-        self.tasks: tuple[Task, ...] = retargeter.tasks
+        self.tasks: tuple[Task, ...] = (*retargeter.tasks, *tasks)  # the retargeter's, and ``tasks`` besides
         self.limits: tuple[Limit, ...] = retargeter.limits
         self.ideal_limits = tuple(limit for limit in self.limits if not limit.speed_limit)
         self.speed_limits = tuple(limit for limit in self.limits if limit.speed_limit)

@@ -129,6 +129,23 @@ class SelfCollisionLimit(Limit):
     def values(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
         return self.safe - self.contacts(kinematics, frame)[1]
 
+    def within(
+        self, kinematics: FrameKinematics, frame: FrameContext, distance: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """``G`` (k, nv) and distances (k,) [m] of the pairs closer than ``distance`` [m] (at most the
+        detection distance), exactly (coal), the pairs the description brings together left out:
+        what ``SeparationTask`` pulls apart."""
+        pairs, d, pa, pb, n = self.contacts(kinematics, frame)
+        kept = (d < distance) & self._allowed(pairs, frame)
+        return self._rows(kinematics, pairs[kept], pa[kept], pb[kept], n[kept]), d[kept]
+
+    def _allowed(self, pairs: np.ndarray, frame: FrameContext) -> np.ndarray:
+        """(k,) bool: the pairs not among those ``frame.targets.touching`` lets touch at its frame."""
+        touching = [key for key, frames in frame.targets.touching.items() if frames[frame.t]]
+        if not touching:
+            return np.ones(len(pairs), dtype=bool)
+        return np.array([self.shapes.parts[k] not in touching for k in pairs.tolist()], dtype=bool)
+
     def linearise(self, kinematics: FrameKinematics, frame: FrameContext) -> tuple[np.ndarray, np.ndarray]:
         """``G`` (k, nv) and the distances (k,) [m] of the pairs closer than ``detection``."""
         pairs, d, pa, pb, n = self.contacts(kinematics, frame)
@@ -165,9 +182,7 @@ class SelfCollisionLimit(Limit):
         """The pairs the broad phase finds near, their rows and distances: carried from what the solve
         knows, coal asked again where the carried distance may be off by more than ``accuracy``."""
         near = self.shapes.near(self._sphere_centres(kinematics))
-        touching = [key for key, frames in frame.targets.touching.items() if frames[frame.t]]
-        if touching:  # pairs the description brings together are free to touch
-            near = near[np.array([self.shapes.parts[k] not in touching for k in near.tolist()], dtype=bool)]
+        near = near[self._allowed(near, frame)]  # pairs the description brings together are free to touch
         known = frame.scratch.get(self.name)
         if not isinstance(known, _Known):
             known = frame.scratch[self.name] = _Known(len(self.shapes.pairs), kinematics.model.nv)

@@ -4,5 +4,6 @@ from harmon.retarget.tasks.base import Task
 from harmon.retarget.tasks.damping import DampingTask
 from harmon.retarget.tasks.frame_tasks import FrameTasks
 from harmon.retarget.tasks.posture import PostureTask
+from harmon.retarget.tasks.separation import SeparationTask
 
-__all__ = ["DampingTask", "FrameTasks", "PostureTask", "Task"]
+__all__ = ["DampingTask", "FrameTasks", "PostureTask", "SeparationTask", "Task"]

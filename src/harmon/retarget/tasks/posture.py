@@ -44,4 +44,31 @@ class PostureTask(Task):
         linear += self.weight * pin.difference(self.model, self.reference, kinematics.q)
 
 
-__all__ = ["PostureTask"]
+class TrajectoryPostureTask(Task):
+    """Body joints towards the configuration of a trajectory (T, nq) at each frame, with ``cost`` (nv,)
+    [cost]/[rad]: a motion solved again stays near the motion it came from where nothing else moves it."""
+
+    def __init__(self, model: pin.Model, cost: np.ndarray, trajectory: np.ndarray) -> None:
+        self.model = model
+        self.cost = np.asarray(cost, dtype=float).copy()  # (nv,)
+        self.weight = self.cost**2  # (nv,)
+        self.trajectory = np.asarray(trajectory, dtype=float)  # (T, nq)
+
+    def compute_error(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
+        """(nv,) tangent displacement from the trajectory's configuration at the frame."""
+        return pin.difference(self.model, self.trajectory[frame.t], kinematics.q)
+
+    def compute_jacobian(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
+        return np.eye(self.model.nv)
+
+    def compute_cost(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
+        return self.cost
+
+    def add_objective(
+        self, hessian: np.ndarray, linear: np.ndarray, kinematics: FrameKinematics, frame: FrameContext
+    ) -> None:
+        hessian.flat[:: hessian.shape[0] + 1] += self.weight
+        linear += self.weight * self.compute_error(kinematics, frame)
+
+
+__all__ = ["PostureTask", "TrajectoryPostureTask"]
