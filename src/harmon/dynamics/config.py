@@ -29,6 +29,9 @@ class DynamicsConfig:
     zmp_margin: float = field(default=0.03)  # [m] the planned ZMP keeps this far inside the support polygon's edge
     preview_s: float = field(default=1.6)  # [s] how far ahead the preview controller reads the ZMP reference
     jerk_cost: float = field(default=1e-6)  # [s^6] weight of the change of CoM jerk (Kajita's R; Q = 1)
+    # [cost]/[rad] the upper body solved again on the filtered legs is pulled towards its own joints with this
+    # (a wrist's position task has 1 [cost]/[m]): it changes where its targets or the self-collision limit ask
+    stay_cost: float = field(default=0.3)
 
     def __post_init__(self) -> None:
         check_fields(self)
@@ -38,6 +41,8 @@ class DynamicsConfig:
             raise InputError("preview_s", f"must be between 0.1 and 5 s, got {self.preview_s}")
         if not self.jerk_cost > 0.0:
             raise InputError("jerk_cost", f"must be positive, got {self.jerk_cost}")
+        if not self.stay_cost >= 0.0:
+            raise InputError("stay_cost", f"must be zero or positive, got {self.stay_cost}")
 
     @property
     def enabled(self) -> bool:
