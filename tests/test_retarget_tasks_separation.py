@@ -52,7 +52,10 @@ def test_the_jacobian_matches_finite_differences(retargeter):
     kin.update(q)
     frame = context(retargeter, q)
     direction = rng.normal(size=model.nv)
-    numeric = directional_derivative(kin, model, q, lambda: task.compute_error(kin, frame), direction)
+    # a new context at every configuration: coal's distances, not the ones carried along the rows
+    numeric = directional_derivative(
+        kin, model, q, lambda: task.compute_error(kin, context(retargeter, kin.q)), direction
+    )
     jac = task.compute_jacobian(kin, frame)
     assert numeric.shape == (len(jac),) and len(jac) >= 1
     assert np.allclose(jac @ direction, numeric, rtol=0.01, atol=1e-4)  # GJK converges to ~1e-6 m

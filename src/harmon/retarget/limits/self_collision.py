@@ -129,16 +129,6 @@ class SelfCollisionLimit(Limit):
     def values(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
         return self.safe - self.contacts(kinematics, frame)[1]
 
-    def within(
-        self, kinematics: FrameKinematics, frame: FrameContext, distance: float
-    ) -> tuple[np.ndarray, np.ndarray]:
-        """``G`` (k, nv) and distances (k,) [m] of the pairs closer than ``distance`` [m] (at most the
-        detection distance), exactly (coal), the pairs the description brings together left out:
-        what ``SeparationTask`` pulls apart."""
-        pairs, d, pa, pb, n = self.contacts(kinematics, frame)
-        kept = (d < distance) & self._allowed(pairs, frame)
-        return self._rows(kinematics, pairs[kept], pa[kept], pb[kept], n[kept]), d[kept]
-
     def _allowed(self, pairs: np.ndarray, frame: FrameContext) -> np.ndarray:
         """(k,) bool: the pairs not among those ``frame.targets.touching`` lets touch at its frame."""
         touching = [key for key, frames in frame.targets.touching.items() if frames[frame.t]]
@@ -168,15 +158,29 @@ class SelfCollisionLimit(Limit):
     def compute_qp_inequalities(
         self, kinematics: FrameKinematics, frame: FrameContext
     ) -> tuple[np.ndarray, np.ndarray]:
+        rows, d = self.known(kinematics, frame)
+        entered = d < self.detection
+        return rows[entered], self.gain * np.maximum(d[entered] - self.safe, 0.0)
+
+    def known(self, kinematics: FrameKinematics, frame: FrameContext) -> tuple[np.ndarray, np.ndarray]:
+        """``G`` (k, nv) and distances (k,) [m] of the pairs the broad phase finds near, as the solve
+        knows them (coal's, or carried to within ``accuracy``), the pairs the description brings
+        together left out; computed once per step, whoever asks first."""
         body = self._body(kinematics.q)  # (nv - 6,)
         chain = frame.scratch.get(self.name + " chain")
         if isinstance(chain, _Chain) and chain.frame is frame and np.abs(body - chain.body).max() <= self.reuse:
-            d = chain.offset - chain.rows[:, BASE:] @ body  # (k,) [m] carried along the rows
-        else:
-            chain = frame.scratch[self.name + " chain"] = self._evaluate(kinematics, frame, body)
-            d = chain.distance
-        entered = d < self.detection
-        return chain.rows[entered], self.gain * np.maximum(d[entered] - self.safe, 0.0)
+            return chain.rows, chain.offset - chain.rows[:, BASE:] @ body  # carried along the rows
+        chain = frame.scratch[self.name + " chain"] = self._evaluate(kinematics, frame, body)
+        return chain.rows, chain.distance
+
+    def within(
+        self, kinematics: FrameKinematics, frame: FrameContext, distance: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """``G`` (k, nv) and distances (k,) [m] of the pairs closer than ``distance`` [m] (at most the
+        detection distance) as the solve knows them (``known``): what ``SeparationTask`` pulls apart."""
+        rows, d = self.known(kinematics, frame)
+        kept = d < distance
+        return rows[kept], d[kept]
 
     def _evaluate(self, kinematics: FrameKinematics, frame: FrameContext, body: np.ndarray) -> _Chain:
         """The pairs the broad phase finds near, their rows and distances: carried from what the solve
