@@ -91,6 +91,8 @@ def resolve_upper_body(
     ``separate`` pulls links the legs moved into back out and ``stay`` [cost]/[rad] pulls the body
     joints towards the motion's own (``Retargeter.solve_upper_body``)."""
     hold = reduced_q(model, retargeter, motion)
+    if changed is not None and np.all(changed):
+        changed = None  # every frame: one sweep, no solution to rejoin
     solution = retargeter.solve_upper_body(targets, hold, changed, separate=separate, stay=stay)
     joint_pos = expand(model, solution)
     keep = np.setdiff1d(np.arange(len(model.joint_names)), model.indices(solution.joint_names))

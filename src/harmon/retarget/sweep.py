@@ -45,7 +45,11 @@ class FrameSolver:
         self.body = body
         self.config = retargeter.config
         self.tasks: tuple[Task, ...] = (*retargeter.tasks, *tasks)  # the retargeter's, and ``tasks`` besides
-        self.limits: tuple[Limit, ...] = retargeter.limits
+        free = body.free
+        # a limit whose values none of the free coordinates moves constrains nothing the steps change
+        self.limits: tuple[Limit, ...] = tuple(
+            limit for limit in retargeter.limits if free is None or limit.moved_by(self.kinematics)[free].any()
+        )
         self.ideal_limits = tuple(limit for limit in self.limits if not limit.speed_limit)
         self.speed_limits = tuple(limit for limit in self.limits if limit.speed_limit)
         self.steps = 0

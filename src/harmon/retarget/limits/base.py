@@ -40,6 +40,11 @@ class Limit(ABC):
     ) -> tuple[np.ndarray, np.ndarray]:
         """``G`` (m, nv) and ``h`` (m,) such that the step must satisfy ``G dq <= h``."""
 
+    def moved_by(self, kinematics: FrameKinematics) -> np.ndarray:
+        """(nv,) bool: the tangent coordinates that can move the values (all, unless a limit knows
+        better): a step that moves none of them leaves the limit out (``FrameSolver``)."""
+        return np.ones(kinematics.model.nv, dtype=bool)
+
 
 class BoxLimit(Limit):
     """A limit on some tangent coordinates only: ``lower <= dq[indices] <= upper``.

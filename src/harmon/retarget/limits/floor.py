@@ -29,6 +29,10 @@ class FloorLimit(Limit):
         self.corners = sole_corner_offsets(robot)  # (4, 3) [m] in the foot frame
         self.gain = gain
 
+    def moved_by(self, kinematics: FrameKinematics) -> np.ndarray:
+        """The floating base and the legs: what moves the feet."""
+        return np.asarray(kinematics.support[self.rows].any(axis=0))
+
     def _arms(self, kinematics: FrameKinematics) -> np.ndarray:
         """(2, 4, 3) [m] corners relative to their foot frame, in world axes."""
         return np.einsum("fij,kj->fki", kinematics.rot[self.rows], self.corners)
