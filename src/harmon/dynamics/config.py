@@ -31,7 +31,7 @@ class DynamicsConfig:
     jerk_cost: float = field(default=1e-6)  # [s^6] weight of the change of CoM jerk (Kajita's R; Q = 1)
     # [cost]/[rad] the upper body solved again on the filtered legs is pulled towards its own joints with this
     # (a wrist's position task has 1 [cost]/[m]): it changes where its targets or the self-collision limit ask
-    stay_cost: float = field(default=0.3)
+    stay_cost: float = field(default=0.1)
 
     def __post_init__(self) -> None:
         check_fields(self)
