@@ -42,13 +42,22 @@ def test_a_filtered_walk_backward_keeps_the_hands_off_the_thighs(robot, walk_bac
 
 
 def test_the_hands_keep_their_place_beside_the_body(robot, walk_backward):
-    """The wrists' targets moved with the pelvis: the re-solved arms follow them about as closely as
-    the IK followed the human's (within 0.5 cm more on average)."""
+    """The wrists' targets moved with the pelvis: the re-solved arms follow them within 0.25 cm of how
+    closely the IK followed the human's (0.7 cm), closer than arms riding on the tilted pelvis (1.0 cm)."""
+    from harmon.retarget.editing import reduced_q
+    from harmon.retarget.retarget import frame_positions, get_retargeter, keypoint_errors
+
     _, result = walk_backward
+    stance = np.stack([result.targets.stance["left"], result.targets.stance["right"]], axis=1)
     filtered = filter_result(result, robot)
+    ik = get_retargeter(robot, result.config)
+    riding = ik.placements(reduced_q(robot, ik, filter_motion(result.motion, robot, stance).motion))
+    ridden = keypoint_errors(frame_positions(ik, riding.positions, list(ik.config.position_costs)), filtered.targets)
     for arm in ("left_arm", "right_arm"):
         before = result.report["keypoint_error"]["groups"][arm]["mean_cm"]
-        assert filtered.report["keypoint_error"]["groups"][arm]["mean_cm"] < before + 0.5
+        after = filtered.report["keypoint_error"]["groups"][arm]["mean_cm"]
+        assert after < before + 0.25
+        assert after < ridden["groups"][arm]["mean_cm"] - 0.1
 
 
 def test_frames_the_filter_leaves_alone_keep_their_upper_body(robot):
