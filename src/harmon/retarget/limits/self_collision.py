@@ -129,6 +129,13 @@ class SelfCollisionLimit(Limit):
     def values(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
         return self.safe - self.contacts(kinematics, frame)[1]
 
+    def _allowed(self, pairs: np.ndarray, frame: FrameContext) -> np.ndarray:
+        """(k,) bool: the pairs not among those ``frame.targets.touching`` lets touch at its frame."""
+        touching = [key for key, frames in frame.targets.touching.items() if frames[frame.t]]
+        if not touching:
+            return np.ones(len(pairs), dtype=bool)
+        return np.array([self.shapes.parts[k] not in touching for k in pairs.tolist()], dtype=bool)
+
     def linearise(self, kinematics: FrameKinematics, frame: FrameContext) -> tuple[np.ndarray, np.ndarray]:
         """``G`` (k, nv) and the distances (k,) [m] of the pairs closer than ``detection``."""
         pairs, d, pa, pb, n = self.contacts(kinematics, frame)
@@ -151,23 +158,35 @@ class SelfCollisionLimit(Limit):
     def compute_qp_inequalities(
         self, kinematics: FrameKinematics, frame: FrameContext
     ) -> tuple[np.ndarray, np.ndarray]:
+        rows, d = self.known(kinematics, frame)
+        entered = d < self.detection
+        return rows[entered], self.gain * np.maximum(d[entered] - self.safe, 0.0)
+
+    def known(self, kinematics: FrameKinematics, frame: FrameContext) -> tuple[np.ndarray, np.ndarray]:
+        """``G`` (k, nv) and distances (k,) [m] of the pairs the broad phase finds near, as the solve
+        knows them (coal's, or carried to within ``accuracy``), the pairs the description brings
+        together left out; computed once per step, whoever asks first."""
         body = self._body(kinematics.q)  # (nv - 6,)
         chain = frame.scratch.get(self.name + " chain")
         if isinstance(chain, _Chain) and chain.frame is frame and np.abs(body - chain.body).max() <= self.reuse:
-            d = chain.offset - chain.rows[:, BASE:] @ body  # (k,) [m] carried along the rows
-        else:
-            chain = frame.scratch[self.name + " chain"] = self._evaluate(kinematics, frame, body)
-            d = chain.distance
-        entered = d < self.detection
-        return chain.rows[entered], self.gain * np.maximum(d[entered] - self.safe, 0.0)
+            return chain.rows, chain.offset - chain.rows[:, BASE:] @ body  # carried along the rows
+        chain = frame.scratch[self.name + " chain"] = self._evaluate(kinematics, frame, body)
+        return chain.rows, chain.distance
+
+    def within(
+        self, kinematics: FrameKinematics, frame: FrameContext, distance: float
+    ) -> tuple[np.ndarray, np.ndarray]:
+        """``G`` (k, nv) and distances (k,) [m] of the pairs closer than ``distance`` [m] (at most the
+        detection distance) as the solve knows them (``known``): what ``SeparationTask`` pulls apart."""
+        rows, d = self.known(kinematics, frame)
+        kept = d < distance
+        return rows[kept], d[kept]
 
     def _evaluate(self, kinematics: FrameKinematics, frame: FrameContext, body: np.ndarray) -> _Chain:
         """The pairs the broad phase finds near, their rows and distances: carried from what the solve
         knows, coal asked again where the carried distance may be off by more than ``accuracy``."""
         near = self.shapes.near(self._sphere_centres(kinematics))
-        touching = [key for key, frames in frame.targets.touching.items() if frames[frame.t]]
-        if touching:  # pairs the description brings together are free to touch
-            near = near[np.array([self.shapes.parts[k] not in touching for k in near.tolist()], dtype=bool)]
+        near = near[self._allowed(near, frame)]  # pairs the description brings together are free to touch
         known = frame.scratch.get(self.name)
         if not isinstance(known, _Known):
             known = frame.scratch[self.name] = _Known(len(self.shapes.pairs), kinematics.model.nv)
