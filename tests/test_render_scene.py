@@ -123,6 +123,27 @@ def test_renders_offscreen_even_when_mujoco_was_imported_first_without_mujoco_gl
     assert float(done.stdout.strip().splitlines()[-1]) > 10
 
 
+def test_a_blank_mujoco_gl_renders_offscreen():
+    """``MUJOCO_GL=`` (exported empty by a shell profile) counts as unset: EGL, not the windowed backend."""
+    import os
+    import subprocess
+    import sys
+
+    script = (
+        "import numpy as np\n"
+        "from harmon.robots import load_robot\n"
+        "from harmon.render import MotionRenderer\n"
+        "r = load_robot('gr1t1')\n"
+        "m = r.make_motion(30, np.zeros((1, len(r.joint_names))), [[0, 0, 0.923]], [[1.0, 0, 0, 0]])\n"
+        "with MotionRenderer(r, size=48) as mr:\n"
+        "    print(float(mr.render_frame(m, 0).std()))\n"
+    )
+    env = {k: v for k, v in os.environ.items() if k not in ("PYOPENGL_PLATFORM", "DISPLAY")} | {"MUJOCO_GL": " "}
+    done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert float(done.stdout.strip().splitlines()[-1]) > 10
+
+
 def test_follow_heading_keeps_the_front_view_after_a_quarter_turn(robot, renderer):
     frames = 60  # turning 90° to the left over 2 s
     yaw = np.linspace(0.0, np.pi / 2, frames)

@@ -25,7 +25,8 @@ from functools import cached_property
 
 import numpy as np
 
-os.environ.setdefault("MUJOCO_GL", "egl")  # must precede the first ``import mujoco``
+# offscreen EGL unless the user chose a backend (blank counts as unset); before the first ``import mujoco``
+os.environ["MUJOCO_GL"] = os.environ.get("MUJOCO_GL", "").strip() or "egl"
 import mujoco
 
 from harmon.errors import UnknownNameError

@@ -20,7 +20,8 @@ from pathlib import Path
 
 import numpy as np
 
-os.environ.setdefault("MUJOCO_GL", "egl")  # offscreen; must precede the first ``import mujoco``
+# offscreen EGL unless the user chose a backend (blank counts as unset); before the first ``import mujoco``
+os.environ["MUJOCO_GL"] = os.environ.get("MUJOCO_GL", "").strip() or "egl"
 import mujoco
 
 from harmon.errors import InputError, UnknownNameError
@@ -47,7 +48,8 @@ def ensure_offscreen_gl() -> str:
     could set the default (``import mujoco`` with ``MUJOCO_GL`` unset), the windowed GLFW backend
     was chosen and is swapped here for EGL or OSMesa. Returns the backend name.
     """
-    wanted = os.environ.setdefault("MUJOCO_GL", "egl").lower().strip()
+    wanted = os.environ["MUJOCO_GL"] = os.environ.get("MUJOCO_GL", "").strip() or "egl"
+    wanted = wanted.lower()
     if wanted not in ("egl", "osmesa"):
         return wanted  # the user's choice (e.g. glfw with a display), left alone
     try:
