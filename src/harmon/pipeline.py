@@ -342,6 +342,26 @@ def _checked(text: str, generator: str, edit: EditConfig, execute: ExecuteConfig
         raise InputError("TEXT", "the description is empty")
 
 
+def _generated_human(
+    backend: MotionGenerator,
+    text: str,
+    generator: str,
+    duration: float | None,
+    seed: int,
+    edit: EditConfig,
+    report: Report,
+) -> tuple[Any, HumanMotion, list[str]]:
+    """The generator's output, its human motion within Harmon's limits and named, and their notes."""
+    with report.stage("generate"):
+        generated = backend.generate(text, duration=duration, seed=seed)
+    human, notes = _within_limits(generated.human, generator)
+    human = replace(human, text=text or human.text, source=human.source or f"generator:{generator}")
+    notes += _generator_notes(generated)
+    if edit.mode != "none" and not human.text.strip():
+        raise InputError("TEXT", "the description is empty; editing needs one (or pass --mode none)")
+    return generated, human, notes
+
+
 def generate(
     text: str,
     out: Path,
@@ -377,13 +397,7 @@ def generate(
     _checked(text, generator, edit, execute)
     backend, held = _generator_for(motion_generator, config, robot, edit, progress)
     report = Report()
-    with report.stage("generate"):
-        generated = backend.generate(text, duration=duration, seed=seed)
-    human, notes = _within_limits(generated.human, generator)
-    human = replace(human, text=text or human.text, source=human.source or f"generator:{generator}")
-    notes += _generator_notes(generated)
-    if edit.mode != "none" and not human.text.strip():
-        raise InputError("TEXT", "the description is empty; editing needs one (or pass --mode none)")
+    generated, human, notes = _generated_human(backend, text, generator, duration, seed, edit, report)
     _tell(notify, notes)
     for key, value in (("text", text), ("generator", generator), ("seed", seed)):
         report.set(key, value)
