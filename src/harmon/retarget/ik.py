@@ -62,7 +62,7 @@ class Retargeter:
         self.frame_tasks = FrameTasks(self.kinematics, self.frames, dict(zip(names, neutral, strict=True)), self.config)
         self.tasks: tuple[Task, ...] = (
             self.frame_tasks,
-            PostureTask(self.model, self._posture_cost()),
+            PostureTask(self.model, self._posture_cost(), self._standing()),
             self._damping(),
         )
         self.catch_up_cost = np.r_[np.zeros(6), np.full(self.model.nv - 6, self.config.catch_up_cost)]
@@ -130,9 +130,17 @@ class Retargeter:
         kin = self.kinematics
         return tuple(n for n, f in self.frames.items() if kin.support[kin.index(f), self._upper_v].any())
 
-    def initial_q(self, targets: IkTargets) -> np.ndarray:
-        """(nq,) the neutral pose at the pelvis target of frame 0."""
+    def _standing(self) -> np.ndarray:
+        """(nq,) the standing pose (``retarget.stand_pose``; zero elsewhere), the base at the origin."""
         q = pin.neutral(self.model)
+        for joint, value in self.robot.spec.stand_pose.items():
+            if self.model.existJointName(joint):
+                q[self._q_span(joint)] = value
+        return q
+
+    def initial_q(self, targets: IkTargets) -> np.ndarray:
+        """(nq,) the standing pose at the pelvis target of frame 0: where frame 0 converges from."""
+        q = self._standing()
         q[:3] = targets.positions["pelvis"][0]
         rot = targets.rotations["pelvis"][0] @ self.frame_tasks.neutral["pelvis"]
         q[3:7] = pin.Quaternion(rot).coeffs()  # xyzw

@@ -79,7 +79,8 @@ class RobotModel:
         joints += [
             (f"arms.{s}", (spec.arms.side(s).shoulder_roll, *spec.arms.side(s).wrist)) for s in ("left", "right")
         ]
-        joints += [("retarget.t_pose", spec.t_pose), ("execution.joints", spec.execution.joints)]
+        joints += [("retarget.t_pose", spec.t_pose), ("retarget.stand_pose", spec.stand_pose)]
+        joints += [("execution.joints", spec.execution.joints)]
         if spec.adapters.grx is not None:
             joints.append(("adapters.grx.joints", spec.adapters.grx.joints))
         for field, names in joints:
@@ -161,6 +162,13 @@ class RobotModel:
 
     def neutral_joint_pos(self) -> np.ndarray:
         return np.zeros(len(self.joint_names))
+
+    def stand_joint_pos(self) -> np.ndarray:
+        """(J,) [rad] the standing pose (``retarget.stand_pose``; the zero pose where it is empty)."""
+        q = self.neutral_joint_pos()
+        for joint, value in self.spec.stand_pose.items():
+            q[self.index(joint)] = value
+        return q
 
     def t_pose_joint_pos(self) -> np.ndarray:
         q = self.neutral_joint_pos()

@@ -10,8 +10,8 @@ Pairs that are never checked:
 - geometries on the same joint or on directly connected joints (adjacent links);
 - two geometries of the same hand (fingers touch each other and the palm by design);
 - link pairs the robot spec lists in ``collisions.ignore``;
-- pairs already in contact at the neutral pose (the URDF primitives overlap there, so contact
-  says nothing about the motion).
+- pairs already in contact at the standing pose (``retarget.stand_pose``, the zero pose unless the
+  spec gives one: the URDF primitives overlap there, so contact says nothing about the motion).
 
 For one configuration (Pinocchio ``q`` of the full model): :meth:`SelfCollisionModel.collide` says
 which pairs penetrate and how deep, :meth:`~SelfCollisionModel.collides` whether any does, and
@@ -88,8 +88,8 @@ class SelfCollisionModel:
         self.data = pin.GeometryData(self.geom)
         for req in self.data.collisionRequests:
             req.enable_contact = True
-        neutral = robot.to_q(np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0, 0.0]), robot.neutral_joint_pos())
-        touching = set(np.flatnonzero(self.collide(neutral, range(len(candidates)))[0]))
+        standing = robot.to_q(np.array([0.0, 0.0, 1.0]), np.array([1.0, 0.0, 0.0, 0.0]), robot.stand_joint_pos())
+        touching = set(np.flatnonzero(self.collide(standing, range(len(candidates)))[0]))
         self.excluded["touching_at_neutral"] = len(touching)
         self.active = np.array([k for k in range(len(candidates)) if k not in touching], dtype=int)  # (A,)
 

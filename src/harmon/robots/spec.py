@@ -197,6 +197,10 @@ class RobotSpec(_Part):
         return self.retarget.t_pose
 
     @property
+    def stand_pose(self) -> dict[str, float]:
+        return self.retarget.stand_pose
+
+    @property
     def foot_frames(self) -> tuple[str, str]:
         return self.keypoints["left_foot"], self.keypoints["right_foot"]
 

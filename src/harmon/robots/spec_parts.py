@@ -269,6 +269,8 @@ class Execution(_Part):
 class Retarget(_Part):
     frames: dict[str, Name]  # SMPL joint -> robot frame
     t_pose: dict[Name, float] = Field(default_factory=dict)  # joint -> [rad]; others zero
+    # the standing pose motions start from, joint -> [rad]; others zero (empty: the zero pose)
+    stand_pose: dict[Name, float] = Field(default_factory=dict)
 
     @field_validator("frames")
     @classmethod

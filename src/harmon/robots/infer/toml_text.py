@@ -23,6 +23,7 @@ TABLES: dict[str, str] = {
     "keypoints": "keypoint frames for evaluation and the agents' geometric checks",
     "retarget.frames": "SMPL joint -> robot frame for shape fitting and IK targets",
     "retarget.t_pose": "the T pose solved on the robot: arms straight out to the sides, joint -> [rad]",
+    "retarget.stand_pose": "the standing pose motions start from, joint -> [rad], others zero",
     "execution": "accelerations [rad/s^2] = half the URDF effort over the joint's largest inertia",
     "execution.groups": "per group: acceleration [rad/s^2], simulation kp [N m/rad], armature [kg m^2]",
     "execution.joints": "joints at least twice as fast as their group",
@@ -99,7 +100,7 @@ def _table(draft: Draft, dotted: str, content: dict[str, Any]) -> list[str]:
     subtables = []
     for key, value in content.items():
         if isinstance(value, dict) and (
-            key in ("fingers", "frames", "t_pose", "groups", "joints") or dotted == "hands"
+            key in ("fingers", "frames", "t_pose", "stand_pose", "groups", "joints") or dotted == "hands"
         ):
             subtables.append((f"{dotted}.{key}", value))
             continue
