@@ -71,6 +71,10 @@ class IkConfig:
     """Most QP steps at frame 0, converging from the standing pose."""
     warmup_step: float = 3e-3
     """[rad] or [m]: the warm-up stops once no coordinate moves more in one step."""
+    warmup_max_turn: float = 0.1
+    """[rad] the largest body-joint turn of one warm-up step (longer steps are shortened): the
+    self-collision limit sees the pairs within collision_detection, so a longer step from the
+    standing pose could carry a hand through a thigh unseen."""
     max_iterations: int = 3
     """QP steps per later frame at most; the first alone usually suffices."""
     tolerance: float = 0.02

@@ -21,6 +21,8 @@ from harmon.retarget.solution import IkFailure
 from harmon.retarget.step import Body, assemble, objective, scatter
 from harmon.retarget.tasks import PostureTask, Task
 
+BASE = 6  # tangent coordinates of the floating base
+
 if TYPE_CHECKING:
     from harmon.retarget.ik import Retargeter
 
@@ -48,8 +50,17 @@ class FrameSolver:
         return FrameContext(t=t, targets=self.targets, start=start, dt=self.dt, scratch=self.scratch)
 
     # ---- one step ----------------------------------------------------------------------------
-    def step(self, frame: FrameContext, tasks: Sequence[Task], limits: Sequence[Limit], phase: str) -> None:
-        """One QP step of frame ``frame.t`` in place; ``phase`` names the chain in a failure."""
+    def step(
+        self,
+        frame: FrameContext,
+        tasks: Sequence[Task],
+        limits: Sequence[Limit],
+        phase: str,
+        max_turn: float | None = None,
+    ) -> None:
+        """One QP step of frame ``frame.t`` in place; ``phase`` names the chain in a failure. A step
+        turning a body joint more than ``max_turn`` [rad] is shortened to that (every limit allows
+        standing still, so a shorter step along the same direction stays feasible)."""
         kin = self.kinematics
         hessian, linear = objective(tasks, kin, frame)
         problem = assemble(hessian, linear, limits, kin, frame, self.body)
@@ -61,6 +72,9 @@ class FrameSolver:
             raise IkFailure(frame.t, f"{self.mode}, {phase}", exc, problem, culprits) from exc
         before = kin.q
         step = scatter(dq, self.body, self.ik.model.nv)
+        turn = float(np.max(np.abs(step[BASE:]), initial=0.0))
+        if max_turn is not None and turn > max_turn:
+            step = step * (max_turn / turn)
         self.predicted = self.ik.frame_tasks.predicted_errors(kin, self.targets, frame.t, step)
         kin.update(self.body.keep(kin.integrate(step), before))
         self.steps += 1
@@ -86,7 +100,7 @@ class FrameSolver:
         frame = self.context(0, kin.q)
         for _ in range(self.config.warmup_iterations):
             before = kin.q
-            self.step(frame, self.tasks, self.ideal_limits, "warm-up")
+            self.step(frame, self.tasks, self.ideal_limits, "warm-up", self.config.warmup_max_turn)
             if np.max(np.abs(pin.difference(self.ik.model, before, kin.q))) < self.config.warmup_step:
                 break
         return kin.q
