@@ -64,6 +64,7 @@ def init(
         "Lines marked 'guess:' rest on a rule of thumb: check them (`harmon robot check`, `harmon render`).",
         "Lines marked 'undecided:' could not be read from the URDF: fill those fields in.",
         *([""] + [f"note: {n}" for n in draft.notes] if draft.notes else []),
+        *([""] + [f"warning: {w}" for w in draft.warnings] if draft.warnings else []),
     ]
     _write_atomically(out, spec_text(draft, header))
     shown = console()
@@ -78,6 +79,8 @@ def init(
         shown.print(f"  note: {note}", markup=False)
     for field, why in draft.undecided.items():
         print(f"harmon: undecided: {field}: {why}", file=sys.stderr)
+    for warning in draft.warnings:
+        print(f"harmon: warning: {warning}", file=sys.stderr)
 
 
 @app.command("check")

@@ -1,9 +1,13 @@
-"""Link pairs whose collision shapes already touch at the zero pose: the spec's ``collisions.ignore``.
+"""Link pairs whose collision shapes already touch at the zero pose, and which of them to ignore.
 
-Such pairs (a head shell resting on the chest plate, overlapping forearm links) say nothing about a
-motion: the self-collision check skips them and the simulation excludes them, where MuJoCo would
-otherwise push the links apart for the whole run. Pairs inside one hand are excluded by the hand
-anyway and are not listed; parent and child links never collide in MuJoCo.
+A pair of structural neighbours (a head shell resting on the chest plate, overlapping forearm
+links, a shoulder housing against the torso: one link hangs from the other through at most
+``STRUCTURAL_JOINTS`` movable joints) says nothing about a motion: it goes into the spec's
+``collisions.ignore``, so the self-collision check skips it and the simulation excludes it, where
+MuJoCo would otherwise push the links apart for the whole run. Any other touching pair (a hand in
+the thigh, a forearm in the belly) is a problem of the pose, exactly what a motion will hit: it is
+never ignored (``standing.py`` proposes a standing pose that clears it). Pairs inside one hand are
+excluded by the hand anyway and are not listed; parent and child links never collide in MuJoCo.
 """
 
 from __future__ import annotations
@@ -11,6 +15,21 @@ from __future__ import annotations
 from harmon.robots.infer.kinematics import Kinematics
 
 LIFT = 5.0  # [m] the robot is hung this high so that nothing touches the floor
+STRUCTURAL_JOINTS = 3  # a link this many movable joints or fewer below another is its structural neighbour
+
+
+def joints_between(kin: Kinematics, upper: str, lower: str) -> int | None:
+    """Movable joints from link ``upper`` down to link ``lower``; None if ``lower`` is not below it."""
+    tree = kin.tree
+    if upper not in tree.path_links(lower):
+        return None
+    return sum(1 for j in tree.ancestors(lower) if tree.movable(j) and upper in tree.path_links(tree.joint_parent[j]))
+
+
+def structural(kin: Kinematics, a: str, b: str) -> bool:
+    """Whether links ``a`` and ``b`` touch because they are built next to each other (see the module)."""
+    counts = [n for n in (joints_between(kin, a, b), joints_between(kin, b, a)) if n is not None]
+    return bool(counts) and min(counts) <= STRUCTURAL_JOINTS
 
 
 def touching_pairs(kin: Kinematics, hands: set[str]) -> list[list[str]]:

@@ -14,6 +14,7 @@ class Draft:
     guesses: dict[str, str] = field(default_factory=dict)  # dotted field -> what the guess rests on
     undecided: dict[str, str] = field(default_factory=dict)  # dotted field -> why it was left empty
     notes: list[str] = field(default_factory=list)  # what the reader should know besides
+    warnings: list[str] = field(default_factory=list)  # what will show in motions unless fixed, one line each
 
     def set(self, dotted: str, value: Any, guess: str | None = None) -> None:
         """Set ``dotted`` (``"keypoints.head"``); ``guess`` says what the value rests on."""

@@ -1,8 +1,14 @@
 """``harmon robot init``'s reading of a URDF: a complete spec draft, every guess marked.
 
 The parts come from ``body.py`` (groups, sides, keypoint links), ``hands.py`` (fingers),
-``soles.py`` (the sole), ``tpose.py`` (the T pose and arm reach) and ``execution.py``
-(accelerations); this module puts them into the spec's fields.
+``soles.py`` (the sole), ``tpose.py`` (the T pose and arm reach), ``standing.py`` (the standing
+pose), ``contacts.py`` (pairs to ignore), ``execution.py`` (accelerations) and
+``fit_residual.py`` (how well a human fits); this module puts them into the spec's fields.
+
+The chest frame (``retarget.frames.spine3``) is where the shoulders hang from: the torso link when
+its origin lies near the shoulders' height, else a frame fixed to it between the shoulder centres
+(the G1's torso link has its origin at the waist joint, 25 cm below the shoulders: the shape fit
+would otherwise put a human's shoulders that far off).
 """
 
 from __future__ import annotations
@@ -14,12 +20,13 @@ from pathlib import Path
 import numpy as np
 
 from harmon.robots.infer.body import Body, BodyError, read_body
-from harmon.robots.infer.contacts import touching_pairs
+from harmon.robots.infer.contacts import structural, touching_pairs
 from harmon.robots.infer.draft import Draft
 from harmon.robots.infer.execution import accelerations, group_settings
 from harmon.robots.infer.hands import read_hand
 from harmon.robots.infer.kinematics import Kinematics
 from harmon.robots.infer.soles import read_sole
+from harmon.robots.infer.standing import CLEARANCE, StandingPose, propose_standing
 from harmon.robots.infer.tpose import arm_reach, solve_arm
 from harmon.robots.spec import SPEC_VERSION, SpecError
 
@@ -28,6 +35,8 @@ TPOSE_TOLERANCE = 0.03  # [m] a T pose further than this from straight-out arms 
 REACH_SHARE = 0.97  # the judge's reach: a little short of the straight arm
 DEFAULT_ACCELERATION = 60.0  # [rad/s^2] for joints without a URDF effort
 FINGER_VELOCITY = 6.0  # [rad/s] for joints without a URDF velocity limit
+CHEST = "chest_center"  # the frame added when the torso link's origin lies far below the shoulders
+CHEST_DROP = 0.1  # [m] ... more than this below the shoulder centres
 
 
 def robot_name(urdf: Path) -> str:
@@ -85,8 +94,21 @@ def _frames(draft: Draft, kin: Kinematics, body: Body) -> None:
         )
         draft.set(f"retarget.frames.{short}_elbow", child[limb.elbow], guess=limb.guesses.get("elbow"))
         draft.set(f"retarget.frames.{short}_wrist", limb.wrist)
-    draft.set("retarget.frames.spine3", body.torso)
+    draft.set("retarget.frames.spine3", _chest(draft, kin, body))
     draft.set("retarget.frames.head", body.head_link, guess=body.head_guess)
+
+
+def _chest(draft: Draft, kin: Kinematics, body: Body) -> str:
+    """The chest frame (see the module docstring), added to ``draft`` when it is not the torso link."""
+    shoulders = np.mean([kin.frame_pos(limb.shoulder_center) for limb in body.sides.values()], axis=0)
+    torso = kin.frame_pos(body.torso)
+    if shoulders[2] - torso[2] <= CHEST_DROP:
+        return body.torso
+    offset = kin.frame_rot(body.torso).T @ (shoulders - torso)  # in the torso link's frame
+    drop = 100 * (shoulders[2] - torso[2])
+    why = f"between the shoulder centres: the origin of {body.torso}, which they hang from, lies {drop:.0f} cm lower"
+    draft.set(f"frames.{CHEST}", {"parent": body.torso, "xyz": [round(float(v), 4) for v in offset]}, guess=why)
+    return CHEST
 
 
 def _sole(draft: Draft, kin: Kinematics, body: Body) -> None:
@@ -165,9 +187,11 @@ def infer_spec(urdf: Path, spec_file: Path, name: str | None = None) -> Draft:
         )
         reach.append(arm_reach(kin, limb, kin.tree.joint_child[limb.arm[0]], angles))
     draft.set("arms.reach", round(REACH_SHARE * float(np.mean(reach)), 3))
+    hands = {lk for limb in body.sides.values() if limb.palm for lk in kin.tree.subtree(limb.palm)}
     _hands(draft, kin, body)
     _frames(draft, kin, body)
     draft.set("retarget.t_pose", t_pose)
+    _standing(draft, propose_standing(kin, body, {s: draft.get(f"arms.{s}.abduction") for s in SIDES}, hands))
     body_joints = tuple(j for g, js in groups.items() for j in js)
     acc = accelerations(kin, body_joints, [{}, t_pose])
     by_group, by_joint = group_settings(groups, acc)
@@ -176,11 +200,60 @@ def infer_spec(urdf: Path, spec_file: Path, name: str | None = None) -> Draft:
     draft.set("execution.groups", by_group, guess="kp and armature are generic values; accelerations from efforts")
     draft.set("execution.joints", by_joint)
     draft.set("editing.head_cues", "head" if body.head else "none")
-    hands = {lk for limb in body.sides.values() if limb.palm for lk in kin.tree.subtree(limb.palm)}
-    touching = touching_pairs(kin, hands)
-    draft.set("collisions.ignore", touching, guess="collision shapes touching at the zero pose" if touching else None)
+    _contacts(draft, kin, hands)
     movable = len(kin.joints)
     draft.set("expect.movable_joints", movable)
     draft.set("expect.mimic_joints", len(kin.mimic))
     draft.set("expect.groups", {g: len(js) for g, js in groups.items() if js})
+    _fit_warnings(draft, Path(spec_file).resolve())
     return draft
+
+
+def _contacts(draft: Draft, kin: Kinematics, hands: set[str]) -> None:
+    """Structural neighbours touching at the zero pose are ignored; other touching pairs are warned of."""
+    touching = touching_pairs(kin, hands)
+    ignored = [pair for pair in touching if structural(kin, *pair)]
+    why = "structural neighbours whose collision shapes touch at the zero pose"
+    draft.set("collisions.ignore", ignored, guess=why if ignored else None)
+    for a, b in touching:
+        if [a, b] not in ignored:
+            draft.warnings.append(
+                f"{a} and {b} collide at the zero pose (not ignored: a motion that keeps them so fails)"
+            )
+
+
+def _standing(draft: Draft, pose: StandingPose) -> None:
+    """``retarget.stand_pose`` and a warning line per link pair the arms hanging straight down meet."""
+    for gap in pose.colliding:
+        a, b = gap.links
+        draft.warnings.append(
+            f"{a} and {b} collide in the standing pose with the arms hanging straight down ({-100 * gap.distance:.1f} cm deep)"
+        )
+    for side, gap in pose.clearance.items():
+        if gap.distance < CLEARANCE and (pose.abduction[side] > 0 or gap.distance <= 0):
+            a, b = gap.links
+            draft.warnings.append(f"{a} and {b} stay {100 * gap.distance:.1f} cm apart in the proposed standing pose")
+    if not pose.angles:
+        return
+    turned = ", ".join(f"{side} {pose.abduction[side]:.2f} rad" for side in pose.clearance)
+    closest = min(gap.distance for gap in pose.clearance.values())
+    why = f"the arms straight down, turned away from the body ({turned}): {100 * closest:.1f} cm clear of it"
+    draft.set("retarget.stand_pose", pose.angles, guess=why)
+
+
+def _fit_warnings(draft: Draft, spec_file: Path) -> None:
+    """A warning line per joint pair whose T-pose fit residual on a reference body exceeds the limit."""
+    from harmon.errors import HarmonError
+    from harmon.robots.infer.fit_residual import RESIDUAL_LIMIT, large_residuals
+    from harmon.robots.model import RobotModel
+    from harmon.robots.spec import validate_spec
+
+    try:
+        robot = RobotModel(validate_spec(draft.values, spec_file))
+    except HarmonError:  # an undecided field: `harmon robot check` names it
+        return
+    for pair in large_residuals(robot):
+        draft.warnings.append(
+            f"the T-pose fit misses {pair.frame} (SMPL {pair.joint}) by {100 * pair.residual:.1f} cm, "
+            f"over {100 * RESIDUAL_LIMIT:.0f} cm: check retarget.frames.{pair.joint}"
+        )

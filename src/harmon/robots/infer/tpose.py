@@ -43,11 +43,26 @@ def _fast_fk(kin: Kinematics, joints: tuple[str, ...], frames: tuple[str, ...]):
 
 def solve_arm(kin: Kinematics, limb: Limb, side: float) -> tuple[dict[str, float], float]:
     """(joint -> [rad] for the arm's T pose, residual [m]) for the arm on ``side`` (+1 left)."""
+    joints = limb.arm
+    abduct = joints.index(kin.tree.parent_joint[limb.shoulder_center])
+    lo, hi = np.array([kin.limits(j)[0] for j in joints]), np.array([kin.limits(j)[1] for j in joints])
+    starts = []
+    for turn in (-np.pi / 2, np.pi / 2):  # the abduction joint a quarter turn either way
+        x = np.clip(np.zeros(len(joints)), lo, hi)
+        x[abduct] = np.clip(turn, lo[abduct], hi[abduct])
+        starts.append(x)
+    return solve_arm_along(kin, limb, np.array([0.0, side, 0.0]), starts)
+
+
+def solve_arm_along(
+    kin: Kinematics, limb: Limb, direction: np.ndarray, starts: list[np.ndarray]
+) -> tuple[dict[str, float], float]:
+    """(joint -> [rad], residual [m]): the arm straight along the unit ``direction`` (3,) from its
+    shoulder centre, solved from each of ``starts`` (arm joint angles (J,) [rad]); the best fit wins."""
     elbow_link = kin.tree.joint_child[limb.elbow]
     shoulder, elbow, wrist = _points(kin, {}, limb, elbow_link)
     upper, fore = float(np.linalg.norm(elbow - shoulder)), float(np.linalg.norm(wrist - elbow))
-    lateral = np.array([0.0, side, 0.0])
-    target_elbow, target_wrist = shoulder + upper * lateral, shoulder + (upper + fore) * lateral
+    target_elbow, target_wrist = shoulder + upper * direction, shoulder + (upper + fore) * direction
     joints = limb.arm
     lo = np.array([kin.limits(j)[0] for j in joints])
     hi = np.array([kin.limits(j)[1] for j in joints])
@@ -58,14 +73,7 @@ def solve_arm(kin: Kinematics, limb: Limb, side: float) -> tuple[dict[str, float
         e, w = fk(x)
         return np.concatenate([e - target_elbow, w - target_wrist, REGULARISATION * x])
 
-    abduct = joints.index(kin.tree.parent_joint[limb.shoulder_center])
-    zero = np.clip(np.zeros(len(joints)), lo, hi)
-    starts = []
-    for turn in (-np.pi / 2, np.pi / 2):  # the abduction joint a quarter turn either way
-        x = zero.copy()
-        x[abduct] = np.clip(turn, lo[abduct], hi[abduct])
-        starts.append(x)
-    fits = [least_squares(residual, x0, bounds=(lo, hi), max_nfev=60 * len(joints)) for x0 in starts]
+    fits = [least_squares(residual, np.clip(x0, lo, hi), bounds=(lo, hi), max_nfev=60 * len(joints)) for x0 in starts]
     best = min(fits, key=lambda r: r.cost)
     angles = {j: round(float(v), 4) for j, v in zip(joints, best.x, strict=True) if abs(v) > 1e-3}
     _, e, w = _points(kin, angles, limb, elbow_link)
