@@ -89,7 +89,7 @@ class BodyShapes:
             if moving is not None and (la in moving) == (lb in moving):
                 continue
             result = pin.computeDistance(self.geom, self.data, k)
-            out.append(PairGap(tuple(sorted((la, lb))), float(result.min_distance)))  # type: ignore[arg-type]
+            out.append(PairGap(tuple(sorted((la, lb))), float(result.min_distance)))
         return sorted(out, key=lambda g: g.distance)
 
 
