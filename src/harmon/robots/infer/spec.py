@@ -223,11 +223,11 @@ def _contacts(draft: Draft, kin: Kinematics, hands: set[str]) -> None:
 
 
 def _standing(draft: Draft, pose: StandingPose) -> None:
-    """``retarget.stand_pose`` and a warning line per link pair the arms hanging straight down meet."""
+    """``retarget.stand_pose`` and a warning line per link pair the arms hanging down meet."""
     for gap in pose.colliding:
         a, b = gap.links
         draft.warnings.append(
-            f"{a} and {b} collide in the standing pose with the arms hanging straight down ({-100 * gap.distance:.1f} cm deep)"
+            f"{a} and {b} collide in the standing pose with the arms hanging down ({-100 * gap.distance:.1f} cm deep)"
         )
     for side, gap in pose.clearance.items():
         if gap.distance < CLEARANCE and (pose.abduction[side] > 0 or gap.distance <= 0):
@@ -237,7 +237,7 @@ def _standing(draft: Draft, pose: StandingPose) -> None:
         return
     turned = ", ".join(f"{side} {pose.abduction[side]:.2f} rad" for side in pose.clearance)
     closest = min(gap.distance for gap in pose.clearance.values())
-    why = f"the arms straight down, turned away from the body ({turned}): {100 * closest:.1f} cm clear of it"
+    why = f"the arms hanging down, elbows a little bent, turned away from the body ({turned}): {100 * closest:.1f} cm clear of it"
     draft.set("retarget.stand_pose", pose.angles, guess=why)
 
 

@@ -6,8 +6,11 @@ often not that pose (the G1's forearms point forward, Qinglong holds its arms ou
 arms simply hanging down a hand may sit inside a thigh, which every motion then repeats.
 
 So for each arm whose wrist is not already below its shoulder centre (within ``HANGING``), the
-arm is solved straight down from the shoulder centre as the T pose is solved straight out
-(``tpose.solve_arm_along``). Link pairs whose collision shapes meet in that pose are reported;
+arm is solved down from the shoulder centre as the T pose is solved straight out
+(``tpose.solve_arm_along``), the upper arm straight down and the forearm ``ELBOW_BEND`` forward of
+it: a straight arm would leave the plane the elbow bends in to chance (the shoulder's turn about
+the upper arm does not move a straight arm), and the first frame of a motion could take it
+turned half round. Link pairs whose collision shapes meet in that pose are reported;
 then the arm's abduction joint turns it away from the body in steps of ``STEP`` until every pair
 of the arm with the rest of the body is at least ``CLEARANCE`` apart (structural neighbours, the
 links of one hand and adjacent links aside, as in ``contacts.py``). Distances are coal's, on the
@@ -31,6 +34,8 @@ CLEARANCE = 0.02  # [m] the standing pose keeps each arm this far from the rest 
 STEP = 0.02  # [rad] of abduction per try
 MAX_ABDUCTION = 0.6  # [rad] beyond this the arm is no longer at the side: the search stops
 DOWN = np.array([0.0, 0.0, -1.0])
+ELBOW_BEND = np.radians(20.0)  # the forearm points this far forward of the upper arm, as a person's at rest
+FOREARM = np.array([np.sin(ELBOW_BEND), 0.0, -np.cos(ELBOW_BEND)])
 
 
 @dataclass(frozen=True)
@@ -46,7 +51,7 @@ class StandingPose:
     """The proposed standing pose and what it had to clear."""
 
     angles: dict[str, float]  # joint -> [rad]; joints left out stay at zero (empty: the zero pose)
-    colliding: tuple[PairGap, ...]  # pairs meeting with the arms hanging straight down, deepest first
+    colliding: tuple[PairGap, ...]  # pairs meeting with the arms hanging down (not yet turned away), deepest first
     clearance: dict[str, PairGap]  # side -> the arm's closest pair in the proposed pose
     abduction: dict[str, float]  # side -> [rad] turned away from the body to reach ``CLEARANCE``
 
@@ -99,10 +104,10 @@ def _hangs(kin: Kinematics, limb: Limb) -> bool:
 
 
 def _hanging(kin: Kinematics, limb: Limb) -> dict[str, float]:
-    """The arm straight down from its shoulder centre (the zero pose when it already hangs)."""
+    """The arm hanging down from its shoulder centre, the elbow a little bent (the zero pose when it already hangs)."""
     if _hangs(kin, limb):
         return {}
-    angles, _ = solve_arm_along(kin, limb, DOWN, [np.zeros(len(limb.arm))])
+    angles, _ = solve_arm_along(kin, limb, DOWN, [np.zeros(len(limb.arm))], FOREARM)
     return angles
 
 

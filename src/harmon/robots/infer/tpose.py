@@ -55,14 +55,20 @@ def solve_arm(kin: Kinematics, limb: Limb, side: float) -> tuple[dict[str, float
 
 
 def solve_arm_along(
-    kin: Kinematics, limb: Limb, direction: np.ndarray, starts: list[np.ndarray]
+    kin: Kinematics,
+    limb: Limb,
+    direction: np.ndarray,
+    starts: list[np.ndarray],
+    forearm: np.ndarray | None = None,
 ) -> tuple[dict[str, float], float]:
-    """(joint -> [rad], residual [m]): the arm straight along the unit ``direction`` (3,) from its
-    shoulder centre, solved from each of ``starts`` (arm joint angles (J,) [rad]); the best fit wins."""
+    """(joint -> [rad], residual [m]): the upper arm along the unit ``direction`` (3,) from its
+    shoulder centre and the forearm along ``forearm`` (default: the same, a straight arm), solved
+    from each of ``starts`` (arm joint angles (J,) [rad]); the best fit wins."""
     elbow_link = kin.tree.joint_child[limb.elbow]
     shoulder, elbow, wrist = _points(kin, {}, limb, elbow_link)
     upper, fore = float(np.linalg.norm(elbow - shoulder)), float(np.linalg.norm(wrist - elbow))
-    target_elbow, target_wrist = shoulder + upper * direction, shoulder + (upper + fore) * direction
+    target_elbow = shoulder + upper * direction
+    target_wrist = target_elbow + fore * (direction if forearm is None else forearm)
     joints = limb.arm
     lo = np.array([kin.limits(j)[0] for j in joints])
     hi = np.array([kin.limits(j)[1] for j in joints])
