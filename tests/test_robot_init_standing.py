@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import json
 import tomllib
 
 import numpy as np
@@ -91,9 +92,39 @@ def test_the_spec_round_trips_with_its_standing_pose(g1_init, tmp_path):
     text = spec.read_text()
     assert "[retarget.stand_pose]" in text and "# warning:" in text
     edited = tmp_path / "spec.toml"
-    edited.write_text(text.replace("left_elbow_joint = 1.2919", "left_elbow_joint = 1.25"))
+    bent = tomllib.loads(text)["retarget"]["stand_pose"]["left_elbow_joint"]
+    assert text.count(f"left_elbow_joint = {bent}\n") == 1
+    edited.write_text(text.replace(f"left_elbow_joint = {bent}\n", "left_elbow_joint = 1.25\n"))
     raw = tomllib.loads(edited.read_text())
     robot = load_robot(str(edited))
     assert robot.spec.stand_pose == pytest.approx(raw["retarget"]["stand_pose"])
     assert robot.spec.stand_pose["left_elbow_joint"] == pytest.approx(1.25)
     assert main(["robot", "check", str(edited)]) == 0
+
+
+def test_structural_neighbours_are_ignored_but_a_hand_on_a_thigh_is_not():
+    if not G1.is_file():
+        pytest.skip(f"the Unitree G1 URDF is not at {G1}")
+    from harmon.robots.infer.contacts import structural
+    from harmon.robots.infer.kinematics import Kinematics
+
+    kin = Kinematics.load(G1)
+    assert structural(kin, "torso_link", "left_shoulder_roll_link")  # two joints apart: built so
+    assert structural(kin, "left_elbow_link", "left_wrist_pitch_link")
+    assert not structural(kin, "left_hand_thumb_2_link", "left_hip_roll_link")  # a pose problem
+    assert not structural(kin, "torso_link", "left_hand_palm_link")  # the hand is 8 joints below
+
+
+def test_a_g1_motion_from_the_init_spec_starts_with_the_hands_off_the_thighs(g1_init, tmp_path):
+    spec, _ = g1_init
+    out = tmp_path / "wave"
+    args = ["generate", "a person waves with the left hand", "--robot", str(spec), "--out", str(out)]
+    assert main([*args, "--no-render"]) == 0
+    robot = load_robot(str(spec))
+    model = self_collision_model(robot)
+    motion = np.load(out / "motion.npz", allow_pickle=True)
+    q = robot.to_q(motion["root_pos"][0], motion["root_quat"][0], motion["joint_pos"][0])
+    hit, _ = model.collide(q, model.active)
+    assert not hit.any(), [model.links[k] for p in np.flatnonzero(hit) for k in model.pair_index[p]]
+    report = json.loads((out / "report.json").read_text())
+    assert report["quality"]["collision"]["share"] <= 0.05  # 0.12 with the hands starting in the thighs
