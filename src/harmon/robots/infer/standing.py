@@ -7,14 +7,15 @@ arms simply hanging down a hand may sit inside a thigh, which every motion then 
 
 So for each arm whose wrist is not already below its shoulder centre (within ``HANGING``), the
 arm is solved down from the shoulder centre as the T pose is solved straight out
-(``tpose.solve_arm_along``), the upper arm straight down and the forearm ``ELBOW_BEND`` forward of
-it: a straight arm would leave the plane the elbow bends in to chance (the shoulder's turn about
-the upper arm does not move a straight arm), and the first frame of a motion could take it
-turned half round. Link pairs whose collision shapes meet in that pose are reported;
-then the arm's abduction joint turns it away from the body in steps of ``STEP`` until every pair
-of the arm with the rest of the body is at least ``CLEARANCE`` apart (structural neighbours, the
-links of one hand and adjacent links aside, as in ``contacts.py``). Distances are coal's, on the
-same collision shapes as the self-collision check (meshes as their convex hulls).
+(``tpose.solve_arm_along``): first straight, then from there with the forearm ``ELBOW_BEND``
+forward of the upper arm, the other joints kept near the straight arm's. A straight arm would
+leave the plane the elbow bends in to chance (turning the upper arm about itself does not move a
+straight arm), and the first frame of a motion could find it turned half round. Link pairs whose
+collision shapes meet in that pose are reported; then the arm's abduction joint turns it away
+from the body in steps of ``STEP`` until every pair of the arm with the rest of the body is at
+least ``CLEARANCE`` apart (structural neighbours, the links of one hand and adjacent links aside,
+as in ``contacts.py``). Distances are coal's, on the same collision shapes as the self-collision
+check (meshes as their convex hulls).
 """
 
 from __future__ import annotations
@@ -107,7 +108,14 @@ def _hanging(kin: Kinematics, limb: Limb) -> dict[str, float]:
     """The arm hanging down from its shoulder centre, the elbow a little bent (the zero pose when it already hangs)."""
     if _hangs(kin, limb):
         return {}
-    angles, _ = solve_arm_along(kin, limb, DOWN, [np.zeros(len(limb.arm))], FOREARM)
+    solved, _ = solve_arm_along(kin, limb, DOWN, [np.zeros(len(limb.arm))])
+    straight = np.array([solved.get(j, 0.0) for j in limb.arm])
+    starts = []
+    for bend in (0.0, ELBOW_BEND, -ELBOW_BEND):  # from the straight arm; the elbow's sign is the URDF's
+        start = straight.copy()
+        start[limb.arm.index(limb.elbow)] += bend
+        starts.append(start)
+    angles, _ = solve_arm_along(kin, limb, DOWN, starts, FOREARM, around=straight)
     return angles
 
 

@@ -60,10 +60,12 @@ def solve_arm_along(
     direction: np.ndarray,
     starts: list[np.ndarray],
     forearm: np.ndarray | None = None,
+    around: np.ndarray | None = None,
 ) -> tuple[dict[str, float], float]:
     """(joint -> [rad], residual [m]): the upper arm along the unit ``direction`` (3,) from its
     shoulder centre and the forearm along ``forearm`` (default: the same, a straight arm), solved
-    from each of ``starts`` (arm joint angles (J,) [rad]); the best fit wins."""
+    from each of ``starts`` (arm joint angles (J,) [rad]); the best fit wins. The redundant joints
+    are pulled toward ``around`` (J,) [rad] (default zero)."""
     elbow_link = kin.tree.joint_child[limb.elbow]
     shoulder, elbow, wrist = _points(kin, {}, limb, elbow_link)
     upper, fore = float(np.linalg.norm(elbow - shoulder)), float(np.linalg.norm(wrist - elbow))
@@ -77,8 +79,9 @@ def solve_arm_along(
 
     def residual(x: np.ndarray) -> np.ndarray:
         e, w = fk(x)
-        return np.concatenate([e - target_elbow, w - target_wrist, REGULARISATION * x])
+        return np.concatenate([e - target_elbow, w - target_wrist, REGULARISATION * (x - rest)])
 
+    rest = np.zeros(len(joints)) if around is None else around
     fits = [least_squares(residual, np.clip(x0, lo, hi), bounds=(lo, hi), max_nfev=60 * len(joints)) for x0 in starts]
     best = min(fits, key=lambda r: r.cost)
     angles = {j: round(float(v), 4) for j, v in zip(joints, best.x, strict=True) if abs(v) > 1e-3}
