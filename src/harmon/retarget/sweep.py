@@ -97,9 +97,13 @@ class FrameSolver:
         """Frame 0 converged from the configuration held (no previous frame, no speed limit);
         returns its ideal, the solution itself."""
         kin = self.kinematics
-        frame = self.context(0, kin.q)
+        start = kin.q
         for _ in range(self.config.warmup_iterations):
             before = kin.q
+            # a fresh context per step: what the limits carry between steps (the self-collision
+            # limit's distances, first order along their rows) would drift over the warm-up's long
+            # way and let a forearm into a hip unseen (Qinglong, from its standing pose)
+            frame = FrameContext(t=0, targets=self.targets, start=start, dt=self.dt, scratch={})
             self.step(frame, self.tasks, self.ideal_limits, "warm-up", self.config.warmup_max_turn)
             if np.max(np.abs(pin.difference(self.ik.model, before, kin.q))) < self.config.warmup_step:
                 break
