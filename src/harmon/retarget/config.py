@@ -67,14 +67,15 @@ class IkConfig:
     # ---- solver ----------------------------------------------------------------------------
     solver: str = "daqp"
     """QP backend: daqp (built in, called directly), or any backend qpsolvers finds installed."""
-    warmup_iterations: int = 60
+    warmup_iterations: int = 200
     """Most QP steps at frame 0, converging from the standing pose."""
     warmup_step: float = 3e-3
     """[rad] or [m]: the warm-up stops once no coordinate moves more in one step."""
-    warmup_max_turn: float = 0.1
-    """[rad] the largest body-joint turn of one warm-up step (longer steps are shortened): the
-    self-collision limit sees the pairs within collision_detection, so a longer step from the
-    standing pose could carry a hand through a thigh unseen."""
+    warmup_max_turn: float = 0.03
+    """[rad] the largest body-joint turn of one warm-up step (longer steps are shortened). The
+    self-collision limit sees the pairs within collision_detection and holds them to first order:
+    with 0.1 rad steps from the standing pose Qinglong's forearm (60 cm of lever) still drifted
+    0.7 cm into its hip, with unbounded ones the G1's hands went through its thighs."""
     max_iterations: int = 3
     """QP steps per later frame at most; the first alone usually suffices."""
     tolerance: float = 0.02
