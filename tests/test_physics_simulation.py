@@ -14,6 +14,7 @@ from harmon.execute import execute_motion
 from harmon.execute.physics import PhysicsConfig, Push, simulate_physics
 from harmon.execute.plan import plan_execution
 from harmon.io.motion_file import load_robot_motion, save_robot_motion
+from harmon.pipeline import generate
 from harmon.robots import load_robot
 from harmon.types import RobotMotion
 from tests.robot_motions import forward_lean, make_motion, one_leg, standing_joints, straight_walk, wave
@@ -87,6 +88,26 @@ def test_the_gr1t2_walks_two_metres_from_the_locomotion_commands_within_20_cm():
     report = simulate_physics(plan_execution(motion, robot), robot).report
     assert not report["fell"] and report["steps"] >= 6
     assert report["walked_m"] > 1.5 and report["path_error_cm"]["final"] < 20
+
+
+def _generated_sim(text: str, robot, folder) -> dict:
+    """``report.json`` -> ``sim`` of ``text`` generated (no rendering) and executed with ``--sim``."""
+    run = generate(text, folder, robot=robot, render=False)
+    return execute_motion(run.motion, folder, robot=robot, sim=True, video=False).report["sim"]
+
+
+@pytest.mark.slow
+def test_the_g1_from_robot_init_walks_forward_with_its_feet_as_it_stands(tmp_path, g1_spec):
+    robot = load_robot(str(g1_spec))
+    run = generate("a person walks forward", tmp_path, robot=robot, render=False)
+    result = execute_motion(run.motion, tmp_path, robot=robot, sim=True, video=False)
+    sim = result.report["sim"]
+    assert not sim["fell"], sim["outcome"]
+    assert sim["walked_m"] > 1.5 and sim["path_error_cm"]["final"] < 20
+    motion = load_robot_motion(result.files["sim_motion"])
+    feet, _ = robot.motion_frames(motion, list(robot.spec.foot_frames))
+    apart = np.abs(feet[:, 0, 1] - feet[:, 1, 1])  # (N,) [m] across the walk (along x)
+    assert apart.max() < 0.2  # it stands 0.13 m apart; with every joint at zero, 0.24 m
 
 
 def test_execute_sim_writes_a_simulated_motion_that_meets_the_output_contract(tmp_path):

@@ -190,7 +190,7 @@ class Walking(_Part):
     on the GR1, 0.69 m on the G1): see :data:`WALKING_PER_LEG` and :meth:`for_leg`.
     """
 
-    step_length: PositiveFloat | None = None  # [m] longest step forward (0.27 L)
+    step_length: PositiveFloat | None = None  # [m] longest step forward (0.15 L)
     step_back: PositiveFloat | None = None  # [m] longest step backward (0.13 L)
     step_width: PositiveFloat | None = None  # [m] widest sideways step beyond the feet spacing (0.11 L)
     step_yaw: PositiveFloat = 0.35  # [rad] largest turn of one step
@@ -198,7 +198,7 @@ class Walking(_Part):
     single_support_s: PositiveFloat = 0.40  # [s] one foot on the floor
     double_support_s: Annotated[float, Field(ge=0.0)] = 0.10  # [s] both feet down between steps
     start_s: PositiveFloat = 0.8  # [s] double support before the first and after the last step
-    feet_spacing: PositiveFloat | None = None  # [m] between the feet while walking; None: with every joint at zero
+    feet_spacing: PositiveFloat | None = None  # [m] between the feet while walking; None: as standing
     knee_bend: PositiveFloat = 0.7  # [rad] knees of the walking height: the CoM of the robot with its
     # knees bent this much (hips and ankles half of it the other way) is the pendulum's height
 
@@ -216,7 +216,7 @@ class Walking(_Part):
 
 
 # unset walking lengths as shares of the leg length
-WALKING_PER_LEG = {"step_length": 0.27, "step_back": 0.13, "step_width": 0.11, "step_height": 0.055}
+WALKING_PER_LEG = {"step_length": 0.15, "step_back": 0.13, "step_width": 0.11, "step_height": 0.055}
 
 
 class WholeBody(_Part):

@@ -64,6 +64,7 @@ def flat(frame: np.ndarray) -> np.ndarray:
 START_FLAT_DEG = 10.0  # [deg] a foot of the first pose tilted more does not stand (see _start_pose)
 DESCEND_M = 0.01  # [m] a landing foot that has not touched yet is aimed this far below the floor
 DESCEND_SPEED = 0.1  # [m/s]
+SPACING_GAP = 0.04  # [m] least gap between the soles of a walk (see PhysicsSimulation._walk_spacing)
 
 
 class PhysicsSimulation:
@@ -198,7 +199,7 @@ class PhysicsSimulation:
 
         feet = {side: planar(np.asarray(placo.get_T_world_frame(FOOT_FRAMES[side]))) for side in SIDES}
         limits = self.control.walking
-        spacing = limits.feet_spacing or self.control.stance_width
+        spacing = limits.feet_spacing or self._walk_spacing(feet, float(pelvis[2]))
         steps = plan_footsteps(path, duration, feet, pelvis, limits, spacing, self.config.max_extra_steps)
         try:
             self.walk = WalkPlan(self.control, limits, steps, t, np.asarray(placo.com_world()))
@@ -211,6 +212,15 @@ class PhysicsSimulation:
         self._walk_posture = dict(self.control.walk_posture)
         self.stand = None
         log.debug("walk at %.2f s: %d steps until %.2f s", t, self.walk.steps, self.walk.end)
+
+    def _walk_spacing(self, feet: dict[str, np.ndarray], heading: float) -> float:
+        """[m] feet spacing of a walk whose spec sets none: the feet as the robot stands when the walk
+        starts, across its ``heading`` [rad], no wider than with every joint at zero and no narrower
+        than a sole's width plus ``SPACING_GAP`` (a walk does not splay the legs first, nor cross them)."""
+        left = np.array([-np.sin(heading), np.cos(heading)])
+        standing = abs(float((feet["left"][:2] - feet["right"][:2]) @ left))
+        narrowest = max(s.sole.width for s in self.control.supports.values()) + SPACING_GAP
+        return float(np.clip(standing, narrowest, max(self.control.stance_width, narrowest)))
 
     def _start_stand(self, t: float) -> None:
         tick = min(int(round(t * self.rate)), self.ticks - 1)
