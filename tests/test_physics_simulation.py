@@ -97,6 +97,14 @@ def _generated_sim(text: str, robot, folder) -> dict:
 
 
 @pytest.mark.slow
+def test_the_gr1t1_waves_while_walking_forward_and_ends_within_20_cm_of_its_path(tmp_path):
+    sim = _generated_sim("a person waves with the right hand while walking forward", GR1, tmp_path)
+    assert not sim["fell"], sim["outcome"]
+    assert sim["walked_m"] > 1.5 and sim["path_error_cm"]["final"] < 20
+    assert sim["upper_body_rms_deg"]["right_arm"] < 5.0  # the wave lags the walk's balance a little
+
+
+@pytest.mark.slow
 def test_the_g1_from_robot_init_walks_forward_with_its_feet_as_it_stands(tmp_path, g1_spec):
     robot = load_robot(str(g1_spec))
     run = generate("a person walks forward", tmp_path, robot=robot, render=False)

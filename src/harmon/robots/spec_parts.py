@@ -237,6 +237,7 @@ class WholeBody(_Part):
     swing_weight: PositiveFloat = 10.0
     joint_kp: PositiveFloat = 400.0  # [1/s^2] waist, head and arms following their targets
     joint_weight: PositiveFloat = 1.0
+    joint_weight_walking: PositiveFloat = 0.1  # while walking: the walk's balance before the arms
     posture_kp: PositiveFloat = 100.0  # [1/s^2] legs toward their posture
     posture_weight: PositiveFloat = 1e-3  # while walking
     posture_weight_standing: PositiveFloat = 0.05  # standing: the motion's own leg joints

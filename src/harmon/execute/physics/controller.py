@@ -143,6 +143,7 @@ class WholeBodyController:
             return
         g = self.gains
         self._roll.configure("trunk_roll", "soft", max(g.trunk_roll_weight if walking else 0.0, 1e-9))
+        self._upper.configure("upper_body", "soft", g.joint_weight_walking if walking else g.joint_weight)
         self._stance_kd = g.stance_kd if walking else 0.0
         self._walking_now = walking
 
