@@ -97,6 +97,14 @@ def _generated_sim(text: str, robot, folder) -> dict:
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("text", ["a person jumps", "a person kicks with the left leg"])
+def test_a_generated_jump_or_kick_stays_up_on_the_gr1t1_and_says_how_it_departed(tmp_path, text):
+    sim = _generated_sim(text, GR1, tmp_path)
+    assert not sim["fell"], sim["outcome"]
+    assert "departed from the motion" in sim["outcome"]  # no flight, no one-leg kick on its hips
+
+
+@pytest.mark.slow
 def test_the_gr1t1_waves_while_walking_forward_and_ends_within_20_cm_of_its_path(tmp_path):
     sim = _generated_sim("a person waves with the right hand while walking forward", GR1, tmp_path)
     assert not sim["fell"], sim["outcome"]

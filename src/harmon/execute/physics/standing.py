@@ -4,8 +4,9 @@ At the segment's start the motion's world is anchored on the simulated robot: th
 transform taking the motion's standing feet (their mid-frame) onto where the simulated feet stand.
 Then, tick by tick:
 
-- feet: the motion's contact schedule; a lifted foot follows the motion's foot frame, shifted on
-  the floor with the body by the balancing shift of the centre of mass (below);
+- feet: the motion's contact schedule; a foot scheduled down is held flat where its contact
+  begins (:func:`held_while_down`); a lifted foot follows the motion's foot frame, shifted on the
+  floor with the body by the balancing shift of the centre of mass (below);
 - centre of mass: planned on the linear inverted pendulum with placo's ``LIPM`` (ZMP preview
   control as a QP, as the walking pattern generator does): from the measured centre of mass and
   its velocity, its ZMP inside the support polygon of the scheduled feet at every pendulum step (the
@@ -13,8 +14,9 @@ Then, tick by tick:
   polygon shrunk to ``com_support_share`` about its middle (a reference on the very edge leaves
   nothing to correct a disturbance with). The pendulum sees a lift-off coming and moves over the
   standing foot before it; its height is the motion's, up to that of the robot with its knees bent
-  ``TOP_KNEE`` (straight knees are singular; a jump's rise would need the feet off the floor);
-- root orientation and leg posture: the motion's.
+  ``TOP_KNEE`` (straight knees are singular; a jump's rise would need the feet off the floor),
+  moved at most ``VERTICAL_ACCEL`` up or down (:func:`vertical_reference`);
+- root orientation and leg posture: the motion's, the legs held as at take-off through a flight.
 
 Where the clamp moves the centre of mass, the motion asked for more than balance allows; the gap is
 what the report calls the departure.
@@ -22,6 +24,7 @@ what the report calls the departure.
 
 from __future__ import annotations
 
+import itertools
 from dataclasses import dataclass
 
 import numpy as np
@@ -32,7 +35,11 @@ from harmon.execute.physics.config import PhysicsConfig
 from harmon.execute.physics.control_model import ControlModel
 from harmon.execute.physics.footsteps import compose, relative
 from harmon.execute.physics.motion_reference import SIDES, MotionReference
+from harmon.execute.safety import JointLimits, limit_trajectory
 from harmon.geometry import matrix_heading, rot_z
+
+VERTICAL_ACCEL = 0.3 * 9.81  # [m/s^2] most the standing centre of mass accelerates up or down
+VERTICAL_SPEED = 1.0  # [m/s]
 
 
 @dataclass(frozen=True)
@@ -102,6 +109,55 @@ def _shrunk(polygon: np.ndarray, share: float) -> np.ndarray:
     return centre + share * (polygon - centre)
 
 
+def vertical_reference(height: np.ndarray, top: float, rate: float) -> np.ndarray:
+    """(n,) [m] centre-of-mass height to follow: the motion's ``height`` (n,) capped at ``top`` (no
+    straight knees, no jump's rise), moved with at most ``VERTICAL_ACCEL`` up or down: the feet
+    push the body up and let it fall, but a crouch's rebound or a stop at the cap asked faster
+    would lift them off the floor."""
+    if len(height) < 2:
+        return np.minimum(height, top)
+    limits = JointLimits(
+        ("com_z",), np.zeros(1), np.full(1, top), np.full(1, VERTICAL_SPEED), np.full(1, VERTICAL_ACCEL)
+    )
+    return limit_trajectory(np.minimum(height, top)[:, None], rate, limits)[:, 0]
+
+
+def held_while_down(feet: np.ndarray, down: np.ndarray) -> np.ndarray:
+    """(n, 2, 4, 4) ``feet`` with each foot, through every run of ticks ``down`` (n, 2) schedules it
+    on the floor, held flat where the run begins: a standing foot does not move (a motion's foot
+    gliding on the floor, or carried through a flight the controller keeps on the floor, stays put).
+    A lifted foot leaves from where it was held: the gap to the motion's foot fades out over the
+    swing, which lands where the motion's does."""
+    out = np.array(feet, dtype=float, copy=True)
+    for k in range(out.shape[1]):
+        for a, b in _runs(down[:, k]):
+            if down[a, k]:
+                out[a:b, k] = out[a, k]
+                out[a:b, k, :3, :3] = rot_z(float(np.arctan2(out[a, k, 1, 0], out[a, k, 0, 0])))
+            elif a > 0:  # a swing: from the held foot to the motion's own
+                gap = out[a - 1, k, :3, 3] - np.asarray(feet)[a - 1, k, :3, 3]
+                fade = 1.0 - (np.arange(a, b) - a + 1) / (b - a + 1)
+                out[a:b, k, :3, 3] += fade[:, None] * gap
+    return out
+
+
+def _runs(values: np.ndarray) -> list[tuple[int, int]]:
+    """[(start, end)) of the runs of equal values of ``values`` (n,)."""
+    edges = np.flatnonzero(np.diff(np.asarray(values, dtype=int))) + 1
+    bounds = [0, *edges.tolist(), len(values)]
+    return list(itertools.pairwise(bounds))
+
+
+def held_through(values: np.ndarray, flight: np.ndarray) -> np.ndarray:
+    """(n, ...) ``values`` with every tick of ``flight`` (n,) given the last one before it (the
+    legs at take-off: a flight's tucked legs cannot be followed with the feet on the floor)."""
+    out = np.array(values, copy=True)
+    for i in range(1, len(out)):
+        if flight[i]:
+            out[i] = out[i - 1]
+    return out
+
+
 @dataclass(frozen=True)
 class StandSample:
     com: np.ndarray  # (3,) [m]
@@ -133,12 +189,12 @@ class StandingPlan:
         self.ref, self.control, self.config, self.first, self.last = ref, control, config, first, last
         ticks = np.arange(first, last + 1)
         self.down = ref.down[ticks].copy()  # (n, 2) the schedule, a held foot turned down
-        self.legs = ref.legs[ticks].copy()  # (n, L) [rad] the posture, a held leg frozen
-        self.feet = anchor.frames(ref.feet[ticks])  # (n, 2, 4, 4)
+        self.legs = held_through(ref.legs[ticks], ref.flight[ticks])  # (n, L) [rad] the posture
+        self.feet = held_while_down(anchor.frames(ref.feet[ticks]), self.down)  # (n, 2, 4, 4)
         self.wanted = anchor.points(ref.com[ticks])  # (n, 3)
         self.trunk = anchor.rotation() @ ref.trunk[ticks]
         dt = 1.0 / ref.rate
-        self.com_z = np.minimum(self.wanted[:, 2], control.top_height)  # no straight knees, no jump's rise
+        self.com_z = vertical_reference(self.wanted[:, 2], control.top_height, ref.rate)
         self.com_z_velocity = np.gradient(self.com_z, dt) if len(ticks) > 1 else np.zeros(1)
         self.feet_velocity = np.gradient(self.feet[:, :, :3, 3], dt, axis=0) if len(ticks) > 1 else np.zeros((1, 2, 3))
         self._plan(0, com, com_velocity)
