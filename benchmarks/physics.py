@@ -166,7 +166,7 @@ def speed_rows() -> list[dict]:
     rows = []
     for label, motion, robot in (
         ("gr1t1 stand 10 s", make_motion(standing_joints(300)), "gr1t1"),
-        ("gr1t1 walk 5 s (falls)", straight_walk(0.4, seconds=5.0), "gr1t1"),
+        ("gr1t1 walk 5 s", straight_walk(0.4, seconds=5.0), "gr1t1"),
         ("gr1t2 walk 5 s", straight_walk(0.4, seconds=5.0), "gr1t2"),
     ):
         from harmon.types import RobotMotion
@@ -180,10 +180,12 @@ def speed_rows() -> list[dict]:
             "rtf": report["real_time_factor"],
             "cpu_rtf": report["cpu_real_time_factor"],
             "load": os.getloadavg()[0],
+            "outcome": report["outcome"],
         }
         rows.append(row)
         print(
-            f"speed {label:24s} {row['simulated_s']:5.1f} s simulated: {row['rtf']}x wall, {row['cpu_rtf']}x CPU (load {row['load']:.1f})",
+            f"speed {label:24s} {row['simulated_s']:5.1f} s simulated: {row['rtf']}x wall, {row['cpu_rtf']}x CPU "
+            f"(load {row['load']:.1f}): {row['outcome']}",
             flush=True,
         )
     return rows
