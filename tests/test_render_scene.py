@@ -103,45 +103,39 @@ def test_motion_of_another_robot_is_refused(robot, renderer):
         renderer.render_frame(other, 0)
 
 
-def test_renders_offscreen_even_when_mujoco_was_imported_first_without_mujoco_gl(tmp_path):
+RENDER_ONE_FRAME = (
+    "import numpy as np\n"
+    "from harmon.robots import load_robot\n"
+    "from harmon.render import MotionRenderer\n"
+    "r = load_robot('gr1t1')\n"
+    "m = r.make_motion(30, np.zeros((1, len(r.joint_names))), [[0, 0, 0.923]], [[1.0, 0, 0, 0]])\n"
+    "with MotionRenderer(r, size=48) as mr:\n"
+    "    print(float(mr.render_frame(m, 0).std()))\n"
+)
+
+
+def _rendered_contrast(script: str, gl: str | None) -> float:
+    """The grey-level spread of one frame rendered in a fresh process with ``MUJOCO_GL=gl`` (None: unset)."""
     import os
     import subprocess
     import sys
 
-    script = (
-        "import mujoco, numpy as np\n"  # MuJoCo picks the windowed backend here
-        "from harmon.robots import load_robot\n"
-        "from harmon.render import MotionRenderer\n"
-        "r = load_robot('gr1t1')\n"
-        "m = r.make_motion(30, np.zeros((1, len(r.joint_names))), [[0, 0, 0.923]], [[1.0, 0, 0, 0]])\n"
-        "with MotionRenderer(r, size=48) as mr:\n"
-        "    print(float(mr.render_frame(m, 0).std()))\n"
-    )
     env = {k: v for k, v in os.environ.items() if k not in ("MUJOCO_GL", "PYOPENGL_PLATFORM", "DISPLAY")}
+    if gl is not None:
+        env["MUJOCO_GL"] = gl
     done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
-    assert float(done.stdout.strip().splitlines()[-1]) > 10
+    return float(done.stdout.strip().splitlines()[-1])
+
+
+def test_renders_offscreen_even_when_mujoco_was_imported_first_without_mujoco_gl():
+    # importing MuJoCo first, with MUJOCO_GL unset, picks the windowed backend
+    assert _rendered_contrast("import mujoco\n" + RENDER_ONE_FRAME, None) > 10
 
 
 def test_a_blank_mujoco_gl_renders_offscreen():
     """``MUJOCO_GL=`` (exported empty by a shell profile) counts as unset: EGL, not the windowed backend."""
-    import os
-    import subprocess
-    import sys
-
-    script = (
-        "import numpy as np\n"
-        "from harmon.robots import load_robot\n"
-        "from harmon.render import MotionRenderer\n"
-        "r = load_robot('gr1t1')\n"
-        "m = r.make_motion(30, np.zeros((1, len(r.joint_names))), [[0, 0, 0.923]], [[1.0, 0, 0, 0]])\n"
-        "with MotionRenderer(r, size=48) as mr:\n"
-        "    print(float(mr.render_frame(m, 0).std()))\n"
-    )
-    env = {k: v for k, v in os.environ.items() if k not in ("PYOPENGL_PLATFORM", "DISPLAY")} | {"MUJOCO_GL": " "}
-    done = subprocess.run([sys.executable, "-c", script], env=env, capture_output=True, text=True, timeout=120)
-    assert done.returncode == 0, done.stderr
-    assert float(done.stdout.strip().splitlines()[-1]) > 10
+    assert _rendered_contrast(RENDER_ONE_FRAME, " ") > 10
 
 
 def test_follow_heading_keeps_the_front_view_after_a_quarter_turn(robot, renderer):
