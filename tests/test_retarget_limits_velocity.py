@@ -57,5 +57,5 @@ def test_the_limit_keeps_no_state_and_builds_its_rows_once(retargeter):
     assert np.array_equal(a[1], b[1])
 
 
-def test_it_is_the_speed_limit_the_ideal_chain_leaves_out(retargeter):
-    assert [limit.name for limit in retargeter.limits if limit.speed_limit] == ["velocity"]
+def test_it_is_a_speed_limit_the_ideal_chain_leaves_out(retargeter):
+    assert [limit.name for limit in retargeter.limits if limit.speed_limit] == ["velocity", "acceleration"]

@@ -88,6 +88,9 @@ class IkConfig:
     """Share of the distance to a joint limit one step may close."""
     speed_margin: float = 0.99
     """Share of the URDF velocity limit the IK may use."""
+    speed_change: float | None = 0.45
+    """Share of the URDF velocity limit by which a body joint's speed may change from one frame to the
+    next (the acceleration limit; the check counts a change over half of it as a jolt); None: no limit."""
     floor_gain: float = 0.5
     """Share of the distance to the floor one step may close."""
     self_collision: bool = True

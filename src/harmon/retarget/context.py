@@ -38,6 +38,8 @@ class FrameContext:
     targets: StackedTargets
     start: np.ndarray  # (nq,) the configuration the frame started from (the previous frame's solution)
     dt: float  # [s] time step of the motion
+    # (nv,) [rad] the step from the frame before ``start`` to ``start``; None on a chain's first frame
+    velocity: np.ndarray | None = None
     # what a limit computed at an earlier step of the same solve (one dict per solve): a limit may
     # keep its linearisation for the later steps of a frame instead of computing it again
     scratch: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)

@@ -23,7 +23,14 @@ import pinocchio as pin
 from harmon.retarget.collision_shapes import CollisionShapes, placing_frames
 from harmon.retarget.config import IkConfig
 from harmon.retarget.frames import FrameKinematics
-from harmon.retarget.limits import ConfigurationLimit, FloorLimit, FrameVelocityLimit, Limit, SelfCollisionLimit
+from harmon.retarget.limits import (
+    ConfigurationLimit,
+    FloorLimit,
+    FrameAccelerationLimit,
+    FrameVelocityLimit,
+    Limit,
+    SelfCollisionLimit,
+)
 from harmon.retarget.solution import IkFailure, IkSolution, Output
 from harmon.retarget.step import Body, HeldBody
 from harmon.retarget.sweep import FrameSolver
@@ -72,6 +79,8 @@ class Retargeter:
             FrameVelocityLimit(self.model, self.config.speed_margin),
             FloorLimit(self.kinematics, robot, self.config.floor_gain),
         )
+        if self.config.speed_change is not None:
+            self.limits = (*self.limits, FrameAccelerationLimit(self.model, self.config.speed_change))
         if shapes is not None:
             cfg = self.config
             self.limits = (
@@ -221,6 +230,8 @@ class Retargeter:
             if t == 0:
                 ideal = solver.first(q0, initial)
             else:
+                for k in range(max(t - 2, 0), t):  # the speed into the run
+                    solver.remember(k, out.q[k])
                 kin.update(out.q[t - 1])
                 ideal = solver.frame(t, out.ideal[t - 1])
             while True:

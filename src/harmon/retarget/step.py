@@ -2,7 +2,8 @@
 
 Every task adds its terms to the Hessian and linear term (``Task.add_objective``). Every limit is
 asked for its inequalities at the current configuration: a ``BoxLimit`` for its bounds on its
-tangent coordinates (intersected into the QP's simple bounds), any other for rows ``G dq <= h``
+tangent coordinates (intersected into the QP's simple bounds, in order: where a later box would
+leave no room, the earlier ones win), any other for rows ``G dq <= h``
 (stacked, each block recorded with its limit's name so that a failure can say which one).
 
 A step may move only some coordinates (``Body``): with the floating base and the legs held, the QP
@@ -88,8 +89,10 @@ def assemble(
         if isinstance(limit, BoxLimit):
             lo, hi = limit.bounds(kinematics, frame)
             idx = limit.indices
-            lower[idx] = np.maximum(lower[idx], lo)
-            upper[idx] = np.minimum(upper[idx], hi)
+            # the limits before it win: a bound that would empty the interval stops at its edge
+            was_lower, was_upper = lower[idx], upper[idx]
+            lower[idx] = np.clip(lo, was_lower, was_upper)
+            upper[idx] = np.clip(hi, lower[idx], was_upper)
         else:
             rows, bound = limit.compute_qp_inequalities(kinematics, frame)
             blocks.append((limit.name, rows, bound))

@@ -15,7 +15,7 @@ import numpy as np
 import pinocchio as pin
 
 from harmon.retarget.context import FrameContext, StackedTargets
-from harmon.retarget.limits import Limit
+from harmon.retarget.limits import BoxLimit, Limit
 from harmon.retarget.qp import QpError, infeasible_limits, solve_qp
 from harmon.retarget.solution import IkFailure
 from harmon.retarget.step import Body, assemble, objective, scatter
@@ -52,12 +52,34 @@ class FrameSolver:
         )
         self.ideal_limits = tuple(limit for limit in self.limits if not limit.speed_limit)
         self.speed_limits = tuple(limit for limit in self.limits if limit.speed_limit)
+        # (m,) bool per speed limit: its values on coordinates the steps move (a held joint is not theirs)
+        self.budget_rows = tuple(self._rows_moved(limit) for limit in self.speed_limits)
         self.steps = 0
         self.predicted = np.zeros((0, 3))  # (K, 3) [m] the last step's predicted convergence errors
         self.scratch: dict[str, object] = {}  # the limits' per-solve reuse (``FrameContext.scratch``)
+        # the last frame solved (t, its solution (nq,)) and the step (nv,) into it from the frame before
+        self.last: tuple[int, np.ndarray] | None = None
+        self.step_into: np.ndarray | None = None
 
-    def context(self, t: int, start: np.ndarray) -> FrameContext:
-        return FrameContext(t=t, targets=self.targets, start=start, dt=self.dt, scratch=self.scratch)
+    def _rows_moved(self, limit: Limit) -> np.ndarray | slice:
+        free = self.body.free
+        if free is None or not isinstance(limit, BoxLimit):
+            return slice(None)
+        moved = np.isin(limit.indices, free)
+        return np.concatenate([moved, moved])
+
+    def context(self, t: int, start: np.ndarray, velocity: np.ndarray | None = None) -> FrameContext:
+        return FrameContext(t=t, targets=self.targets, start=start, dt=self.dt, scratch=self.scratch, velocity=velocity)
+
+    def remember(self, t: int, solution: np.ndarray) -> None:
+        """Frame ``t`` is solved: its solution (nq,) gives the next frame's speed."""
+        last = self.last
+        self.step_into = pin.difference(self.ik.model, last[1], solution) if last and last[0] == t - 1 else None
+        self.last = (t, solution.copy())
+
+    def velocity(self, t: int) -> np.ndarray | None:
+        """(nv,) the solution's step into frame ``t - 1``, when known (the acceleration limit's speed)."""
+        return self.step_into if self.last is not None and self.last[0] == t - 1 else None
 
     # ---- one step ----------------------------------------------------------------------------
     def step(self, frame: FrameContext, tasks: Sequence[Task], limits: Sequence[Limit], phase: str) -> None:
@@ -69,18 +91,42 @@ class FrameSolver:
         try:
             dq = solve_qp(problem, solver)
         except QpError as exc:
+            firm = [limit for limit in limits if not limit.yields]
+            if len(firm) < len(limits):  # without the limits that yield to the others
+                problem = assemble(hessian, linear, firm, kin, frame, self.body)
+                try:
+                    dq = solve_qp(problem, solver)
+                except QpError:
+                    pass
+                else:
+                    self._take(frame, dq)
+                    return
             culprits = infeasible_limits(problem, solver)
             raise IkFailure(frame.t, f"{self.mode}, {phase}", exc, problem, culprits) from exc
+        self._take(frame, dq)
+
+    def _take(self, frame: FrameContext, dq: np.ndarray) -> None:
+        """The step's solution ``dq`` (free coordinates) applied in place."""
+        kin = self.kinematics
         before = kin.q
         step = scatter(dq, self.body, self.ik.model.nv)
         self.predicted = self.ik.frame_tasks.predicted_errors(kin, self.targets, frame.t, step)
         kin.update(self.body.keep(kin.integrate(step), before))
         self.steps += 1
 
-    def iterate(self, t: int, start: np.ndarray, tasks: Sequence[Task], limits: Sequence[Limit], phase: str) -> None:
-        """Frame ``t`` solved in place from the configuration held, the frame having begun at ``start``."""
+    def iterate(
+        self,
+        t: int,
+        start: np.ndarray,
+        tasks: Sequence[Task],
+        limits: Sequence[Limit],
+        phase: str,
+        velocity: np.ndarray | None = None,
+    ) -> None:
+        """Frame ``t`` solved in place from the configuration held, the frame having begun at ``start``
+        (nq,), reached by the step ``velocity`` (nv,) when known."""
         cfg = self.config
-        frame = self.context(t, start)
+        frame = self.context(t, start, velocity)
         error = np.inf
         for _ in range(cfg.max_iterations):
             self.step(frame, tasks, limits, phase)
@@ -104,10 +150,14 @@ class FrameSolver:
         return kin.q
 
     # ---- one frame ---------------------------------------------------------------------------
-    def within_budget(self, t: int, previous: np.ndarray) -> bool:
-        """Whether the configuration held is within every speed limit of the frame begun at ``previous``."""
-        frame = self.context(t, previous)
-        return all(bool(np.all(limit.values(self.kinematics, frame) <= 0.0)) for limit in self.speed_limits)
+    def within_budget(self, t: int, previous: np.ndarray, velocity: np.ndarray | None) -> bool:
+        """Whether the configuration held is within every speed limit of the frame begun at ``previous``
+        (nq,), reached by the step ``velocity`` (nv,)."""
+        frame = self.context(t, previous, velocity)
+        return all(
+            bool(np.all(limit.values(self.kinematics, frame)[rows] <= 0.0))
+            for limit, rows in zip(self.speed_limits, self.budget_rows, strict=True)
+        )
 
     def frame(self, t: int, ideal: np.ndarray) -> np.ndarray:
         """Frame ``t`` from the previous solution held in the kinematics; returns the new ideal.
@@ -123,15 +173,16 @@ class FrameSolver:
         kin = self.kinematics
         ideal = self.body.hold(kin, t, ideal)
         previous = kin.q
+        speed = self.velocity(t)
         if not np.array_equal(ideal, previous):
             kin.update(ideal)
         self.iterate(t, kin.q, self.tasks, self.ideal_limits, "ideal chain")
         ideal = kin.q
-        if self.within_budget(t, previous):
-            return ideal
-        kin.update(previous)
-        toward = PostureTask(self.ik.model, self.ik.catch_up_cost, ideal)
-        self.iterate(t, previous, (*self.tasks, toward), self.limits, "catch-up")
+        if not self.within_budget(t, previous, speed):
+            kin.update(previous)
+            toward = PostureTask(self.ik.model, self.ik.catch_up_cost, ideal)
+            self.iterate(t, previous, (*self.tasks, toward), self.limits, "catch-up", speed)
+        self.remember(t, kin.q)
         return ideal
 
     def first(self, q0: np.ndarray | None, initial: np.ndarray) -> np.ndarray:
@@ -143,7 +194,9 @@ class FrameSolver:
             return self.frame(0, kin.q)
         kin.update(initial)
         self.body.hold(kin, 0, kin.q)
-        return self.warm_up()
+        solution = self.warm_up()
+        self.remember(0, solution)
+        return solution
 
 
 __all__ = ["FrameSolver"]

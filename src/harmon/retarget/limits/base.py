@@ -29,6 +29,7 @@ class Limit(ABC):
 
     name: ClassVar[str] = "limit"  # how a failure names it
     speed_limit: ClassVar[bool] = False  # a budget on how fast the robot moves (left out of the ideal chain)
+    yields: ClassVar[bool] = False  # left out of a step whose QP has no solution with it
 
     @abstractmethod
     def values(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
