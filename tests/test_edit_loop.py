@@ -9,7 +9,10 @@ import pytest
 
 from harmon.agents.observation import sample_frames
 from harmon.edit import edit_motion
+from harmon.edit.compose import with_joints
+from harmon.edit.fingers import finger_joints
 from harmon.retarget import retarget
+from harmon.retarget.curled_hands import clear_curled_hands
 from tests.chat_server import ChatServer, Reply
 from tests.edit_humans import arm_raise_human
 
@@ -217,7 +220,13 @@ def test_classify_no_skips_the_loop_and_independent_requests_overlap(robot, rais
         )
     assert "judge" not in server.roles() and "adjust" not in server.roles()
     arms = robot.indices([*robot.spec.groups["left_arm"], *robot.spec.groups["right_arm"]])
-    assert np.allclose(result.motion.joint_pos[:, arms], raised.motion.joint_pos[:, arms])
+    # the arms as retargeted, but for the frames where the curled fingers would reach into a thigh
+    q = robot.reorder(raised.motion).copy()
+    dressed_cols = np.r_[robot.indices(finger_joints(robot)), robot.group_indices("head")]
+    q[:, dressed_cols] = robot.reorder(result.motion)[:, dressed_cols]
+    curled = with_joints(raised.motion, robot, q)
+    expected = clear_curled_hands(raised, raised.motion, curled, robot=robot).body
+    assert np.allclose(result.motion.joint_pos[:, arms], expected.joint_pos[:, arms])
     assert result.report["rounds"] == [] and "classify" in result.report["adjust_skipped"]
     assert server.max_in_flight == 2  # classify beside split, then head beside fingers
     assert server.round_trips() == 2

@@ -245,6 +245,16 @@ def _result(
     adjusted = loop is not None and loop.adjusted
     body = loop.result.motion if loop is not None and adjusted else body0
     report = _report(session, body0, first, second, loop)
+    if final is not None and second.intervals and session.mode.adjust:  # curled fingers kept off the body
+        from harmon.retarget.curled_hands import clear_curled_hands
+
+        stamp = time.perf_counter()
+        cleared = clear_curled_hands(final, body, dress(body), robot=session.robot)
+        seconds["curled_hands"] = time.perf_counter() - stamp
+        report["curled_hands"] = {"frames_met": cleared.met, "frames_solved": cleared.frames}
+        if cleared.frames:
+            body = cleared.body
+            final = replace(final, motion=body)
     seconds["total"] = time.perf_counter() - started
     report["seconds"] = {k: round(v, 3) for k, v in seconds.items()}
     notes = tuple(getattr(session.backend, "notes", ()))

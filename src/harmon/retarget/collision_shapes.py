@@ -136,11 +136,14 @@ class CollisionShapes:
         reduced: pin.Model,
         within: float,
         parts: tuple[str, ...],
+        locked_pose: np.ndarray | None = None,
     ) -> None:
         """``collisions``: the robot's self-collision model; ``locked`` the joints of ``full`` the reduced
-        model locks; only pairs with a shape on one of ``parts`` are kept, and of those only the ones that
-        can come within ``within`` [m]."""
-        _, geom = pin.buildReducedModel(full, collisions.geom, locked, pin.neutral(full))
+        model locks, held at ``locked_pose`` (nq of ``full``; the neutral pose by default); only pairs
+        with a shape on one of ``parts`` are kept, and of those only the ones that can come within
+        ``within`` [m]."""
+        pose = pin.neutral(full) if locked_pose is None else locked_pose
+        _, geom = pin.buildReducedModel(full, collisions.geom, locked, pose)
         self.shapes, members = _shapes(geom, collisions.links, collisions.parts)
         checked = {tuple(sorted(p)) for p in collisions.pair_index[collisions.active].tolist()}
         pairs = []

@@ -48,14 +48,19 @@ Progress = Callable[[int, int], None]  # (frames done, frames in all)
 class Retargeter:
     """IK over a robot model with the fingers locked."""
 
-    def __init__(self, robot: RobotModel, config: IkConfig | None = None) -> None:
+    def __init__(
+        self, robot: RobotModel, config: IkConfig | None = None, locked_pose: np.ndarray | None = None
+    ) -> None:
+        """``locked_pose`` (nq of the full model): where the locked joints are held (the neutral pose
+        by default); the fingers of a hand the editing stage curled, for the self-collision limit."""
         self.robot = robot
         self.config = config or IkConfig()
         full = robot.model
         # fingers (the editing stage's business), mimic joints and joints in no body group are locked
         body = set(robot.spec.body_joints)
         locked = [full.getJointId(n) for n in robot.joint_names if n in robot.mimic_joints or n not in body]
-        self.model: pin.Model = pin.buildReducedModel(full, locked, pin.neutral(full))
+        self.locked_pose = pin.neutral(full) if locked_pose is None else np.array(locked_pose, dtype=float)
+        self.model: pin.Model = pin.buildReducedModel(full, locked, self.locked_pose)
         self.joint_names = tuple(self.model.names[i] for i in range(2, self.model.njoints))
         names = self.config.task_names
         self.frames = {n: robot.spec.retarget_frames[n] for n in names}
@@ -132,7 +137,7 @@ class Retargeter:
         cfg = self.config
         model = self_collision_model(self.robot)
         return CollisionShapes(
-            model, self.robot.model, locked, self.model, cfg.collision_detection, cfg.collision_parts
+            model, self.robot.model, locked, self.model, cfg.collision_detection, cfg.collision_parts, self.locked_pose
         )
 
     def limit(self, name: str) -> Limit:
