@@ -111,7 +111,29 @@ def test_the_limit_is_in_the_list_with_its_configured_constants(retargeter):
     )
     parts = {p for pair in limit.shapes.parts for p in pair.split("/")}
     assert {"left_hand", "right_hand", "head", "torso"} <= parts
-    assert not any(set(pair.split("/")) <= {"left_leg", "right_leg", "pelvis"} for pair in limit.shapes.parts)
+    legs = [pair for pair in limit.shapes.parts if set(pair.split("/")) <= {"left_leg", "right_leg", "pelvis"}]
+    assert legs and all("pelvis" in pair.split("/") for pair in legs)  # the legs among themselves are left out
+
+
+def test_a_deep_squat_stops_before_the_thighs_reach_the_pelvis(robot):
+    """At the hip's flexion limit (100 degrees) the URDF's thigh geometry is 6 mm into the pelvis's:
+    without the pelvis among the limit's parts the squat's bottom has the pelvis in both thighs on 21
+    of 91 frames; with it on none, the hips flex to 93 degrees and the squat goes down 29 cm instead of
+    32 (the text's predicate asks for more than 12)."""
+    from harmon.motion.generators import get_generator
+    from harmon.quality import assess
+    from harmon.retarget import IkConfig, retarget
+
+    human = get_generator("composer").generate("a person squats down", seed=0).human
+    parts = tuple(p for p in IkConfig().collision_parts if p != "pelvis")
+    free = retarget(human, robot, config=IkConfig(collision_parts=parts))
+    squat = retarget(human, robot)
+    before = assess(free.motion, human, robot=robot).metrics["collision"]
+    assert before["frames"] >= 10 and any(p.startswith("base_link/") for p in before["pairs"]), before
+    after = assess(squat.motion, human, robot=robot).metrics["collision"]
+    assert after["frames"] == 0, after
+    drop = squat.motion.root_pos[:, 2].min() - squat.motion.root_pos[0, 2]  # [m]
+    assert drop < -0.12
 
 
 def test_a_captured_punch_keeps_its_elbows_out_of_the_upper_arms(shared_data, robot):

@@ -102,9 +102,10 @@ class IkConfig:
     """[m] link pairs closer than this enter the QP."""
     collision_gain: float = 0.5
     """Share of the distance above collision_distance one step may close."""
-    collision_parts: tuple[str, ...] = ("left_arm", "right_arm", "left_hand", "right_hand", "head")
-    """Body parts whose links the self-collision limit keeps off every other part (legs and pelvis
-    among themselves follow the human's own leg paths and planted soles)."""
+    collision_parts: tuple[str, ...] = ("left_arm", "right_arm", "left_hand", "right_hand", "head", "pelvis")
+    """Body parts whose links the self-collision limit keeps off every other part (the pelvis: a deep
+    squat's thighs stop short of it; the legs among themselves follow the human's own leg paths and
+    planted soles)."""
     collision_reuse: float = 0.1
     """[rad] or [m]: the later steps of one chain of a frame carry the self-collision rows of its first
     step (their distances moved along them) while no body joint has moved more than this since."""
