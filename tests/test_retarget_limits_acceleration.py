@@ -83,3 +83,11 @@ def test_a_sideways_step_no_longer_jolts_the_left_shoulder(robot, steps_sideways
 
 def _arm_cm(result, group: str) -> float:
     return float(result.report["keypoint_error"]["groups"][group]["mean_cm"])
+
+
+def test_the_legs_follow_the_human_steps_unlimited(robot, retargeter):
+    """Held to the limit, a foot that stops dead at its plant slides instead (GR3 walks: sliding over
+    the check on 4 of the dev prompts); the limit holds the waist, head and arms."""
+    limit, model = retargeter.limit("acceleration"), retargeter.model
+    limited = {model.names[j] for j in range(2, model.njoints) if model.joints[j].idx_v in set(limit.indices)}
+    assert limited == {j for g in ("waist", "head", "left_arm", "right_arm") for j in robot.spec.groups[g]}

@@ -91,6 +91,9 @@ class IkConfig:
     speed_change: float | None = 0.45
     """Share of the URDF velocity limit by which a body joint's speed may change from one frame to the
     next (the acceleration limit; the check counts a change over half of it as a jolt); None: no limit."""
+    speed_change_groups: tuple[str, ...] = ("waist", "head", "left_arm", "right_arm")
+    """Joint groups the acceleration limit holds (the legs follow the human's steps: held to it, a
+    foot that stops dead at its plant slides instead)."""
     floor_gain: float = 0.5
     """Share of the distance to the floor one step may close."""
     self_collision: bool = True
@@ -176,7 +179,7 @@ class IkConfig:
         if unknown:
             raise UnknownNameError("IK config field", unknown[0], names)
         values = dict(data)
-        for key in ("convergence_tasks", "collision_parts"):
+        for key in ("convergence_tasks", "collision_parts", "speed_change_groups"):
             if key in values:
                 values[key] = tuple(values[key])
         for key in ("position_costs", "orientation_costs"):

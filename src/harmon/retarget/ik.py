@@ -85,7 +85,9 @@ class Retargeter:
             FloorLimit(self.kinematics, robot, self.config.floor_gain),
         )
         if self.config.speed_change is not None:
-            self.limits = (*self.limits, FrameAccelerationLimit(self.model, self.config.speed_change))
+            groups = robot.spec.groups
+            joints = {j for g in self.config.speed_change_groups for j in groups.get(g, ())}
+            self.limits = (*self.limits, FrameAccelerationLimit(self.model, self.config.speed_change, joints))
         if shapes is not None:
             cfg = self.config
             self.limits = (

@@ -20,6 +20,8 @@ solution catches up along the ideal's branch (``FrameSolver.frame``).
 
 from __future__ import annotations
 
+from collections.abc import Collection
+
 import numpy as np
 import pinocchio as pin
 
@@ -35,8 +37,9 @@ class FrameAccelerationLimit(FrameVelocityLimit):
     speed_limit = True
     yields = True
 
-    def __init__(self, model: pin.Model, share: float) -> None:
-        super().__init__(model, share)  # ``speed``: (k,) [rad/s] the change of speed allowed per frame
+    def __init__(self, model: pin.Model, share: float, joints: Collection[str] | None = None) -> None:
+        """``joints``: the joints limited (every one with a URDF velocity limit by default)."""
+        super().__init__(model, share, joints)  # ``speed``: (k,) [rad/s] the change of speed allowed per frame
 
     def distances(self, kinematics: FrameKinematics, frame: FrameContext) -> tuple[np.ndarray, np.ndarray]:
         if frame.velocity is None:

@@ -10,6 +10,8 @@ the model's own configuration and tangent indices.
 
 from __future__ import annotations
 
+from collections.abc import Collection
+
 import numpy as np
 import pinocchio as pin
 
@@ -24,13 +26,15 @@ class FrameVelocityLimit(BoxLimit):
     name = "velocity"
     speed_limit = True
 
-    def __init__(self, model: pin.Model, margin: float) -> None:
+    def __init__(self, model: pin.Model, margin: float, joints: Collection[str] | None = None) -> None:
+        """Every joint with a URDF velocity limit, or only those of them named in ``joints``."""
         indices: list[int] = []
         q_indices: list[int] = []
-        for joint in model.joints[1:]:
+        for joint, name in zip(model.joints[1:], model.names[1:], strict=True):
             span = range(joint.idx_v, joint.idx_v + joint.nv)
             limit = model.velocityLimit[list(span)]
-            if joint.nq == joint.nv and np.all((limit > 0) & (limit < 1e20)):  # no free flyer, no zero limits
+            limited = joint.nq == joint.nv and np.all((limit > 0) & (limit < 1e20))  # no free flyer, no zero limits
+            if limited and (joints is None or name in joints):
                 indices.extend(span)
                 q_indices.extend(range(joint.idx_q, joint.idx_q + joint.nq))
         super().__init__(model.nv, np.array(indices, dtype=int))
