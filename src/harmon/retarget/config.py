@@ -93,6 +93,12 @@ class IkConfig:
     """Share of the distance to a joint limit one step may close."""
     speed_margin: float = 0.99
     """Share of the URDF velocity limit the IK may use."""
+    speed_change: float | None = 0.45
+    """Share of the URDF velocity limit by which a body joint's speed may change from one frame to the
+    next (the acceleration limit; the check counts a change over half of it as a jolt); None: no limit."""
+    speed_change_groups: tuple[str, ...] = ("waist", "head", "left_arm", "right_arm")
+    """Joint groups the acceleration limit holds (the legs follow the human's steps: held to it, a
+    foot that stops dead at its plant slides instead)."""
     floor_gain: float = 0.5
     """Share of the distance to the floor one step may close."""
     self_collision: bool = True
@@ -104,9 +110,10 @@ class IkConfig:
     """[m] link pairs closer than this enter the QP."""
     collision_gain: float = 0.5
     """Share of the distance above collision_distance one step may close."""
-    collision_parts: tuple[str, ...] = ("left_arm", "right_arm", "left_hand", "right_hand", "head")
-    """Body parts whose links the self-collision limit keeps off every other part (legs and pelvis
-    among themselves follow the human's own leg paths and planted soles)."""
+    collision_parts: tuple[str, ...] = ("left_arm", "right_arm", "left_hand", "right_hand", "head", "pelvis")
+    """Body parts whose links the self-collision limit keeps off every other part (the pelvis: a deep
+    squat's thighs stop short of it; the legs among themselves follow the human's own leg paths and
+    planted soles)."""
     collision_reuse: float = 0.1
     """[rad] or [m]: the later steps of one chain of a frame carry the self-collision rows of its first
     step (their distances moved along them) while no body joint has moved more than this since."""
@@ -177,7 +184,7 @@ class IkConfig:
         if unknown:
             raise UnknownNameError("IK config field", unknown[0], names)
         values = dict(data)
-        for key in ("convergence_tasks", "collision_parts"):
+        for key in ("convergence_tasks", "collision_parts", "speed_change_groups"):
             if key in values:
                 values[key] = tuple(values[key])
         for key in ("position_costs", "orientation_costs"):

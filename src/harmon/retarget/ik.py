@@ -23,7 +23,14 @@ import pinocchio as pin
 from harmon.retarget.collision_shapes import CollisionShapes, placing_frames
 from harmon.retarget.config import IkConfig
 from harmon.retarget.frames import FrameKinematics
-from harmon.retarget.limits import ConfigurationLimit, FloorLimit, FrameVelocityLimit, Limit, SelfCollisionLimit
+from harmon.retarget.limits import (
+    ConfigurationLimit,
+    FloorLimit,
+    FrameAccelerationLimit,
+    FrameVelocityLimit,
+    Limit,
+    SelfCollisionLimit,
+)
 from harmon.retarget.solution import IkFailure, IkSolution, Output
 from harmon.retarget.step import Body, HeldBody
 from harmon.retarget.sweep import FrameSolver
@@ -41,14 +48,19 @@ Progress = Callable[[int, int], None]  # (frames done, frames in all)
 class Retargeter:
     """IK over a robot model with the fingers locked."""
 
-    def __init__(self, robot: RobotModel, config: IkConfig | None = None) -> None:
+    def __init__(
+        self, robot: RobotModel, config: IkConfig | None = None, locked_pose: np.ndarray | None = None
+    ) -> None:
+        """``locked_pose`` (nq of the full model): where the locked joints are held (the neutral pose
+        by default); the fingers of a hand the editing stage curled, for the self-collision limit."""
         self.robot = robot
         self.config = config or IkConfig()
         full = robot.model
         # fingers (the editing stage's business), mimic joints and joints in no body group are locked
         body = set(robot.spec.body_joints)
         locked = [full.getJointId(n) for n in robot.joint_names if n in robot.mimic_joints or n not in body]
-        self.model: pin.Model = pin.buildReducedModel(full, locked, pin.neutral(full))
+        self.locked_pose = pin.neutral(full) if locked_pose is None else np.array(locked_pose, dtype=float)
+        self.model: pin.Model = pin.buildReducedModel(full, locked, self.locked_pose)
         self.joint_names = tuple(self.model.names[i] for i in range(2, self.model.njoints))
         names = self.config.task_names
         self.frames = {n: robot.spec.retarget_frames[n] for n in names}
@@ -72,6 +84,10 @@ class Retargeter:
             FrameVelocityLimit(self.model, self.config.speed_margin),
             FloorLimit(self.kinematics, robot, self.config.floor_gain),
         )
+        if self.config.speed_change is not None:
+            groups = robot.spec.groups
+            joints = {j for g in self.config.speed_change_groups for j in groups.get(g, ())}
+            self.limits = (*self.limits, FrameAccelerationLimit(self.model, self.config.speed_change, joints))
         if shapes is not None:
             cfg = self.config
             self.limits = (
@@ -123,7 +139,7 @@ class Retargeter:
         cfg = self.config
         model = self_collision_model(self.robot)
         return CollisionShapes(
-            model, self.robot.model, locked, self.model, cfg.collision_detection, cfg.collision_parts
+            model, self.robot.model, locked, self.model, cfg.collision_detection, cfg.collision_parts, self.locked_pose
         )
 
     def limit(self, name: str) -> Limit:
@@ -229,6 +245,8 @@ class Retargeter:
             if t == 0:
                 ideal = solver.first(q0, initial)
             else:
+                for k in range(max(t - 2, 0), t):  # the speed into the run
+                    solver.remember(k, out.q[k])
                 kin.update(out.q[t - 1])
                 ideal = solver.frame(t, out.ideal[t - 1])
             while True:
