@@ -110,14 +110,14 @@ class FrameSolver:
                 except QpError:
                     pass
                 else:
-                    self._take(frame, dq)
+                    self._take(frame, dq, max_turn)
                     return
             culprits = infeasible_limits(problem, solver)
             raise IkFailure(frame.t, f"{self.mode}, {phase}", exc, problem, culprits) from exc
-        self._take(frame, dq)
+        self._take(frame, dq, max_turn)
 
-    def _take(self, frame: FrameContext, dq: np.ndarray) -> None:
-        """The step's solution ``dq`` (free coordinates) applied in place."""
+    def _take(self, frame: FrameContext, dq: np.ndarray, max_turn: float | None) -> None:
+        """The step's solution ``dq`` (free coordinates) applied in place, shortened to ``max_turn``."""
         kin = self.kinematics
         before = kin.q
         step = scatter(dq, self.body, self.ik.model.nv)

@@ -26,9 +26,13 @@ class PostureTask(Task):
         self.weight = self.cost**2  # (nv,)
         self.reference = pin.neutral(model) if reference is None else np.array(reference, dtype=float)
 
+    def target(self, frame: FrameContext) -> np.ndarray:
+        """(nq,) the configuration the joints are pulled towards at ``frame``."""
+        return self.reference
+
     def compute_error(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
-        """(nv,) tangent displacement from the reference to the current configuration."""
-        return pin.difference(self.model, self.reference, kinematics.q)
+        """(nv,) tangent displacement from the target to the current configuration."""
+        return pin.difference(self.model, self.target(frame), kinematics.q)
 
     def compute_jacobian(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
         """(nv, nv) the identity, exact on the body joints (the free flyer's cost is zero)."""
@@ -41,34 +45,19 @@ class PostureTask(Task):
         self, hessian: np.ndarray, linear: np.ndarray, kinematics: FrameKinematics, frame: FrameContext
     ) -> None:
         hessian.flat[:: hessian.shape[0] + 1] += self.weight
-        linear += self.weight * pin.difference(self.model, self.reference, kinematics.q)
+        linear += self.weight * self.compute_error(kinematics, frame)
 
 
-class TrajectoryPostureTask(Task):
+class TrajectoryPostureTask(PostureTask):
     """Body joints towards the configuration of a trajectory (T, nq) at each frame, with ``cost`` (nv,)
     [cost]/[rad]: a motion solved again stays near the motion it came from where nothing else moves it."""
 
     def __init__(self, model: pin.Model, cost: np.ndarray, trajectory: np.ndarray) -> None:
-        self.model = model
-        self.cost = np.asarray(cost, dtype=float).copy()  # (nv,)
-        self.weight = self.cost**2  # (nv,)
         self.trajectory = np.asarray(trajectory, dtype=float)  # (T, nq)
+        super().__init__(model, cost, self.trajectory[0])
 
-    def compute_error(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
-        """(nv,) tangent displacement from the trajectory's configuration at the frame."""
-        return pin.difference(self.model, self.trajectory[frame.t], kinematics.q)
-
-    def compute_jacobian(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
-        return np.eye(self.model.nv)
-
-    def compute_cost(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
-        return self.cost
-
-    def add_objective(
-        self, hessian: np.ndarray, linear: np.ndarray, kinematics: FrameKinematics, frame: FrameContext
-    ) -> None:
-        hessian.flat[:: hessian.shape[0] + 1] += self.weight
-        linear += self.weight * self.compute_error(kinematics, frame)
+    def target(self, frame: FrameContext) -> np.ndarray:
+        return self.trajectory[frame.t]
 
 
 __all__ = ["PostureTask", "TrajectoryPostureTask"]
