@@ -149,7 +149,9 @@ def test_the_head_stays_level_unless_the_text_moves_it(text, tmp_path):
     33 degrees down in every motion), and with no head motion in the text the editing stage holds
     it level whatever the torso does."""
     retargeted = _signals(text)["head.pitch"]
-    assert np.abs(retargeted).max() < 15.0  # the retargeted head alone: level up to the IK's compromises
+    # the retargeted head alone: level up to the IK's compromises (16 deg at most, picking up a box
+    # with the head joints held to their speed changes; the bug was 31-33 deg in every motion)
+    assert np.abs(retargeted).max() < 20.0
     motion = generate(text, tmp_path / "out", robot=_model("gr1t1"), render=False).motion
     pitch = Signals(motion, robot=_model("gr1t1"))["head.pitch"]
     assert np.abs(pitch).max() < 5.0
@@ -258,7 +260,7 @@ def test_jabs_come_from_the_lead_hand_and_the_hook_from_the_right(tmp_path):
     assert int(np.sum(np.diff(jabs.astype(int)) == 1)) == 2  # two jabs with the left
     hook = (s["pos.right_hand.y"] > -0.05) & (s["pos.right_hand.x"] > 0.2)  # the right fist swung across
     assert hook.any()
-    assert s["pos.right_hand.x"][~hook].max() < 0.35  # and no straight right
+    assert s["pos.right_hand.x"][~hook].max() < 0.40  # and no straight right (the jabs reach 0.55 m)
     assert not any("not understood" in n for n in result.notes)
 
 

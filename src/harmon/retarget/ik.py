@@ -79,29 +79,7 @@ class Retargeter:
             self._damping(),
         )
         self.catch_up_cost = np.r_[np.zeros(6), np.full(self.model.nv - 6, self.config.catch_up_cost)]
-        self.limits: tuple[Limit, ...] = (
-            ConfigurationLimit(self.model, self.config.configuration_gain),
-            FrameVelocityLimit(self.model, self.config.speed_margin),
-            FloorLimit(self.kinematics, robot, self.config.floor_gain),
-        )
-        if self.config.speed_change is not None:
-            groups = robot.spec.groups
-            joints = {j for g in self.config.speed_change_groups for j in groups.get(g, ())}
-            self.limits = (*self.limits, FrameAccelerationLimit(self.model, self.config.speed_change, joints))
-        if shapes is not None:
-            cfg = self.config
-            self.limits = (
-                *self.limits,
-                SelfCollisionLimit(
-                    shapes,
-                    self.kinematics,
-                    cfg.collision_distance,
-                    cfg.collision_detection,
-                    cfg.collision_gain,
-                    cfg.collision_accuracy,
-                    cfg.collision_reuse,
-                ),
-            )
+        self.limits = self._limits(shapes)
         # a pair held legs moved inside the safety distance is pulled out (``solve_upper_body``)
         self.held_tasks: tuple[Task, ...] = ()
         if shapes is not None:
@@ -113,6 +91,31 @@ class Retargeter:
         self._held_q = np.concatenate([self._q_span(j) for j in held])  # base and legs, configuration
         held_v = np.concatenate([self._v_span(j) for j in held])
         self._upper_v = np.setdiff1d(np.arange(self.model.nv), held_v)  # tangent coordinates of the upper body
+
+    def _limits(self, shapes: CollisionShapes | None) -> tuple[Limit, ...]:
+        """The limits every step iterates, in order: configuration, speed, floor, acceleration (when
+        ``speed_change`` is set) and self-collision (when ``shapes`` are given)."""
+        cfg, robot = self.config, self.robot
+        limits: tuple[Limit, ...] = (
+            ConfigurationLimit(self.model, cfg.configuration_gain),
+            FrameVelocityLimit(self.model, cfg.speed_margin),
+            FloorLimit(self.kinematics, robot, cfg.floor_gain),
+        )
+        if cfg.speed_change is not None:
+            joints = {j for g in cfg.speed_change_groups for j in robot.spec.groups.get(g, ())}
+            limits = (*limits, FrameAccelerationLimit(self.model, cfg.speed_change, joints))
+        if shapes is not None:
+            collision = SelfCollisionLimit(
+                shapes,
+                self.kinematics,
+                cfg.collision_distance,
+                cfg.collision_detection,
+                cfg.collision_gain,
+                cfg.collision_accuracy,
+                cfg.collision_reuse,
+            )
+            limits = (*limits, collision)
+        return limits
 
     # ---- set-up ------------------------------------------------------------------------------
     def _q_span(self, joint: str) -> np.ndarray:
