@@ -20,6 +20,7 @@ from harmon.types import RobotMotion
 class CsvExporter(Exporter):
     name: ClassVar[str] = "csv"
     suffix: ClassVar[str] = ".csv"
+    number_format: ClassVar[str] = "%.8f"  # as ``execute/motion.csv``
 
     def layout(self, robot: RobotModel) -> dict[str, Any]:
         return {
@@ -31,7 +32,7 @@ class CsvExporter(Exporter):
 
     def write_clip(self, motion: RobotMotion, robot: RobotModel, fps: float, out: Path, name: str) -> ClipFiles:
         clip = resample(motion, fps)
-        path = write_motion_csv(robot, clip, out / f"{name}{self.suffix}")
+        path = write_motion_csv(robot, clip, out / f"{name}{self.suffix}", self.number_format)
         return ClipFiles(name, relative([path], out), clip.num_frames, clip.fps)
 
 

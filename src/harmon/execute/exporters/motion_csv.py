@@ -18,7 +18,11 @@ from harmon.robots.model import RobotModel
 from harmon.types import RobotMotion
 
 
-def write_motion_csv(robot: RobotModel, motion: RobotMotion, path: Path) -> Path:
-    rows = np.column_stack([motion.root_pos, wxyz_to_xyzw(motion.root_quat), robot.reorder(motion)])
-    np.savetxt(path, rows, delimiter=",", fmt="%.8f")
+def csv_rows(motion: RobotMotion, robot: RobotModel) -> np.ndarray:
+    """(T, 7 + J) rows: position, xyzw quaternion, joints in the robot model's order."""
+    return np.column_stack([motion.root_pos, wxyz_to_xyzw(motion.root_quat), robot.reorder(motion)])
+
+
+def write_motion_csv(robot: RobotModel, motion: RobotMotion, path: Path, fmt: str = "%.8f") -> Path:
+    np.savetxt(path, csv_rows(motion, robot), delimiter=",", fmt=fmt)
     return path
