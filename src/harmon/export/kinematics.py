@@ -22,6 +22,7 @@ import os
 import xml.etree.ElementTree as ET
 from dataclasses import dataclass
 from functools import cached_property
+from typing import Any
 
 import numpy as np
 
@@ -135,6 +136,21 @@ class KinematicModel:
             raise UnknownNameError("body", name, self.body_names) from None
 
 
+BODY_FRAME = "world, z up; velocities of body frame origins in the world frame"  # the manifests' "frame"
+
+
+def body_layout(robot: RobotModel, quaternion: str) -> dict[str, Any]:
+    """A manifest's layout of a format holding every joint and body of the kinematic model in its order,
+    its rotations as ``quaternion`` ("wxyz" or "xyzw") and its velocities as :data:`BODY_FRAME` says."""
+    model = kinematic_model(robot)
+    return {
+        "joint_names": list(model.joint_names),
+        "body_names": list(model.body_names),
+        "quaternion": quaternion,
+        "frame": BODY_FRAME,
+    }
+
+
 _MODELS: dict[tuple[str, bool], KinematicModel] = {}
 
 
@@ -146,4 +162,12 @@ def kinematic_model(robot: RobotModel, *, merge_fixed: bool = True) -> Kinematic
     return _MODELS[key]
 
 
-__all__ = ["FREE_JOINT", "BodyStates", "KinematicModel", "kinematic_model", "kinematic_urdf"]
+__all__ = [
+    "BODY_FRAME",
+    "FREE_JOINT",
+    "BodyStates",
+    "KinematicModel",
+    "body_layout",
+    "kinematic_model",
+    "kinematic_urdf",
+]

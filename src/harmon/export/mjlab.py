@@ -56,15 +56,9 @@ class MjlabExporter(Exporter):
     suffix: ClassVar[str] = ".npz"
 
     def layout(self, robot: RobotModel) -> dict[str, Any]:
-        from harmon.export.kinematics import kinematic_model
+        from harmon.export.kinematics import body_layout
 
-        model = kinematic_model(robot)
-        return {
-            "joint_names": list(model.joint_names),
-            "body_names": list(model.body_names),
-            "quaternion": "wxyz",
-            "frame": "world, z up; velocities of body frame origins in the world frame",
-        }
+        return body_layout(robot, "wxyz")
 
     def write_clip(self, motion: RobotMotion, robot: RobotModel, fps: float, out: Path, name: str) -> ClipFiles:
         traj = build_trajectory(motion, robot, fps)

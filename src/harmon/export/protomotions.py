@@ -26,7 +26,7 @@ import numpy as np
 from harmon.errors import MissingDependencyError
 from harmon.export.base import ClipFiles, Exporter, relative
 from harmon.export.contacts import carrying_body, foot_contacts
-from harmon.export.kinematics import kinematic_model
+from harmon.export.kinematics import body_layout
 from harmon.export.resample import resample
 from harmon.export.trajectory import Trajectory, build_trajectory
 from harmon.geometry import wxyz_to_xyzw
@@ -78,13 +78,7 @@ class ProtoMotionsExporter(Exporter):
         _torch()
 
     def layout(self, robot: RobotModel) -> dict[str, Any]:
-        model = kinematic_model(robot)
-        return {
-            "joint_names": list(model.joint_names),
-            "body_names": list(model.body_names),
-            "quaternion": "xyzw",
-            "frame": "world, z up; velocities of body frame origins in the world frame",
-        }
+        return body_layout(robot, "xyzw")
 
     def write_clip(self, motion: RobotMotion, robot: RobotModel, fps: float, out: Path, name: str) -> ClipFiles:
         data = motion_dict(robot, motion, fps)

@@ -89,13 +89,15 @@ class SonicExporter(Exporter):
             raise FormatRobotError(self.name, robot.spec.name, f"SONIC tracks body {absent[0]!r}, which it lacks")
 
     def layout(self, robot: RobotModel) -> dict[str, Any]:
+        from harmon.export.kinematics import BODY_FRAME
+
         return {
             "joint_names": list(ISAACLAB_JOINTS),
             "body_names": list(TRACKED_BODIES),
             "isaaclab_body_indexes": [ISAACLAB_BODIES.index(b) for b in TRACKED_BODIES],
             "dropped_joints": [j for j in robot.joint_names if j not in ISAACLAB_JOINTS],
             "quaternion": "wxyz",
-            "frame": "world, z up; velocities of body frame origins in the world frame",
+            "frame": BODY_FRAME,
         }
 
     def write_clip(self, motion: RobotMotion, robot: RobotModel, fps: float, out: Path, name: str) -> ClipFiles:
