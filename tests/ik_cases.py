@@ -8,6 +8,7 @@ import pinocchio as pin
 from harmon.retarget.context import FrameContext, StackedTargets
 
 DT = 1.0 / 30.0  # [s]
+ELBOW = "right_elbow_pitch_joint"  # the GR1's
 
 
 def random_q(model, rng) -> np.ndarray:
@@ -49,3 +50,12 @@ def directional_derivative(kinematics, model, q, value, direction, eps: float = 
     minus = value()
     kinematics.update(q)
     return (plus - minus) / (2 * eps)
+
+
+def bent_elbow(retargeter, degrees: float) -> np.ndarray:
+    """Standing, the right elbow bent ``degrees`` (the upper arm and forearm cylinders meet past ~115)."""
+    model = retargeter.model
+    q = pin.neutral(model)
+    q[2] = 0.95
+    q[model.joints[model.getJointId(ELBOW)].idx_q] = np.radians(degrees)
+    return q

@@ -6,27 +6,15 @@ from __future__ import annotations
 from dataclasses import replace
 
 import numpy as np
-import pinocchio as pin
 import pytest
 
 from harmon.retarget.retarget import get_retargeter
-from tests.ik_cases import context, directional_derivative
-
-ELBOW = "right_elbow_pitch_joint"
+from tests.ik_cases import ELBOW, bent_elbow, context, directional_derivative
 
 
 @pytest.fixture(scope="module")
 def retargeter(robot):
     return get_retargeter(robot)
-
-
-def _bent_elbow(retargeter, degrees: float) -> np.ndarray:
-    """Standing, the right elbow bent ``degrees`` (the upper arm and forearm cylinders meet past ~115)."""
-    model = retargeter.model
-    q = pin.neutral(model)
-    q[2] = 0.95
-    q[model.joints[model.getJointId(ELBOW)].idx_q] = np.radians(degrees)
-    return q
 
 
 def _pair(limit, first: str, second: str) -> int:
@@ -42,7 +30,7 @@ def test_rows_match_finite_differences_of_the_distances(retargeter):
     rng = np.random.default_rng(0)
     checked = 0
     for degrees in (60.0, 100.0, 110.0):
-        q = _bent_elbow(retargeter, degrees)
+        q = bent_elbow(retargeter, degrees)
         q[7:] += rng.normal(scale=0.05, size=model.nq - 7)
         kin.update(q)
         frame = context(retargeter, q)
@@ -58,7 +46,7 @@ def test_rows_match_finite_differences_of_the_distances(retargeter):
 def test_a_step_that_closes_the_elbow_further_is_forbidden(retargeter):
     limit, kin, model = retargeter.limit("self-collision"), retargeter.kinematics, retargeter.model
     k = _pair(limit, "right_upper_arm_yaw_link", "right_hand_yaw_link")
-    q = _bent_elbow(retargeter, 112.0)
+    q = bent_elbow(retargeter, 112.0)
     kin.update(q)
     pairs, distances, *_ = limit.contacts(kin, context(retargeter, q))
     d = float(distances[list(pairs).index(k)])
@@ -87,7 +75,7 @@ def test_distances_carried_over_steps_stay_within_a_millimetre_of_coal(retargete
     worst, compared = 0.0, 0
     for degrees in np.arange(80.0, 113.0):
         drift += rng.normal(scale=0.004, size=drift.shape)  # [rad] per frame
-        q = _bent_elbow(retargeter, degrees)
+        q = bent_elbow(retargeter, degrees)
         q[7:] += drift
         kin.update(q)
         frame = replace(context(retargeter, q), scratch=scratch)  # one solve, a new frame each step

@@ -9,23 +9,12 @@ import pytest
 
 from harmon.retarget.retarget import get_retargeter
 from harmon.retarget.tasks import SeparationTask, Task
-from tests.ik_cases import context, directional_derivative
-
-ELBOW = "right_elbow_pitch_joint"
+from tests.ik_cases import ELBOW, bent_elbow, context, directional_derivative
 
 
 @pytest.fixture(scope="module")
 def retargeter(robot):
     return get_retargeter(robot)
-
-
-def _bent_elbow(retargeter, degrees: float) -> np.ndarray:
-    """Standing, the right elbow bent ``degrees`` (the upper arm and forearm cylinders meet past ~115)."""
-    model = retargeter.model
-    q = pin.neutral(model)
-    q[2] = 0.95
-    q[model.joints[model.getJointId(ELBOW)].idx_q] = np.radians(degrees)
-    return q
 
 
 def _task(retargeter, distance: float = 0.005) -> SeparationTask:
@@ -34,21 +23,21 @@ def _task(retargeter, distance: float = 0.005) -> SeparationTask:
 
 def test_a_forearm_inside_its_upper_arm_has_the_depth_as_error(retargeter):
     kin, task = retargeter.kinematics, _task(retargeter)
-    q = _bent_elbow(retargeter, 125.0)
+    q = bent_elbow(retargeter, 125.0)
     kin.update(q)
     frame = context(retargeter, q)
     _, d, *_ = task.limit.contacts(kin, frame)
     error = task.compute_error(kin, frame)
     assert len(error) >= 1 and d.min() < 0.0  # the forearm is in the upper arm
     assert error.max() == pytest.approx(0.005 - d.min())  # [m] how far inside the 5 mm it is
-    kin.update(_bent_elbow(retargeter, 60.0))
+    kin.update(bent_elbow(retargeter, 60.0))
     assert len(task.compute_error(kin, context(retargeter, kin.q))) == 0  # apart: nothing to pull
 
 
 def test_the_jacobian_matches_finite_differences(retargeter):
     kin, model, task = retargeter.kinematics, retargeter.model, _task(retargeter, 0.02)
     rng = np.random.default_rng(0)
-    q = _bent_elbow(retargeter, 120.0)
+    q = bent_elbow(retargeter, 120.0)
     kin.update(q)
     frame = context(retargeter, q)
     direction = rng.normal(size=model.nv)
@@ -63,7 +52,7 @@ def test_the_jacobian_matches_finite_differences(retargeter):
 
 def test_the_objective_is_the_one_from_error_jacobian_and_cost_and_a_step_opens_the_elbow(retargeter):
     kin, model, task = retargeter.kinematics, retargeter.model, _task(retargeter)
-    q = _bent_elbow(retargeter, 125.0)
+    q = bent_elbow(retargeter, 125.0)
     kin.update(q)
     frame = context(retargeter, q)
     fast = np.zeros((model.nv, model.nv)), np.zeros(model.nv)
