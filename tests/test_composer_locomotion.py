@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from scipy.ndimage import gaussian_filter1d
 
 from harmon.skeleton import INDEX
 from tests.composer_geometry import heading, motion, planted_slide, travel
@@ -39,6 +40,39 @@ def test_circle_is_a_full_turn_back_near_the_start():
     assert np.linalg.norm(travel(j)[-1]) < 0.35
     radius = np.linalg.norm(travel(j) - travel(j).mean(axis=0), axis=1)
     assert radius.max() > 0.6
+
+
+@pytest.mark.parametrize(
+    "text", ["a person walks in a circle", "a person walks in a figure eight", "a person walks in a spiral"]
+)
+def test_curves_are_walked_slowly_enough_to_lean_into(text):
+    """On a curve the body must lean in, its ZMP moving out by ``height * a / g``: a 0.9 m circle at
+    the walking pace of 1.1 m/s asks for 1.3 m/s^2 sideways, which no standing foot can hold."""
+    j, _ = motion(text)
+    fps = 30.0  # the composer's frame rate
+    ground = gaussian_filter1d(j[:, INDEX["pelvis"], :2], 0.5 * fps, axis=0)  # [m] without the sway of the steps
+    vel = np.gradient(ground, axis=0) * fps
+    acc = np.gradient(vel, axis=0) * fps
+    speed = np.linalg.norm(vel, axis=1)
+    sideways = np.abs(vel[:, 0] * acc[:, 1] - vel[:, 1] * acc[:, 0]) / np.maximum(speed, 1e-6)  # [m/s^2]
+    cruising = speed > 0.5 * speed.max()
+    assert np.percentile(sideways[cruising], 90) < 0.75  # [m/s^2] (0.6 planned)
+    assert speed.max() < 1.0  # [m/s] slower than a straight walk's 1.1
+
+
+def test_a_straight_walk_keeps_its_pace():
+    j, _ = motion("a person walks forward", duration=4.0)
+    speed = np.linalg.norm(np.diff(travel(j), axis=0), axis=1) * 30.0
+    assert np.median(speed[30:90]) > 1.0  # [m/s]
+
+
+def test_turning_on_the_spot_keeps_the_feet_apart():
+    """Hips turning over feet set at walking width would bring the thighs together."""
+    j, _ = motion("a person turns around")
+    apart = np.linalg.norm(j[:, INDEX["l_ankle"], :2] - j[:, INDEX["r_ankle"], :2], axis=1)
+    turning = np.abs(np.gradient(heading(j))) * 30.0 > 60.0  # [deg/s]
+    assert apart[turning].min() > 0.18  # [m] (0.14 standing)
+    assert apart[-1] > 0.25  # [m] the last step sets the feet 0.28 m apart
 
 
 @pytest.mark.parametrize(

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 
 from harmon.geometry import matrix_heading, rot_z
 from harmon.retarget.footing import swing_heading
@@ -39,3 +40,26 @@ def test_the_walks_hips_no_longer_jolt_where_a_foot_lands(shared_data, robot):
         jolts += int(np.any(change > 0.5, axis=1).sum())
         assert np.degrees(np.abs(np.diff(q, axis=0)).max()) < 18.0  # [deg] per frame
     assert jolts <= 10
+
+
+def test_a_sole_leaves_and_reaches_its_plant_from_rest_however_fast_the_human_foot_rises():
+    """A turning step's human ankle is 4 cm up one frame after lift-off: drawn to the plant by height
+    alone, the robot's sole left it with a 4 cm jump, sliding along the floor in that frame."""
+    from harmon.retarget.footing import approach
+
+    n, sole = 30, 0.06
+    mask = np.zeros(n, dtype=bool)
+    mask[:10] = mask[20:] = True
+    ankle = np.zeros((n, 3))
+    ankle[:, 2] = sole
+    ankle[10:20, 2] = sole + 0.04 + 0.04 * np.sin(np.linspace(0.0, np.pi, 10))  # up 4 cm at once
+    ankle[10:20, 1] = np.linspace(0.03, 0.27, 10)  # [m] sideways, 2.7 cm per frame
+    ankle[20:, 1] = 0.3
+    by_height = ankle.copy()
+    approach(by_height, mask, sole, 0.02)
+    eased = ankle.copy()
+    approach(eased, mask, sole, 0.02, 3.0)
+    assert by_height[10, 1] == pytest.approx(0.03)  # the jump as it was
+    assert eased[10, 1] < 0.01  # [m] the first frame off the plant
+    assert np.abs(np.diff(eased[:, 1])).max() < 0.05  # [m] per frame: the swing catches up in the air
+    assert 0.29 < eased[19, 1] <= 0.3  # and lands on its next plant from rest

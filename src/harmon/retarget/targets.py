@@ -110,7 +110,7 @@ def build_targets(human: HumanMotion, robot: RobotModel, config: IkConfig | None
         rotations[name] = yaw_frames(j[:, foot_i] - j[:, ankle_i])
         plant(ankle, rotations[name], stance[side], sole)
         swing_heading(rotations[name], stance[side])
-        approach(ankle, stance[side], sole, config.approach_height)
+        approach(ankle, stance[side], sole, config.approach_height, config.approach_time * human.fps)
         clearance[side] = swing_clearance(ankle, sole, config)
     return IkTargets(
         fps=human.fps, positions=positions, rotations=rotations, stance=stance, clearance=clearance, lowered=lowered

@@ -18,6 +18,7 @@ from harmon.motion.generators.composer.synth.feet import FootMove
 from harmon.motion.generators.composer.synth.timing import cosine_series, envelope, slerp
 
 TOE_OUT = np.deg2rad(4.0)  # [rad] feet point slightly outward
+TURN_WIDTH = 0.14  # [m] half the ankles' spread turning on the spot: wider than walking, so the thighs stay clear as the hips turn
 PLANT_AT = 0.42  # a foot lands where the root will be this far into its stance (the rear leg extends by toe-off)
 
 
@@ -50,7 +51,7 @@ GAITS: dict[str, Gait] = {
         Gait("run", 3.0, 0.33, 0.64, 0.18, 0.055, 40, -0.035, 0.01, 40, 7, 9, 0.05, 0.8, 1.0),
         Gait("back", 0.65, 0.6, 0.40, 0.07, 0.09, 0, 0.01, 0.02, 9, 3, -1, 0.01, 0.6),
         Gait("side", 0.45, 0.55, 0.42, 0.06, 0.11, 0, 0.008, 0.0, 3, 0, 0, 0.02, 0.5),
-        Gait("turn", 0.0, 0.48, 0.42, 0.055, 0.09, 0, 0.006, 0.01, 3, 0, 0, 0.015, 0.4),
+        Gait("turn", 0.0, 0.48, 0.42, 0.055, TURN_WIDTH, 0, 0.006, 0.01, 3, 0, 0, 0.015, 0.4),
         Gait("sneak", 0.6, 0.7, 0.36, 0.07, 0.09, 10, 0.008, 0.015, 8, 3, 12, 0.08, 0.8),
         Gait("march", 1.0, 0.55, 0.42, 0.22, 0.09, 15, 0.012, 0.02, 30, 4, 0, 0.0, 0.6),
         Gait("climb", 0.6, 0.65, 0.42, 0.24, 0.09, 10, 0.012, 0.02, 12, 3, 8, 0.02, 0.7),

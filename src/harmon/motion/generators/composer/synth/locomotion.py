@@ -46,6 +46,7 @@ HEADING = {  # direction of travel relative to the body's heading [rad]
 }
 CURVED = ("circle", "around", "curve")
 SHAPED = ("zigzag", "figure_eight", "spiral", "spiral_out")  # paths of their own shape
+LATERAL_ACCEL = 0.6  # [m/s^2] the sideways acceleration a walker allows on a curve: tighter curves are walked slower
 CLOSE_GAP = 0.35  # [s] a following locomotion starting sooner continues the stepping
 RETURN = "start"  # the target of a walk back to where the motion started
 
@@ -134,8 +135,17 @@ def walk_moves(a: Action, g: Gait) -> tuple[float, float, float]:
     return end_pose(_shape(a, g), offset)
 
 
+def cruise_speed(a: Action, g: Gait) -> float:
+    """[m/s] the walk's speed along its path: the gait's, scaled by the text's, and on a curve at most
+    what keeps the sideways acceleration at its tightest radius within ``LATERAL_ACCEL`` (a circle of
+    0.9 m radius at 0.73 m/s): the body leans into a curve, and its ZMP moves out by ``height * a / g``."""
+    speed = g.speed * float(np.clip(a.speed, 0.3, 2.5))
+    radius = _shape(a, g).tightest_radius()
+    return speed if radius is None else min(speed, float(np.sqrt(LATERAL_ACCEL * radius)))
+
+
 def _natural(a: Action, g: Gait) -> float:
-    return travel(a, g) / (g.speed * float(np.clip(a.speed, 0.3, 2.5))) + g.ramp
+    return travel(a, g) / cruise_speed(a, g) + g.ramp
 
 
 def _flexible(a: Action) -> bool:
@@ -145,7 +155,7 @@ def _flexible(a: Action) -> bool:
 
 def _resolve(a: Action, duration: float, g: Gait) -> Action:
     if _flexible(a):
-        distance = g.speed * float(np.clip(a.speed, 0.3, 2.5)) * max(duration - g.ramp, 0.2)
+        distance = cruise_speed(a, g) * max(duration - g.ramp, 0.2)
     elif a.direction == "zigzag":
         distance = a.distance or _zigzag(a, g).length * np.cos(_zigzag(a, g).swing)
     else:

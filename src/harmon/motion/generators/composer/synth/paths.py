@@ -30,6 +30,17 @@ class PathShape:
     swing: float = 0.0  # [rad] zigzag: each leg's heading off the mean direction
     ratio: float = 1.0  # spiral: end radius / start radius (< 1 winds inward)
 
+    def tightest_radius(self) -> float | None:
+        """[m] the smallest radius the path curves with; None where it never curves (lines, zigzags)."""
+        if self.kind == "arc" and self.turn:
+            return self.length / abs(self.turn)
+        if self.kind == "figure_eight":
+            return self.length / (4.0 * np.pi)
+        if self.kind == "spiral" and self.turn:
+            start = 2.0 * self.length / (abs(self.turn) * (1.0 + self.ratio))
+            return start * min(1.0, self.ratio)
+        return None
+
     def heading(self, u: np.ndarray) -> np.ndarray:
         """(N,) [rad] heading change at shares ``u`` (N,) of the length."""
         u = np.clip(np.asarray(u, dtype=np.float64), 0.0, 1.0)
