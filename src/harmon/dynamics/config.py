@@ -26,7 +26,7 @@ class DynamicsConfig:
         " motion; off keeps the IK's motion as it is.",
         metavar="on|off",
     )
-    zmp_margin: float = field(default=0.04)  # [m] the planned ZMP keeps this far inside the support polygon's edge
+    zmp_margin: float = field(default=0.03)  # [m] the planned ZMP keeps this far inside the support polygon's edge
     preview_s: float = field(default=1.6)  # [s] how far ahead the preview controller reads the ZMP reference
     jerk_cost: float = field(default=1e-6)  # [s^6] weight of the change of CoM jerk (Kajita's R; Q = 1)
     # [cost]/[rad] the upper body solved again on the filtered legs is pulled towards its own joints with this
