@@ -58,7 +58,12 @@ def test_a_sole_leaves_and_reaches_its_plant_from_rest_however_fast_the_human_fo
     by_height = ankle.copy()
     approach(by_height, mask, sole, 0.02)
     eased = ankle.copy()
-    approach(eased, mask, sole, 0.02, 3.0)
+    approach(eased, mask, sole, 0.02, 3.0, 0.01)
+    slow = ankle.copy()
+    slow[10:20, 1] = np.linspace(0.005, 0.295, 10)  # leaves and reaches its plants at 0.5 cm per frame: as it was
+    kept = slow.copy()
+    approach(kept, mask, sole, 0.02, 3.0, 0.01)
+    assert np.allclose(kept, slow)
     assert by_height[10, 1] == pytest.approx(0.03)  # the jump as it was
     assert eased[10, 1] < 0.01  # [m] the first frame off the plant
     assert np.abs(np.diff(eased[:, 1])).max() < 0.05  # [m] per frame: the swing catches up in the air

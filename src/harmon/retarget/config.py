@@ -137,11 +137,13 @@ class IkConfig:
     """[%] percentile of an ankle's heights taken as its floor level."""
     approach_height: float = 0.02
     """[m] a swinging ankle lower than this above its plant is drawn towards the plant."""
-    approach_time: float = 0.0
-    """[s] a swinging ankle is also drawn towards its plant over this much after lift-off and before
-    touch-down, however fast the human's foot rises, so the sole leaves and reaches it from rest
-    (0: by its height alone). 0.1 s removes the one-frame slide of a quick turning step, but the
-    walks it changes balance less well in simulation, so it is off unless asked for."""
+    approach_time: float = 0.1
+    """[s] a swinging ankle whose first frame off its plant (or last before it) would move the sole
+    faster than approach_speed (a human foot that rises and moves at once, as in a quick turning
+    step) is also drawn towards the plant over this much after lift-off and before touch-down, so
+    the sole leaves and reaches it from rest (0: by its height alone)."""
+    approach_speed: float = 0.9
+    """[m/s] see approach_time; walking steps leave their plants slower and keep their own paths."""
     swing_clearance: float = 0.02
     """[m] least height of a swinging sole once its ankle is approach_height up or more."""
     level_sole_height: float = 0.03

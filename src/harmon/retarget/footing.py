@@ -65,10 +65,13 @@ def swing_heading(heading: np.ndarray, mask: np.ndarray) -> None:
         heading[end:start] = rot_z(yaw[end - 1] + share * gap)
 
 
-def approach(ankle: np.ndarray, mask: np.ndarray, sole: float, height: float, ease: float = 0.0) -> None:
-    """In place: swinging ankle positions (T, 3) less than ``height`` [m] above the sole height, or
-    within ``ease`` frames of their lift-off or touch-down, drawn horizontally towards the plant before
-    them (first half of the swing) or after them (second half)."""
+def approach(
+    ankle: np.ndarray, mask: np.ndarray, sole: float, height: float, ease: float = 0.0, limit: float = np.inf
+) -> None:
+    """In place: swinging ankle positions (T, 3) less than ``height`` [m] above the sole height drawn
+    horizontally towards the plant before them (first half of the swing) or after them (second half).
+    Where that leaves the frame next to a plant more than ``limit`` [m] from it (a human foot that
+    rises and moves at once), the frames within ``ease`` of the plant are drawn to it as well."""
     runs = contact_runs(mask)
     if not runs:
         return
@@ -86,8 +89,10 @@ def approach(ankle: np.ndarray, mask: np.ndarray, sole: float, height: float, ea
             if plant_at is None or len(part) == 0:
                 continue
             weight = 1.0 - smoothstep((ankle[part, 2] - sole) / height)  # 1 at the floor
-            if ease > 0:  # by the frames from the plant as well: 1 next to it
-                away = np.abs(part - plant_at)
+            away = np.abs(part - plant_at)  # frames from the plant
+            near = int(np.argmin(away))
+            step = (1.0 - weight[near]) * np.linalg.norm(ankle[part[near], :2] - ankle[plant_at, :2])
+            if ease > 0 and step > limit:  # by the frames from the plant as well: 1 next to it
                 weight = np.maximum(weight, 1.0 - smoothstep(away / (ease + 1.0)))
             ankle[part, :2] += weight[:, None] * (ankle[plant_at, :2] - ankle[part, :2])
 

@@ -110,7 +110,8 @@ def build_targets(human: HumanMotion, robot: RobotModel, config: IkConfig | None
         rotations[name] = yaw_frames(j[:, foot_i] - j[:, ankle_i])
         plant(ankle, rotations[name], stance[side], sole)
         swing_heading(rotations[name], stance[side])
-        approach(ankle, stance[side], sole, config.approach_height, config.approach_time * human.fps)
+        ease = (config.approach_time * human.fps, config.approach_speed / human.fps)
+        approach(ankle, stance[side], sole, config.approach_height, *ease)
         clearance[side] = swing_clearance(ankle, sole, config)
     return IkTargets(
         fps=human.fps, positions=positions, rotations=rotations, stance=stance, clearance=clearance, lowered=lowered
