@@ -36,6 +36,18 @@ def test_jump_leaves_the_floor_after_a_crouch():
     assert feet[top].min() > 0.1  # both feet off the floor at the top
 
 
+@pytest.mark.parametrize("text", ["someone jumps up", "a person jumps three times", "a person does jumping jacks"])
+def test_a_jump_pushes_off_and_lands_as_a_body_can(text):
+    """The push-off brings the body to its take-off speed, the landing brakes it from its touch-down
+    speed: the pelvis never falls faster than gravity, and no frame asks the legs for a jolt (before,
+    the take-off speed of 1.7 m/s came in one frame: 5 g)."""
+    j, _ = motion(text)
+    fps = 30.0
+    acc = np.diff(pelvis_height(j), n=2) * fps**2 / 9.81  # [g]
+    assert acc.min() > -1.3  # (at 30 fps a frame across take-off reads a little more than g)
+    assert acc.max() < 1.6
+
+
 def test_jumping_forward_lands_ahead_and_hops_count():
     j, _ = motion("a person jumps forward twice")
     assert travel(j)[-1, 0] > 0.8

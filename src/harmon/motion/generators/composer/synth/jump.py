@@ -23,6 +23,8 @@ CYCLE = 0.95  # [s] from one take-off crouch to the next
 SETTLE = 0.5  # [s] after the last landing
 CROUCH = 0.15  # [m]
 TAKEOFF_RISE = 0.04  # [m] pelvis above standing at take-off (legs straight, heels up)
+LANDING_DEPTH = 0.1  # [m] pelvis below standing where a landing has absorbed the fall
+PUSH_SHARE = 0.3  # longest push-off, as a share of a jump's cycle
 DEFAULT_DISTANCE = {"forward": 0.6, "backward": 0.35, "left": 0.35, "right": 0.35}
 
 
@@ -79,14 +81,18 @@ def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
     dz_t, dz_v = [a.start], [0.0]
     flights = []
     arm_keys: dict[int, list] = {LEFT: [], RIGHT: []}
+    speed = GRAVITY * flight / 2.0  # [m/s] up at take-off, down at touch-down
+    push = min(2.0 * (CROUCH * a.scale**0.5 + TAKEOFF_RISE) / speed, PUSH_SHARE * cycle)  # [s]
+    crouch = max(speed * push / 2.0 - TAKEOFF_RISE, 0.03)  # [m] what that push can rise from
+    absorb = 2.0 * (TAKEOFF_RISE + LANDING_DEPTH) / speed  # [s]
     for j in range(n):
         t_crouch = a.start + prep + j * cycle
-        t_off = t_crouch + 0.13 * cycle
+        t_off = t_crouch + push
         t_land = t_off + flight
         dz_t += [t_crouch, t_off]
-        dz_v += [-CROUCH * a.scale**0.5, TAKEOFF_RISE]
-        dz_t += [t_land, t_land + 0.16 * cycle]
-        dz_v += [TAKEOFF_RISE, -0.1]
+        dz_v += [-crouch, TAKEOFF_RISE]
+        dz_t += [t_land, t_land + absorb]
+        dz_v += [TAKEOFF_RISE, -LANDING_DEPTH]
         flights.append((t_off, t_land))
         for side in (LEFT, RIGHT):
             arm_keys[side] += _arm_keys(a, side, j, t_crouch, t_off, t_land, cycle)
@@ -98,12 +104,26 @@ def _apply(a: Action, buf: PoseBuffer, ctx: Context) -> None:
         sel = (t >= t_off) & (t < t_land)
         u = (t[sel] - t_off) / (t_land - t_off)
         dz[sel] = TAKEOFF_RISE + height * 4.0 * u * (1.0 - u)
+        _uniform(dz, t, t_off - push, t_off, TAKEOFF_RISE, speed)
+        _uniform(dz, t, t_land + absorb, t_land, TAKEOFF_RISE, -speed)
     buf.pelvis_dz += dz
     bend = np.clip(-dz, 0.0, None) / CROUCH
     buf.add_trunk(bend, pitch=16.0)
     buf.add_pelvis(bend, pitch=10.0, dx=-0.03)
     for side in (LEFT, RIGHT):
         gesture(buf, side, a.start, a.end, arm_keys[side])
+
+
+def _uniform(dz: np.ndarray, t: np.ndarray, rest: float, moving: float, height: float, speed: float) -> None:
+    """In place on the pelvis heights ``dz`` (T,) [m] at times ``t``: between ``rest`` and ``moving`` [s]
+    (either order) a uniform acceleration from rest to ``speed`` [m/s] at ``height`` [m] at ``moving``:
+    the legs push the body to its take-off speed (or brake it from its touch-down speed), so that the
+    flight between is ballistic and the feet carry no jolt of force."""
+    lo, hi = min(rest, moving), max(rest, moving)
+    sel = (t >= lo) & (t < hi) if moving > rest else (t >= lo) & (t <= hi)
+    left = moving - t[sel]  # [s] until (negative: since) the moment of take-off or touch-down
+    accel = speed / (moving - rest)  # [m/s^2]
+    dz[sel] = height - speed * left + 0.5 * accel * left**2
 
 
 def _feet(
