@@ -108,3 +108,32 @@ def test_a_motion_that_never_touches_the_floor_is_only_made_ballistic(robot):
     filtered = filter_motion(motion, robot, np.zeros((motion.num_frames, 2), dtype=bool))
     assert filtered.schedule.flight.all()
     assert _quality(robot, filtered.motion).flight_ballistic_error_cm < 0.01
+
+
+def test_the_feet_go_along_with_a_flight_and_leave_and_reach_their_plants_at_rest():
+    from harmon.dynamics.pelvis import flight_carry
+
+    flight = np.zeros(40, dtype=bool)
+    flight[10:22] = True
+    w = flight_carry(flight)
+    assert np.all(w[~flight] == 0.0) and w[15:17].min() > 0.9
+    assert w[10] < 0.1 and w[21] < 0.1  # next to the take-off and the touch-down: barely carried
+
+
+def test_a_generated_jump_takes_off_and_lands_without_an_invisible_push(robot, tmp_path):
+    """The filter moves the body back in the air to keep its CoM ballistic; the feet going along all
+    the way then landed 2 cm off their plant and were pulled onto it at 0.5 m/s in the last frames,
+    which the touch-down frame read as a push of 1.4 body weights."""
+    from harmon.pipeline import generate
+    from harmon.quality.feet import sole_speed
+
+    motion = generate("a person jumps", tmp_path, robot=robot, render=False, force=True).motion
+    sample = MotionSample.of(motion, robot)
+    quality = dynamics_quality(sample)
+    assert quality.flight_frames > 5
+    assert quality.external_force_mean_pct < 5.0  # [% of body weight] (6.0 before)
+    assert quality.flight_ballistic_error_cm < 1.0
+    low = sample.sole_height.max(axis=1) < 0.005  # both soles down
+    landing = np.flatnonzero(np.diff(low.astype(int)) == 1) + 1  # touch-down frames
+    assert len(landing) >= 1
+    assert sole_speed(sample)[landing].max() < 0.3  # [m/s] horizontal: it lands, it does not slide in

@@ -1,13 +1,15 @@
 """The pelvis moved so that the centre of mass follows a planned path, the feet where they are planned.
 
 A shift of the pelvis comes from how the CoM follows it with the feet held (``legs.com_sensitivity``;
-in a flight the feet go along and the CoM follows one for one), then once more from the CoM the
+in a flight the feet go along, and so far the CoM follows one for one), then once more from the CoM the
 first shift reached. Sideways the pelvis also tilts, the side away from the shift rising, by the
 angle the stance leg would lean (``lateral shift / leg length``, at most ``TILT_LIMIT``): the leg
 keeps its angle to the pelvis (a humanoid's hips turn inwards only a few degrees; the GR1's 5°)
 and the ankle takes up the lean, while the waist turns back so that the torso, the arms and the
 head keep their orientation in the world. The legs are solved again for the planned feet (in a
-flight the feet go along with the pelvis); a swinging leg that cannot reach its planned foot keeps
+flight the feet go along with the pelvis: up and down all the way, forward and sideways by a bump
+that is 0 at the take-off and the touch-down, ``flight_carry``, so that they leave and reach their
+plants at rest wherever the flight moved the body); a swinging leg that cannot reach its planned foot keeps
 the motion's joints. Where a
 leg still cannot follow (a joint limit, a straight knee), the pelvis gives up what the planted foot
 would miss sideways and lowers, smoothly, by what it misses in height: a foot on the floor never
@@ -24,6 +26,7 @@ import pinocchio as pin
 from scipy.ndimage import gaussian_filter1d, maximum_filter1d
 
 from harmon.dynamics.body import Body
+from harmon.dynamics.contacts import runs
 from harmon.dynamics.feet import FootPaths
 from harmon.dynamics.legs import com_sensitivity, keep_torso, legs_of, solve_legs_in_place, torso_rotations
 from harmon.dynamics.schedule import ContactSchedule
@@ -79,9 +82,9 @@ def _carried(
     feet: FootPaths, frames: np.ndarray, shift: np.ndarray, carry: np.ndarray
 ) -> tuple[np.ndarray, np.ndarray]:
     """(F, 2, 3), (F, 2, 3, 3) the planned feet on ``frames``, moved along with the pelvis by ``carry``
-    (T, 2) (never lower than planned)."""
+    (T, 3), axis by axis (never lower than planned)."""
     pos, rot = feet.pos[frames].copy(), feet.rot[frames]
-    pos += carry[frames][:, :, None] * shift[:, None, :]
+    pos += carry[frames][:, None, :] * shift[:, None, :]
     pos[..., 2] = np.maximum(pos[..., 2], feet.pos[frames][..., 2])
     return pos, rot
 
@@ -100,6 +103,17 @@ def _attempt(
     keep_torso(body, sub, torso)
     miss = solve_legs_in_place(body, sub, *feet)
     return sub, centres_of_mass(body, sub), miss
+
+
+def flight_carry(flight: np.ndarray) -> np.ndarray:
+    """(T,) how much of the pelvis shift the feet go along with: in each flight (T,) bool a bump
+    ``sin^2`` from 0 at the take-off to 1 and back to 0 at the touch-down, with no slope at either
+    end, so the feet leave and reach their plants at rest however far the flight moved the pelvis."""
+    out = np.zeros(len(flight))
+    for start, end in runs(flight):
+        u = (np.arange(start, end) - start + 1.0) / (end - start + 1.0)
+        out[start:end] = np.sin(np.pi * u) ** 2
+    return out
 
 
 def _dip(frames: np.ndarray, short: np.ndarray, n: int, fps: float) -> np.ndarray:
@@ -127,10 +141,12 @@ def realise(
     frames = np.flatnonzero(np.abs(target - com).max(axis=1) > MOVED)
     if len(frames) == 0:
         return Realised(q, com, np.zeros((len(q), 2)))
-    base, follow = q[frames], com_sensitivity(body, q[frames])
-    follow[schedule.flight[frames]] = np.eye(3)
+    # in a flight the feet go along: up and down all the way, forward and sideways all but at its ends
+    carry = np.stack([*(2 * [flight_carry(schedule.flight)]), schedule.flight.astype(float)], axis=1)  # (T, 3)
+    base, held = q[frames], com_sensitivity(body, q[frames])
+    w = carry[frames][:, :, None]  # (F, 3, 1) rows of the CoM's response carried one for one
+    follow = w * np.eye(3) + (1.0 - w) * held
     torso = torso_rotations(body, base)
-    carry = np.repeat(schedule.flight[:, None], 2, axis=1).astype(float)  # in a flight the feet go along
     shift, sub, reached = np.zeros((len(frames), 3)), base, com[frames]
     for k in range(PASSES):
         shift = shift + np.linalg.solve(follow, (target[frames] - reached)[..., None])[..., 0]
