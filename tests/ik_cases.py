@@ -52,6 +52,18 @@ def directional_derivative(kinematics, model, q, value, direction, eps: float = 
     return (plus - minus) / (2 * eps)
 
 
+def objectives(task, kinematics, frame, nv: int) -> tuple[tuple[np.ndarray, np.ndarray], tuple[np.ndarray, np.ndarray]]:
+    """(hessian, linear) of ``task``'s own ``add_objective`` and of the generic one ``Task`` builds
+    from its error, Jacobian and cost, each added to zeros of size ``nv``."""
+    from harmon.retarget.tasks import Task
+
+    fast = np.zeros((nv, nv)), np.zeros(nv)
+    slow = np.zeros((nv, nv)), np.zeros(nv)
+    task.add_objective(*fast, kinematics, frame)
+    Task.add_objective(task, *slow, kinematics, frame)
+    return fast, slow
+
+
 def bent_elbow(retargeter, degrees: float) -> np.ndarray:
     """Standing, the right elbow bent ``degrees`` (the upper arm and forearm cylinders meet past ~115)."""
     model = retargeter.model

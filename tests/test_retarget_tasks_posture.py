@@ -7,8 +7,8 @@ import pinocchio as pin
 import pytest
 
 from harmon.retarget.retarget import get_retargeter
-from harmon.retarget.tasks import PostureTask, Task
-from tests.ik_cases import context, directional_derivative, random_q
+from harmon.retarget.tasks import PostureTask
+from tests.ik_cases import context, directional_derivative, objectives, random_q
 
 
 @pytest.fixture(scope="module")
@@ -41,10 +41,7 @@ def test_the_fast_objective_equals_the_one_from_error_jacobian_and_cost(retarget
     kin.update(q)
     task = PostureTask(model, np.r_[np.zeros(6), rng.uniform(0.1, 1.0, size=model.nv - 6)], pin.neutral(model))
     frame = context(retargeter, q)
-    fast = np.zeros((model.nv, model.nv)), np.zeros(model.nv)
-    slow = np.zeros((model.nv, model.nv)), np.zeros(model.nv)
-    task.add_objective(*fast, kin, frame)
-    Task.add_objective(task, *slow, kin, frame)
+    fast, slow = objectives(task, kin, frame, model.nv)
     assert np.allclose(fast[0], slow[0]) and np.allclose(fast[1], slow[1])
 
 
@@ -76,8 +73,5 @@ def test_the_trajectory_posture_pulls_towards_the_frame_s_own_configuration(reta
     frame = replace(context(retargeter, q), t=2)
     error = task.compute_error(kin, frame)
     assert np.degrees(error[6]) == pytest.approx(5.0) and np.allclose(np.delete(error, 6)[6:], 0.0)
-    fast = np.zeros((model.nv, model.nv)), np.zeros(model.nv)
-    slow = np.zeros((model.nv, model.nv)), np.zeros(model.nv)
-    task.add_objective(*fast, kin, frame)
-    Task.add_objective(task, *slow, kin, frame)
+    fast, slow = objectives(task, kin, frame, model.nv)
     assert np.allclose(fast[0], slow[0]) and np.allclose(fast[1], slow[1])

@@ -8,8 +8,8 @@ import pinocchio as pin
 import pytest
 
 from harmon.retarget.retarget import get_retargeter
-from harmon.retarget.tasks import SeparationTask, Task
-from tests.ik_cases import ELBOW, bent_elbow, context, directional_derivative
+from harmon.retarget.tasks import SeparationTask
+from tests.ik_cases import ELBOW, bent_elbow, context, directional_derivative, objectives
 
 
 @pytest.fixture(scope="module")
@@ -55,10 +55,7 @@ def test_the_objective_is_the_one_from_error_jacobian_and_cost_and_a_step_opens_
     q = bent_elbow(retargeter, 125.0)
     kin.update(q)
     frame = context(retargeter, q)
-    fast = np.zeros((model.nv, model.nv)), np.zeros(model.nv)
-    slow = np.zeros((model.nv, model.nv)), np.zeros(model.nv)
-    task.add_objective(*fast, kin, frame)
-    Task.add_objective(task, *slow, kin, frame)
+    fast, slow = objectives(task, kin, frame, model.nv)
     assert np.allclose(fast[0], slow[0]) and np.allclose(fast[1], slow[1])
     hessian = fast[0] + 1e-4 * np.eye(model.nv)  # a little damping, as the IK's
     step = np.linalg.solve(hessian, -fast[1])
