@@ -1,7 +1,7 @@
 """The pelvis moved so that the centre of mass follows a planned path, the feet where they are planned.
 
 A shift of the pelvis comes from how the CoM follows it with the feet held (``legs.com_sensitivity``;
-in a flight the feet go along, and so far the CoM follows one for one), then once more from the CoM the
+in a flight the feet go along, and as far as they do the CoM follows one for one), then once more from the CoM the
 first shift reached. Sideways the pelvis also tilts, the side away from the shift rising, by the
 angle the stance leg would lean (``lateral shift / leg length``, at most ``TILT_LIMIT``): the leg
 keeps its angle to the pelvis (a humanoid's hips turn inwards only a few degrees; the GR1's 5°)

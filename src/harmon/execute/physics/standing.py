@@ -122,8 +122,9 @@ def vertical_reference(height: np.ndarray, top: float, rate: float) -> np.ndarra
         ("com_z",), np.zeros(1), np.full(1, top), np.full(1, VERTICAL_SPEED), np.full(1, VERTICAL_ACCEL)
     )
     # smoothed first: the limit follows a quick reversal (a crouch, then the rise to a jump's
-    # take-off) late and overshoots it, the body sinking below the motion's crouch; on a jump the
-    # smoothed reference sinks less (3.5 cm below it instead of 4.6) and the GR1 keeps its balance
+    # take-off) late and overshoots it, the body sinking below the motion's crouch; on a jump's height
+    # profile the smoothed reference sinks less (3.5 cm below it instead of 4.6), and the GR1 keeps its
+    # balance through the composer's jump
     wanted = gaussian_filter1d(np.minimum(height, top), VERTICAL_SMOOTHING_S * rate, mode="nearest")
     return limit_trajectory(wanted[:, None], rate, limits)[:, 0]
 
