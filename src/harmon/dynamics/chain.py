@@ -109,12 +109,13 @@ def base_placements(q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return rot, q[:, :3]
 
 
-def _turned(rot: np.ndarray, axis: np.ndarray, angle: np.ndarray) -> np.ndarray:
-    """(T, 3, 3) ``rot`` (T, 3, 3, changed in place) followed by a turn of ``angle`` (T,) [rad] about its
-    own frame axis ``axis`` (3,): only the two columns the turn mixes change."""
+def _turned(rot: np.ndarray, axis: np.ndarray, cos: np.ndarray, sin: np.ndarray) -> np.ndarray:
+    """(T, 3, 3) ``rot`` (T, 3, 3, changed in place) followed by a turn about its own frame axis
+    ``axis`` (3,) by the angle whose cosine and sine are ``cos``, ``sin`` (T,): only the two columns
+    the turn mixes change."""
     k = int(np.argmax(axis))
     i, j = _PLANES[k]
-    c, s = np.cos(angle)[:, None], np.sin(angle)[:, None]
+    c, s = cos[:, None], sin[:, None]
     col_i, col_j = rot[:, :, i].copy(), rot[:, :, j].copy()
     rot[:, :, i] = col_i * c + col_j * s  # in place: ``rot`` is a fresh product
     rot[:, :, j] = col_j * c - col_i * s
@@ -127,15 +128,17 @@ def _apply(rot: np.ndarray, other: np.ndarray) -> np.ndarray:
     return (rot.reshape(3 * n, 3) @ other).reshape(n, 3, *other.shape[1:])
 
 
-def evaluate(chain: Chain, q: np.ndarray) -> ChainState:
-    """The chain's kinematics over configurations ``q`` (T, nq)."""
-    rot, pos = base_placements(q)
+def evaluate(chain: Chain, q: np.ndarray, base: tuple[np.ndarray, np.ndarray] | None = None) -> ChainState:
+    """The chain's kinematics over configurations ``q`` (T, nq); ``base``: their ``base_placements``
+    where the caller has them already."""
+    rot, pos = base_placements(q) if base is None else base
     angles = q[:, chain.q_index]  # (T, k)
+    cos, sin = np.cos(angles), np.sin(angles)
     n, k = angles.shape
     joint_pos, joint_axis, body_com = np.empty((n, k, 3)), np.empty((n, k, 3)), np.empty((n, k, 3))
     for j in range(k):
         pos = pos + _apply(rot, chain.pos[j])
-        rot = _turned(_apply(rot, chain.rot[j]), chain.axis[j], angles[:, j])
+        rot = _turned(_apply(rot, chain.rot[j]), chain.axis[j], cos[:, j], sin[:, j])
         joint_pos[:, j] = pos
         joint_axis[:, j] = rot[:, :, int(np.argmax(chain.axis[j]))]
         body_com[:, j] = pos + _apply(rot, chain.lever[j])

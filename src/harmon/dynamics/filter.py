@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from harmon.dynamics.body import Body, body_of
-from harmon.dynamics.chain import UnsupportedChain, evaluate
+from harmon.dynamics.chain import UnsupportedChain, base_placements, evaluate
 from harmon.dynamics.config import DynamicsConfig
 from harmon.dynamics.contacts import detect_contacts, runs
 from harmon.dynamics.derivatives import derivatives, velocities
@@ -83,7 +83,8 @@ class Filtered:
 
 def foot_placements(body: Body, q: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """World positions (T, 2, 3) [m] and rotations (T, 2, 3, 3) of the left and right foot frames."""
-    states = [evaluate(chain, q) for chain in legs_of(body).chains]
+    base = base_placements(q)
+    states = [evaluate(chain, q, base) for chain in legs_of(body).chains]
     return np.stack([s.tip_pos for s in states], axis=1), np.stack([s.tip_rot for s in states], axis=1)
 
 

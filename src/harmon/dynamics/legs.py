@@ -17,7 +17,7 @@ import numpy as np
 import pinocchio as pin
 
 from harmon.dynamics.body import Body
-from harmon.dynamics.chain import Chain, ChainState, chain_to, evaluate
+from harmon.dynamics.chain import Chain, ChainState, base_placements, chain_to, evaluate
 from harmon.dynamics.feet import FootPaths
 from harmon.geometry import matrix_to_axis_angle
 
@@ -109,7 +109,8 @@ def _solve_chain(
 ) -> ChainState:
     """In place on ``sub`` (F, nq): the chain's joints stepped towards the targets (F, 3), (F, 3, 3), each
     frame until it is within ``TOLERANCE`` (weighed) or ``ITERATIONS`` are done; the final state."""
-    state = evaluate(chain, sub)
+    base = base_placements(sub)  # the steps turn the chain's joints only: the base stays where it is
+    state = evaluate(chain, sub, base)
     home = sub[:, chain.q_index].copy()
     active = np.arange(len(sub))
     tip_pos, body_com = state.tip_pos.copy(), state.body_com.copy()
@@ -126,11 +127,12 @@ def _solve_chain(
         # it bends to instead of swinging through straight (it costs the foot a fraction of a mm)
         after = _step(chain, part, before, error, weight, home[active], POSTURE)
         sub[np.ix_(active, chain.q_index)] = after
-        part = evaluate(chain, sub[active])
+        moved = base[0][active], base[1][active]
+        part = evaluate(chain, sub[active], moved)
         worse = _cost(part, pos[active], rot[active], weight) > _cost_of(error, weight)
         if worse.any():  # a step that overshoots (a knee swung through straight) goes half as far
             sub[np.ix_(active[worse], chain.q_index)] = 0.5 * (before[worse] + after[worse])
-            part = evaluate(chain, sub[active])
+            part = evaluate(chain, sub[active], moved)
         tip_pos[active], body_com[active] = part.tip_pos, part.body_com
     return ChainState(state.joint_pos, state.joint_axis, tip_pos, state.tip_rot, body_com)
 
@@ -182,8 +184,9 @@ def com_sensitivity(body: Body, q: np.ndarray) -> np.ndarray:
     mass times how each joint moves their centre of mass (``a_i x (x_j - p_i)`` for joints i up to j)."""
     legs = legs_of(body)
     out = np.broadcast_to(np.eye(3), (len(q), 3, 3)).copy()
+    base = base_placements(q)
     for chain in legs.chains:
-        state = evaluate(chain, q)
+        state = evaluate(chain, q, base)
         k = len(chain.q_index)
         arms = state.body_com[:, :, None, :] - state.joint_pos[:, None, :, :]  # (T, body j, joint i, 3)
         moves = np.cross(state.joint_axis[:, None, :, :], arms) * np.tril(np.ones((k, k)))[None, :, :, None]
