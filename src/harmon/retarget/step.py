@@ -30,9 +30,9 @@ class Body:
     free: np.ndarray | None = None  # (k,) tangent coordinates the QP solves; None: every one
     name = "whole body"
 
-    def hold(self, kinematics: FrameKinematics, t: int, ideal: np.ndarray) -> np.ndarray:
-        """Before frame ``t``: the held coordinates put in place; returns the ideal (nq,) likewise."""
-        return ideal
+    def held(self, q: np.ndarray, t: int) -> np.ndarray:
+        """(nq,) ``q`` with the held coordinates where frame ``t`` holds them (``q`` itself: none)."""
+        return q
 
     def keep(self, q: np.ndarray, before: np.ndarray) -> np.ndarray:
         """After a step from ``before`` to ``q`` (nq,): the held coordinates exactly as they were."""
@@ -49,13 +49,10 @@ class HeldBody(Body):
         self.held_q = held_q  # (h,) configuration coordinates of the held joints
         self.free = free  # (k,) tangent coordinates of the others
 
-    def hold(self, kinematics: FrameKinematics, t: int, ideal: np.ndarray) -> np.ndarray:
-        q = kinematics.q.copy()
+    def held(self, q: np.ndarray, t: int) -> np.ndarray:
+        q = q.copy()
         q[self.held_q] = self.trajectory[t, self.held_q]
-        kinematics.update(q)
-        ideal = ideal.copy()
-        ideal[self.held_q] = self.trajectory[t, self.held_q]
-        return ideal
+        return q
 
     def keep(self, q: np.ndarray, before: np.ndarray) -> np.ndarray:
         q[self.held_q] = before[self.held_q]  # exactly, not renormalised by the integration

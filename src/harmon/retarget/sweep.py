@@ -189,10 +189,10 @@ class FrameSolver:
         leave (an arm swung over the shoulder's limit).
         """
         kin = self.kinematics
-        ideal = self.body.hold(kin, t, ideal)
-        previous = kin.q
+        previous = self.body.held(kin.q, t)  # the previous solution with frame t's held coordinates
+        ideal = self.body.held(ideal, t)
         speed = self.velocity(t)
-        if not np.array_equal(ideal, previous):
+        if not np.array_equal(ideal, kin.q):
             kin.update(ideal)
         self.iterate(t, kin.q, self.tasks, self.ideal_limits, "ideal chain")
         ideal = kin.q
@@ -210,8 +210,7 @@ class FrameSolver:
         if q0 is not None:
             kin.update(q0)
             return self.frame(0, kin.q)
-        kin.update(initial)
-        self.body.hold(kin, 0, kin.q)
+        kin.update(self.body.held(initial, 0))
         solution = self.warm_up()
         self.remember(0, solution)
         return solution
