@@ -28,6 +28,7 @@ class Body:
     """Which coordinates a step moves: all of them (this class), or a ``HeldBody``'s."""
 
     free: np.ndarray | None = None  # (k,) tangent coordinates the QP solves; None: every one
+    free_block: tuple[np.ndarray, ...] | None = None  # ``np.ix_(free, free)``: the QP's block of the Hessian
     name = "whole body"
 
     def held(self, q: np.ndarray, t: int) -> np.ndarray:
@@ -48,6 +49,7 @@ class HeldBody(Body):
         self.trajectory = trajectory
         self.held_q = held_q  # (h,) configuration coordinates of the held joints
         self.free = free  # (k,) tangent coordinates of the others
+        self.free_block = np.ix_(free, free)
 
     def held(self, q: np.ndarray, t: int) -> np.ndarray:
         q = q.copy()
@@ -87,15 +89,17 @@ def assemble(
             lo, hi = limit.bounds(kinematics, frame)
             idx = limit.indices
             # the limits before it win: a bound that would empty the interval stops at its edge
+            # (``np.clip``, written as its two ufuncs)
             was_lower, was_upper = lower[idx], upper[idx]
-            lower[idx] = np.clip(lo, was_lower, was_upper)
-            upper[idx] = np.clip(hi, lower[idx], was_upper)
+            lower[idx] = np.minimum(np.maximum(lo, was_lower), was_upper)
+            upper[idx] = np.minimum(np.maximum(hi, lower[idx]), was_upper)
         else:
             rows, bound = limit.compute_qp_inequalities(kinematics, frame)
             blocks.append((limit.name, rows, bound))
     free = body.free
     if free is not None:
-        hessian, linear, lower, upper = hessian[np.ix_(free, free)], linear[free], lower[free], upper[free]
+        block = body.free_block if body.free_block is not None else np.ix_(free, free)
+        hessian, linear, lower, upper = hessian[block], linear[free], lower[free], upper[free]
         blocks = [(name, rows[:, free], bound) for name, rows, bound in blocks]
         blocks = [
             (name, rows[moved], bound[moved]) for name, rows, bound in blocks if (moved := rows.any(axis=1)).any()

@@ -39,6 +39,7 @@ class FrameTasks(Task):
         self.orientation_base_cost = np.array([config.orientation_costs[n] for n in self.orientation_names])
         self.neutral = neutral  # SMPL joint -> (3, 3) frame rotation at the neutral pose
         self.convergence = np.array([self.position_names.index(n) for n in config.convergence_tasks])
+        self._convergence_rows = self.position_rows[self.convergence]  # (K,) their frames' rows
         self.lm_damping = config.lm_damping
         self.level_sole_height = config.level_sole_height  # [m]
         self._position_weight3 = self.position_cost[:, None, None]  # (P, 1, 1)
@@ -76,7 +77,7 @@ class FrameTasks(Task):
 
     def convergence_errors(self, kinematics: FrameKinematics, targets: StackedTargets, t: int) -> np.ndarray:
         """(K, 3) [m] current minus target position of the tasks that decide when a frame has converged."""
-        return kinematics.pos[self.position_rows[self.convergence]] - targets.positions[t, self.convergence]
+        return kinematics.pos[self._convergence_rows] - targets.positions[t, self.convergence]
 
     def convergence_error(self, kinematics: FrameKinematics, targets: StackedTargets, t: int) -> float:
         """[m] largest position error among the tasks that decide when a frame has converged."""
@@ -89,7 +90,7 @@ class FrameTasks(Task):
         """(K, 3) [m] the convergence tasks' errors after the step ``dq`` (nv,) as the linear model
         predicts them (``e + J dq``), at the configuration before the step."""
         linear, _ = kinematics.jacobians()
-        return self.convergence_errors(kinematics, targets, t) + linear[self.position_rows[self.convergence]] @ dq
+        return self.convergence_errors(kinematics, targets, t) + linear[self._convergence_rows] @ dq
 
     # ---- the task -------------------------------------------------------------------------
     def _rotation_errors(self, kinematics: FrameKinematics, frame: FrameContext) -> np.ndarray:
@@ -143,7 +144,7 @@ def _rotation_vectors(rot: np.ndarray) -> np.ndarray:
     """(O, 3) [rad] rotation vectors of ``rot`` (O, 3, 3): the skew part's direction, the trace's angle;
     ``matrix_to_axis_angle`` (through the quaternion) where the angle nears a half turn."""
     vec = 0.5 * (rot[:, _SKEW_A, _SKEW_B] - rot[:, _SKEW_B, _SKEW_A])  # sin(angle) * axis
-    cos = 0.5 * np.einsum("kii->k", rot) - 0.5
+    cos = 0.5 * (rot[:, 0, 0] + rot[:, 1, 1] + rot[:, 2, 2]) - 0.5
     if cos.min() < -0.9:
         return matrix_to_axis_angle(rot)
     sin = np.sqrt(np.einsum("ki,ki->k", vec, vec))
