@@ -168,7 +168,8 @@ class CollisionShapes:
         self.within = within  # [m] the broad phase hands a pair to coal when its spheres come this close
         self.reach2 = (self.radii[self.pairs[:, 0]] + self.radii[self.pairs[:, 1]] + within) ** 2  # (P,) [m^2]
         self.levers = self._levers(reduced)  # (P, nv) [m]
-        self._shape_pairs = [(self.shapes[a], self.shapes[b]) for a, b in self.pairs.tolist()]
+        self._pair_list = [(a, b) for a, b in self.pairs.tolist()]  # (P,) shape indices, as ints
+        self._first, self._second = self.pairs[:, 0].copy(), self.pairs[:, 1].copy()  # (P,) each
         self._request, self._result = coal.DistanceRequest(), coal.DistanceResult()
 
     def _levers(self, model: pin.Model) -> np.ndarray:
@@ -193,7 +194,7 @@ class CollisionShapes:
     def near(self, centres: np.ndarray) -> np.ndarray:
         """(k,) the pairs whose spheres come within ``within`` of each other, the spheres' world centres
         being ``centres`` (S, 3) [m]."""
-        between = centres[self.pairs[:, 0]] - centres[self.pairs[:, 1]]  # (P, 3)
+        between = centres[self._first] - centres[self._second]  # (P, 3)
         return np.flatnonzero(np.einsum("pi,pi->p", between, between) < self.reach2)
 
     def distances(self, oMi: pin.StdVec_SE3, pairs: np.ndarray) -> tuple[np.ndarray, ...]:
@@ -204,13 +205,17 @@ class CollisionShapes:
         coal's own only where the shapes touch: near parallel cylinders coal's is off by degrees."""
         k = len(pairs)
         d, first, second, touch = np.empty(k), np.empty((k, 3)), np.empty((k, 3)), np.empty((k, 3))
-        request, result = self._request, self._result
+        request, result, shapes = self._request, self._result, self.shapes
+        placed: dict[int, pin.SE3] = {}  # shape index -> its world placement (a shape is in several pairs)
         for i, pair in enumerate(pairs.tolist()):
-            a, b = self._shape_pairs[pair]
+            sa, sb = self._pair_list[pair]
+            a, b = shapes[sa], shapes[sb]
+            if sa not in placed:
+                placed[sa] = oMi[a.joint] * a.placement
+            if sb not in placed:
+                placed[sb] = oMi[b.joint] * b.placement
             result.clear()
-            d[i] = coal.distance(
-                a.geometry, oMi[a.joint] * a.placement, b.geometry, oMi[b.joint] * b.placement, request, result
-            )
+            d[i] = coal.distance(a.geometry, placed[sa], b.geometry, placed[sb], request, result)
             first[i], second[i], touch[i] = result.getNearestPoint1(), result.getNearestPoint2(), result.normal
         apart = d > TOUCH
         normal = np.where(apart[:, None], (second - first) / np.where(apart, d, 1.0)[:, None], touch)
