@@ -30,6 +30,8 @@ class FrameKinematics:
         self.data = model.createData()
         self.frames = tuple(frames)
         self.ids = [model.getFrameId(f) for f in self.frames]
+        # the frames' world placements in ``data`` (live references: ``update`` refreshes them in place)
+        self._placements = [self.data.oMf[i] for i in self.ids]
         self.support = np.zeros((len(self.ids), model.nv))  # (F, nv) 1 where a joint moves the frame
         for k, fid in enumerate(self.ids):
             joint = model.frames[fid].parentJoint
@@ -52,8 +54,7 @@ class FrameKinematics:
         self.q = q.astype(float, copy=True)
         pin.computeJointJacobians(self.model, self.data, self.q)
         pin.updateFramePlacements(self.model, self.data)
-        placements = self.data.oMf
-        self.homogeneous = h = np.array([placements[i].homogeneous for i in self.ids])  # (F, 4, 4)
+        self.homogeneous = h = np.array([placement.homogeneous for placement in self._placements])  # (F, 4, 4)
         self.pos = h[:, :3, 3]
         self.rot = h[:, :3, :3]
         self._jacobians = None
