@@ -195,7 +195,7 @@ class CollisionShapes:
         """(k,) the pairs whose spheres come within ``within`` of each other, the spheres' world centres
         being ``centres`` (S, 3) [m]."""
         between = centres[self._first] - centres[self._second]  # (P, 3)
-        return np.flatnonzero(np.einsum("pi,pi->p", between, between) < self.reach2)
+        return np.nonzero(np.einsum("pi,pi->p", between, between) < self.reach2)[0]
 
     def distances(self, oMi: pin.StdVec_SE3, pairs: np.ndarray) -> tuple[np.ndarray, ...]:
         """Coal's distances (k,) [m] of ``pairs`` (k,) at the joint placements ``oMi``, the witness points

@@ -121,8 +121,7 @@ class FrameSolver:
         kin = self.kinematics
         before = kin.q
         step = scatter(dq, self.body, self.ik.model.nv)
-        turn = float(np.max(np.abs(step[BASE:]), initial=0.0))
-        if max_turn is not None and turn > max_turn:
+        if max_turn is not None and (turn := float(np.max(np.abs(step[BASE:]), initial=0.0))) > max_turn:
             step = step * (max_turn / turn)
         self.predicted = self.ik.frame_tasks.predicted_errors(kin, self.targets, frame.t, step)
         kin.update(self.body.keep(kin.integrate(step), before))

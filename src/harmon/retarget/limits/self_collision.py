@@ -130,11 +130,11 @@ class SelfCollisionLimit(Limit):
         return self.safe - self.contacts(kinematics, frame)[1]
 
     def _allowed(self, pairs: np.ndarray, frame: FrameContext) -> np.ndarray:
-        """(k,) bool: the pairs not among those ``frame.targets.touching`` lets touch at its frame."""
+        """(k,) the ``pairs`` (k,) not among those ``frame.targets.touching`` lets touch at its frame."""
         touching = [key for key, frames in frame.targets.touching.items() if frames[frame.t]]
         if not touching:
-            return np.ones(len(pairs), dtype=bool)
-        return np.array([self.shapes.parts[k] not in touching for k in pairs.tolist()], dtype=bool)
+            return pairs
+        return pairs[np.array([self.shapes.parts[k] not in touching for k in pairs.tolist()], dtype=bool)]
 
     def linearise(self, kinematics: FrameKinematics, frame: FrameContext) -> tuple[np.ndarray, np.ndarray]:
         """``G`` (k, nv) and the distances (k,) [m] of the pairs closer than ``detection``."""
@@ -186,7 +186,7 @@ class SelfCollisionLimit(Limit):
         """The pairs the broad phase finds near, their rows and distances: carried from what the solve
         knows, coal asked again where the carried distance may be off by more than ``accuracy``."""
         near = self.shapes.near(self._sphere_centres(kinematics))
-        near = near[self._allowed(near, frame)]  # pairs the description brings together are free to touch
+        near = self._allowed(near, frame)  # pairs the description brings together are free to touch
         known = frame.scratch.get(self.name)
         if not isinstance(known, _Known):
             known = frame.scratch[self.name] = _Known(len(self.shapes.pairs), kinematics.model.nv)
@@ -194,7 +194,7 @@ class SelfCollisionLimit(Limit):
         d = known.offset[near] - rows[:, BASE:] @ body  # (k,) [m] carried along the rows
         # (k,) [m] what the carried distance may miss: 0.5 (sum_j sqrt(lever_j) |dq_j|)^2 since coal was asked
         error = 0.5 * np.square((np.abs(body - known.at[near]) * self._root_levers[near]).sum(axis=1))
-        look = np.flatnonzero((error > np.maximum(self.accuracy, d - self.detection)) | ~known.asked[near])
+        look = np.nonzero((error > np.maximum(self.accuracy, d - self.detection)) | ~known.asked[near])[0]
         if len(look):
             asked = near[look]
             d[look], pa, pb, n = self.shapes.distances(kinematics.data.oMi, asked)

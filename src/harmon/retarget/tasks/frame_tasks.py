@@ -143,7 +143,8 @@ class FrameTasks(Task):
 def _rotation_vectors(rot: np.ndarray) -> np.ndarray:
     """(O, 3) [rad] rotation vectors of ``rot`` (O, 3, 3): the skew part's direction, the trace's angle;
     ``matrix_to_axis_angle`` (through the quaternion) where the angle nears a half turn."""
-    vec = 0.5 * (rot[:, _SKEW_A, _SKEW_B] - rot[:, _SKEW_B, _SKEW_A])  # sin(angle) * axis
+    flat = rot.reshape(len(rot), 9)
+    vec = 0.5 * (flat[:, _SKEW_AB] - flat[:, _SKEW_BA])  # sin(angle) * axis
     cos = 0.5 * (rot[:, 0, 0] + rot[:, 1, 1] + rot[:, 2, 2]) - 0.5
     if cos.min() < -0.9:
         return matrix_to_axis_angle(rot)
@@ -151,8 +152,9 @@ def _rotation_vectors(rot: np.ndarray) -> np.ndarray:
     return vec * (np.arctan2(sin, cos) / np.maximum(sin, 1e-12))[:, None]
 
 
-_SKEW_A = np.array([2, 0, 1])  # vee(R - R^T) / 2 = (R21 - R12, R02 - R20, R10 - R01) / 2
-_SKEW_B = np.array([1, 2, 0])
+# vee(R - R^T) / 2 = (R21 - R12, R02 - R20, R10 - R01) / 2, as indices into R's 9 entries
+_SKEW_AB = np.array([7, 2, 3])  # R21, R02, R10
+_SKEW_BA = np.array([5, 6, 1])  # R12, R20, R01
 
 
 __all__ = ["FrameTasks"]
