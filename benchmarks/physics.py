@@ -2,7 +2,7 @@
 upper-body errors, speed.
 
     python benchmarks/physics.py [--out DIR] [--robots gr1t1,g1] [--sections support,dev,bandai,speed]
-                                 [--limit N] [--json FILE]
+                                 [--limit N] [--json FILE] [--runs K] [--sigma DEG]
 
 Sections:
 
@@ -13,7 +13,11 @@ Sections:
   simulated motion (``execute/sim/motion.npz``) and, for comparison, on the kinematic one;
 - ``bandai``: the 23 Bandai-Namco clips retargeted (``harmon retarget``) onto the GR1T1 and executed;
 - ``speed``: a 10 s stand and a 5 s walk pinned to one core (``sched_setaffinity``, as
-  ``taskset -c 0``): simulated seconds per wall-clock and per CPU second.
+  ``taskset -c 0``): simulated seconds per wall-clock and per CPU second;
+- ``robustness`` (not in the default sections): jumps and walks (``ROBUST_TEXTS``) generated once
+  each and executed as they are and ``--runs`` more times with every joint of the reference offset
+  by a constant drawn from a normal distribution of ``--sigma`` degrees (seeded): how often a
+  change of the reference as small as a retargeting change makes a motion fall.
 
 ``g1`` is the Unitree G1 spec written by ``harmon robot init`` from
 ``shared/robots/unitree_g1/g1_29dof_with_hand_rev_1_0.urdf`` into the output folder; ``g1-bent``
@@ -42,6 +46,14 @@ ROOT = Path(__file__).resolve().parents[1]
 SHARED = Path(os.environ.get("HARMON_SHARED", ROOT.parent / "shared"))
 G1_URDF = SHARED / "robots" / "unitree_g1" / "g1_29dof_with_hand_rev_1_0.urdf"
 WALKS = ("walk", "turn", "step", "circle", "dash", "run")
+ROBUST_TEXTS = (
+    "a person jumps",
+    "a person jumps twice",
+    "a person jumps in place",
+    "a person jumps forward",
+    "a person walks forward",
+    "a person waves with the right hand while walking forward",
+)
 
 
 def g1_specs(out: Path) -> dict[str, str]:
@@ -191,6 +203,31 @@ def speed_rows() -> list[dict]:
     return rows
 
 
+def robustness_rows(label: str, robot: str, out: Path, runs: int, sigma_deg: float) -> list[dict]:
+    from harmon.execute.physics import simulate_physics
+    from harmon.execute.plan import plan_execution
+    from harmon.pipeline import generate
+    from harmon.types import RobotMotion
+
+    model = load_robot(robot)
+    rows = []
+    for k, text in enumerate(ROBUST_TEXTS):
+        motion = generate(text, out / label / f"robust{k}", robot=model, render=False, force=True).motion
+        outcomes = []
+        for run in range(runs + 1):
+            offset = np.radians(sigma_deg) * np.random.default_rng(run).standard_normal(motion.joint_pos.shape[1])
+            joints = motion.joint_pos + (offset if run else 0.0)
+            moved = RobotMotion(motion.robot, motion.fps, motion.joint_names, joints, motion.root_pos, motion.root_quat)
+            outcomes.append(simulate_physics(plan_execution(moved, model), model).report["outcome"])
+        falls = sum(o.startswith("fell") for o in outcomes)
+        rows.append({"robot": label, "text": text, "runs": len(outcomes), "falls": falls, "outcomes": outcomes})
+        print(
+            f"robust {label:8s} {text[:50]:50s} falls {falls}/{len(outcomes)} (as generated: {outcomes[0][:40]})",
+            flush=True,
+        )
+    return rows
+
+
 def summary(results: dict) -> None:
     for label in {r["robot"] for r in results.get("dev", [])}:
         rows = [r for r in results["dev"] if r["robot"] == label]
@@ -219,6 +256,8 @@ def main() -> None:
     parser.add_argument("--sections", default="support,dev,bandai,speed")
     parser.add_argument("--limit", type=int, default=None, help="first N prompts / clips only")
     parser.add_argument("--json", type=Path, default=None)
+    parser.add_argument("--runs", type=int, default=4, help="robustness: perturbed runs per motion")
+    parser.add_argument("--sigma", type=float, default=0.3, help="robustness: joint offsets' standard deviation [deg]")
     args = parser.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
     sys.path.insert(0, str(ROOT))
@@ -236,6 +275,12 @@ def main() -> None:
         results["bandai"] = bandai_rows(args.out, args.limit)
     if "speed" in sections:
         results["speed"] = speed_rows()
+    if "robustness" in sections:
+        results["robustness"] = [
+            row
+            for label, robot in robots.items()
+            for row in robustness_rows(label, robot, args.out, args.runs, args.sigma)
+        ]
     summary(results)
     if args.json:
         args.json.write_text(
