@@ -105,6 +105,20 @@ def test_a_generated_jump_or_kick_stays_up_on_the_gr1t1_and_says_how_it_departed
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("seed", [1, 2, 3])
+def test_a_generated_jump_stays_up_with_every_reference_joint_off_by_a_third_of_a_degree(tmp_path, seed):
+    """A change of the reference as small as a retargeting change does not decide a fall (with the
+    centre of mass weighed 100 and the standing posture 0.05 these three fell)."""
+    motion = generate("a person jumps", tmp_path, robot=GR1, render=False).motion
+    offset = np.radians(0.3) * np.random.default_rng(seed).standard_normal(motion.joint_pos.shape[1])
+    moved = RobotMotion(
+        "gr1t1", motion.fps, motion.joint_names, motion.joint_pos + offset, motion.root_pos, motion.root_quat
+    )
+    report = simulate_physics(plan_execution(moved, GR1), GR1).report
+    assert not report["fell"], report["outcome"]
+
+
+@pytest.mark.slow
 def test_the_gr1t1_waves_while_walking_forward_and_ends_within_20_cm_of_its_path(tmp_path):
     sim = _generated_sim("a person waves with the right hand while walking forward", GR1, tmp_path)
     assert not sim["fell"], sim["outcome"]

@@ -227,7 +227,7 @@ class WholeBody(_Part):
     """
 
     com_kp: PositiveFloat = 100.0  # [1/s^2] centre of mass
-    com_weight: PositiveFloat = 100.0
+    com_weight: PositiveFloat = 30.0  # not more: the legs' posture must still count (docs/execute.md § 6.2)
     trunk_kp: PositiveFloat = 100.0  # [1/s^2] root link orientation
     trunk_weight: PositiveFloat = 1.0
     trunk_roll_weight: Annotated[float, Field(ge=0.0)] = 0.1  # root link roll back to level (walking)
@@ -240,7 +240,7 @@ class WholeBody(_Part):
     joint_weight_walking: PositiveFloat = 0.1  # while walking: the walk's balance before the arms
     posture_kp: PositiveFloat = 100.0  # [1/s^2] legs toward their posture
     posture_weight: PositiveFloat = 1e-3  # while walking
-    posture_weight_standing: PositiveFloat = 0.05  # standing: the motion's own leg joints
+    posture_weight_standing: PositiveFloat = 0.3  # standing: the motion's own leg joints
     friction: PositiveFloat = 0.8  # [-] friction coefficient the controller counts on
     tangential_weight: Annotated[float, Field(ge=0.0)] = 1e-5  # [1/N^2] cost of sideways contact forces
     support_margin: Annotated[float, Field(gt=0.0, le=1.0)] = 0.8  # [-] share of the sole the ZMP may use
