@@ -137,3 +137,20 @@ def test_a_generated_jump_takes_off_and_lands_without_an_invisible_push(robot, t
     landing = np.flatnonzero(np.diff(low.astype(int)) == 1) + 1  # touch-down frames
     assert len(landing) >= 1
     assert sole_speed(sample)[landing].max() < 0.3  # [m/s] horizontal: it lands, it does not slide in
+
+
+def test_a_captured_foot_pivoting_on_the_floor_stays_on_its_plant_and_the_pelvis_stays_put(shared_data, robot):
+    """In the Bandai "call" clip the human turns on a planted foot: 11 degrees of heading off its plant
+    with the hip roll on its limit. The planted foot gives up that heading rather than its place."""
+    from harmon.motion import load_motion
+    from harmon.quality import assess
+    from harmon.retarget import retarget
+
+    human = load_motion(next((shared_data / "bandai").glob("dataset-*_call_normal_*.bvh")))
+    result = filter_result(retarget(human, robot), robot)
+    dynamics = result.report["dynamics"]
+    assert dynamics["applied"]
+    assert dynamics["planted_foot_error_max_cm"] < 3.0  # 7.9 cm when the heading weighed as much as the tilt
+    assert dynamics["pelvis_shift_max_cm"] < 3.0  # 8.3 cm: the pelvis gave way to the missed foot
+    quality = assess(result.motion, human, robot=robot, targets=result.targets, touching=result.targets.touching)
+    assert quality.metrics["dynamics"]["zmp_outside_share"] <= 0.10  # 0.117 before

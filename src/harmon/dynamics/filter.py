@@ -224,7 +224,7 @@ def filter_motion(
     schedule = plan_schedule(stance, detected, pelvis_acc, pos, (height, speed), fps)
     feet = foot_paths(robot, pos, rot, height, schedule.contact, np.asarray(stance, dtype=bool) | detected, fps)
     moved = np.flatnonzero(np.abs(feet.pos - pos).max(axis=(1, 2)) > FOOT_MOVED)
-    q1 = solve_legs(body, q, q[:, :3], feet, moved).q  # the feet first, the pelvis where it was
+    q1 = solve_legs(body, q, q[:, :3], feet, moved, schedule.contact).q  # the feet first, the pelvis where it was
     com, zmp_xy = _measured_zmp(body, q1, fps)
     stretches = support_stretches(robot, feet, schedule, config.zmp_margin, fps)
     errors = zmp_errors(stretches, zmp_xy)

@@ -5,7 +5,10 @@ GR1), so a foot placement has as many constraints as its leg has joints: damped 
 on the foot's placement error (world position and rotation, against the chain's Jacobian), all
 frames at once, warm-started from the motion's own legs, converge in a few steps for the
 centimetres the filter moves the pelvis. Where a joint limit makes the placement unreachable,
-position comes first (``ROTATION_WEIGHT``); joints on a limit that a step pushes further are held.
+position comes first (``ROTATION_WEIGHT``), and for a planted foot the heading goes before the
+sole's tilt (``HEADING_WEIGHT``): it stands flat where it is planned, turned a few degrees about the
+vertical, rather than centimetres away (a hip roll on its limit under a foot the motion pivots on).
+Joints on a limit that a step pushes further are held.
 """
 
 from __future__ import annotations
@@ -25,7 +28,8 @@ ITERATIONS = 2  # Gauss-Newton steps at most
 TOLERANCE = 1e-4  # [m] or [rad]: every foot this close to its target ends the iteration
 DAMPING = 1e-4  # Levenberg-Marquardt damping on the leg systems [m^2]
 MAX_STEP = 0.2  # [rad] largest joint step of one iteration (a straight knee makes the Jacobian singular)
-ROTATION_WEIGHT = 0.3  # [m/rad] a leg that cannot reach both gives up 1 rad of the foot's orientation for 30 cm
+ROTATION_WEIGHT = 0.3  # [m/rad] a leg that cannot reach both gives up 1 rad of the foot's orientation for 30 cm ...
+HEADING_WEIGHT = 0.01  # [m/rad] ... and a planted foot 1 rad of its heading (about the vertical) for 1 cm
 HELD = 1e6  # damping that holds a joint resting on a limit
 POSTURE = 1e-3  # [m^2/rad^2] pull towards the joints a solve starts from (0.1 rad weighs like 3 mm)
 
@@ -61,7 +65,8 @@ def _error(state: ChainState, pos: np.ndarray, rot: np.ndarray) -> np.ndarray:
     return np.concatenate([pos - state.tip_pos, matrix_to_axis_angle(rot @ state.tip_rot.transpose(0, 2, 1))], 1)
 
 
-FOOT = np.r_[np.ones(3), np.full(3, ROTATION_WEIGHT)]  # (6,) weights of a foot's position and rotation
+FOOT = np.r_[np.ones(3), np.full(3, ROTATION_WEIGHT)]  # (6,) weights of a foot's position and (world) rotation
+PLANTED = np.r_[np.ones(3), ROTATION_WEIGHT, ROTATION_WEIGHT, HEADING_WEIGHT]  # (6,) ... of a planted foot's (heading last)
 TURN = np.r_[np.zeros(3), np.ones(3)]  # (6,) the rotation alone (the torso kept upright)
 
 
@@ -75,8 +80,8 @@ def _step(
     posture: float,
 ) -> np.ndarray:
     """(T, k) joint angles after one damped step of every frame towards removing ``error`` (T, 6),
-    weighed by ``weight`` (6,), drawn by ``posture`` [m^2/rad^2] towards the joints ``home`` (T, k)."""
-    jac = weight[None, :, None] * state.jacobian()  # (T, 6, k)
+    weighed by ``weight`` (T, 6), drawn by ``posture`` [m^2/rad^2] towards the joints ``home`` (T, k)."""
+    jac = weight[:, :, None] * state.jacobian()  # (T, 6, k)
     rhs = np.einsum("tik,ti->tk", jac, weight * error) + posture * (home - angles)
     normal = np.einsum("tik,til->tkl", jac, jac) + (DAMPING + posture) * np.eye(len(chain.q_index))
     step = np.linalg.solve(normal, rhs[..., None])[..., 0]
@@ -105,22 +110,24 @@ def _cost(state: ChainState, pos: np.ndarray, rot: np.ndarray, weight: np.ndarra
 
 
 def _solve_chain(
-    chain: Chain, sub: np.ndarray, pos: np.ndarray, rot: np.ndarray, weight: np.ndarray = FOOT
+    chain: Chain, sub: np.ndarray, pos: np.ndarray, rot: np.ndarray, weights: np.ndarray = FOOT
 ) -> ChainState:
     """In place on ``sub`` (F, nq): the chain's joints stepped towards the targets (F, 3), (F, 3, 3), each
-    frame until it is within ``TOLERANCE`` (weighed) or ``ITERATIONS`` are done; the final state."""
+    frame until it is within ``TOLERANCE`` (weighed by ``weights``, (6,) or (F, 6)) or ``ITERATIONS`` are
+    done; the final state."""
     base = base_placements(sub)  # the steps turn the chain's joints only: the base stays where it is
     state = evaluate(chain, sub, base)
+    weights = np.broadcast_to(weights, (len(sub), 6))
     home = sub[:, chain.q_index].copy()
     active = np.arange(len(sub))
     tip_pos, body_com = state.tip_pos.copy(), state.body_com.copy()
     part = state
     for _ in range(ITERATIONS):
-        error = _error(part, pos[active], rot[active])
+        error, weight = _error(part, pos[active], rot[active]), weights[active]
         going = np.abs(error * weight).max(axis=1) >= TOLERANCE
         if not going.any():
             break
-        active, error = active[going], error[going]
+        active, error, weight = active[going], error[going], weight[going]
         part = part if going.all() else part.take(going)
         before = sub[np.ix_(active, chain.q_index)]
         # every step is drawn lightly towards the starting joints, so a leg keeps its knee on the side
@@ -149,18 +156,39 @@ def torso_rotations(body: Body, q: np.ndarray) -> np.ndarray:
     return evaluate(legs_of(body).waist, q).tip_rot
 
 
-def solve_legs_in_place(body: Body, sub: np.ndarray, pos: np.ndarray, rot: np.ndarray) -> np.ndarray:
+def foot_weights(planted: np.ndarray | None, frames: int) -> np.ndarray:
+    """(F, 2, 6) weights of the feet's placement errors, ``PLANTED`` where ``planted`` (F, 2) bool
+    (None: no foot planted)."""
+    if planted is None:
+        return np.broadcast_to(FOOT, (frames, 2, 6))
+    return np.where(np.asarray(planted, dtype=bool)[:, :, None], PLANTED, FOOT)
+
+
+def solve_legs_in_place(
+    body: Body, sub: np.ndarray, pos: np.ndarray, rot: np.ndarray, planted: np.ndarray | None = None
+) -> np.ndarray:
     """In place on configurations ``sub`` (F, nq): both legs solved for foot placements (F, 2, 3),
-    (F, 2, 3, 3); returns (F, 2, 3) [m] where the feet are left from their targets."""
+    (F, 2, 3, 3), the feet ``planted`` (F, 2) bool on the floor; returns (F, 2, 3) [m] where the feet
+    are left from their targets."""
     miss = np.zeros((len(sub), 2, 3))
+    weights = foot_weights(planted, len(sub))
     for side, chain in enumerate(legs_of(body).chains):
-        miss[:, side] = _solve_chain(chain, sub, pos[:, side], rot[:, side]).tip_pos - pos[:, side]
+        state = _solve_chain(chain, sub, pos[:, side], rot[:, side], weights[:, side])
+        miss[:, side] = state.tip_pos - pos[:, side]
     return miss
 
 
-def solve_legs(body: Body, q: np.ndarray, base: np.ndarray, feet: FootPaths, frames: np.ndarray) -> LegSolution:
+def solve_legs(
+    body: Body,
+    q: np.ndarray,
+    base: np.ndarray,
+    feet: FootPaths,
+    frames: np.ndarray,
+    planted: np.ndarray | None = None,
+) -> LegSolution:
     """Configurations ``q`` (T, nq) with, on ``frames`` (indices), the base at ``base`` (T, 3) [m] and the
-    legs solved (from their joints in ``q``) to put the feet at ``feet``."""
+    legs solved (from their joints in ``q``) to put the feet at ``feet``, those ``planted`` (T, 2) bool on
+    the floor."""
     out = np.array(q, dtype=float, copy=True)
     miss = np.zeros((len(q), 2, 3))
     moments = np.zeros((len(frames), 3))
@@ -168,9 +196,10 @@ def solve_legs(body: Body, q: np.ndarray, base: np.ndarray, feet: FootPaths, fra
         return LegSolution(out, miss, moments)
     sub = out[frames]
     sub[:, :3] = base[frames]
+    weights = foot_weights(None if planted is None else planted[frames], len(frames))
     for side, chain in enumerate(legs_of(body).chains):
         pos = feet.pos[frames, side]
-        state = _solve_chain(chain, sub, pos, feet.rot[frames, side])
+        state = _solve_chain(chain, sub, pos, feet.rot[frames, side], weights[:, side])
         miss[frames, side] = state.tip_pos - pos
         moments += np.einsum("k,tkd->td", chain.mass, state.body_com)
     out[frames] = sub
@@ -213,6 +242,7 @@ __all__ = [
     "LegSolution",
     "Legs",
     "com_sensitivity",
+    "foot_weights",
     "keep_torso",
     "leg_mass_moments",
     "legs_of",

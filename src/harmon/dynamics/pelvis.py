@@ -96,12 +96,14 @@ def _attempt(
     shift: np.ndarray,
     feet: tuple[np.ndarray, np.ndarray],
     torso: np.ndarray,
+    planted: np.ndarray,
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Configurations (F, nq) for ``shift`` from the joints of ``start``, their CoM and the feet's miss."""
+    """Configurations (F, nq) for ``shift`` from the joints of ``start``, their CoM and the feet's miss
+    (the feet ``planted`` (F, 2) bool on the floor)."""
     sub = moved(body, q, shift)
     sub[:, 7:] = start[:, 7:]
     keep_torso(body, sub, torso)
-    miss = solve_legs_in_place(body, sub, *feet)
+    miss = solve_legs_in_place(body, sub, *feet, planted)
     return sub, centres_of_mass(body, sub), miss
 
 
@@ -146,21 +148,21 @@ def realise(
     base, held = q[frames], com_sensitivity(body, q[frames])
     w = carry[frames][:, :, None]  # (F, 3, 1) rows of the CoM's response carried one for one
     follow = w * np.eye(3) + (1.0 - w) * held
-    torso = torso_rotations(body, base)
+    torso, planted = torso_rotations(body, base), schedule.contact[frames]
     shift, sub, reached = np.zeros((len(frames), 3)), base, com[frames]
     for k in range(PASSES):
         shift = shift + np.linalg.solve(follow, (target[frames] - reached)[..., None])[..., 0]
-        sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, carry), torso)
+        sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, carry), torso, planted)
         off = float(np.mean(np.linalg.norm(miss, axis=2).max(axis=1) > FAR)) * len(frames) / len(q)
         if k == 0 and off > GIVE_UP:  # the legs cannot follow: no second try will make it consistent
             reason = f"the legs cannot follow the planned pelvis ({100 * off:.0f} % of frames with a foot {100 * FAR:.0f} cm off)"
             return Realised(q, com, np.zeros((len(q), 2)), reason)
-    planted = np.where(schedule.contact[frames, :, None], miss, 0.0)  # (F, 2, 3)
-    worst = np.take_along_axis(planted, np.argmax(np.linalg.norm(planted, axis=2), axis=1)[:, None, None], 1)[:, 0]
+    down = np.where(planted[:, :, None], miss, 0.0)  # (F, 2, 3)
+    worst = np.take_along_axis(down, np.argmax(np.linalg.norm(down, axis=2), axis=1)[:, None, None], 1)[:, 0]
     if np.any(np.linalg.norm(worst, axis=1) > MISSED):
         shift[:, :2] -= worst[:, :2]  # the pelvis gives up what a planted foot would miss ...
-        shift[:, 2] -= _dip(frames, planted[:, :, 2].max(axis=1), len(q), fps)  # ... and lowers where a leg is short
-        sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, carry), torso)
+        shift[:, 2] -= _dip(frames, down[:, :, 2].max(axis=1), len(q), fps)  # ... and lowers where a leg is short
+        sub, reached, miss = _attempt(body, base, base, shift, _carried(feet, frames, shift, carry), torso, planted)
     sub, kept, miss = _keep_lost_swings(body, sub, base, miss, ~schedule.contact[frames])
     reached = reached if kept is None else kept
     out_q, out_com, error = q.copy(), com.copy(), np.zeros((len(q), 2))
