@@ -66,7 +66,9 @@ def _error(state: ChainState, pos: np.ndarray, rot: np.ndarray) -> np.ndarray:
 
 
 FOOT = np.r_[np.ones(3), np.full(3, ROTATION_WEIGHT)]  # (6,) weights of a foot's position and (world) rotation
-PLANTED = np.r_[np.ones(3), ROTATION_WEIGHT, ROTATION_WEIGHT, HEADING_WEIGHT]  # (6,) ... of a planted foot's (heading last)
+PLANTED = np.r_[
+    np.ones(3), ROTATION_WEIGHT, ROTATION_WEIGHT, HEADING_WEIGHT
+]  # (6,) ... of a planted foot's (heading last)
 TURN = np.r_[np.zeros(3), np.ones(3)]  # (6,) the rotation alone (the torso kept upright)
 
 
