@@ -81,9 +81,8 @@ def assemble(
 ) -> QpProblem:
     """The step's QP over ``body``'s free coordinates, with the constraints of ``limits``."""
     nv = kinematics.model.nv
-    lower, upper = np.empty(nv), np.empty(nv)
-    lower.fill(-np.inf)
-    upper.fill(np.inf)
+    lower = np.full(nv, -np.inf)
+    upper = np.full(nv, np.inf)
     blocks: list[tuple[str, np.ndarray, np.ndarray]] = []
     for limit in limits:
         if isinstance(limit, BoxLimit):
